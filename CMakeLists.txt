@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.25)
+project(auvsim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(AUVSIM_BUILD_TESTS "Build the tests" ON)
+option(AUVSIM_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(AUVSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(AUVSIM_WERROR "Treat warnings as errors" ON)
+
+add_library(auvsim_warnings INTERFACE)
+target_compile_options(auvsim_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(AUVSIM_WERROR)
+  target_compile_options(auvsim_warnings INTERFACE -Werror)
+endif()
+if(AUVSIM_SANITIZE)
+  target_compile_options(auvsim_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(auvsim_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+find_package(tomlplusplus REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+file(GLOB AUVSIM_LIB_SOURCES CONFIGURE_DEPENDS src/*.cpp src/control/*.cpp)
+add_library(auvsim_core STATIC ${AUVSIM_LIB_SOURCES})
+target_include_directories(auvsim_core PUBLIC include)
+target_link_libraries(auvsim_core PUBLIC auvsim_warnings PRIVATE tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_definitions(auvsim_core PRIVATE AUVSIM_VERSION="${PROJECT_VERSION}")
+
+add_executable(auvsim apps/auvsim/main.cpp)
+target_link_libraries(auvsim PRIVATE auvsim_core CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+target_compile_definitions(auvsim PRIVATE AUVSIM_VERSION="${PROJECT_VERSION}"
+  AUVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+if(AUVSIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(AUVSIM_BUILD_BENCHMARKS AND NOT AUVSIM_SANITIZE)
+  add_subdirectory(bench)
+endif()

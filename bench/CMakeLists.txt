@@ -1,0 +1,5 @@
+find_package(benchmark REQUIRED)
+file(GLOB AUVSIM_BENCH_SOURCES CONFIGURE_DEPENDS *_bench.cpp)
+add_executable(auvsim_bench ${AUVSIM_BENCH_SOURCES})
+target_link_libraries(auvsim_bench PRIVATE auvsim_core benchmark::benchmark_main)
+target_compile_definitions(auvsim_bench PRIVATE AUVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -1,0 +1,60 @@
+// Errors raised by the library. Nothing in the library prints or exits: every failure is an
+// exception whose message a user can act on (what was wrong, where, what would be valid).
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace auvsim {
+
+/// Bad user input: a file that cannot be read or parsed, an unknown or missing key, a value of
+/// the wrong type or out of range. Carries the location so the command line can point at it.
+class InputError : public std::runtime_error {
+ public:
+  InputError(std::string file, int line, std::string key, const std::string& what)
+      : std::runtime_error(compose(file, line, key, what)),
+        file_(std::move(file)),
+        line_(line),
+        key_(std::move(key)) {}
+
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }  ///< 1-based; 0 when unknown
+  const std::string& key() const { return key_; }
+
+ private:
+  static std::string compose(const std::string& file, int line, const std::string& key,
+                             const std::string& what) {
+    // Built by append: GCC 12 warns falsely (-Wrestrict) on `":" + std::to_string(...)`.
+    std::string out = file.empty() ? std::string("<input>") : file;
+    if (line > 0) out.append(":").append(std::to_string(line));
+    if (!key.empty()) out.append(": key '").append(key).append("'");
+    out.append(": ").append(what);
+    return out;
+  }
+  std::string file_;
+  int line_;
+  std::string key_;
+};
+
+/// A run that left the physically meaningful region (non-finite state, runaway speed, pitch
+/// near ±90° where the 5-DOF kinematics are singular). Names the time and the variable.
+class SimulationError : public std::runtime_error {
+ public:
+  SimulationError(double time_s, std::string variable, const std::string& what)
+      : std::runtime_error(std::string("at t = ")
+                               .append(std::to_string(time_s))
+                               .append(" s, ")
+                               .append(variable)
+                               .append(": ")
+                               .append(what)),
+        time_s_(time_s),
+        variable_(std::move(variable)) {}
+  double time_s() const { return time_s_; }
+  const std::string& variable() const { return variable_; }
+
+ private:
+  double time_s_;
+  std::string variable_;
+};
+
+}  // namespace auvsim

@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Installs the Debian packages auvsim needs (build tools, libraries, Python plotting).
+# Safe to rerun: it installs only what is missing.
+set -euo pipefail
+packages=(build-essential cmake g++ libgtest-dev libgmock-dev googletest libbenchmark-dev
+  libtomlplusplus-dev libcli11-dev libfmt-dev nlohmann-json3-dev python3-numpy python3-matplotlib
+  clang-format)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "installing: ${missing[*]}"
+  SUDO=""
+  [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

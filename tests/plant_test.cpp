@@ -1,0 +1,161 @@
+// Physics of the plant by invariants and limits: steady states, symmetry, frame changes.
+#include "auvsim/plant.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "auvsim/actuators.hpp"
+#include "auvsim/current.hpp"
+#include "auvsim/simulation.hpp"
+#include "auvsim/util.hpp"
+#include "test_support.hpp"
+
+namespace auvsim {
+namespace {
+
+TEST(PlantTest, RotationRoundTripsBetweenFrames) {
+  for (double theta : {-0.7, -0.1, 0.0, 0.3, 1.2}) {
+    for (double psi : {-3.0, -1.0, 0.0, 0.5, 2.5}) {
+      const Vector3 v{0.3, -1.2, 2.0};
+      const Vector3 back = body_to_inertial(theta, psi, inertial_to_body(theta, psi, v));
+      EXPECT_NEAR(back.x, v.x, 1e-12);
+      EXPECT_NEAR(back.y, v.y, 1e-12);
+      EXPECT_NEAR(back.z, v.z, 1e-12);
+    }
+  }
+}
+
+// Eq. (5) subtracts the current in {B}; eq. (6) adds it in {I}. Together, the kinematics of the
+// relative velocity plus the current equal the rotated absolute velocity.
+TEST(PlantTest, RelativeVelocityRoundTripsWithKinematics) {
+  const Vehicle vehicle = test::sprite200();
+  PlantState s{};
+  s[kTheta] = 0.2;
+  s[kPsi] = -0.8;
+  s[kUr] = 2.1;
+  s[kVr] = -0.3;
+  s[kWr] = 0.15;
+  const Vector3 current{0.2, -0.1, 0.05};
+  const PlantState d = plant_derivative(vehicle, s, PlantInput{}, current);
+  const Vector3 absolute_B = absolute_body_velocity(s, current);
+  const Vector3 absolute_I = body_to_inertial(s[kTheta], s[kPsi], absolute_B);
+  EXPECT_NEAR(d[kX], absolute_I.x, 1e-12);
+  EXPECT_NEAR(d[kY], absolute_I.y, 1e-12);
+  EXPECT_NEAR(d[kZ], absolute_I.z, 1e-12);
+}
+
+TEST(PlantTest, ThrustBalancesDragAt2p5MetresPerSecondAt1200Rpm) {
+  const Vehicle vehicle = test::sprite200();
+  // The calibration the vehicle file documents: c_T n² = −X_uu u².
+  EXPECT_NEAR(rpm_for_steady_speed(vehicle, 2.5), 1200.0, 0.5);
+}
+
+TEST(PlantTest, StraightRunSettlesAt2p5MetresPerSecond) {
+  Scenario s = test::open_loop_scenario(60.0);
+  const SimulationResult r = simulate(s);
+  const PlantState& end = r.trace.back().state;
+  // The surge time constant is (m − X_u̇)/(2|X_uu| u) ≈ 1.6 s: after 60 s it has settled.
+  EXPECT_NEAR(end[kUr], 2.5, 0.002);
+}
+
+TEST(PlantTest, ZeroFinsAndNoCurrentGiveAStraightLevelPath) {
+  const SimulationResult r = simulate(test::open_loop_scenario(100.0));
+  for (const TraceSample& sample : r.trace) {
+    EXPECT_EQ(sample.state[kY], 0.0);
+    EXPECT_EQ(sample.state[kPsi], 0.0);
+    // The physical restoring moment and no net buoyancy keep the vehicle level to rounding.
+    EXPECT_NEAR(sample.state[kZ], 0.0, 1e-9);
+    EXPECT_NEAR(sample.state[kTheta], 0.0, 1e-12);
+  }
+  EXPECT_GT(r.trace.back().state[kX], 200.0);
+}
+
+TEST(PlantTest, ZeroThrustVehicleDriftsWithTheCurrent) {
+  Scenario s = test::open_loop_scenario(400.0, 0, 0, 0.0);
+  s.current.model = CurrentModel::constant;
+  s.current.speed_mps = 0.3;
+  s.current.heading_rad = deg_to_rad(45);
+  s.current.elevation_rad = deg_to_rad(20);
+  const SimulationResult r = simulate(s);
+  // After the transient the water-relative velocity has decayed, so the vehicle moves with the
+  // water: over-ground velocity = current velocity. Quadratic drag decays slowly (1/t), hence
+  // the loose tolerance.
+  const TraceSample& a = r.trace[r.trace.size() - 1001];
+  const TraceSample& b = r.trace.back();
+  const double dt = b.time_s - a.time_s;
+  const Vector3 c = CurrentField(s.current, 1, 400).velocity_I(399);
+  EXPECT_NEAR((b.state[kX] - a.state[kX]) / dt, c.x, 0.01);
+  EXPECT_NEAR((b.state[kY] - a.state[kY]) / dt, c.y, 0.01);
+  EXPECT_NEAR((b.state[kZ] - a.state[kZ]) / dt, c.z, 0.01);
+  EXPECT_LT(speed_through_water(b.state), 0.01);
+}
+
+TEST(PlantTest, MirroredRudderGivesMirroredPath) {
+  const SimulationResult left = simulate(test::open_loop_scenario(60.0, -15.0));
+  const SimulationResult right = simulate(test::open_loop_scenario(60.0, 15.0));
+  ASSERT_EQ(left.trace.size(), right.trace.size());
+  for (std::size_t k = 0; k < left.trace.size(); k += 100) {
+    const PlantState& l = left.trace[k].state;
+    const PlantState& r = right.trace[k].state;
+    EXPECT_NEAR(l[kX], r[kX], 1e-9);
+    EXPECT_NEAR(l[kY], -r[kY], 1e-9);
+    EXPECT_NEAR(l[kPsi], -r[kPsi], 1e-12);
+    EXPECT_NEAR(l[kZ], r[kZ], 1e-9);
+  }
+}
+
+TEST(PlantTest, PhysicalRestoringMomentRightsThePitch) {
+  Vehicle v = test::sprite200();
+  EXPECT_LT(pitch_restoring_moment(v, 0.2), 0.0);
+  EXPECT_GT(pitch_restoring_moment(v, -0.2), 0.0);
+  v.pitch_restoring_sign = PitchRestoringSign::paper_literal;
+  EXPECT_GT(pitch_restoring_moment(v, 0.2), 0.0);
+}
+
+TEST(PlantTest, NetBuoyancyOptionMakesTheVehicleRiseWhenStill) {
+  Scenario s = test::open_loop_scenario(30.0, 0, 0, 0.0);
+  s.vehicle.include_net_buoyancy = true;  // B > W by 1.9 N
+  const SimulationResult r = simulate(s);
+  EXPECT_LT(r.trace.back().state[kZ], -0.1);  // NED: negative z is up
+  s.vehicle.include_net_buoyancy = false;
+  EXPECT_EQ(simulate(s).trace.back().state[kZ], 0.0);
+}
+
+TEST(ActuatorTest, FinInverseRoundTrips) {
+  const Vehicle v = test::sprite200();
+  for (double speed : {0.8, 2.5, 4.0}) {
+    const double tau = fin_moment(v.rudder, 1000, speed, 0.2);
+    EXPECT_NEAR(fin_angle_for_moment(v.rudder, 1000, speed, tau), 0.2, 1e-12);
+  }
+  // Below the floor the inverse uses the floor speed, so it stays finite at rest.
+  EXPECT_TRUE(std::isfinite(fin_angle_for_moment(v.rudder, 1000, 0.0, 1.0)));
+}
+
+TEST(ActuatorTest, ServoIsFirstOrderAndSaturates) {
+  ServoParams servo;
+  servo.gain = 1;
+  servo.time_constant_s = 0.1;
+  servo.max_angle_rad = 0.5;
+  EXPECT_DOUBLE_EQ(servo_rate(servo, 0.2, 0.0), 2.0);
+  EXPECT_DOUBLE_EQ(servo_rate(servo, 1.0, 0.5), 0.0);   // at the limit, pushing out
+  EXPECT_LT(servo_rate(servo, -1.0, 0.5), 0.0);         // at the limit, coming back
+  EXPECT_DOUBLE_EQ(saturate_fin_command(servo, 2.0), 0.5);
+  // Closed-loop step: after one time constant 63.2 % of the step is reached.
+  Scenario s = test::open_loop_scenario(1.0, 10.0);
+  const SimulationResult r = simulate(s);
+  const double at_tau = r.trace[10].state[kRudder];  // t = 0.1 s
+  EXPECT_NEAR(at_tau / deg_to_rad(10.0), 1.0 - std::exp(-1.0), 1e-3);
+}
+
+TEST(ActuatorTest, ThrustIsQuadraticAndClamped) {
+  ThrusterParams t;
+  t.thrust_coefficient_N_per_rpm2 = 1e-6;
+  t.max_rpm = 2000;
+  EXPECT_DOUBLE_EQ(thrust_N(t, 1000), 1.0);
+  EXPECT_DOUBLE_EQ(thrust_N(t, -1000), -1.0);
+  EXPECT_DOUBLE_EQ(thrust_N(t, 5000), 4.0);
+}
+
+}  // namespace
+}  // namespace auvsim

@@ -1,0 +1,34 @@
+// Shared helpers for the tests: paths into the source tree and small scenario builders.
+#pragma once
+
+#include <string>
+
+#include "auvsim/scenario.hpp"
+#include "auvsim/vehicle.hpp"
+
+namespace auvsim::test {
+
+inline std::string source_path(const std::string& relative) {
+  return std::string(AUVSIM_SOURCE_DIR) + "/" + relative;
+}
+
+inline Vehicle sprite200() { return load_vehicle(source_path("data/vehicles/sprite200.toml")); }
+
+/// A scenario with fixed fins and no controllers, built in code (no file).
+inline Scenario open_loop_scenario(double duration_s, double rudder_deg = 0,
+                                   double elevator_deg = 0, double rpm = 1200) {
+  Scenario s;
+  s.name = "open-loop";
+  s.vehicle = sprite200();
+  s.timing.duration_s = duration_s;
+  s.propeller_rpm = rpm;
+  s.heading_controller.type = "fixed";
+  s.heading_controller.fixed_fin_rad = rudder_deg * 3.14159265358979323846 / 180.0;
+  s.depth_controller.type = "fixed";
+  s.depth_controller.fixed_fin_rad = elevator_deg * 3.14159265358979323846 / 180.0;
+  s.metrics.heading_end_s = duration_s;
+  s.metrics.depth_end_s = duration_s;
+  return s;
+}
+
+}  // namespace auvsim::test
