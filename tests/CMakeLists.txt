@@ -14,3 +14,24 @@ foreach(script ${AUVSIM_CLI_TESTS})
   add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:auvsim> ${CMAKE_SOURCE_DIR})
   set_tests_properties(cli.${name} PROPERTIES TIMEOUT 300)
 endforeach()
+
+# The figure tool (Python, Debian's numpy/matplotlib): once on a synthetic fixture, once on a
+# real results folder made by the binary (the fixture test below produces it first).
+find_program(AUVSIM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(AUVSIM_PYTHON3)
+  add_test(NAME python.plot_fixture
+           COMMAND ${AUVSIM_PYTHON3} -m unittest discover -s ${CMAKE_SOURCE_DIR}/tests/python)
+  set(AUVSIM_REAL_RESULTS ${CMAKE_CURRENT_BINARY_DIR}/real_results)
+  add_test(NAME python.make_real_results
+           COMMAND $<TARGET_FILE:auvsim> reproduce --out ${AUVSIM_REAL_RESULTS} --no-plots
+                   --report ${AUVSIM_REAL_RESULTS}/reproduction.md
+                   --scenarios ${CMAKE_SOURCE_DIR}/data/scenarios
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(python.make_real_results PROPERTIES FIXTURES_SETUP real_results)
+  add_test(NAME python.plot_real_results
+           COMMAND ${AUVSIM_PYTHON3} -m unittest discover -s ${CMAKE_SOURCE_DIR}/tests/python)
+  set_tests_properties(python.plot_real_results PROPERTIES FIXTURES_REQUIRED real_results
+                       ENVIRONMENT "AUVSIM_RESULTS_DIR=${AUVSIM_REAL_RESULTS}")
+  set_tests_properties(python.plot_fixture python.make_real_results python.plot_real_results
+                       PROPERTIES LABELS python TIMEOUT 600)
+endif()
