@@ -9,8 +9,7 @@ double fin_moment(const FinParams& fin, double rho, double speed_mps, double ang
   return fin.moment_coefficient(rho) * speed_mps * speed_mps * angle_rad;
 }
 
-double fin_angle_for_moment(const FinParams& fin, double rho, double speed_mps,
-                            double moment_Nm) {
+double fin_angle_for_moment(const FinParams& fin, double rho, double speed_mps, double moment_Nm) {
   const double speed = std::max(std::abs(speed_mps), kMinFinInversionSpeed_mps);
   return moment_Nm / (fin.moment_coefficient(rho) * speed * speed);
 }

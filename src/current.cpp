@@ -9,10 +9,14 @@ namespace auvsim {
 
 const char* to_string(CurrentModel model) {
   switch (model) {
-    case CurrentModel::none: return "none";
-    case CurrentModel::constant: return "constant";
-    case CurrentModel::varying_direction: return "varying_direction";
-    case CurrentModel::random_speed: return "random_speed";
+    case CurrentModel::none:
+      return "none";
+    case CurrentModel::constant:
+      return "constant";
+    case CurrentModel::varying_direction:
+      return "varying_direction";
+    case CurrentModel::random_speed:
+      return "random_speed";
   }
   return "unknown";
 }

@@ -94,9 +94,9 @@ RunMetrics compute_metrics(const Scenario& scenario, const std::vector<TraceSamp
   const MetricWindows& w = scenario.metrics;
   const double end = n ? t.back() : 0.0;
   RunMetrics out;
-  out.heading_deg = tracking_metrics(t, heading_error, w.heading_start_s,
-                                     std::min(w.heading_end_s, end),
-                                     scenario.heading_reference.times_s(), w.asse_tail_fraction);
+  out.heading_deg =
+      tracking_metrics(t, heading_error, w.heading_start_s, std::min(w.heading_end_s, end),
+                       scenario.heading_reference.times_s(), w.asse_tail_fraction);
   out.depth_m = tracking_metrics(t, depth_error, w.depth_start_s, std::min(w.depth_end_s, end),
                                  scenario.depth_reference.times_s(), w.asse_tail_fraction);
   const double limit = scenario.vehicle.servo.max_angle_rad;

@@ -1,12 +1,12 @@
 #include "auvsim/output.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <stdexcept>
-
-#include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 #include "auvsim/util.hpp"
 
@@ -18,8 +18,9 @@ void write_file_atomically(const std::string& path, const std::string& content) 
   std::error_code ec;
   if (target.has_parent_path()) {
     fs::create_directories(target.parent_path(), ec);
-    if (ec) throw std::runtime_error("cannot create folder " + target.parent_path().string() +
-                                     ": " + ec.message());
+    if (ec)
+      throw std::runtime_error("cannot create folder " + target.parent_path().string() + ": " +
+                               ec.message());
   }
   const fs::path temporary = target.string() + ".partial";
   {
@@ -56,8 +57,8 @@ std::string trace_to_csv(const std::vector<TraceSample>& trace, std::size_t stri
                    s.time_s, x[kX], x[kY], x[kZ], rad_to_deg(x[kTheta]),
                    rad_to_deg(wrap_angle(x[kPsi])), s.body_velocity.x, s.body_velocity.y,
                    s.body_velocity.z);
-    fmt::format_to(appender, "{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},",
-                   rad_to_deg(x[kQ]), rad_to_deg(x[kR]), x[kUr], x[kVr], x[kWr],
+    fmt::format_to(appender, "{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},", rad_to_deg(x[kQ]),
+                   rad_to_deg(x[kR]), x[kUr], x[kVr], x[kWr],
                    rad_to_deg(wrap_angle(s.psi_reference_rad)), s.z_reference_m);
     if (std::isfinite(s.theta_reference_rad)) {
       fmt::format_to(appender, "{:.6g}", rad_to_deg(s.theta_reference_rad));
@@ -110,7 +111,8 @@ void write_run_outputs(const std::string& directory, const Scenario& scenario,
                        const SimulationResult& result) {
   const auto stride = static_cast<std::size_t>(
       std::lround(scenario.timing.log_period_s / scenario.timing.control_period_s));
-  write_file_atomically(directory + "/trace.csv", trace_to_csv(result.trace, std::max<std::size_t>(stride, 1)));
+  write_file_atomically(directory + "/trace.csv",
+                        trace_to_csv(result.trace, std::max<std::size_t>(stride, 1)));
   write_file_atomically(directory + "/summary.json", summary_to_json(scenario, result));
 }
 

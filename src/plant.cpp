@@ -10,7 +10,7 @@ Vector3 inertial_to_body(double theta_rad, double psi_rad, const Vector3& v_I) {
   const double ct = std::cos(theta_rad), st = std::sin(theta_rad);
   const double cp = std::cos(psi_rad), sp = std::sin(psi_rad);
   return {v_I.x * cp * ct + v_I.y * sp * ct - v_I.z * st,  //
-          -v_I.x * sp + v_I.y * cp,                         //
+          -v_I.x * sp + v_I.y * cp,                        //
           v_I.x * cp * st + v_I.y * sp * st + v_I.z * ct};
 }
 
@@ -64,15 +64,14 @@ PlantState plant_derivative(const Vehicle& vehicle, const PlantState& s, const P
       vehicle.include_net_buoyancy ? vehicle.weight_N - vehicle.buoyancy_N : 0.0;
 
   // Dynamics (eq. 7) in the relative velocity.
-  const double surge = h.X_uu * u * std::abs(u) + h.X_wq * w * q + h.X_vr * v * r +
-                       h.X_qq * q * q + h.X_rr * r * r + m * (v * r - w * q) + input.thrust_N -
-                       net_weight * st;
+  const double surge = h.X_uu * u * std::abs(u) + h.X_wq * w * q + h.X_vr * v * r + h.X_qq * q * q +
+                       h.X_rr * r * r + m * (v * r - w * q) + input.thrust_N - net_weight * st;
   const double sway = h.Y_rr * r * std::abs(r) + h.Y_vv * v * std::abs(v) + h.Y_uv * u * v +
                       h.Y_ur * u * r - m * u * r;
   const double heave = h.Z_uq * u * q + h.Z_ww * w * std::abs(w) + h.Z_qq * q * std::abs(q) +
                        h.Z_uw * u * w + m * u * q + net_weight * ct;
-  const double yaw = h.N_vv * v * std::abs(v) + h.N_uv * u * v + h.N_ur * u * r +
-                     h.N_rr * r * std::abs(r) + tau_r;
+  const double yaw =
+      h.N_vv * v * std::abs(v) + h.N_uv * u * v + h.N_ur * u * r + h.N_rr * r * std::abs(r) + tau_r;
   const double pitch = h.M_uw * u * w + h.M_qq * q * std::abs(q) + h.M_ww * w * std::abs(w) +
                        h.M_uq * u * q + pitch_restoring_moment(vehicle, theta) + tau_q;
 

@@ -1,15 +1,15 @@
 #include "auvsim/reproduce.hpp"
 
+#include <fmt/format.h>
+
 #include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
-
-#include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "auvsim/error.hpp"
 #include "auvsim/output.hpp"
@@ -36,10 +36,14 @@ std::string display_name(const std::string& family) {
 
 const char* case_title(int number) {
   switch (number) {
-    case 1: return "Case 1: no current";
-    case 2: return "Case 2: constant current 0.3 m/s, 45°/45°";
-    case 3: return "Case 3: 0.3 m/s, direction 45° + 10° sin(0.2 t)";
-    default: return "Case 4: Case 3 directions, random speed";
+    case 1:
+      return "Case 1: no current";
+    case 2:
+      return "Case 2: constant current 0.3 m/s, 45°/45°";
+    case 3:
+      return "Case 3: 0.3 m/s, direction 45° + 10° sin(0.2 t)";
+    default:
+      return "Case 4: Case 3 directions, random speed";
   }
 }
 
@@ -110,7 +114,8 @@ Profile load_profile(const std::string& path) {
   const std::string vehicle = top.string_or("vehicle", "");
   if (!vehicle.empty()) {
     const fs::path vehicle_path = fs::path(path).parent_path() / vehicle;
-    if (!fs::exists(vehicle_path)) top.fail("vehicle", "file '" + vehicle_path.string() + "' not found");
+    if (!fs::exists(vehicle_path))
+      top.fail("vehicle", "file '" + vehicle_path.string() + "' not found");
     p.vehicle_file = vehicle_path.lexically_normal().string();
   }
   p.heading_prefilter_s = top.number_or("heading_prefilter_time_constant_s", 0.0);
@@ -204,18 +209,18 @@ ReproduceReport run_reproduction(const ReproduceOptions& options) {
         const Job& job = jobs[i];
         const SimulationResult result = simulate(job.scenario);
         if (options.write_traces) {
-          write_run_outputs(
-              (fs::path(options.out_dir) / "runs" / fmt::format("case{}", job.case_number) /
-               job.family)
-                  .string(),
-              job.scenario, result);
+          write_run_outputs((fs::path(options.out_dir) / "runs" /
+                             fmt::format("case{}", job.case_number) / job.family)
+                                .string(),
+                            job.scenario, result);
         }
         results[i] = {job.case_number, job.family, result.metrics};
         if (options.progress) {
           std::lock_guard lock(progress_mutex);
-          options.progress(fmt::format("  [{:2}/{}] case{} {:<5} heading IAE {:7.1f} deg·s, depth IAE {:7.1f} m·s",
-                                       i + 1, jobs.size(), job.case_number, job.family,
-                                       result.metrics.heading_deg.IAE, result.metrics.depth_m.IAE));
+          options.progress(fmt::format(
+              "  [{:2}/{}] case{} {:<5} heading IAE {:7.1f} deg·s, depth IAE {:7.1f} m·s", i + 1,
+              jobs.size(), job.case_number, job.family, result.metrics.heading_deg.IAE,
+              result.metrics.depth_m.IAE));
         }
       } catch (...) {
         std::lock_guard lock(progress_mutex);
@@ -241,14 +246,11 @@ ReproduceReport run_reproduction(const ReproduceOptions& options) {
     const char* label;
     double scale;  // paper prints ITAE in units of 10^4 in the PDF; the JSON holds full values
   };
-  const std::vector<Row> rows = {{"IAE", "heading", "IAE ψ [deg·s]", 1},
-                                 {"IAE", "depth", "IAE z [m·s]", 1},
-                                 {"AVE", "heading", "AVE ψ [deg]", 1},
-                                 {"AVE", "depth", "AVE z [m]", 1},
-                                 {"ITAE", "heading", "ITAE ψ [deg·s²]", 1},
-                                 {"ITAE", "depth", "ITAE z [m·s²]", 1},
-                                 {"ASSE", "heading", "ASSE ψ [deg]", 1},
-                                 {"ASSE", "depth", "ASSE z [m]", 1}};
+  const std::vector<Row> rows = {
+      {"IAE", "heading", "IAE ψ [deg·s]", 1},    {"IAE", "depth", "IAE z [m·s]", 1},
+      {"AVE", "heading", "AVE ψ [deg]", 1},      {"AVE", "depth", "AVE z [m]", 1},
+      {"ITAE", "heading", "ITAE ψ [deg·s²]", 1}, {"ITAE", "depth", "ITAE z [m·s²]", 1},
+      {"ASSE", "heading", "ASSE ψ [deg]", 1},    {"ASSE", "depth", "ASSE z [m]", 1}};
   const auto ours = [&](int c, const std::string& family, const Row& row) {
     for (const CaseResult& r : results) {
       if (r.case_number != c || r.family != family) continue;
@@ -301,14 +303,17 @@ ReproduceReport run_reproduction(const ReproduceOptions& options) {
       md += fmt::format("| {} |", row.label);
       for (const std::string& f : paper_families()) {
         const double a = ours(c, f, row), b = asse && c != 4 ? std::nan("") : theirs(c, f, row);
-        text += fmt::format(" | {:>9} {:>9} {:>6}", format_value(a), format_value(b), format_diff(a, b));
+        text += fmt::format(" | {:>9} {:>9} {:>6}", format_value(a), format_value(b),
+                            format_diff(a, b));
         md += fmt::format(" {} | {} | {} |", format_value(a), format_value(b), format_diff(a, b));
       }
       text += "\n";
       md += "\n";
     }
     // Fin activity: what the paper only shows in pictures.
-    md += "\nFin activity (ours only): total variation [deg/s] / share above 1 Hz / time saturated\n\n";
+    md +=
+        "\nFin activity (ours only): total variation [deg/s] / share above 1 Hz / time "
+        "saturated\n\n";
     md += "| fin |";
     for (const std::string& f : paper_families()) md += fmt::format(" {} |", display_name(f));
     md += "\n|---|---|---|---|\n";
@@ -317,7 +322,8 @@ ReproduceReport run_reproduction(const ReproduceOptions& options) {
       for (const std::string& f : paper_families()) {
         for (const CaseResult& r : results) {
           if (r.case_number != c || r.family != f) continue;
-          const FinMetrics& m = std::string(fin) == "rudder" ? r.metrics.rudder : r.metrics.elevator;
+          const FinMetrics& m =
+              std::string(fin) == "rudder" ? r.metrics.rudder : r.metrics.elevator;
           md += fmt::format(" {:.2f} / {:.0f}% / {:.1f}% |", m.total_variation_degps,
                             100 * m.high_frequency_share, 100 * m.saturated_fraction);
         }
@@ -326,7 +332,8 @@ ReproduceReport run_reproduction(const ReproduceOptions& options) {
     }
   }
   for (const CaseResult& r : results) {
-    nlohmann::json& entry = metrics_json["cases"][fmt::format("case{}", r.case_number)][display_name(r.family)];
+    nlohmann::json& entry =
+        metrics_json["cases"][fmt::format("case{}", r.case_number)][display_name(r.family)];
     entry["ours"] = {{"heading", tracking_json(r.metrics.heading_deg)},
                      {"depth", tracking_json(r.metrics.depth_m)},
                      {"fins",
@@ -349,7 +356,8 @@ ReproduceReport run_reproduction(const ReproduceOptions& options) {
 
   const std::string notes_path =
       options.notes_file.empty()
-          ? (fs::path(options.scenario_dir).parent_path() / "paper" / "reproduction_notes.md").string()
+          ? (fs::path(options.scenario_dir).parent_path() / "paper" / "reproduction_notes.md")
+                .string()
           : options.notes_file;
   report.markdown =
       "# Reproduction of the paper's Tables 4 and 5\n\n"

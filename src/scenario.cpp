@@ -79,9 +79,8 @@ ReferenceSchedule read_reference(TableReader& table, const char* values_key, dou
   std::vector<double> values = table.number_array(values_key);
   if (times.empty()) table.fail("times_s", "must hold at least one time");
   if (times.size() != values.size()) {
-    table.fail(values_key, "must have as many entries as times_s (" +
-                               std::to_string(times.size()) + "), has " +
-                               std::to_string(values.size()));
+    table.fail(values_key, "must have as many entries as times_s (" + std::to_string(times.size()) +
+                               "), has " + std::to_string(values.size()));
   }
   for (std::size_t i = 1; i < times.size(); ++i) {
     if (!(times[i] > times[i - 1])) {
@@ -91,7 +90,8 @@ ReferenceSchedule read_reference(TableReader& table, const char* values_key, dou
   if (times.front() < 0) table.fail("times_s", "must start at a time ≥ 0");
   for (double& value : values) value *= to_internal;
   prefilter.time_constant_s = table.number_or("prefilter_time_constant_s", 0.0);
-  if (prefilter.time_constant_s < 0) table.fail("prefilter_time_constant_s", "must be ≥ 0 (0 = off)");
+  if (prefilter.time_constant_s < 0)
+    table.fail("prefilter_time_constant_s", "must be ≥ 0 (0 = off)");
   table.finish();
   return ReferenceSchedule(
       kind == "steps" ? ReferenceSchedule::Kind::steps : ReferenceSchedule::Kind::breakpoints,
@@ -132,8 +132,8 @@ ControllerSpec spec_for(const std::string& type, const std::vector<ControllerSpe
   return spec;
 }
 
-void read_axis(TableReader& top, const char* axis_name, const char* values_key,
-               double to_internal, Scenario& s) {
+void read_axis(TableReader& top, const char* axis_name, const char* values_key, double to_internal,
+               Scenario& s) {
   TableReader axis = top.table(axis_name);
   const bool heading = std::string(axis_name) == "heading";
   const std::string type = axis.choice("controller", controller_type_names(), "none");
@@ -160,8 +160,8 @@ void read_axis(TableReader& top, const char* axis_name, const char* values_key,
       (void)make_depth_controller(spec, s.vehicle);
     }
   }
-  ControllerSpec chosen = spec_for(type, gains, axis.file(), std::string(axis_name) + ".controller",
-                                   line);
+  ControllerSpec chosen =
+      spec_for(type, gains, axis.file(), std::string(axis_name) + ".controller", line);
   chosen.fixed_fin_rad = deg_to_rad(fixed_fin_deg);
   (heading ? s.heading_controller : s.depth_controller) = chosen;
   (heading ? s.heading_gains : s.depth_gains) = std::move(gains);
@@ -256,9 +256,9 @@ void validate_scenario(const Scenario& s) {
   // the fastest time constant of the plant is the fin servo's.
   const double fastest = s.vehicle.servo.time_constant_s;
   if (t.plant_step_s > fastest / 10) {
-    fail("timing.plant_step_s",
-         "is too large for the servo time constant " + std::to_string(fastest) +
-             " s: must be ≤ " + std::to_string(fastest / 10) + " s");
+    fail("timing.plant_step_s", "is too large for the servo time constant " +
+                                    std::to_string(fastest) + " s: must be ≤ " +
+                                    std::to_string(fastest / 10) + " s");
   }
   const auto is_multiple = [](double big, double small) {
     const double ratio = big / small;
@@ -283,8 +283,7 @@ void validate_scenario(const Scenario& s) {
 
 void select_controller_family(Scenario& s, const std::string& heading_type,
                               const std::string& depth_type) {
-  s.heading_controller =
-      spec_for(heading_type, s.heading_gains, s.file, "heading.controller", 0);
+  s.heading_controller = spec_for(heading_type, s.heading_gains, s.file, "heading.controller", 0);
   s.depth_controller = spec_for(depth_type, s.depth_gains, s.file, "depth.controller", 0);
 }
 

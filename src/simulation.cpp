@@ -85,14 +85,16 @@ SimulationResult simulate(const Scenario& scenario) {
   const CurrentField current(scenario.current, scenario.seed, timing.duration_s);
   std::unique_ptr<HeadingController> heading =
       make_heading_controller(scenario.heading_controller, vehicle);
-  std::unique_ptr<DepthController> depth = make_depth_controller(scenario.depth_controller, vehicle);
+  std::unique_ptr<DepthController> depth =
+      make_depth_controller(scenario.depth_controller, vehicle);
   if (heading) heading->reset();
   if (depth) depth->reset();
 
   const auto substeps =
       static_cast<int>(std::lround(timing.control_period_s / timing.plant_step_s));
   const double h = timing.control_period_s / substeps;
-  const auto ticks = static_cast<std::size_t>(std::lround(timing.duration_s / timing.control_period_s));
+  const auto ticks =
+      static_cast<std::size_t>(std::lround(timing.duration_s / timing.control_period_s));
   const double rho = vehicle.water_density_kg_m3;
 
   SimulationResult result;

@@ -12,13 +12,20 @@ namespace auvsim::detail {
 namespace {
 std::string type_name(const toml::node& node) {
   switch (node.type()) {
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a number";
-    case toml::node_type::boolean: return "a boolean";
-    default: return "a date or time";
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a number";
+    case toml::node_type::boolean:
+      return "a boolean";
+    default:
+      return "a date or time";
   }
 }
 int node_line(const toml::node& node) { return static_cast<int>(node.source().begin.line); }
@@ -62,9 +69,9 @@ const toml::node& TableReader::required_node(std::string_view key) {
   known_.emplace_back(key);
   const toml::node* node = table_->get(key);
   if (!node) {
-    throw InputError(file_, line(), dotted(key),
-                     "missing required key" +
-                         (prefix_.empty() ? std::string() : " in table [" + prefix_ + "]"));
+    throw InputError(
+        file_, line(), dotted(key),
+        "missing required key" + (prefix_.empty() ? std::string() : " in table [" + prefix_ + "]"));
   }
   return *node;
 }

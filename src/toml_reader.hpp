@@ -3,12 +3,12 @@
 // file, the line and the dotted key, and says what would be valid.
 #pragma once
 
+#include <toml++/toml.h>
+
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <toml++/toml.h>
 
 namespace auvsim::detail {
 

@@ -19,19 +19,32 @@ void validate_vehicle(const Vehicle& v) {
     require(std::isfinite(value), v, key, "must be a finite number");
   };
   const HydroCoefficients& h = v.hydro;
-  for (auto [value, key] : {std::pair{h.X_udot, "hydro.X_udot"}, {h.X_uu, "hydro.X_uu"},
-                            {h.X_wq, "hydro.X_wq"},     {h.X_qq, "hydro.X_qq"},
-                            {h.X_vr, "hydro.X_vr"},     {h.X_rr, "hydro.X_rr"},
-                            {h.Y_vdot, "hydro.Y_vdot"}, {h.Y_vv, "hydro.Y_vv"},
-                            {h.Y_rr, "hydro.Y_rr"},     {h.Y_uv, "hydro.Y_uv"},
-                            {h.Y_ur, "hydro.Y_ur"},     {h.Z_wdot, "hydro.Z_wdot"},
-                            {h.Z_ww, "hydro.Z_ww"},     {h.Z_qq, "hydro.Z_qq"},
-                            {h.Z_uw, "hydro.Z_uw"},     {h.Z_uq, "hydro.Z_uq"},
-                            {h.M_qdot, "hydro.M_qdot"}, {h.M_qq, "hydro.M_qq"},
-                            {h.M_ww, "hydro.M_ww"},     {h.M_uw, "hydro.M_uw"},
-                            {h.M_uq, "hydro.M_uq"},     {h.N_rdot, "hydro.N_rdot"},
-                            {h.N_rr, "hydro.N_rr"},     {h.N_vv, "hydro.N_vv"},
-                            {h.N_uv, "hydro.N_uv"},     {h.N_ur, "hydro.N_ur"}}) {
+  for (auto [value, key] : {std::pair{h.X_udot, "hydro.X_udot"},
+                            {h.X_uu, "hydro.X_uu"},
+                            {h.X_wq, "hydro.X_wq"},
+                            {h.X_qq, "hydro.X_qq"},
+                            {h.X_vr, "hydro.X_vr"},
+                            {h.X_rr, "hydro.X_rr"},
+                            {h.Y_vdot, "hydro.Y_vdot"},
+                            {h.Y_vv, "hydro.Y_vv"},
+                            {h.Y_rr, "hydro.Y_rr"},
+                            {h.Y_uv, "hydro.Y_uv"},
+                            {h.Y_ur, "hydro.Y_ur"},
+                            {h.Z_wdot, "hydro.Z_wdot"},
+                            {h.Z_ww, "hydro.Z_ww"},
+                            {h.Z_qq, "hydro.Z_qq"},
+                            {h.Z_uw, "hydro.Z_uw"},
+                            {h.Z_uq, "hydro.Z_uq"},
+                            {h.M_qdot, "hydro.M_qdot"},
+                            {h.M_qq, "hydro.M_qq"},
+                            {h.M_ww, "hydro.M_ww"},
+                            {h.M_uw, "hydro.M_uw"},
+                            {h.M_uq, "hydro.M_uq"},
+                            {h.N_rdot, "hydro.N_rdot"},
+                            {h.N_rr, "hydro.N_rr"},
+                            {h.N_vv, "hydro.N_vv"},
+                            {h.N_uv, "hydro.N_uv"},
+                            {h.N_ur, "hydro.N_ur"}}) {
     finite(value, key);
   }
   const auto positive = [&](double value, const char* key) {
@@ -90,16 +103,32 @@ Vehicle load_vehicle(const std::string& path) {
 
   detail::TableReader hydro = top.table("hydro");
   HydroCoefficients& h = v.hydro;
-  for (auto [field, key] :
-       {std::pair{&h.X_udot, "X_udot"}, {&h.X_uu, "X_uu"},     {&h.X_wq, "X_wq"},
-        {&h.X_qq, "X_qq"},              {&h.X_vr, "X_vr"},     {&h.X_rr, "X_rr"},
-        {&h.Y_vdot, "Y_vdot"},          {&h.Y_vv, "Y_vv"},     {&h.Y_rr, "Y_rr"},
-        {&h.Y_uv, "Y_uv"},              {&h.Y_ur, "Y_ur"},     {&h.Z_wdot, "Z_wdot"},
-        {&h.Z_ww, "Z_ww"},              {&h.Z_qq, "Z_qq"},     {&h.Z_uw, "Z_uw"},
-        {&h.Z_uq, "Z_uq"},              {&h.M_qdot, "M_qdot"}, {&h.M_qq, "M_qq"},
-        {&h.M_ww, "M_ww"},              {&h.M_uw, "M_uw"},     {&h.M_uq, "M_uq"},
-        {&h.N_rdot, "N_rdot"},          {&h.N_rr, "N_rr"},     {&h.N_vv, "N_vv"},
-        {&h.N_uv, "N_uv"},              {&h.N_ur, "N_ur"}}) {
+  for (auto [field, key] : {std::pair{&h.X_udot, "X_udot"},
+                            {&h.X_uu, "X_uu"},
+                            {&h.X_wq, "X_wq"},
+                            {&h.X_qq, "X_qq"},
+                            {&h.X_vr, "X_vr"},
+                            {&h.X_rr, "X_rr"},
+                            {&h.Y_vdot, "Y_vdot"},
+                            {&h.Y_vv, "Y_vv"},
+                            {&h.Y_rr, "Y_rr"},
+                            {&h.Y_uv, "Y_uv"},
+                            {&h.Y_ur, "Y_ur"},
+                            {&h.Z_wdot, "Z_wdot"},
+                            {&h.Z_ww, "Z_ww"},
+                            {&h.Z_qq, "Z_qq"},
+                            {&h.Z_uw, "Z_uw"},
+                            {&h.Z_uq, "Z_uq"},
+                            {&h.M_qdot, "M_qdot"},
+                            {&h.M_qq, "M_qq"},
+                            {&h.M_ww, "M_ww"},
+                            {&h.M_uw, "M_uw"},
+                            {&h.M_uq, "M_uq"},
+                            {&h.N_rdot, "N_rdot"},
+                            {&h.N_rr, "N_rr"},
+                            {&h.N_vv, "N_vv"},
+                            {&h.N_uv, "N_uv"},
+                            {&h.N_ur, "N_ur"}}) {
     *field = hydro.number(key);
   }
   hydro.finish();
@@ -141,7 +170,8 @@ Vehicle load_vehicle(const std::string& path) {
 }
 
 double rpm_for_steady_speed(const Vehicle& vehicle, double speed_mps) {
-  return speed_mps * std::sqrt(-vehicle.hydro.X_uu / vehicle.thruster.thrust_coefficient_N_per_rpm2);
+  return speed_mps *
+         std::sqrt(-vehicle.hydro.X_uu / vehicle.thruster.thrust_coefficient_N_per_rpm2);
 }
 
 }  // namespace auvsim

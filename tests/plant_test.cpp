@@ -138,8 +138,8 @@ TEST(ActuatorTest, ServoIsFirstOrderAndSaturates) {
   servo.time_constant_s = 0.1;
   servo.max_angle_rad = 0.5;
   EXPECT_DOUBLE_EQ(servo_rate(servo, 0.2, 0.0), 2.0);
-  EXPECT_DOUBLE_EQ(servo_rate(servo, 1.0, 0.5), 0.0);   // at the limit, pushing out
-  EXPECT_LT(servo_rate(servo, -1.0, 0.5), 0.0);         // at the limit, coming back
+  EXPECT_DOUBLE_EQ(servo_rate(servo, 1.0, 0.5), 0.0);  // at the limit, pushing out
+  EXPECT_LT(servo_rate(servo, -1.0, 0.5), 0.0);        // at the limit, coming back
   EXPECT_DOUBLE_EQ(saturate_fin_command(servo, 2.0), 0.5);
   // Closed-loop step: after one time constant 63.2 % of the step is reached.
   Scenario s = test::open_loop_scenario(1.0, 10.0);

@@ -1,20 +1,20 @@
 // auvsim: the command line. Thin: it parses arguments, calls the library and reports.
 // Exit status: 0 success, 1 other failure, 2 bad input (file, key, value), 3 a run that
 // diverged or left the physical bounds.
+#include <fmt/format.h>
+#include <sys/wait.h>
+
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sys/wait.h>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "auvsim/error.hpp"
 #include "auvsim/output.hpp"
@@ -68,7 +68,9 @@ std::string format_number(double value, int precision = 2) {
 }
 
 nlohmann::json measures_json(const TurningMeasures& m, double length_m) {
-  const auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
+  const auto number = [](double v) {
+    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+  };
   return {{"rudder_deg", m.rudder_deg},
           {"steady_turn_rate_degps", number(m.steady_turn_rate_degps)},
           {"turning_radius_m", number(m.turning_radius_m)},
@@ -86,8 +88,8 @@ int command_run(const std::string& scenario_path, const std::string& out_dir) {
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   write_run_outputs(out_dir, scenario, result);
   const RunMetrics& m = result.metrics;
-  fmt::print("{}: {} s simulated in {:.1f} ms ({} samples), heading {} / depth {}\n",
-             scenario.name, scenario.timing.duration_s, elapsed_ms, result.trace.size(),
+  fmt::print("{}: {} s simulated in {:.1f} ms ({} samples), heading {} / depth {}\n", scenario.name,
+             scenario.timing.duration_s, elapsed_ms, result.trace.size(),
              scenario.heading_controller.type, scenario.depth_controller.type);
   fmt::print("  heading  IAE {:.2f} deg·s  AVE {:.3f} deg  ITAE {:.4g} deg·s²  ASSE {:.3f} deg\n",
              m.heading_deg.IAE, m.heading_deg.AVE, m.heading_deg.ITAE, m.heading_deg.ASSE);
@@ -142,8 +144,8 @@ int command_validate(const std::string& path) {
   // A scenario names a vehicle; a vehicle file has a [body] table and no "vehicle" key.
   std::ifstream in(path);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const bool is_vehicle = text.find("[body]") != std::string::npos &&
-                          text.find("\nvehicle") == std::string::npos;
+  const bool is_vehicle =
+      text.find("[body]") != std::string::npos && text.find("\nvehicle") == std::string::npos;
   if (is_vehicle) {
     const Vehicle vehicle = load_vehicle(path);
     fmt::print("{}: valid vehicle '{}'\n", path, vehicle.name);
@@ -160,6 +162,7 @@ int command_plot(const std::string& results_dir, const std::string& only) {
   const std::string script = data_path("tools/auvsim_plot.py");
   std::string command = "/usr/bin/python3 '" + script + "' '" + results_dir + "'";
   if (!only.empty()) command += " --only '" + only + "'";
+  std::fflush(stdout);  // keep our lines ahead of the child's
   const int status = std::system(command.c_str());
   if (status == -1) return 1;
   return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
@@ -175,14 +178,17 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   std::string scenario_path, out_dir = "results/run";
-  CLI::App* run = app.add_subcommand("run", "Run one scenario file; write trace.csv and summary.json");
-  run->add_option("scenario", scenario_path, "Scenario TOML file (see data/scenarios/)")->required();
+  CLI::App* run =
+      app.add_subcommand("run", "Run one scenario file; write trace.csv and summary.json");
+  run->add_option("scenario", scenario_path, "Scenario TOML file (see data/scenarios/)")
+      ->required();
   run->add_option("--out", out_dir, "Output folder")->capture_default_str();
 
-  std::string rudder = "10,20,30", vehicle_path, turn_scenario = data_path("data/scenarios/turning.toml"),
-              turn_out = "results/turn";
+  std::string rudder = "10,20,30", vehicle_path,
+              turn_scenario = data_path("data/scenarios/turning.toml"), turn_out = "results/turn";
   CLI::App* turn = app.add_subcommand("turn", "Turning test (paper Sec. 4.2, Fig. 8)");
-  turn->add_option("--rudder", rudder, "Comma-separated rudder angles [deg]")->capture_default_str();
+  turn->add_option("--rudder", rudder, "Comma-separated rudder angles [deg]")
+      ->capture_default_str();
   turn->add_option("--vehicle", vehicle_path, "Vehicle TOML file (default: the scenario's)");
   turn->add_option("--scenario", turn_scenario, "Turning scenario file")->capture_default_str();
   turn->add_option("--out", turn_out, "Output folder")->capture_default_str();
@@ -196,19 +202,23 @@ int main(int argc, char** argv) {
   reproduce_options.paper_tables = data_path("data/paper/paper_tables.json");
   reproduce_options.out_dir = "results";
   std::string report_path = "docs/reproduction.md";
-  bool no_plots = false;
+  bool no_plots = false, no_turn = false;
   CLI::App* reproduce = app.add_subcommand(
       "reproduce", "Run the paper's Cases 1-4 x {BC, SMC, BISMC}, the turning test and figures");
-  reproduce->add_option("--out", reproduce_options.out_dir, "Results folder")->capture_default_str();
+  reproduce->add_option("--out", reproduce_options.out_dir, "Results folder")
+      ->capture_default_str();
   reproduce->add_option("--scenarios", reproduce_options.scenario_dir, "Folder of case1..4.toml")
       ->capture_default_str();
-  reproduce->add_option("--profile", reproduce_options.profile,
-                        "Parameter profile: paper-literal or calibrated")
+  reproduce
+      ->add_option("--profile", reproduce_options.profile,
+                   "Parameter profile: paper-literal or calibrated")
       ->capture_default_str();
-  reproduce->add_option("--report", report_path,
-                        "Where to write the generated reproduction report ('' for none)")
+  reproduce
+      ->add_option("--report", report_path,
+                   "Where to write the generated reproduction report ('' for none)")
       ->capture_default_str();
   reproduce->add_flag("--no-plots", no_plots, "Skip the figures");
+  reproduce->add_flag("--no-turn", no_turn, "Skip the turning test (and so Fig. 8)");
 
   std::string plot_dir, plot_only;
   CLI::App* plot = app.add_subcommand("plot", "Regenerate the figures from a results folder");
@@ -228,18 +238,23 @@ int main(int argc, char** argv) {
     if (*validate) return command_validate(validate_path);
     if (*plot) return command_plot(plot_dir, plot_only);
     if (*reproduce) {
-      reproduce_options.progress = [](const std::string& line) { fmt::print("{}\n", line); std::fflush(stdout); };
+      reproduce_options.progress = [](const std::string& line) {
+        fmt::print("{}\n", line);
+        std::fflush(stdout);
+      };
       const ReproduceReport report = run_reproduction(reproduce_options);
       fmt::print("{}", report.tables_text);
       if (!report_path.empty()) {
         write_file_atomically(report_path, report.markdown);
         fmt::print("wrote {}\n", report_path);
       }
-      const int turn_status =
-          command_turn("10,20,30", "", data_path("data/scenarios/turning.toml"),
-                       reproduce_options.out_dir + "/turn");
-      if (turn_status != 0) return turn_status;
-      if (!no_plots) return command_plot(reproduce_options.out_dir, "");
+      if (!no_turn) {
+        const int turn_status =
+            command_turn("10,20,30", "", data_path("data/scenarios/turning.toml"),
+                         reproduce_options.out_dir + "/turn");
+        if (turn_status != 0) return turn_status;
+      }
+      if (!no_plots && !no_turn) return command_plot(reproduce_options.out_dir, "");
       return 0;
     }
   } catch (const InputError& error) {

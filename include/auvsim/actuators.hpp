@@ -14,8 +14,7 @@ double fin_moment(const FinParams& fin, double rho, double speed_mps, double ang
 
 /// Inverse of fin_moment: the fin angle [rad] that gives the demanded moment at speed V,
 /// with V floored at kMinFinInversionSpeed_mps. Not saturated.
-double fin_angle_for_moment(const FinParams& fin, double rho, double speed_mps,
-                            double moment_Nm);
+double fin_angle_for_moment(const FinParams& fin, double rho, double speed_mps, double moment_Nm);
 
 /// Saturates a commanded fin angle so that the servo's steady state K·δ_d stays in ±δ_max.
 double saturate_fin_command(const ServoParams& servo, double command_rad);

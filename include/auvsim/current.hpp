@@ -14,10 +14,10 @@
 namespace auvsim {
 
 enum class CurrentModel {
-  none,                 ///< Case 1
-  constant,             ///< Case 2: fixed U_C, ψ_c, θ_c
-  varying_direction,    ///< Case 3: ψ_c, θ_c = mean + amplitude·sin(ω t)
-  random_speed,         ///< Case 4: Case 3 directions, U_C a Gauss–Markov process
+  none,               ///< Case 1
+  constant,           ///< Case 2: fixed U_C, ψ_c, θ_c
+  varying_direction,  ///< Case 3: ψ_c, θ_c = mean + amplitude·sin(ω t)
+  random_speed,       ///< Case 4: Case 3 directions, U_C a Gauss–Markov process
 };
 
 const char* to_string(CurrentModel model);

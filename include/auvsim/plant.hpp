@@ -14,18 +14,18 @@ namespace auvsim {
 
 /// Indices into PlantState.
 enum StateIndex : int {
-  kX = 0,      ///< north [m]
-  kY,          ///< east [m]
-  kZ,          ///< down [m]
-  kTheta,      ///< pitch [rad]
-  kPsi,        ///< yaw [rad] (not wrapped inside the plant)
-  kUr,         ///< surge relative to water [m/s]
-  kVr,         ///< sway relative to water [m/s]
-  kWr,         ///< heave relative to water [m/s]
-  kQ,          ///< pitch rate [rad/s]
-  kR,          ///< yaw rate [rad/s]
-  kRudder,     ///< vertical fin angle δ_r [rad]
-  kElevator,   ///< horizontal fin angle δ_q [rad]
+  kX = 0,     ///< north [m]
+  kY,         ///< east [m]
+  kZ,         ///< down [m]
+  kTheta,     ///< pitch [rad]
+  kPsi,       ///< yaw [rad] (not wrapped inside the plant)
+  kUr,        ///< surge relative to water [m/s]
+  kVr,        ///< sway relative to water [m/s]
+  kWr,        ///< heave relative to water [m/s]
+  kQ,         ///< pitch rate [rad/s]
+  kR,         ///< yaw rate [rad/s]
+  kRudder,    ///< vertical fin angle δ_r [rad]
+  kElevator,  ///< horizontal fin angle δ_q [rad]
   kStateSize,
 };
 

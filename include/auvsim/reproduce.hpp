@@ -19,7 +19,7 @@ struct Profile {
   std::string vehicle_file;        ///< "" = the scenario's own
   double heading_prefilter_s = 0;  ///< reference prefilter (not in the paper), 0 = off
   double depth_prefilter_s = 0;
-  double rudder_area_scale = 1;    ///< multiplies the vehicle's fin areas
+  double rudder_area_scale = 1;  ///< multiplies the vehicle's fin areas
   double elevator_area_scale = 1;
   /// Gain overrides per axis and family, as in a scenario's [heading.gains.<type>].
   std::vector<ControllerSpec> heading_gains;

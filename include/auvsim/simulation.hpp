@@ -16,8 +16,8 @@ namespace auvsim {
 /// One logged sample, taken at a control tick before the plant moves on.
 struct TraceSample {
   double time_s = 0;
-  PlantState state{};        ///< η, ν_r, fin angles (rad, SI)
-  Vector3 body_velocity{};   ///< absolute body velocity u, v, w [m/s]
+  PlantState state{};       ///< η, ν_r, fin angles (rad, SI)
+  Vector3 body_velocity{};  ///< absolute body velocity u, v, w [m/s]
   double psi_reference_rad = 0;
   double z_reference_m = 0;
   double theta_reference_rad = 0;  ///< NaN when the depth controller has none

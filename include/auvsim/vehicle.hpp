@@ -54,14 +54,16 @@ struct FinParams {
   double lift_slope_per_rad = 0;  ///< C_L, lift coefficient slope
   double arm_m = 0;               ///< x, distance from the fin to the centre of gravity
   /// ½ ρ A C_L x: the moment per radian per (m/s)² [N·m/(rad·(m/s)²)].
-  double moment_coefficient(double rho) const { return 0.5 * rho * area_m2 * lift_slope_per_rad * arm_m; }
+  double moment_coefficient(double rho) const {
+    return 0.5 * rho * area_m2 * lift_slope_per_rad * arm_m;
+  }
 };
 
 /// First-order fin servo with saturation (paper eq. 3): δ̇ = (K δ_d − δ)/T, |δ| ≤ δ_max.
 struct ServoParams {
-  double gain = 1;                 ///< K_rud, dimensionless
-  double time_constant_s = 0.1;    ///< T_rud
-  double max_angle_rad = 0.5236;   ///< δ_max
+  double gain = 1;                ///< K_rud, dimensionless
+  double time_constant_s = 0.1;   ///< T_rud
+  double max_angle_rad = 0.5236;  ///< δ_max
 };
 
 /// Propeller: τ_x = c_T n|n| with n in rpm.
