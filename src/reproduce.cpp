@@ -142,8 +142,7 @@ void apply_profile(Scenario& s, const Profile& p) {
   validate_scenario(s);
 }
 
-namespace {
-std::string profile_path(const ReproduceOptions& o) {
+std::string profile_file(const ReproduceOptions& o) {
   const fs::path dir = o.profile_dir.empty() ? fs::path(o.scenario_dir).parent_path() / "profiles"
                                              : fs::path(o.profile_dir);
   const fs::path path = dir / (o.profile + ".toml");
@@ -161,6 +160,7 @@ std::string profile_path(const ReproduceOptions& o) {
   return path.string();
 }
 
+namespace {
 Scenario case_scenario(const ReproduceOptions& options, const Profile& profile, int case_number,
                        const std::string& family) {
   Scenario s = load_scenario(
@@ -177,7 +177,7 @@ RunMetrics run_case(const ReproduceOptions& options, const Profile& profile, int
 }
 
 ReproduceReport run_reproduction(const ReproduceOptions& options) {
-  const Profile profile = load_profile(profile_path(options));
+  const Profile profile = load_profile(profile_file(options));
   std::ifstream tables_in(options.paper_tables);
   if (!tables_in) throw InputError(options.paper_tables, 0, "", "paper tables file not found");
   nlohmann::json paper;

@@ -64,4 +64,7 @@ RunMetrics run_case(const ReproduceOptions& options, const Profile& profile, int
 
 ReproduceReport run_reproduction(const ReproduceOptions& options);
 
+/// The file of the profile options.profile names; throws InputError listing the valid names.
+std::string profile_file(const ReproduceOptions& options);
+
 }  // namespace auvsim

@@ -1,0 +1,110 @@
+#include "auvsim/calibration.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <fstream>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "auvsim/error.hpp"
+
+namespace auvsim {
+
+std::vector<CalibrationPoint> run_calibration(const ReproduceOptions& options, const Profile& base,
+                                              const CalibrationGrid& grid) {
+  std::ifstream in(options.paper_tables);
+  if (!in) throw InputError(options.paper_tables, 0, "", "paper tables file not found");
+  const nlohmann::json paper = nlohmann::json::parse(in);
+
+  std::vector<CalibrationPoint> points;
+  for (double prefilter : grid.heading_prefilter_s) {
+    for (double rudder : grid.rudder_area_scale) {
+      for (double elevator : grid.elevator_area_scale) {
+        points.push_back({prefilter, rudder, elevator, 0, 0, 0});
+      }
+    }
+  }
+  // One job per (point, case, family); metrics land in a flat table, scored afterwards.
+  const std::vector<std::string>& families = paper_families();
+  const std::size_t per_point = 4 * families.size();
+  std::vector<RunMetrics> metrics(points.size() * per_point);
+  std::atomic<std::size_t> next{0};
+  std::mutex failure_mutex;
+  std::exception_ptr failure;
+  const auto worker = [&] {
+    for (std::size_t job = next++; job < metrics.size(); job = next++) {
+      try {
+        const CalibrationPoint& p = points[job / per_point];
+        const std::size_t within = job % per_point;
+        Profile profile = base;
+        profile.heading_prefilter_s = p.heading_prefilter_s;
+        profile.rudder_area_scale = p.rudder_area_scale;
+        profile.elevator_area_scale = p.elevator_area_scale;
+        metrics[job] = run_case(options, profile, static_cast<int>(within / families.size()) + 1,
+                                families[within % families.size()]);
+      } catch (...) {
+        std::lock_guard lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+        next = metrics.size();
+      }
+    }
+  };
+  {
+    std::vector<std::jthread> pool;
+    for (unsigned k = 0; k < std::max(1u, options.threads); ++k) pool.emplace_back(worker);
+  }
+  if (failure) std::rethrow_exception(failure);
+
+  const auto display = [](const std::string& f) {
+    return f == "bc" ? std::string("BC") : f == "smc" ? std::string("SMC") : std::string("BISMC");
+  };
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    double all = 0, heading = 0, depth = 0;
+    int n_heading = 0, n_depth = 0;
+    for (std::size_t within = 0; within < per_point; ++within) {
+      const RunMetrics& m = metrics[i * per_point + within];
+      const int c = static_cast<int>(within / families.size()) + 1;
+      const auto& entry = paper.at("cases")
+                              .at(fmt::format("case{}", c))
+                              .at(display(families[within % families.size()]));
+      for (const char* metric : {"IAE", "ITAE"}) {
+        const bool iae = std::string(metric) == "IAE";
+        const double h = iae ? m.heading_deg.IAE : m.heading_deg.ITAE;
+        const double d = iae ? m.depth_m.IAE : m.depth_m.ITAE;
+        const double lh = std::log(h / entry.at("heading").at(metric).get<double>());
+        const double ld = std::log(d / entry.at("depth").at(metric).get<double>());
+        heading += lh * lh;
+        depth += ld * ld;
+        ++n_heading;
+        ++n_depth;
+      }
+    }
+    all = heading + depth;
+    points[i].score = std::sqrt(all / (n_heading + n_depth));
+    points[i].heading_score = std::sqrt(heading / n_heading);
+    points[i].depth_score = std::sqrt(depth / n_depth);
+  }
+  std::stable_sort(
+      points.begin(), points.end(),
+      [](const CalibrationPoint& a, const CalibrationPoint& b) { return a.score < b.score; });
+  return points;
+}
+
+std::string calibration_to_csv(const std::vector<CalibrationPoint>& points) {
+  std::string out =
+      "rank,heading_prefilter_s,rudder_area_scale,elevator_area_scale,score_rms_log,"
+      "heading_score_rms_log,depth_score_rms_log\n";
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const CalibrationPoint& p = points[i];
+    out += fmt::format("{},{:g},{:g},{:g},{:.4f},{:.4f},{:.4f}\n", i + 1, p.heading_prefilter_s,
+                       p.rudder_area_scale, p.elevator_area_scale, p.score, p.heading_score,
+                       p.depth_score);
+  }
+  return out;
+}
+
+}  // namespace auvsim

@@ -1,0 +1,95 @@
+// Current models: eq. (4), the start time, and the Gauss–Markov speed's statistics.
+#include "auvsim/current.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "auvsim/util.hpp"
+
+namespace auvsim {
+namespace {
+
+TEST(CurrentTest, ConstantCurrentFollowsEquationFour) {
+  CurrentConfig c;
+  c.model = CurrentModel::constant;
+  c.speed_mps = 0.3;
+  c.heading_rad = deg_to_rad(45);
+  c.elevation_rad = deg_to_rad(45);
+  c.start_s = 30;
+  const CurrentField field(c, 1, 200);
+  const Vector3 before = field.velocity_I(29.99);
+  EXPECT_EQ(before.x, 0.0);
+  EXPECT_EQ(before.z, 0.0);
+  const Vector3 v = field.velocity_I(100);
+  EXPECT_NEAR(v.x, 0.15, 1e-12);  // 0.3 cos45 cos45
+  EXPECT_NEAR(v.y, 0.15, 1e-12);
+  EXPECT_NEAR(v.z, 0.3 * std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z), 0.3, 1e-12);
+}
+
+TEST(CurrentTest, VaryingDirectionOscillatesAroundTheMean) {
+  CurrentConfig c;
+  c.model = CurrentModel::varying_direction;
+  c.speed_mps = 0.3;
+  c.heading_rad = c.elevation_rad = deg_to_rad(45);
+  c.heading_amplitude_rad = c.elevation_amplitude_rad = deg_to_rad(10);
+  c.angular_frequency_radps = 0.2;
+  const CurrentField field(c, 1, 200);
+  const double quarter_period = kPi / 2 / 0.2;
+  EXPECT_NEAR(rad_to_deg(field.heading_rad(quarter_period)), 55.0, 1e-9);
+  EXPECT_NEAR(rad_to_deg(field.elevation_rad(3 * quarter_period)), 35.0, 1e-9);
+  EXPECT_DOUBLE_EQ(field.speed_mps(50), 0.3);
+}
+
+CurrentConfig random_config(double sample_period) {
+  CurrentConfig c;
+  c.model = CurrentModel::random_speed;
+  c.speed_mps = 1.0;  // far from 0 so the clamp never acts and the statistics are Gaussian
+  c.speed_std_mps = 0.1;
+  c.correlation_time_s = 2.0;
+  c.sample_period_s = sample_period;
+  return c;
+}
+
+// The exact discretisation makes the process's statistics independent of the sample grid:
+// the same stationary mean and spread, and autocorrelation e^{−τ/T_c}, at two grids.
+TEST(CurrentTest, GaussMarkovStatisticsDoNotDependOnTheSampleGrid) {
+  for (double dt : {0.01, 0.2}) {
+    const double duration = 20000;
+    const CurrentField field(random_config(dt), 7, duration);
+    double sum = 0, sum2 = 0, lagged = 0;
+    int n = 0;
+    const double lag = 2.0;
+    for (double t = 0; t + lag < duration; t += 0.5) {
+      const double a = field.speed_mps(t) - 1.0, b = field.speed_mps(t + lag) - 1.0;
+      sum += a;
+      sum2 += a * a;
+      lagged += a * b;
+      ++n;
+    }
+    const double mean = sum / n, variance = sum2 / n - mean * mean;
+    // Sampling errors: ~ σ √(2 T_c / duration) ≈ 0.0014 for the mean; tolerances are ~4σ.
+    EXPECT_NEAR(mean, 0.0, 0.006) << "dt " << dt;
+    EXPECT_NEAR(std::sqrt(variance), 0.1, 0.006) << "dt " << dt;
+    EXPECT_NEAR(lagged / n / variance, std::exp(-1.0), 0.05) << "dt " << dt;
+  }
+}
+
+TEST(CurrentTest, RandomSpeedIsSeededAndReproducible) {
+  const CurrentField a(random_config(0.05), 42, 100), b(random_config(0.05), 42, 100),
+      c(random_config(0.05), 43, 100);
+  EXPECT_EQ(a.speed_mps(37.3), b.speed_mps(37.3));
+  EXPECT_NE(a.speed_mps(37.3), c.speed_mps(37.3));
+}
+
+TEST(CurrentTest, RandomSpeedNeverNegative) {
+  CurrentConfig c = random_config(0.05);
+  c.speed_mps = 0.05;
+  c.speed_std_mps = 0.2;
+  const CurrentField field(c, 3, 500);
+  for (double t = 0; t < 500; t += 0.01) ASSERT_GE(field.speed_mps(t), 0.0);
+}
+
+}  // namespace
+}  // namespace auvsim

@@ -1,0 +1,75 @@
+// Metrics on signals whose integrals are known exactly.
+#include "auvsim/metrics.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace auvsim {
+namespace {
+
+std::vector<double> grid(double end, double dt) {
+  std::vector<double> t;
+  for (int k = 0; k * dt <= end + 1e-12; ++k) t.push_back(k * dt);
+  return t;
+}
+
+TEST(MetricsTest, ConstantErrorHasExactIntegrals) {
+  const std::vector<double> t = grid(200, 0.01);
+  const std::vector<double> e(t.size(), -2.0);
+  const TrackingMetrics m = tracking_metrics(t, e, 0, 120, {0, 30, 60, 90}, 0.5);
+  EXPECT_NEAR(m.IAE, 240.0, 1e-9);  // |−2| × 120 s
+  EXPECT_NEAR(m.AVE, 2.0, 1e-12);
+  EXPECT_NEAR(m.ITAE, 2.0 * 120 * 120 / 2, 1e-6);  // ∫ 2t dt over 0–120 s: absolute time
+  EXPECT_NEAR(m.ASSE, 2.0, 1e-12);
+}
+
+TEST(MetricsTest, LinearErrorIntegratesExactlyWithTrapezoids) {
+  const std::vector<double> t = grid(10, 0.1);
+  std::vector<double> e;
+  for (double x : t) e.push_back(x);  // e = t
+  const TrackingMetrics m = tracking_metrics(t, e, 2, 6, {}, 1.0);
+  EXPECT_NEAR(m.IAE, (36.0 - 4.0) / 2, 1e-9);
+  EXPECT_NEAR(m.ITAE, (216.0 - 8.0) / 3, 0.01);  // ∫ t² dt, trapezoid error O(dt²)
+}
+
+TEST(MetricsTest, AsseAveragesOnlyTheTailOfEachSegment) {
+  const std::vector<double> t = grid(100, 0.01);
+  std::vector<double> e;
+  // A decaying error after each step at 0 and 50 s: large at first, 0.1 in the second half.
+  for (double x : t) {
+    const double since = std::fmod(x, 50.0);
+    e.push_back(since < 25.0 ? 5.0 : 0.1);
+  }
+  const TrackingMetrics m = tracking_metrics(t, e, 0, 100, {0, 50}, 0.5);
+  EXPECT_NEAR(m.ASSE, 0.1, 1e-3);  // the step at 25 s sits on a sample: half a sample's weight
+  EXPECT_GT(m.AVE, 2.0);
+}
+
+TEST(MetricsTest, EmptyWindowGivesZeros) {
+  const std::vector<double> t = grid(10, 0.1);
+  const std::vector<double> e(t.size(), 1.0);
+  const TrackingMetrics m = tracking_metrics(t, e, 20, 20, {}, 0.5);
+  EXPECT_EQ(m.IAE, 0.0);
+  EXPECT_EQ(m.AVE, 0.0);
+}
+
+TEST(MetricsTest, SquareWaveFinChattersAndSaturatedFinCounts) {
+  const std::vector<double> t = grid(10, 0.01);
+  std::vector<double> chatter, slow, saturated;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    chatter.push_back(k % 2 == 0 ? 0.01 : -0.01);                  // 50 Hz square wave
+    slow.push_back(0.1 * std::sin(2 * 3.14159265 * 0.05 * t[k]));  // 0.05 Hz
+    saturated.push_back(0.5);
+  }
+  const FinMetrics c = fin_metrics(t, chatter, 0.5);
+  const FinMetrics s = fin_metrics(t, slow, 0.5);
+  EXPECT_NEAR(c.total_variation_degps, 0.02 * 180 / 3.14159265358979 * 1000 / 10, 1.0);
+  EXPECT_GT(c.high_frequency_share, 0.9);
+  EXPECT_LT(s.high_frequency_share, 0.1);
+  EXPECT_EQ(c.saturated_fraction, 0.0);
+  EXPECT_NEAR(fin_metrics(t, saturated, 0.5).saturated_fraction, 1.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace auvsim
