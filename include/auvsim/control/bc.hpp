@@ -1,0 +1,77 @@
+// Backstepping control (BC), the paper's first baseline. The paper gives only the gains
+// (Tables 2 and 3); the laws below are the project's definitions (paper-notes §3 "Baselines").
+#pragma once
+
+#include <string_view>
+
+#include "auvsim/control/common.hpp"
+#include "auvsim/control/controller.hpp"
+#include "auvsim/vehicle.hpp"
+
+namespace auvsim::control {
+
+/// Gains of BcHeadingController (Table 2, "BC"). Keys: "k1", "k2".
+struct BcHeadingGains {
+  double k1 = 2;   ///< heading-error gain of the virtual rate a1
+  double k2 = 10;  ///< rate-error gain
+};
+
+/// Heading backstepping on the paper's model (8), ψ̇ = r, I_r ṙ = f_N + τ_r:
+///   ψ_e = wrap(ψ − ψ_d);  a1 = −k1 ψ_e + ψ̇_d;  r_e = r − a1
+///   ȧ1 = −k1 (ψ̇ − ψ̇_d) + ψ̈_d   with ψ̇ = r / cos θ measured (analytic, no filter)
+///   τ_r = I_r (ȧ1 − ψ_e − k2 r_e) − f_N(v, u, r)
+/// V = ½ψ_e² + ½r_e² gives V̇ = −k1 ψ_e² − k2 r_e² on the model. No integral: an unmodelled
+/// constant moment d leaves ψ_e = d / (I_r (1 + k1 k2)).
+class BcHeadingController final : public HeadingController {
+ public:
+  BcHeadingController(const Vehicle& vehicle, const BcHeadingGains& gains = {},
+                      const GainOrigin& origin = {});
+  void reset() override {}
+  double update(const Measurement& m, const ReferenceSample& psi_ref, double dt_s) override;
+  std::string_view name() const override { return "bc"; }
+  const BcHeadingGains& gains() const { return g_; }
+
+ private:
+  BcHeadingGains g_;
+  YawModel model_;
+};
+
+/// Gains of BcDepthController (Table 3, "BC"). Keys: "k1", "k2", "k3", "theta_limit_deg".
+struct BcDepthGains {
+  double k1 = 1.5;              ///< depth-error gain (step 1, virtual pitch θ_d)
+  double k2 = 6;                ///< pitch-error gain (step 2, virtual pitch rate q_d)
+  double k3 = 2;                ///< pitch-rate-error gain (step 3, moment)
+  double theta_limit_deg = 30;  ///< pitch limit shared by all depth controllers
+};
+
+/// Three-step depth backstepping z → θ → q on the paper's depth model (21), ż ≈ −u θ,
+/// θ̇ = q, I_q q̇ = f_M + τ_q, with u_f = max(u, 0.5 m/s):
+///   z_e = z − z_d;  ẑ_e = clamp(z_e, ±z_lim),  z_lim = θ_lim / (k1/u_f + u_f/k2)
+///   step 1: θ_d = clamp((k1 ẑ_e − ż_d) / u_f, ±θ_lim)
+///   step 2: θ_e = θ − θ_d;  q_d = θ̇_d − k2 θ_e + u_f ẑ_e
+///   step 3: q_e = q − q_d;  τ_q = I_q (q̇_d − θ_e − k3 q_e) − f_M(u, w, q, θ)
+/// with the derivatives of the virtual controls taken analytically:
+///   θ̇_d = (k1 ẑ̇_e − z̈_d)/u_f,  θ̈_d = k1 ẑ̈_e / u_f,  q̇_d = θ̈_d − k2 (q − θ̇_d) + u_f ẑ̇_e
+///   ẑ̇_e = ż_m − ż_d (ż_m = −u sin θ + w cos θ measured),  ẑ̈_e = −u_f q − z̈_d (model),
+/// both zero while the depth error is limited, θ̇_d = θ̈_d = 0 while θ_d is clamped.
+/// V = ½z_e² + ½θ_e² + ½q_e² gives V̇ = −k1 z_e² − k2 θ_e² − k3 q_e² on the model inside the
+/// limits. The bound z_lim is chosen so that, while the error is limited, the pitch the law
+/// settles at (θ_d + u_f ẑ_e / k2) equals θ_lim: BC asks for no more pitch than BISMC.
+class BcDepthController final : public DepthController {
+ public:
+  BcDepthController(const Vehicle& vehicle, const BcDepthGains& gains = {},
+                    const GainOrigin& origin = {});
+  void reset() override { theta_d_ = 0; }
+  double update(const Measurement& m, const ReferenceSample& z_ref, double dt_s) override;
+  double pitch_reference_rad() const override { return theta_d_; }
+  std::string_view name() const override { return "bc"; }
+  const BcDepthGains& gains() const { return g_; }
+
+ private:
+  BcDepthGains g_;
+  PitchModel model_;
+  double theta_limit_rad_;
+  double theta_d_ = 0;
+};
+
+}  // namespace auvsim::control

@@ -1,0 +1,67 @@
+#include "auvsim/control/bc.hpp"
+
+#include <cmath>
+
+#include "auvsim/util.hpp"
+
+namespace auvsim::control {
+
+BcHeadingController::BcHeadingController(const Vehicle& vehicle, const BcHeadingGains& gains,
+                                         const GainOrigin& origin)
+    : g_(gains), model_(YawModel::from(vehicle)) {
+  origin.require_positive("k1", g_.k1);
+  origin.require_positive("k2", g_.k2);
+}
+
+double BcHeadingController::update(const Measurement& m, const ReferenceSample& psi_ref,
+                                   double /*dt_s*/) {
+  const double psi_e = wrap_angle(m.psi_rad - psi_ref.value);
+  const double a1 = -g_.k1 * psi_e + psi_ref.rate;
+  const double r_e = m.r_radps - a1;
+  const double psi_e_dot = yaw_angle_rate(m.r_radps, m.theta_rad) - psi_ref.rate;
+  const double a1_dot = -g_.k1 * psi_e_dot + psi_ref.accel;
+  return model_.inertia * (a1_dot - psi_e - g_.k2 * r_e) -
+         model_.moment(m.u_mps, m.v_mps, m.r_radps);
+}
+
+BcDepthController::BcDepthController(const Vehicle& vehicle, const BcDepthGains& gains,
+                                     const GainOrigin& origin)
+    : g_(gains), model_(PitchModel::from(vehicle)) {
+  origin.require_positive("k1", g_.k1);
+  origin.require_positive("k2", g_.k2);
+  origin.require_positive("k3", g_.k3);
+  origin.require_open_range("theta_limit_deg", g_.theta_limit_deg, 0, 90);
+  theta_limit_rad_ = deg_to_rad(g_.theta_limit_deg);
+}
+
+double BcDepthController::update(const Measurement& m, const ReferenceSample& z_ref,
+                                 double /*dt_s*/) {
+  const double u = floored_speed(m.u_mps);
+  const double z_e = m.z_m - z_ref.value;
+
+  // Bounded depth error: inside the bound the law is the textbook three-step backstepping.
+  const double z_lim = theta_limit_rad_ / (g_.k1 / u + u / g_.k2);
+  const bool error_limited = std::abs(z_e) >= z_lim;
+  const double zh = clamp(z_e, -z_lim, z_lim);
+  const double zh_dot = error_limited ? 0.0 : measured_depth_rate(m) - z_ref.rate;
+  const double zh_ddot = error_limited ? 0.0 : -u * m.q_radps - z_ref.accel;
+
+  // Step 1: virtual pitch.
+  const double theta_raw = (g_.k1 * zh - z_ref.rate) / u;
+  const bool theta_limited = std::abs(theta_raw) > theta_limit_rad_;
+  theta_d_ = clamp(theta_raw, -theta_limit_rad_, theta_limit_rad_);
+  const double theta_d_dot = theta_limited ? 0.0 : (g_.k1 * zh_dot - z_ref.accel) / u;
+  const double theta_d_ddot = theta_limited ? 0.0 : g_.k1 * zh_ddot / u;
+
+  // Step 2: virtual pitch rate.
+  const double theta_e = m.theta_rad - theta_d_;
+  const double q_d = theta_d_dot - g_.k2 * theta_e + u * zh;
+  const double q_d_dot = theta_d_ddot - g_.k2 * (m.q_radps - theta_d_dot) + u * zh_dot;
+
+  // Step 3: moment.
+  const double q_e = m.q_radps - q_d;
+  return model_.inertia * (q_d_dot - theta_e - g_.k3 * q_e) -
+         model_.moment(m.u_mps, m.w_mps, m.q_radps, m.theta_rad);
+}
+
+}  // namespace auvsim::control
