@@ -39,7 +39,9 @@ TrackingMetrics tracking_metrics(const std::vector<double>& t, const std::vector
   out.ITAE = integrate(t, weighted, start_s, end_s);
 
   // Segments of constant reference inside the window; the steady part of each is its tail.
-  std::vector<double> bounds{start_s};
+  std::vector<double> bounds;
+  bounds.reserve(segment_starts.size() + 2);
+  bounds.push_back(start_s);
   for (double s : segment_starts) {
     if (s > start_s && s < end_s) bounds.push_back(s);
   }

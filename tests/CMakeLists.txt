@@ -35,3 +35,10 @@ if(AUVSIM_PYTHON3)
   set_tests_properties(python.plot_fixture python.make_real_results python.plot_real_results
                        PROPERTIES LABELS python TIMEOUT 600)
 endif()
+
+if(NOT AUVSIM_SANITIZE)
+  add_executable(auvsim_alloc_tests alloc/no_allocation_test.cpp)
+  target_link_libraries(auvsim_alloc_tests PRIVATE auvsim_core GTest::gtest_main)
+  target_compile_definitions(auvsim_alloc_tests PRIVATE AUVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  gtest_discover_tests(auvsim_alloc_tests DISCOVERY_TIMEOUT 60)
+endif()
