@@ -24,7 +24,9 @@ std::vector<CalibrationPoint> run_calibration(const ReproduceOptions& options, c
   for (double prefilter : grid.heading_prefilter_s) {
     for (double rudder : grid.rudder_area_scale) {
       for (double elevator : grid.elevator_area_scale) {
-        points.push_back({prefilter, rudder, elevator, 0, 0, 0});
+        for (double theta_limit : grid.theta_limit_deg) {
+          points.push_back({prefilter, rudder, elevator, theta_limit, 0, 0, 0});
+        }
       }
     }
   }
@@ -44,6 +46,14 @@ std::vector<CalibrationPoint> run_calibration(const ReproduceOptions& options, c
         profile.heading_prefilter_s = p.heading_prefilter_s;
         profile.rudder_area_scale = p.rudder_area_scale;
         profile.elevator_area_scale = p.elevator_area_scale;
+        for (const std::string& family : families) {
+          ControllerSpec limit;
+          limit.type = family;
+          limit.table = "depth.gains." + family;
+          limit.file = "calibration grid";
+          limit.gains.push_back({"theta_limit_deg", p.theta_limit_deg, 0});
+          profile.depth_gains.push_back(limit);
+        }
         metrics[job] = run_case(options, profile, static_cast<int>(within / families.size()) + 1,
                                 families[within % families.size()]);
       } catch (...) {
@@ -96,13 +106,14 @@ std::vector<CalibrationPoint> run_calibration(const ReproduceOptions& options, c
 
 std::string calibration_to_csv(const std::vector<CalibrationPoint>& points) {
   std::string out =
-      "rank,heading_prefilter_s,rudder_area_scale,elevator_area_scale,score_rms_log,"
+      "rank,heading_prefilter_s,rudder_area_scale,elevator_area_scale,theta_limit_deg,"
+      "score_rms_log,"
       "heading_score_rms_log,depth_score_rms_log\n";
   for (std::size_t i = 0; i < points.size(); ++i) {
     const CalibrationPoint& p = points[i];
-    out += fmt::format("{},{:g},{:g},{:g},{:.4f},{:.4f},{:.4f}\n", i + 1, p.heading_prefilter_s,
-                       p.rudder_area_scale, p.elevator_area_scale, p.score, p.heading_score,
-                       p.depth_score);
+    out += fmt::format("{},{:g},{:g},{:g},{:g},{:.4f},{:.4f},{:.4f}\n", i + 1,
+                       p.heading_prefilter_s, p.rudder_area_scale, p.elevator_area_scale,
+                       p.theta_limit_deg, p.score, p.heading_score, p.depth_score);
   }
   return out;
 }

@@ -15,12 +15,15 @@ struct CalibrationGrid {
   std::vector<double> heading_prefilter_s{0.0, 1.0, 1.5, 2.0, 2.5, 3.0};
   std::vector<double> rudder_area_scale{1.0, 0.5, 0.25};
   std::vector<double> elevator_area_scale{1.0, 0.5};
+  /// Pitch reference limit shared by the three depth controllers [deg] (gain theta_limit_deg).
+  std::vector<double> theta_limit_deg{30.0};
 };
 
 struct CalibrationPoint {
   double heading_prefilter_s = 0;
   double rudder_area_scale = 1;
   double elevator_area_scale = 1;
+  double theta_limit_deg = 30;
   /// RMS of log(ours / paper) over IAE and ITAE of heading and depth, Cases 1–4 × 3 families
   /// (48 numbers). 0 is a perfect match; 0.1 is about 10 % off on average.
   double score = 0;

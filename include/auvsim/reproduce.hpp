@@ -35,7 +35,6 @@ struct ReproduceOptions {
   std::string profile_dir = "";                 ///< "" = <scenario_dir>/../profiles
   std::string profile = "paper-literal";
   std::string paper_tables = "data/paper/paper_tables.json";
-  std::string notes_file = "";  ///< hand-written analysis appended to the report; "" = default
   std::string out_dir = "results";
   bool write_traces = true;
   unsigned threads = 2;
@@ -49,9 +48,10 @@ struct CaseResult {
 };
 
 struct ReproduceReport {
+  std::string profile_name;
   std::vector<CaseResult> results;
   std::string tables_text;  ///< Tables 4 and 5 side by side, plain text
-  std::string markdown;     ///< the generated docs/reproduction.md
+  std::string markdown;     ///< this profile's section of docs/reproduction.md
   std::string metrics_json;
 };
 
@@ -63,6 +63,11 @@ RunMetrics run_case(const ReproduceOptions& options, const Profile& profile, int
                     const std::string& family);
 
 ReproduceReport run_reproduction(const ReproduceOptions& options);
+
+/// The whole generated docs/reproduction.md: every profile's section, then the hand-written
+/// analysis read from notes_path.
+std::string reproduction_document(const std::vector<ReproduceReport>& reports,
+                                  const std::string& notes_path);
 
 /// The file of the profile options.profile names; throws InputError listing the valid names.
 std::string profile_file(const ReproduceOptions& options);

@@ -16,7 +16,7 @@
 namespace auvsim {
 
 struct Timing {
-  double plant_step_s = 0.005;     ///< RK4 step
+  double plant_step_s = 0.01;      ///< RK4 step
   double control_period_s = 0.01;  ///< controllers run every this long (a multiple of the step)
   double duration_s = 200;
   double log_period_s = 0.01;  ///< CSV rows every this long (a multiple of the control period)
