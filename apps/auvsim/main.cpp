@@ -2,6 +2,7 @@
 // Exit status: 0 success, 1 other failure, 2 bad input (file, key, value), 3 a run that
 // diverged or left the physical bounds.
 #include <fmt/format.h>
+#include <signal.h>
 #include <sys/wait.h>
 
 #include <CLI/CLI.hpp>
@@ -16,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "auvsim/calibration.hpp"
 #include "auvsim/error.hpp"
 #include "auvsim/output.hpp"
 #include "auvsim/reproduce.hpp"
@@ -51,15 +53,15 @@ std::vector<double> parse_angle_list(const std::string& text) {
       used = 0;
     }
     if (used == 0 || used != item.size() || !std::isfinite(value)) {
-      throw InputError("", 0, "--rudder",
+      throw InputError("command line", 0, "--rudder",
                        "'" + item + "' is not a number; expected a list like 10,20,30 (degrees)");
     }
     if (std::abs(value) >= 90 || value == 0) {
-      throw InputError("", 0, "--rudder", "angles must be non-zero and within ±90°");
+      throw InputError("command line", 0, "--rudder", "angles must be non-zero and within ±90°");
     }
     angles.push_back(value);
   }
-  if (angles.empty()) throw InputError("", 0, "--rudder", "give at least one angle");
+  if (angles.empty()) throw InputError("command line", 0, "--rudder", "give at least one angle");
   return angles;
 }
 
@@ -80,13 +82,35 @@ nlohmann::json measures_json(const TurningMeasures& m, double length_m) {
           {"length_m", length_m}};
 }
 
+// Holds off SIGINT, SIGTERM, SIGHUP and SIGQUIT while outputs are written, so an interrupted
+// command leaves neither a `.partial` file nor a trace without its summary; a signal that
+// arrives meanwhile takes effect as soon as the files are in place.
+class DeferSignals {
+ public:
+  DeferSignals() {
+    sigset_t set;
+    sigemptyset(&set);
+    for (int signal : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) sigaddset(&set, signal);
+    pthread_sigmask(SIG_BLOCK, &set, &previous_);
+  }
+  ~DeferSignals() { pthread_sigmask(SIG_SETMASK, &previous_, nullptr); }
+  DeferSignals(const DeferSignals&) = delete;
+  DeferSignals& operator=(const DeferSignals&) = delete;
+
+ private:
+  sigset_t previous_;
+};
+
 int command_run(const std::string& scenario_path, const std::string& out_dir) {
   const Scenario scenario = load_scenario(scenario_path);
   const auto start = std::chrono::steady_clock::now();
   const SimulationResult result = simulate(scenario);
   const double elapsed_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  write_run_outputs(out_dir, scenario, result);
+  {
+    const DeferSignals defer;
+    write_run_outputs(out_dir, scenario, result);
+  }
   const RunMetrics& m = result.metrics;
   fmt::print("{}: {} s simulated in {:.1f} ms ({} samples), heading {} / depth {}\n", scenario.name,
              scenario.timing.duration_s, elapsed_ms, result.trace.size(),
@@ -106,6 +130,14 @@ int command_turn(const std::string& rudder_list, const std::string& vehicle_path
   if (!vehicle_path.empty()) {
     scenario.vehicle = load_vehicle(vehicle_path);
     validate_scenario(scenario);
+  }
+  const double max_deg = rad_to_deg(scenario.vehicle.servo.max_angle_rad);
+  for (double angle : angles) {
+    if (std::abs(angle) > max_deg * (1 + 1e-9)) {
+      throw InputError("command line", 0, "--rudder",
+                       fmt::format("{:g}° exceeds the vehicle's servo.max_angle_deg ({:g}°, in {})",
+                                   angle, max_deg, scenario.vehicle.source_file));
+    }
   }
   const double length = scenario.vehicle.length_m;
   nlohmann::json summary = {{"vehicle", scenario.vehicle.name},
@@ -134,16 +166,22 @@ int command_turn(const std::string& rudder_list, const std::string& vehicle_path
     entry["trace"] = name;
     summary["runs"].push_back(entry);
   }
-  for (const auto& [name, content] : files) write_file_atomically(out_dir + "/" + name, content);
-  write_file_atomically(out_dir + "/turn_summary.json", summary.dump(2) + "\n");
+  {
+    const DeferSignals defer;
+    for (const auto& [name, content] : files) write_file_atomically(out_dir + "/" + name, content);
+    write_file_atomically(out_dir + "/turn_summary.json", summary.dump(2) + "\n");
+  }
   fmt::print("wrote {} traces and {}/turn_summary.json\n", files.size(), out_dir);
   return 0;
 }
 
 int command_validate(const std::string& path) {
   // A scenario names a vehicle; a vehicle file has a [body] table and no "vehicle" key.
-  std::ifstream in(path);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text;
+  if (fs::is_regular_file(path)) {  // else the loader says what is wrong (missing, a folder)
+    std::ifstream in(path);
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
   const bool is_vehicle =
       text.find("[body]") != std::string::npos && text.find("\nvehicle") == std::string::npos;
   if (is_vehicle) {
@@ -209,9 +247,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   reproduce->add_option("--scenarios", reproduce_options.scenario_dir, "Folder of case1..4.toml")
       ->capture_default_str();
+  reproduce->add_option("--profile-dir", reproduce_options.profile_dir,
+                        "Folder of profile files (default: data/profiles beside the scenarios)");
+  std::string profile_list = "paper-literal,calibrated";
   reproduce
-      ->add_option("--profile", reproduce_options.profile,
-                   "Parameter profile: paper-literal or calibrated")
+      ->add_option("--profile", profile_list,
+                   "Comma-separated parameter profiles (data/profiles/); the first is the main one")
       ->capture_default_str();
   reproduce
       ->add_option("--report", report_path,
@@ -219,6 +260,27 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   reproduce->add_flag("--no-plots", no_plots, "Skip the figures");
   reproduce->add_flag("--no-turn", no_turn, "Skip the turning test (and so Fig. 8)");
+
+  ReproduceOptions calibrate_options = reproduce_options;
+  calibrate_options.out_dir = "results/calibration";
+  calibrate_options.profile = "paper-literal";
+  CalibrationGrid grid;
+  CLI::App* calibrate = app.add_subcommand(
+      "calibrate", "Grid search over what the paper leaves out, scored against Tables 4-5");
+  calibrate->add_option("--out", calibrate_options.out_dir, "Folder for calibration.csv")
+      ->capture_default_str();
+  calibrate->add_option("--base-profile", calibrate_options.profile, "Profile the grid starts from")
+      ->capture_default_str();
+  calibrate->add_option("--prefilter", grid.heading_prefilter_s,
+                        "Heading reference prefilter time constants [s]")
+      ->delimiter(',');
+  calibrate->add_option("--rudder-scale", grid.rudder_area_scale, "Rudder area scales [-]")
+      ->delimiter(',');
+  calibrate->add_option("--elevator-scale", grid.elevator_area_scale, "Elevator area scales [-]")
+      ->delimiter(',');
+  calibrate->add_option("--theta-limit", grid.theta_limit_deg,
+                        "Pitch reference limits of the depth controllers [deg]")
+      ->delimiter(',');
 
   std::string plot_dir, plot_only;
   CLI::App* plot = app.add_subcommand("plot", "Regenerate the figures from a results folder");
@@ -237,24 +299,61 @@ int main(int argc, char** argv) {
     if (*turn) return command_turn(rudder, vehicle_path, turn_scenario, turn_out);
     if (*validate) return command_validate(validate_path);
     if (*plot) return command_plot(plot_dir, plot_only);
+    if (*calibrate) {
+      const Profile base = load_profile(profile_file(calibrate_options));
+      const auto start = std::chrono::steady_clock::now();
+      fmt::print("calibration grid: {} x {} x {} x {} points, 12 runs each\n",
+                 grid.heading_prefilter_s.size(), grid.rudder_area_scale.size(),
+                 grid.elevator_area_scale.size(), grid.theta_limit_deg.size());
+      std::fflush(stdout);
+      const std::vector<CalibrationPoint> points = run_calibration(calibrate_options, base, grid);
+      const std::string csv = calibration_to_csv(points);
+      write_file_atomically(calibrate_options.out_dir + "/calibration.csv", csv);
+      fmt::print("{} points in {:.1f} s; best five (score = RMS of log(ours/paper), IAE and ITAE):\n",
+                 points.size(),
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      std::istringstream lines(csv);
+      std::string line;
+      for (int k = 0; k < 6 && std::getline(lines, line); ++k) fmt::print("  {}\n", line);
+      fmt::print("wrote {}/calibration.csv\n", calibrate_options.out_dir);
+      return 0;
+    }
     if (*reproduce) {
-      reproduce_options.progress = [](const std::string& line) {
-        fmt::print("{}\n", line);
-        std::fflush(stdout);
-      };
-      const ReproduceReport report = run_reproduction(reproduce_options);
-      fmt::print("{}", report.tables_text);
+      // The first profile is the main one (traces, turning test, figures in --out); the others
+      // are reported beside it, their traces under --out/profiles/<name>.
+      std::vector<std::string> profiles;
+      std::stringstream list(profile_list);
+      for (std::string name; std::getline(list, name, ',');) {
+        if (!name.empty()) profiles.push_back(name);
+      }
+      if (profiles.empty()) throw InputError("", 0, "--profile", "give at least one profile name");
+      std::vector<ReproduceReport> reports;
+      const std::string main_out = reproduce_options.out_dir;
+      for (std::size_t i = 0; i < profiles.size(); ++i) {
+        ReproduceOptions options = reproduce_options;
+        options.profile = profiles[i];
+        if (i > 0) options.out_dir = main_out + "/profiles/" + profiles[i];
+        options.progress = [](const std::string& line) {
+          fmt::print("{}\n", line);
+          std::fflush(stdout);
+        };
+        fmt::print("profile '{}' -> {}\n", profiles[i], options.out_dir);
+        reports.push_back(run_reproduction(options));
+        fmt::print("{}", reports.back().tables_text);
+      }
       if (!report_path.empty()) {
-        write_file_atomically(report_path, report.markdown);
+        const std::string notes =
+            (fs::path(reproduce_options.scenario_dir).parent_path() / "paper" / "reproduction_notes.md")
+                .string();
+        write_file_atomically(report_path, reproduction_document(reports, notes));
         fmt::print("wrote {}\n", report_path);
       }
       if (!no_turn) {
-        const int turn_status =
-            command_turn("10,20,30", "", data_path("data/scenarios/turning.toml"),
-                         reproduce_options.out_dir + "/turn");
+        const int turn_status = command_turn("10,20,30", "", data_path("data/scenarios/turning.toml"),
+                                             main_out + "/turn");
         if (turn_status != 0) return turn_status;
       }
-      if (!no_plots && !no_turn) return command_plot(reproduce_options.out_dir, "");
+      if (!no_plots && !no_turn) return command_plot(main_out, "");
       return 0;
     }
   } catch (const InputError& error) {

@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# The side experiments docs/reproduction.md cites (after a Release build): weak fins, the
+# theta_d rate methods, the Lyapunov form of BISMC, the corrected Table 1. Writes the full
+# side-by-side report of every experiment to results/experiments/report.md.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+./build/release/auvsim reproduce --out results/experiments --no-plots --no-turn \
+  --profile-dir data/profiles/experiments \
+  --profile weak-rudder-0.25,weak-rudder-0.1,weak-rudder-0.05,theta-d-rate-zero,theta-d-rate-filtered,bismc-lyapunov,corrected-coefficients \
+  --report results/experiments/report.md "$@" | grep -E "^profile|^Table|IAE"
