@@ -9,7 +9,7 @@ trap 'rm -rf "$out"' EXIT
 best=""
 for _ in $(seq "$runs"); do
   start=$(date +%s%N)
-  ./build/release/auvsim reproduce --out "$out" --no-plots --no-turn --report "" >/dev/null
+  ./build/release/auvsim reproduce --profile paper-literal --out "$out" --no-plots --no-turn --report "" >/dev/null
   end=$(date +%s%N)
   t=$(((end - start) / 1000000))
   if [ -z "$best" ] || [ "$t" -lt "$best" ]; then best=$t; fi

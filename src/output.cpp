@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -41,32 +42,70 @@ void write_file_atomically(const std::string& path, const std::string& content) 
   }
 }
 
+namespace {
+
+/// Appends numbers to a row with std::to_chars (the shortest exact code path of the standard
+/// library; several times faster than stream or fmt formatting at a fixed precision).
+class RowWriter {
+ public:
+  explicit RowWriter(std::string& out) : out_(out) {}
+  void general(double value, bool comma = true) {  // like printf("%.6g")
+    char* end =
+        std::to_chars(buffer_, buffer_ + sizeof buffer_, value, std::chars_format::general, 6).ptr;
+    put(end, comma);
+  }
+  void fixed4(double value, bool comma = true) {  // like printf("%.4f")
+    char* end =
+        std::to_chars(buffer_, buffer_ + sizeof buffer_, value, std::chars_format::fixed, 4).ptr;
+    put(end, comma);
+  }
+  void empty(bool comma = true) {
+    if (comma) out_.push_back(',');
+  }
+
+ private:
+  void put(char* end, bool comma) {
+    out_.append(buffer_, end);
+    if (comma) out_.push_back(',');
+  }
+  std::string& out_;
+  char buffer_[64];
+};
+
+}  // namespace
+
 std::string trace_to_csv(const std::vector<TraceSample>& trace, std::size_t stride) {
   std::string out =
       "time_s,x_m,y_m,z_m,theta_deg,psi_deg,u_mps,v_mps,w_mps,q_degps,r_degps,u_r_mps,v_r_mps,"
       "w_r_mps,psi_ref_deg,z_ref_m,theta_ref_deg,rudder_cmd_deg,rudder_deg,elevator_cmd_deg,"
       "elevator_deg,thrust_N,current_north_mps,current_east_mps,current_down_mps,"
       "current_speed_mps\n";
-  out.reserve(out.size() + trace.size() / std::max<std::size_t>(stride, 1) * 260);
-  auto appender = std::back_inserter(out);
+  stride = std::max<std::size_t>(stride, 1);
+  out.reserve(out.size() + (trace.size() / stride + 1) * 300);
+  RowWriter row(out);
   for (std::size_t k = 0; k < trace.size(); ++k) {
     if (k % stride != 0 && k + 1 != trace.size()) continue;
     const TraceSample& s = trace[k];
     const PlantState& x = s.state;
-    fmt::format_to(appender, "{:.4f},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},",
-                   s.time_s, x[kX], x[kY], x[kZ], rad_to_deg(x[kTheta]),
-                   rad_to_deg(wrap_angle(x[kPsi])), s.body_velocity.x, s.body_velocity.y,
-                   s.body_velocity.z);
-    fmt::format_to(appender, "{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},", rad_to_deg(x[kQ]),
-                   rad_to_deg(x[kR]), x[kUr], x[kVr], x[kWr],
-                   rad_to_deg(wrap_angle(s.psi_reference_rad)), s.z_reference_m);
-    if (std::isfinite(s.theta_reference_rad)) {
-      fmt::format_to(appender, "{:.6g}", rad_to_deg(s.theta_reference_rad));
+    row.fixed4(s.time_s);
+    for (double value : {x[kX], x[kY], x[kZ], rad_to_deg(x[kTheta]),
+                         rad_to_deg(wrap_angle(x[kPsi])), s.body_velocity.x, s.body_velocity.y,
+                         s.body_velocity.z, rad_to_deg(x[kQ]), rad_to_deg(x[kR]), x[kUr], x[kVr],
+                         x[kWr], rad_to_deg(wrap_angle(s.psi_reference_rad)), s.z_reference_m}) {
+      row.general(value);
     }
-    fmt::format_to(appender, ",{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n",
-                   rad_to_deg(s.rudder_command_rad), rad_to_deg(x[kRudder]),
-                   rad_to_deg(s.elevator_command_rad), rad_to_deg(x[kElevator]), s.thrust_N,
-                   s.current_I.x, s.current_I.y, s.current_I.z, s.current_speed_mps);
+    if (std::isfinite(s.theta_reference_rad)) {
+      row.general(rad_to_deg(s.theta_reference_rad));
+    } else {
+      row.empty();
+    }
+    for (double value : {rad_to_deg(s.rudder_command_rad), rad_to_deg(x[kRudder]),
+                         rad_to_deg(s.elevator_command_rad), rad_to_deg(x[kElevator]), s.thrust_N,
+                         s.current_I.x, s.current_I.y, s.current_I.z}) {
+      row.general(value);
+    }
+    row.general(s.current_speed_mps, false);
+    out.push_back('\n');
   }
   return out;
 }
