@@ -52,20 +52,30 @@ CurrentConfig read_current(TableReader& table) {
       table.fail("sample_period_s", "must not exceed correlation_time_s");
     }
   }
-  for (const std::string& key : table.unread_keys()) {
-    const std::vector<std::string> all = {"model",
-                                          "start_s",
-                                          "speed_mps",
-                                          "heading_deg",
-                                          "elevation_deg",
-                                          "heading_amplitude_deg",
-                                          "elevation_amplitude_deg",
-                                          "angular_frequency_radps",
-                                          "speed_std_mps",
-                                          "correlation_time_s",
-                                          "sample_period_s"};
+  const std::vector<std::string> all = {"model",
+                                        "start_s",
+                                        "speed_mps",
+                                        "heading_deg",
+                                        "elevation_deg",
+                                        "heading_amplitude_deg",
+                                        "elevation_amplitude_deg",
+                                        "angular_frequency_radps",
+                                        "speed_std_mps",
+                                        "correlation_time_s",
+                                        "sample_period_s"};
+  const std::vector<std::string> unread = table.unread_keys();
+  for (const std::string& key : unread) {
     if (std::find(all.begin(), all.end(), key) != all.end()) {
-      table.fail(key, "is not used by current model '" + model + "'");
+      std::string used;
+      for (const std::string& name : all) {
+        if (name == "model" || std::find(unread.begin(), unread.end(), name) != unread.end()) {
+          continue;
+        }
+        if (!used.empty()) used += ", ";
+        used += name;
+      }
+      table.fail(key, "is not used by current model '" + model + "' (it reads " + used +
+                          "); remove the key or choose a model that uses it");
     }
   }
   table.finish();
@@ -84,7 +94,10 @@ ReferenceSchedule read_reference(TableReader& table, const char* values_key, dou
   }
   for (std::size_t i = 1; i < times.size(); ++i) {
     if (!(times[i] > times[i - 1])) {
-      table.fail("times_s", "must be strictly increasing (entry " + std::to_string(i) + ")");
+      table.fail("times_s", "must be strictly increasing: entry " + std::to_string(i) + " (" +
+                                detail::number_text(times[i]) + " s) does not follow entry " +
+                                std::to_string(i - 1) + " (" + detail::number_text(times[i - 1]) +
+                                " s)");
     }
   }
   if (times.front() < 0) table.fail("times_s", "must start at a time ≥ 0");
@@ -102,7 +115,16 @@ std::vector<ControllerSpec> read_gain_tables(TableReader& axis, const std::strin
   std::vector<ControllerSpec> specs;
   auto gains = axis.optional_table("gains");
   if (!gains) return specs;
+  // Gains only make sense for the families with a control law.
+  std::vector<std::string> families;
+  for (const std::string& name : controller_type_names()) {
+    if (name != "none" && name != "fixed") families.push_back(name);
+  }
   for (const std::string& type : gains->unread_keys()) {
+    if (std::find(families.begin(), families.end(), type) == families.end()) {
+      gains->fail(type, "unknown controller family '" + type + "' for a gain table; " +
+                            detail::suggestion(type, families, true));
+    }
     TableReader family = gains->table(type);
     ControllerSpec spec;
     spec.type = type;
@@ -141,7 +163,13 @@ void read_axis(TableReader& top, const char* axis_name, const char* values_key, 
   double fixed_fin_deg = 0;
   if (type == "fixed") {
     fixed_fin_deg = axis.number("fixed_fin_deg");
-    if (std::abs(fixed_fin_deg) >= 90) axis.fail("fixed_fin_deg", "must be in (−90, 90)");
+    // A command beyond the servo limit would be saturated without a word: refuse it.
+    const double limit_deg = rad_to_deg(s.vehicle.servo.max_angle_rad);
+    if (std::abs(fixed_fin_deg) > limit_deg * (1 + 1e-9)) {
+      axis.fail("fixed_fin_deg", "must be within ±" + detail::number_text(limit_deg) +
+                                     " (the vehicle's servo.max_angle_deg), got " +
+                                     detail::number_text(fixed_fin_deg));
+    }
   } else if (axis.has("fixed_fin_deg")) {
     axis.fail("fixed_fin_deg", "is only used with controller = \"fixed\"");
   }
@@ -172,6 +200,8 @@ void read_axis(TableReader& top, const char* axis_name, const char* values_key, 
 Scenario load_scenario(const std::string& path) {
   const toml::table root = detail::parse_toml_file(path);
   TableReader top(root, path, "");
+  top.expect({"name", "description", "vehicle", "seed", "timing", "propulsion", "initial",
+              "current", "heading", "depth", "metrics"});
   Scenario s;
   s.file = path;
   s.name = top.string("name");
@@ -198,8 +228,9 @@ Scenario load_scenario(const std::string& path) {
   if (auto propulsion = top.optional_table("propulsion")) {
     s.propeller_rpm = propulsion->number_or("rpm", s.propeller_rpm);
     if (std::abs(s.propeller_rpm) > s.vehicle.thruster.max_rpm) {
-      propulsion->fail("rpm", "exceeds the vehicle's thruster.max_rpm (" +
-                                  std::to_string(s.vehicle.thruster.max_rpm) + ")");
+      propulsion->fail("rpm", "must be within ±" + detail::number_text(s.vehicle.thruster.max_rpm) +
+                                  " (the vehicle's thruster.max_rpm), got " +
+                                  detail::number_text(s.propeller_rpm));
     }
     propulsion->finish();
   }
@@ -240,43 +271,66 @@ Scenario load_scenario(const std::string& path) {
     metrics->finish();
   }
   top.finish();
-  validate_scenario(s);
+  try {
+    validate_scenario(s);
+  } catch (const InputError& error) {
+    detail::rethrow_with_line(error, root);
+  }
   return s;
 }
 
 void validate_scenario(const Scenario& s) {
+  using detail::number_text;
   const auto fail = [&](const char* key, const std::string& message) {
     throw InputError(s.file, 0, key, message);
   };
   const Timing& t = s.timing;
-  if (!(t.plant_step_s > 0) || !std::isfinite(t.plant_step_s)) {
-    fail("timing.plant_step_s", "must be > 0");
+  for (auto [value, key] : {std::pair{t.plant_step_s, "timing.plant_step_s"},
+                            {t.control_period_s, "timing.control_period_s"},
+                            {t.duration_s, "timing.duration_s"},
+                            {t.log_period_s, "timing.log_period_s"}}) {
+    if (!(value > 0) || !std::isfinite(value)) {
+      fail(key, "must be a finite number > 0, got " + number_text(value));
+    }
   }
   // RK4 resolves a first-order lag well when the step is at most a tenth of its time constant;
   // the fastest time constant of the plant is the fin servo's.
   const double fastest = s.vehicle.servo.time_constant_s;
-  if (t.plant_step_s > fastest / 10) {
-    fail("timing.plant_step_s", "is too large for the servo time constant " +
-                                    std::to_string(fastest) + " s: must be ≤ " +
-                                    std::to_string(fastest / 10) + " s");
+  if (t.plant_step_s > fastest / 10 * (1 + 1e-9)) {
+    fail("timing.plant_step_s", "is too large for the vehicle's servo.time_constant_s (" +
+                                    number_text(fastest) + " s): must be ≤ " +
+                                    number_text(fastest / 10) + " s (a tenth of it), got " +
+                                    number_text(t.plant_step_s) + " s");
   }
   const auto is_multiple = [](double big, double small) {
     const double ratio = big / small;
     return ratio >= 1 - 1e-9 && std::abs(ratio - std::round(ratio)) < 1e-6;
   };
   if (t.control_period_s < t.plant_step_s * (1 - 1e-9)) {
-    fail("timing.control_period_s", "must be ≥ plant_step_s (" + std::to_string(t.plant_step_s) +
-                                        " s); the plant may step faster than the controller, "
-                                        "not slower");
+    fail("timing.control_period_s",
+         "must be ≥ plant_step_s (" + number_text(t.plant_step_s) + " s), got " +
+             number_text(t.control_period_s) +
+             " s; the plant may step faster than the controller, not slower");
   }
   if (!is_multiple(t.control_period_s, t.plant_step_s)) {
-    fail("timing.control_period_s", "must be a whole multiple of plant_step_s");
+    fail("timing.control_period_s", "must be a whole multiple of plant_step_s (" +
+                                        number_text(t.plant_step_s) + " s), got " +
+                                        number_text(t.control_period_s) + " s");
   }
   if (!is_multiple(t.log_period_s, t.control_period_s)) {
-    fail("timing.log_period_s", "must be a whole multiple of control_period_s");
+    fail("timing.log_period_s", "must be a whole multiple of control_period_s (" +
+                                    number_text(t.control_period_s) + " s), got " +
+                                    number_text(t.log_period_s) + " s");
   }
   if (!(t.duration_s >= t.control_period_s) || t.duration_s > 1e6) {
-    fail("timing.duration_s", "must be in [control_period_s, 1e6] s");
+    fail("timing.duration_s",
+         "must be in [control_period_s, 1e6] s, got " + number_text(t.duration_s) + " s");
+  }
+  // The run lasts a whole number of control ticks; anything else would be rounded silently.
+  if (!is_multiple(t.duration_s, t.control_period_s)) {
+    fail("timing.duration_s", "must be a whole multiple of control_period_s (" +
+                                  number_text(t.control_period_s) + " s), got " +
+                                  number_text(t.duration_s) + " s");
   }
   validate_current(s.current, s.file);
 }

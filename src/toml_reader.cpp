@@ -1,7 +1,9 @@
 #include "toml_reader.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "auvsim/error.hpp"
@@ -29,7 +31,78 @@ std::string type_name(const toml::node& node) {
   }
 }
 int node_line(const toml::node& node) { return static_cast<int>(node.source().begin.line); }
+
+// `a` and `b` differ only by one swap of neighbouring letters (case-insensitive).
+bool one_transposition(std::string_view a, std::string_view b) {
+  if (a.size() != b.size() || a.size() < 2) return false;
+  const auto same = [](char x, char y) {
+    return std::tolower(static_cast<unsigned char>(x)) ==
+           std::tolower(static_cast<unsigned char>(y));
+  };
+  std::size_t i = 0;
+  while (i < a.size() && same(a[i], b[i])) ++i;
+  if (i + 1 >= a.size()) return false;
+  if (!same(a[i], b[i + 1]) || !same(a[i + 1], b[i])) return false;
+  for (std::size_t j = i + 2; j < a.size(); ++j) {
+    if (!same(a[j], b[j])) return false;
+  }
+  return true;
+}
+
+std::string join(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& name : names) {
+    if (!out.empty()) out += ", ";
+    out += name;
+  }
+  return out;
+}
 }  // namespace
+
+std::string number_text(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.9g", value);
+  return buffer;
+}
+
+std::string likely_meant(std::string_view word, const std::vector<std::string>& candidates) {
+  std::string match = closest_match(word, candidates);
+  if (!match.empty()) return match;
+  for (const std::string& candidate : candidates) {
+    if (one_transposition(word, candidate)) return candidate;
+  }
+  return {};
+}
+
+std::string suggestion(std::string_view word, const std::vector<std::string>& candidates,
+                       bool always_list) {
+  const std::string match = likely_meant(word, candidates);
+  if (match.empty()) return "valid: " + join(candidates);
+  std::string out = "did you mean '" + match + "'?";
+  if (always_list) out += " (valid: " + join(candidates) + ")";
+  return out;
+}
+
+int line_of_path(const toml::table& root, std::string_view dotted) {
+  std::string path(dotted);
+  while (!path.empty()) {
+    if (const toml::node* node = toml::at_path(root, path).node()) return node_line(*node);
+    const std::size_t dot = path.rfind('.');
+    if (dot == std::string::npos) break;
+    path.resize(dot);
+  }
+  return 0;
+}
+
+void rethrow_with_line(const InputError& error, const toml::table& root) {
+  const int line = error.line() > 0 ? error.line() : line_of_path(root, error.key());
+  if (line == error.line()) throw error;
+  // The bare message is what follows the "file: key 'k': " prefix the constructor composes.
+  const std::string prefix = InputError(error.file(), 0, error.key(), "").what();
+  std::string message = error.what();
+  if (message.compare(0, prefix.size(), prefix) == 0) message.erase(0, prefix.size());
+  throw InputError(error.file(), line, error.key(), message);
+}
 
 toml::table parse_toml_file(const std::string& path) {
   std::error_code ec;
@@ -42,8 +115,10 @@ toml::table parse_toml_file(const std::string& path) {
   try {
     return toml::parse_file(path);
   } catch (const toml::parse_error& error) {
-    throw InputError(path, static_cast<int>(error.source().begin.line), "",
-                     "TOML syntax error: " + std::string(error.description()));
+    const auto& where = error.source().begin;
+    throw InputError(path, static_cast<int>(where.line), "",
+                     "TOML syntax error (column " + std::to_string(where.column) +
+                         "): " + std::string(error.description()));
   }
 }
 
@@ -65,19 +140,32 @@ void TableReader::fail(std::string_view key, const std::string& message) const {
   throw InputError(file_, line_of(key), dotted(key), message);
 }
 
-const toml::node& TableReader::required_node(std::string_view key) {
+const toml::node& TableReader::required_node(std::string_view key, std::string_view expected) {
   known_.emplace_back(key);
   const toml::node* node = table_->get(key);
-  if (!node) {
-    throw InputError(
-        file_, line(), dotted(key),
-        "missing required key" + (prefix_.empty() ? std::string() : " in table [" + prefix_ + "]"));
+  if (node) return *node;
+  std::string message =
+      "missing required key (" + std::string(expected) + ")" +
+      (prefix_.empty() ? std::string(" at the top level") : " in table [" + prefix_ + "]");
+  // A misspelt key is both unknown and the reason the right one is missing: say so at its line.
+  std::vector<std::string> unknown;
+  for (const std::string& name : unread_keys()) {
+    if (std::find(expected_.begin(), expected_.end(), name) == expected_.end()) {
+      unknown.push_back(name);
+    }
   }
-  return *node;
+  const std::string typo = likely_meant(key, unknown);
+  if (!typo.empty()) {
+    throw InputError(
+        file_, line_of(typo), dotted(key),
+        message + "; found unknown key '" + typo + "': did you mean '" + std::string(key) + "'?");
+  }
+  // The root table has no line of its own worth naming.
+  throw InputError(file_, prefix_.empty() ? 0 : line(), dotted(key), message);
 }
 
 double TableReader::number(std::string_view key) {
-  const toml::node& node = required_node(key);
+  const toml::node& node = required_node(key, "a number");
   double value = 0;
   if (auto integer = node.value_exact<std::int64_t>()) {
     value = static_cast<double>(*integer);
@@ -86,7 +174,7 @@ double TableReader::number(std::string_view key) {
   } else {
     fail(key, "expected a number, got " + type_name(node));
   }
-  if (!std::isfinite(value)) fail(key, "must be a finite number, got " + std::to_string(value));
+  if (!std::isfinite(value)) fail(key, "must be a finite number, got " + number_text(value));
   return value;
 }
 
@@ -100,7 +188,7 @@ double TableReader::number_or(std::string_view key, double fallback) {
 
 double TableReader::positive(std::string_view key) {
   const double value = number(key);
-  if (!(value > 0)) fail(key, "must be > 0, got " + std::to_string(value));
+  if (!(value > 0)) fail(key, "must be > 0, got " + number_text(value));
   return value;
 }
 
@@ -113,7 +201,7 @@ double TableReader::positive_or(std::string_view key, double fallback) {
 }
 
 std::vector<double> TableReader::number_array(std::string_view key) {
-  const toml::node& node = required_node(key);
+  const toml::node& node = required_node(key, "an array of numbers");
   const toml::array* array = node.as_array();
   if (!array) fail(key, "expected an array of numbers, got " + type_name(node));
   std::vector<double> values;
@@ -131,7 +219,7 @@ std::vector<double> TableReader::number_array(std::string_view key) {
     }
     if (!std::isfinite(value)) {
       throw InputError(file_, node_line(element), dotted(key) + "[" + std::to_string(i) + "]",
-                       "must be a finite number");
+                       "must be a finite number, got " + number_text(value));
     }
     values.push_back(value);
   }
@@ -139,7 +227,7 @@ std::vector<double> TableReader::number_array(std::string_view key) {
 }
 
 std::string TableReader::string(std::string_view key) {
-  const toml::node& node = required_node(key);
+  const toml::node& node = required_node(key, "a string");
   auto value = node.value_exact<std::string>();
   if (!value) fail(key, "expected a string, got " + type_name(node));
   return *value;
@@ -157,7 +245,7 @@ std::string TableReader::choice(std::string_view key, const std::vector<std::str
                                 std::string fallback) {
   const std::string value = string_or(key, std::move(fallback));
   if (std::find(choices.begin(), choices.end(), value) == choices.end()) {
-    fail(key, "unknown value '" + value + "'; " + suggestion_text(value, choices));
+    fail(key, "unknown value '" + value + "'; " + suggestion(value, choices, true));
   }
   return value;
 }
@@ -167,7 +255,7 @@ bool TableReader::boolean_or(std::string_view key, bool fallback) {
     known_.emplace_back(key);
     return fallback;
   }
-  const toml::node& node = required_node(key);
+  const toml::node& node = required_node(key, "true or false");
   auto value = node.value_exact<bool>();
   if (!value) fail(key, "expected true or false, got " + type_name(node));
   return *value;
@@ -178,14 +266,14 @@ std::int64_t TableReader::integer_or(std::string_view key, std::int64_t fallback
     known_.emplace_back(key);
     return fallback;
   }
-  const toml::node& node = required_node(key);
+  const toml::node& node = required_node(key, "an integer");
   auto value = node.value_exact<std::int64_t>();
   if (!value) fail(key, "expected an integer, got " + type_name(node));
   return *value;
 }
 
 TableReader TableReader::table(std::string_view key) {
-  const toml::node& node = required_node(key);
+  const toml::node& node = required_node(key, "a table");
   const toml::table* sub = node.as_table();
   if (!sub) fail(key, "expected a table, got " + type_name(node));
   return TableReader(*sub, file_, dotted(key));
@@ -200,22 +288,35 @@ std::optional<TableReader> TableReader::optional_table(std::string_view key) {
 }
 
 std::vector<std::string> TableReader::unread_keys() const {
-  std::vector<std::string> unread;
+  std::vector<std::pair<int, std::string>> unread;
   for (const auto& [key, node] : *table_) {
-    const std::string name(key.str());
-    if (std::find(known_.begin(), known_.end(), name) == known_.end()) unread.push_back(name);
+    std::string name(key.str());
+    if (std::find(known_.begin(), known_.end(), name) == known_.end()) {
+      unread.emplace_back(node_line(node), std::move(name));
+    }
   }
-  return unread;
+  // File order, so that the first complaint is about the first offending line.
+  std::stable_sort(unread.begin(), unread.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<std::string> names;
+  names.reserve(unread.size());
+  for (auto& entry : unread) names.push_back(std::move(entry.second));
+  return names;
 }
 
 void TableReader::finish() const {
-  for (const auto& [key, node] : *table_) {
-    const std::string name(key.str());
-    if (std::find(known_.begin(), known_.end(), name) == known_.end()) {
-      throw InputError(file_, node_line(node), dotted(name),
-                       "unknown key; " + suggestion_text(name, known_));
-    }
+  const std::vector<std::string> unread = unread_keys();
+  if (unread.empty()) return;
+  const std::string& name = unread.front();
+  std::vector<std::string> valid = known_;
+  for (const std::string& key : expected_) {
+    if (std::find(valid.begin(), valid.end(), key) == valid.end()) valid.push_back(key);
   }
+  throw InputError(
+      file_, line_of(name), dotted(name),
+      "unknown key" +
+          (prefix_.empty() ? std::string(" at the top level") : " in table [" + prefix_ + "]") +
+          "; " + suggestion(name, valid));
 }
 
 }  // namespace auvsim::detail

@@ -10,10 +10,35 @@
 #include <string_view>
 #include <vector>
 
+namespace auvsim {
+class InputError;
+}
+
 namespace auvsim::detail {
 
 /// Parses a TOML file; throws InputError for a missing file or a syntax error (with line).
 toml::table parse_toml_file(const std::string& path);
+
+/// A number for messages: shortest readable form ("0.005", "-11", "1e+06"), not to_string's
+/// six fixed decimals.
+std::string number_text(double value);
+
+/// The candidate a misspelt `word` most likely meant, or "" (closest_match, plus adjacent-letter
+/// swaps such as "sede" for "seed", which plain edit distance counts as two changes).
+std::string likely_meant(std::string_view word, const std::vector<std::string>& candidates);
+
+/// "did you mean 'x'?" when a candidate is close, else "valid: a, b, c". With `always_list`
+/// the valid names follow the suggestion too (for short lists of values).
+std::string suggestion(std::string_view word, const std::vector<std::string>& candidates,
+                       bool always_list = false);
+
+/// Line of the node at a dotted path ("timing.plant_step_s"); where that key is absent, the line
+/// of the nearest table above it that is present; 0 when none is.
+int line_of_path(const toml::table& root, std::string_view dotted);
+
+/// Re-throws `error` with the line of its key in `root` filled in, if it had none. For checks
+/// that run on the loaded values (validate_scenario, validate_vehicle) and so know no lines.
+[[noreturn]] void rethrow_with_line(const InputError& error, const toml::table& root);
 
 class TableReader {
  public:
@@ -43,7 +68,10 @@ class TableReader {
   std::optional<TableReader> optional_table(std::string_view key);
   /// Registers a key as known without reading it (for keys read by someone else).
   void allow(std::string_view key) { known_.emplace_back(key); }
-  /// Every key of the table other than those registered so far (in file order not guaranteed).
+  /// Declares every key the loader will ask for, before it asks. A missing key is then never
+  /// blamed on a similar valid key not read yet (Iyy_kg_m2 for a missing Ixx_kg_m2).
+  void expect(std::vector<std::string> keys) { expected_ = std::move(keys); }
+  /// Every key of the table other than those registered so far, in file order.
   std::vector<std::string> unread_keys() const;
 
   /// Throws for the first key that no one asked for.
@@ -52,11 +80,14 @@ class TableReader {
   [[noreturn]] void fail(std::string_view key, const std::string& message) const;
 
  private:
-  const toml::node& required_node(std::string_view key);
+  /// The node of a required key; a missing key throws, naming `expected` (e.g. "a number") and
+  /// any unknown key of the table that looks like a misspelling of it.
+  const toml::node& required_node(std::string_view key, std::string_view expected);
   const toml::table* table_;
   std::string file_;
   std::string prefix_;
   std::vector<std::string> known_;
+  std::vector<std::string> expected_;
 };
 
 }  // namespace auvsim::detail

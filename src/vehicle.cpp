@@ -1,6 +1,9 @@
 #include "auvsim/vehicle.hpp"
 
 #include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "auvsim/error.hpp"
 #include "auvsim/util.hpp"
@@ -49,7 +52,7 @@ void validate_vehicle(const Vehicle& v) {
   }
   const auto positive = [&](double value, const char* key) {
     require(std::isfinite(value) && value > 0, v, key,
-            "must be a finite number > 0, got " + std::to_string(value));
+            "must be a finite number > 0, got " + detail::number_text(value));
   };
   positive(v.water_density_kg_m3, "body.water_density_kg_m3");
   positive(v.mass_kg, "body.mass_kg");
@@ -60,11 +63,22 @@ void validate_vehicle(const Vehicle& v) {
   positive(v.Iyy_kg_m2, "body.Iyy_kg_m2");
   positive(v.Izz_kg_m2, "body.Izz_kg_m2");
   finite(v.z_B_m, "body.z_B_m");
-  require(v.surge_mass() > 0, v, "hydro.X_udot", "m − X_udot must be > 0 (added mass too large)");
-  require(v.sway_mass() > 0, v, "hydro.Y_vdot", "m − Y_vdot must be > 0");
-  require(v.heave_mass() > 0, v, "hydro.Z_wdot", "m − Z_wdot must be > 0");
-  require(v.pitch_inertia() > 0, v, "hydro.M_qdot", "Iyy − M_qdot must be > 0");
-  require(v.yaw_inertia() > 0, v, "hydro.N_rdot", "Izz − N_rdot must be > 0");
+  // Added masses are negative by convention (X_udot < 0 adds mass): m − X_udot > 0 fails
+  // only for a sign error or a coefficient too large for the body.
+  using detail::number_text;
+  const auto effective = [&](double body, double added, const char* body_key, const char* key,
+                             const char* symbol, const char* unit) {
+    const double value = body - added;
+    require(value > 0, v, key,
+            std::string(symbol) + " = " + number_text(body) + " − (" + number_text(added) +
+                ") = " + number_text(value) + " " + unit + " must be > 0: " + key + " must be < " +
+                body_key + " (added masses are normally ≤ 0)");
+  };
+  effective(v.mass_kg, h.X_udot, "body.mass_kg", "hydro.X_udot", "m − X_udot", "kg");
+  effective(v.mass_kg, h.Y_vdot, "body.mass_kg", "hydro.Y_vdot", "m − Y_vdot", "kg");
+  effective(v.mass_kg, h.Z_wdot, "body.mass_kg", "hydro.Z_wdot", "m − Z_wdot", "kg");
+  effective(v.Iyy_kg_m2, h.M_qdot, "body.Iyy_kg_m2", "hydro.M_qdot", "Iyy − M_qdot", "kg·m²");
+  effective(v.Izz_kg_m2, h.N_rdot, "body.Izz_kg_m2", "hydro.N_rdot", "Izz − N_rdot", "kg·m²");
   for (auto [fin, name] : {std::pair{&v.rudder, "fins.rudder"}, {&v.elevator, "fins.elevator"}}) {
     positive(fin->area_m2, (std::string(name) + ".area_m2").c_str());
     positive(fin->lift_slope_per_rad, (std::string(name) + ".lift_slope_per_rad").c_str());
@@ -90,6 +104,8 @@ Vehicle load_vehicle(const std::string& path) {
   top.string_or("description", "");
 
   detail::TableReader body = top.table("body");
+  body.expect({"water_density_kg_m3", "mass_kg", "length_m", "weight_N", "buoyancy_N", "Ixx_kg_m2",
+               "Iyy_kg_m2", "Izz_kg_m2", "z_B_m"});
   v.water_density_kg_m3 = body.positive("water_density_kg_m3");
   v.mass_kg = body.positive("mass_kg");
   v.length_m = body.positive("length_m");
@@ -103,34 +119,18 @@ Vehicle load_vehicle(const std::string& path) {
 
   detail::TableReader hydro = top.table("hydro");
   HydroCoefficients& h = v.hydro;
-  for (auto [field, key] : {std::pair{&h.X_udot, "X_udot"},
-                            {&h.X_uu, "X_uu"},
-                            {&h.X_wq, "X_wq"},
-                            {&h.X_qq, "X_qq"},
-                            {&h.X_vr, "X_vr"},
-                            {&h.X_rr, "X_rr"},
-                            {&h.Y_vdot, "Y_vdot"},
-                            {&h.Y_vv, "Y_vv"},
-                            {&h.Y_rr, "Y_rr"},
-                            {&h.Y_uv, "Y_uv"},
-                            {&h.Y_ur, "Y_ur"},
-                            {&h.Z_wdot, "Z_wdot"},
-                            {&h.Z_ww, "Z_ww"},
-                            {&h.Z_qq, "Z_qq"},
-                            {&h.Z_uw, "Z_uw"},
-                            {&h.Z_uq, "Z_uq"},
-                            {&h.M_qdot, "M_qdot"},
-                            {&h.M_qq, "M_qq"},
-                            {&h.M_ww, "M_ww"},
-                            {&h.M_uw, "M_uw"},
-                            {&h.M_uq, "M_uq"},
-                            {&h.N_rdot, "N_rdot"},
-                            {&h.N_rr, "N_rr"},
-                            {&h.N_vv, "N_vv"},
-                            {&h.N_uv, "N_uv"},
-                            {&h.N_ur, "N_ur"}}) {
-    *field = hydro.number(key);
-  }
+  const std::pair<double*, const char*> coefficients[] = {
+      {&h.X_udot, "X_udot"}, {&h.X_uu, "X_uu"},     {&h.X_wq, "X_wq"},     {&h.X_qq, "X_qq"},
+      {&h.X_vr, "X_vr"},     {&h.X_rr, "X_rr"},     {&h.Y_vdot, "Y_vdot"}, {&h.Y_vv, "Y_vv"},
+      {&h.Y_rr, "Y_rr"},     {&h.Y_uv, "Y_uv"},     {&h.Y_ur, "Y_ur"},     {&h.Z_wdot, "Z_wdot"},
+      {&h.Z_ww, "Z_ww"},     {&h.Z_qq, "Z_qq"},     {&h.Z_uw, "Z_uw"},     {&h.Z_uq, "Z_uq"},
+      {&h.M_qdot, "M_qdot"}, {&h.M_qq, "M_qq"},     {&h.M_ww, "M_ww"},     {&h.M_uw, "M_uw"},
+      {&h.M_uq, "M_uq"},     {&h.N_rdot, "N_rdot"}, {&h.N_rr, "N_rr"},     {&h.N_vv, "N_vv"},
+      {&h.N_uv, "N_uv"},     {&h.N_ur, "N_ur"}};
+  std::vector<std::string> hydro_keys;
+  for (const auto& [field, key] : coefficients) hydro_keys.emplace_back(key);
+  hydro.expect(std::move(hydro_keys));
+  for (const auto& [field, key] : coefficients) *field = hydro.number(key);
   hydro.finish();
 
   detail::TableReader fins = top.table("fins");
@@ -147,7 +147,10 @@ Vehicle load_vehicle(const std::string& path) {
   v.servo.gain = servo.positive("gain");
   v.servo.time_constant_s = servo.positive("time_constant_s");
   const double max_angle_deg = servo.positive("max_angle_deg");
-  if (max_angle_deg >= 90) servo.fail("max_angle_deg", "must be < 90 degrees");
+  if (max_angle_deg >= 90) {
+    servo.fail("max_angle_deg",
+               "must be in (0, 90) degrees, got " + detail::number_text(max_angle_deg));
+  }
   v.servo.max_angle_rad = deg_to_rad(max_angle_deg);
   servo.finish();
 
@@ -165,7 +168,11 @@ Vehicle load_vehicle(const std::string& path) {
     model->finish();
   }
   top.finish();
-  validate_vehicle(v);
+  try {
+    validate_vehicle(v);
+  } catch (const InputError& error) {
+    detail::rethrow_with_line(error, root);
+  }
   return v;
 }
 
