@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "auvsim/error.hpp"
+#include "parallel.hpp"
 
 namespace auvsim {
 
@@ -34,40 +35,34 @@ std::vector<CalibrationPoint> run_calibration(const ReproduceOptions& options, c
   const std::vector<std::string>& families = paper_families();
   const std::size_t per_point = 4 * families.size();
   std::vector<RunMetrics> metrics(points.size() * per_point);
-  std::atomic<std::size_t> next{0};
-  std::mutex failure_mutex;
-  std::exception_ptr failure;
-  const auto worker = [&] {
-    for (std::size_t job = next++; job < metrics.size(); job = next++) {
-      try {
-        const CalibrationPoint& p = points[job / per_point];
-        const std::size_t within = job % per_point;
-        Profile profile = base;
-        profile.heading_prefilter_s = p.heading_prefilter_s;
-        profile.rudder_area_scale = p.rudder_area_scale;
-        profile.elevator_area_scale = p.elevator_area_scale;
-        for (const std::string& family : families) {
-          ControllerSpec limit;
-          limit.type = family;
-          limit.table = "depth.gains." + family;
-          limit.file = "calibration grid";
-          limit.gains.push_back({"theta_limit_deg", p.theta_limit_deg, 0});
-          profile.depth_gains.push_back(limit);
-        }
-        metrics[job] = run_case(options, profile, static_cast<int>(within / families.size()) + 1,
-                                families[within % families.size()]);
-      } catch (...) {
-        std::lock_guard lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
-        next = metrics.size();
-      }
+  std::atomic<std::size_t> done{0};
+  std::mutex progress_mutex;
+  detail::parallel_for(metrics.size(), options.threads, [&](std::size_t job) {
+    const CalibrationPoint& p = points[job / per_point];
+    const std::size_t within = job % per_point;
+    Profile profile = base;
+    profile.heading_prefilter_s = p.heading_prefilter_s;
+    profile.rudder_area_scale = p.rudder_area_scale;
+    profile.elevator_area_scale = p.elevator_area_scale;
+    for (const std::string& family : families) {
+      ControllerSpec limit;
+      limit.type = family;
+      limit.table = "depth.gains." + family;
+      limit.file = "calibration grid";
+      limit.gains.push_back({"theta_limit_deg", p.theta_limit_deg, 0});
+      profile.depth_gains.push_back(limit);
     }
-  };
-  {
-    std::vector<std::jthread> pool;
-    for (unsigned k = 0; k < std::max(1u, options.threads); ++k) pool.emplace_back(worker);
-  }
-  if (failure) std::rethrow_exception(failure);
+    metrics[job] = run_case(options, profile, static_cast<int>(within / families.size()) + 1,
+                            families[within % families.size()]);
+    // A progress line at every tenth of the grid.
+    const std::size_t finished = ++done;
+    if (options.progress &&
+        finished * 10 / metrics.size() != (finished - 1) * 10 / metrics.size()) {
+      std::lock_guard lock(progress_mutex);
+      options.progress(
+          fmt::format("  {:3}% of {} runs", finished * 100 / metrics.size(), metrics.size()));
+    }
+  });
 
   const auto display = [](const std::string& f) {
     return f == "bc" ? std::string("BC") : f == "smc" ? std::string("SMC") : std::string("BISMC");

@@ -15,6 +15,8 @@
 #include "auvsim/error.hpp"
 #include "auvsim/output.hpp"
 #include "auvsim/simulation.hpp"
+#include "gain_tables.hpp"
+#include "parallel.hpp"
 #include "toml_reader.hpp"
 
 namespace auvsim {
@@ -49,24 +51,9 @@ const char* case_title(int number) {
 }
 
 std::vector<ControllerSpec> read_profile_gains(detail::TableReader& top, const char* axis) {
-  std::vector<ControllerSpec> specs;
   auto axis_table = top.optional_table(axis);
-  if (!axis_table) return specs;
-  auto gains = axis_table->table("gains");
-  for (const std::string& type : gains.unread_keys()) {
-    detail::TableReader family = gains.table(type);
-    ControllerSpec spec;
-    spec.type = type;
-    spec.file = top.file();
-    spec.table = std::string(axis) + ".gains." + type;
-    spec.line = family.line();
-    for (const std::string& key : family.unread_keys()) {
-      spec.gains.push_back({key, family.number(key), family.line_of(key)});
-    }
-    family.finish();
-    specs.push_back(std::move(spec));
-  }
-  gains.finish();
+  if (!axis_table) return {};
+  std::vector<ControllerSpec> specs = detail::read_gain_tables(*axis_table, axis);
   axis_table->finish();
   return specs;
 }
@@ -201,41 +188,25 @@ ReproduceReport run_reproduction(const ReproduceOptions& options) {
     }
   }
   std::vector<CaseResult> results(jobs.size());
-  std::atomic<std::size_t> next{0};
   std::mutex progress_mutex;
-  std::exception_ptr failure;
-  const auto worker = [&] {
-    for (std::size_t i = next++; i < jobs.size(); i = next++) {
-      try {
-        const Job& job = jobs[i];
-        const SimulationResult result = simulate(job.scenario);
-        if (options.write_traces) {
-          write_run_outputs((fs::path(options.out_dir) / "runs" /
-                             fmt::format("case{}", job.case_number) / job.family)
-                                .string(),
-                            job.scenario, result);
-        }
-        results[i] = {job.case_number, job.family, result.metrics};
-        if (options.progress) {
-          std::lock_guard lock(progress_mutex);
-          options.progress(fmt::format(
-              "  [{:2}/{}] case{} {:<5} heading IAE {:7.1f} deg·s, depth IAE {:7.1f} m·s", i + 1,
-              jobs.size(), job.case_number, job.family, result.metrics.heading_deg.IAE,
-              result.metrics.depth_m.IAE));
-        }
-      } catch (...) {
-        std::lock_guard lock(progress_mutex);
-        if (!failure) failure = std::current_exception();
-        next = jobs.size();
-      }
+  detail::parallel_for(jobs.size(), options.threads, [&](std::size_t i) {
+    const Job& job = jobs[i];
+    const SimulationResult result = simulate(job.scenario);
+    if (options.write_traces) {
+      write_run_outputs(
+          (fs::path(options.out_dir) / "runs" / fmt::format("case{}", job.case_number) / job.family)
+              .string(),
+          job.scenario, result);
     }
-  };
-  {
-    std::vector<std::jthread> pool;
-    const unsigned count = std::max(1u, options.threads);
-    for (unsigned k = 0; k < count; ++k) pool.emplace_back(worker);
-  }
-  if (failure) std::rethrow_exception(failure);
+    results[i] = {job.case_number, job.family, result.metrics};
+    if (options.progress) {
+      std::lock_guard lock(progress_mutex);
+      options.progress(
+          fmt::format("  [{:2}/{}] case{} {:<5} heading IAE {:7.1f} deg·s, depth IAE {:7.1f} m·s",
+                      i + 1, jobs.size(), job.case_number, job.family,
+                      result.metrics.heading_deg.IAE, result.metrics.depth_m.IAE));
+    }
+  });
 
   ReproduceReport report;
   report.results = results;

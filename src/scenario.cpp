@@ -6,6 +6,7 @@
 
 #include "auvsim/error.hpp"
 #include "auvsim/util.hpp"
+#include "gain_tables.hpp"
 #include "toml_reader.hpp"
 
 namespace auvsim {
@@ -111,36 +112,6 @@ ReferenceSchedule read_reference(TableReader& table, const char* values_key, dou
       times, std::move(values));
 }
 
-std::vector<ControllerSpec> read_gain_tables(TableReader& axis, const std::string& axis_name) {
-  std::vector<ControllerSpec> specs;
-  auto gains = axis.optional_table("gains");
-  if (!gains) return specs;
-  // Gains only make sense for the families with a control law.
-  std::vector<std::string> families;
-  for (const std::string& name : controller_type_names()) {
-    if (name != "none" && name != "fixed") families.push_back(name);
-  }
-  for (const std::string& type : gains->unread_keys()) {
-    if (std::find(families.begin(), families.end(), type) == families.end()) {
-      gains->fail(type, "unknown controller family '" + type + "' for a gain table; " +
-                            detail::suggestion(type, families, true));
-    }
-    TableReader family = gains->table(type);
-    ControllerSpec spec;
-    spec.type = type;
-    spec.file = axis.file();
-    spec.table = axis_name + ".gains." + type;
-    spec.line = family.line();
-    for (const std::string& key : family.unread_keys()) {
-      spec.gains.push_back({key, family.number(key), family.line_of(key)});
-    }
-    family.finish();
-    specs.push_back(std::move(spec));
-  }
-  gains->finish();
-  return specs;
-}
-
 ControllerSpec spec_for(const std::string& type, const std::vector<ControllerSpec>& gains,
                         const std::string& file, const std::string& table, int line) {
   for (const ControllerSpec& spec : gains) {
@@ -177,7 +148,7 @@ void read_axis(TableReader& top, const char* axis_name, const char* values_key, 
   ReferencePrefilter& prefilter = heading ? s.heading_prefilter : s.depth_prefilter;
   (heading ? s.heading_reference : s.depth_reference) =
       read_reference(reference, values_key, to_internal, prefilter);
-  std::vector<ControllerSpec> gains = read_gain_tables(axis, axis_name);
+  std::vector<ControllerSpec> gains = detail::read_gain_tables(axis, axis_name);
   axis.finish();
 
   // Every gain table is checked now, so a typo in a family not selected still fails early.
@@ -196,6 +167,40 @@ void read_axis(TableReader& top, const char* axis_name, const char* values_key, 
 }
 
 }  // namespace
+
+namespace detail {
+
+std::vector<ControllerSpec> read_gain_tables(TableReader& axis, const std::string& axis_name) {
+  std::vector<ControllerSpec> specs;
+  auto gains = axis.optional_table("gains");
+  if (!gains) return specs;
+  // Gains only make sense for the families with a control law.
+  std::vector<std::string> families;
+  for (const std::string& name : controller_type_names()) {
+    if (name != "none" && name != "fixed") families.push_back(name);
+  }
+  for (const std::string& type : gains->unread_keys()) {
+    if (std::find(families.begin(), families.end(), type) == families.end()) {
+      gains->fail(type, "unknown controller family '" + type + "' for a gain table; " +
+                            suggestion(type, families, true));
+    }
+    TableReader family = gains->table(type);
+    ControllerSpec spec;
+    spec.type = type;
+    spec.file = axis.file();
+    spec.table = axis_name + ".gains." + type;
+    spec.line = family.line();
+    for (const std::string& key : family.unread_keys()) {
+      spec.gains.push_back({key, family.number(key), family.line_of(key)});
+    }
+    family.finish();
+    specs.push_back(std::move(spec));
+  }
+  gains->finish();
+  return specs;
+}
+
+}  // namespace detail
 
 Scenario load_scenario(const std::string& path) {
   const toml::table root = detail::parse_toml_file(path);

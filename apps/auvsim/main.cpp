@@ -271,15 +271,17 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   calibrate->add_option("--base-profile", calibrate_options.profile, "Profile the grid starts from")
       ->capture_default_str();
-  calibrate->add_option("--prefilter", grid.heading_prefilter_s,
-                        "Heading reference prefilter time constants [s]")
+  calibrate
+      ->add_option("--prefilter", grid.heading_prefilter_s,
+                   "Heading reference prefilter time constants [s]")
       ->delimiter(',');
   calibrate->add_option("--rudder-scale", grid.rudder_area_scale, "Rudder area scales [-]")
       ->delimiter(',');
   calibrate->add_option("--elevator-scale", grid.elevator_area_scale, "Elevator area scales [-]")
       ->delimiter(',');
-  calibrate->add_option("--theta-limit", grid.theta_limit_deg,
-                        "Pitch reference limits of the depth controllers [deg]")
+  calibrate
+      ->add_option("--theta-limit", grid.theta_limit_deg,
+                   "Pitch reference limits of the depth controllers [deg]")
       ->delimiter(',');
 
   std::string plot_dir, plot_only;
@@ -306,12 +308,17 @@ int main(int argc, char** argv) {
                  grid.heading_prefilter_s.size(), grid.rudder_area_scale.size(),
                  grid.elevator_area_scale.size(), grid.theta_limit_deg.size());
       std::fflush(stdout);
+      calibrate_options.progress = [](const std::string& line) {
+        fmt::print("{}\n", line);
+        std::fflush(stdout);
+      };
       const std::vector<CalibrationPoint> points = run_calibration(calibrate_options, base, grid);
       const std::string csv = calibration_to_csv(points);
       write_file_atomically(calibrate_options.out_dir + "/calibration.csv", csv);
-      fmt::print("{} points in {:.1f} s; best five (score = RMS of log(ours/paper), IAE and ITAE):\n",
-                 points.size(),
-                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      fmt::print(
+          "{} points in {:.1f} s; best five (score = RMS of log(ours/paper), IAE and ITAE):\n",
+          points.size(),
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
       std::istringstream lines(csv);
       std::string line;
       for (int k = 0; k < 6 && std::getline(lines, line); ++k) fmt::print("  {}\n", line);
@@ -342,15 +349,15 @@ int main(int argc, char** argv) {
         fmt::print("{}", reports.back().tables_text);
       }
       if (!report_path.empty()) {
-        const std::string notes =
-            (fs::path(reproduce_options.scenario_dir).parent_path() / "paper" / "reproduction_notes.md")
-                .string();
+        const std::string notes = (fs::path(reproduce_options.scenario_dir).parent_path() /
+                                   "paper" / "reproduction_notes.md")
+                                      .string();
         write_file_atomically(report_path, reproduction_document(reports, notes));
         fmt::print("wrote {}\n", report_path);
       }
       if (!no_turn) {
-        const int turn_status = command_turn("10,20,30", "", data_path("data/scenarios/turning.toml"),
-                                             main_out + "/turn");
+        const int turn_status = command_turn(
+            "10,20,30", "", data_path("data/scenarios/turning.toml"), main_out + "/turn");
         if (turn_status != 0) return turn_status;
       }
       if (!no_plots && !no_turn) return command_plot(main_out, "");
