@@ -82,24 +82,64 @@ FinMetrics fin_metrics(const std::vector<double>& t, const std::vector<double>& 
   return out;
 }
 
+namespace {
+/// The error series of one axis, with a step reference treated as a discontinuity: where the
+/// reference changes between two samples, the sample at the later time is preceded by its
+/// left limit (same time, error against the previous reference). Without it the trapezoid
+/// rule would turn each step into a one-tick ramp and add Σ|Δref|·dt/2 of error that the
+/// vehicle never had (most of a converged run's ASSE).
+struct ErrorSeries {
+  std::vector<double> t, e;
+};
+template <typename Error>
+ErrorSeries error_series(const std::vector<TraceSample>& trace, const Error& error,
+                         double (*reference)(const TraceSample&), bool reference_steps) {
+  ErrorSeries out;
+  out.t.reserve(trace.size() + 16);
+  out.e.reserve(trace.size() + 16);
+  for (std::size_t k = 0; k < trace.size(); ++k) {
+    const TraceSample& s = trace[k];
+    if (reference_steps && k > 0 && reference(s) != reference(trace[k - 1])) {
+      out.t.push_back(s.time_s);
+      out.e.push_back(error(s, reference(trace[k - 1])));
+    }
+    out.t.push_back(s.time_s);
+    out.e.push_back(error(s, reference(s)));
+  }
+  return out;
+}
+double psi_reference(const TraceSample& s) { return s.psi_reference_rad; }
+double z_reference(const TraceSample& s) { return s.z_reference_m; }
+}  // namespace
+
 RunMetrics compute_metrics(const Scenario& scenario, const std::vector<TraceSample>& trace) {
   const std::size_t n = trace.size();
-  std::vector<double> t(n), heading_error(n), depth_error(n), rudder(n), elevator(n);
+  std::vector<double> t(n), rudder(n), elevator(n);
   for (std::size_t k = 0; k < n; ++k) {
-    const TraceSample& s = trace[k];
-    t[k] = s.time_s;
-    heading_error[k] = rad_to_deg(wrap_angle(s.state[kPsi] - s.psi_reference_rad));
-    depth_error[k] = s.state[kZ] - s.z_reference_m;
-    rudder[k] = s.state[kRudder];
-    elevator[k] = s.state[kElevator];
+    t[k] = trace[k].time_s;
+    rudder[k] = trace[k].state[kRudder];
+    elevator[k] = trace[k].state[kElevator];
   }
+  const auto heading_error = [](const TraceSample& s, double reference) {
+    return rad_to_deg(wrap_angle(s.state[kPsi] - reference));
+  };
+  const auto depth_error = [](const TraceSample& s, double reference) {
+    return s.state[kZ] - reference;
+  };
+  // Only step references jump; breakpoint references are continuous and need no left limit.
+  const ErrorSeries heading =
+      error_series(trace, heading_error, psi_reference,
+                   scenario.heading_reference.kind() == ReferenceSchedule::Kind::steps);
+  const ErrorSeries depth =
+      error_series(trace, depth_error, z_reference,
+                   scenario.depth_reference.kind() == ReferenceSchedule::Kind::steps);
   const MetricWindows& w = scenario.metrics;
   const double end = n ? t.back() : 0.0;
   RunMetrics out;
   out.heading_deg =
-      tracking_metrics(t, heading_error, w.heading_start_s, std::min(w.heading_end_s, end),
+      tracking_metrics(heading.t, heading.e, w.heading_start_s, std::min(w.heading_end_s, end),
                        scenario.heading_reference.times_s(), w.asse_tail_fraction);
-  out.depth_m = tracking_metrics(t, depth_error, w.depth_start_s, std::min(w.depth_end_s, end),
+  out.depth_m = tracking_metrics(depth.t, depth.e, w.depth_start_s, std::min(w.depth_end_s, end),
                                  scenario.depth_reference.times_s(), w.asse_tail_fraction);
   const double limit = scenario.vehicle.servo.max_angle_rad;
   out.rudder = fin_metrics(t, rudder, limit);

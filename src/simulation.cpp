@@ -45,15 +45,18 @@ struct Prefilter {
   double time_constant_s = 0;
   double value = 0;
   bool started = false;
+  /// The filter's output at this tick (x_k, ẋ_k, ẍ_k), then x advanced over the tick with the
+  /// raw reference held — the same sampling convention as the controllers' filters.
   ReferenceSample apply(const ReferenceSample& raw, double dt) {
     if (time_constant_s <= 0) return raw;
     if (!started) {
       value = raw.value;
       started = true;
-    } else {
-      value += (1.0 - std::exp(-dt / time_constant_s)) * (raw.value - value);
     }
-    return {value, (raw.value - value) / time_constant_s, 0.0};
+    const double rate = (raw.value - value) / time_constant_s;
+    const ReferenceSample out{value, rate, (raw.rate - rate) / time_constant_s};
+    value += (1.0 - std::exp(-dt / time_constant_s)) * (raw.value - value);
+    return out;
   }
 };
 
@@ -136,13 +139,16 @@ SimulationResult simulate(const Scenario& scenario) {
     double rudder_command = scenario.heading_controller.fixed_fin_rad;
     if (heading) {
       const double moment = heading->update(m, psi_ref, dt);
-      rudder_command = fin_angle_for_moment(vehicle.rudder, rho, measured_speed, moment);
+      // The servo settles at K·δ_d, so the command that delivers the moment is δ / K.
+      rudder_command =
+          fin_angle_for_moment(vehicle.rudder, rho, measured_speed, moment) / vehicle.servo.gain;
     }
     double elevator_command = scenario.depth_controller.fixed_fin_rad;
     double theta_reference = std::numeric_limits<double>::quiet_NaN();
     if (depth) {
       const double moment = depth->update(m, z_ref, dt);
-      elevator_command = fin_angle_for_moment(vehicle.elevator, rho, measured_speed, moment);
+      elevator_command =
+          fin_angle_for_moment(vehicle.elevator, rho, measured_speed, moment) / vehicle.servo.gain;
       theta_reference = depth->pitch_reference_rad();
     }
     if (!std::isfinite(rudder_command)) throw SimulationError(t, "rudder command", "non-finite");

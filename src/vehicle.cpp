@@ -62,7 +62,9 @@ void validate_vehicle(const Vehicle& v) {
   positive(v.Ixx_kg_m2, "body.Ixx_kg_m2");
   positive(v.Iyy_kg_m2, "body.Iyy_kg_m2");
   positive(v.Izz_kg_m2, "body.Izz_kg_m2");
-  finite(v.z_B_m, "body.z_B_m");
+  require(std::isfinite(v.z_B_m) && v.z_B_m >= 0, v, "body.z_B_m",
+          "must be a finite number ≥ 0 (the centre of buoyancy above the centre of gravity; the "
+          "sign of the restoring moment is chosen by model.pitch_restoring_sign)");
   // Added masses are negative by convention (X_udot < 0 adds mass): m − X_udot > 0 fails
   // only for a sign error or a coefficient too large for the body.
   using detail::number_text;

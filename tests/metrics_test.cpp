@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "auvsim/simulation.hpp"
+
 namespace auvsim {
 namespace {
 
@@ -69,6 +71,36 @@ TEST(MetricsTest, SquareWaveFinChattersAndSaturatedFinCounts) {
   EXPECT_LT(s.high_frequency_share, 0.1);
   EXPECT_EQ(c.saturated_fraction, 0.0);
   EXPECT_NEAR(fin_metrics(t, saturated, 0.5).saturated_fraction, 1.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace auvsim
+
+namespace auvsim {
+namespace {
+
+// A vehicle holding ψ = 0 while the reference steps 0 → 20° at 30 s: the error is exactly 0
+// before the step and 20° after it. The step is a discontinuity, not a one-tick ramp, so IAE
+// over 0–60 s is exactly 600 deg·s and the first segment's ASSE is exactly 0.
+TEST(MetricsTest, ReferenceStepIsADiscontinuity) {
+  Scenario s;
+  s.heading_reference =
+      ReferenceSchedule(ReferenceSchedule::Kind::steps, {0, 30}, {0, 0.349065850398866});
+  s.depth_reference = ReferenceSchedule(ReferenceSchedule::Kind::steps, {0}, {0});
+  s.metrics.heading_end_s = 60;
+  s.metrics.depth_end_s = 60;
+  s.metrics.asse_tail_fraction = 0.5;
+  std::vector<TraceSample> trace;
+  for (int k = 0; k <= 6000; ++k) {
+    TraceSample& sample = trace.emplace_back();
+    sample.time_s = k * 0.01;
+    sample.psi_reference_rad = s.heading_reference.sample(sample.time_s).value;
+  }
+  const RunMetrics m = compute_metrics(s, trace);
+  EXPECT_NEAR(m.heading_deg.IAE, 600.0, 1e-9);
+  // Tails 15–30 s (error 0) and 45–60 s (error 20°): mean 10°.
+  EXPECT_NEAR(m.heading_deg.ASSE, 10.0, 1e-9);
+  EXPECT_EQ(m.depth_m.IAE, 0.0);
 }
 
 }  // namespace

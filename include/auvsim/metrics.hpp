@@ -20,6 +20,7 @@ struct TrackingMetrics {
 struct FinMetrics {
   double total_variation_degps = 0;  ///< Σ|Δδ| / duration [deg/s]
   /// Share of the fin signal's variation above 1 Hz: TV(δ − lowpass₁Hz(δ)) / TV(δ), in [0, 1].
+  /// High for chattering, but also for a few quick servo steps: read it with the total variation.
   double high_frequency_share = 0;
   double saturated_fraction = 0;  ///< fraction of time with |δ| ≥ 0.99 δ_max
 };

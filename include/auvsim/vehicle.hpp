@@ -99,7 +99,8 @@ struct Vehicle {
   ThrusterParams thruster;
 
   PitchRestoringSign pitch_restoring_sign = PitchRestoringSign::physical;
-  bool include_net_buoyancy = false;  ///< add (W − B) cos θ to heave (ambiguity 2)
+  /// Add the net weight (W − B) along the body axes: cos θ to heave, −sin θ to surge (ambiguity 2).
+  bool include_net_buoyancy = false;
 
   // Derived inertias used by the dynamics and by model-based controllers.
   double surge_mass() const { return mass_kg - hydro.X_udot; }
