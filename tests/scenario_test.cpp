@@ -17,19 +17,17 @@
 
 #include "auvsim/error.hpp"
 #include "auvsim/util.hpp"
+#include "file_edit_support.hpp"
 #include "test_support.hpp"
 
 namespace auvsim {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
+using test::edit_lines;
+using test::Edits;
+using test::line_containing;
+using test::read_text;
 
 void write_text(const fs::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
@@ -37,14 +35,6 @@ void write_text(const fs::path& path, const std::string& text) {
 }
 
 /// 1-based line of the first line of `text` that contains `needle`; 0 if none.
-int line_containing(const std::string& text, const std::string& needle) {
-  std::istringstream lines(text);
-  std::string line;
-  for (int number = 1; std::getline(lines, line); ++number) {
-    if (line.find(needle) != std::string::npos) return number;
-  }
-  return 0;
-}
 
 /// Checks that `load` throws an InputError for `file`, `line` and `key` whose message contains
 /// every one of `parts` and starts with "file:line".
@@ -78,32 +68,6 @@ int line_containing(const std::string& text, const std::string& needle) {
     return ::testing::AssertionFailure() << "threw a non-InputError: " << error.what();
   }
   return ::testing::AssertionFailure() << "did not throw";
-}
-
-using Edits = std::vector<std::pair<std::string, std::string>>;
-
-/// `text` with, for each {key, value}, the first line that sets `key` replaced by
-/// "key = value"; an empty value removes the line.
-std::string edit_lines(const std::string& text, const Edits& edits) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  for (const auto& [key, value] : edits) {
-    bool found = false;
-    for (std::string& line : lines) {
-      const std::size_t start = line.find_first_not_of(' ');
-      if (start == std::string::npos || line.compare(start, key.size(), key) != 0) continue;
-      const std::size_t equals = line.find_first_not_of(' ', start + key.size());
-      if (equals == std::string::npos || line[equals] != '=') continue;
-      line = value.empty() ? std::string() : key + " = " + value;
-      found = true;
-      break;
-    }
-    EXPECT_TRUE(found) << "no line sets '" << key << "'";
-  }
-  std::string out;
-  for (const std::string& line : lines) out += line + "\n";
-  return out;
 }
 
 /// A temporary copy of data/scenarios and data/vehicles, removed at the end of the test.

@@ -14,6 +14,7 @@
 #include <memory>
 #include <vector>
 
+#include "../test_support.hpp"
 #include "auvsim/control/bc.hpp"
 #include "auvsim/control/bismc.hpp"
 #include "auvsim/control/common.hpp"
@@ -25,28 +26,8 @@ namespace {
 using namespace auvsim;
 using namespace auvsim::control;
 
-Vehicle table1_vehicle() {
-  Vehicle v;
-  v.mass_kg = 11;
-  v.Iyy_kg_m2 = 0.8;
-  v.Izz_kg_m2 = 0.8;
-  v.weight_N = 106;
-  v.buoyancy_N = 107.9;
-  v.z_B_m = 0.0296;
-  auto& h = v.hydro;
-  h.Z_wdot = -26.08;
-  h.Z_ww = -96.22;
-  h.Z_qq = -41.9;
-  h.Z_uw = -21.01;
-  h.Z_uq = -3.834;
-  h.M_qdot = -2.918;
-  h.M_qq = -112.4;
-  h.M_ww = 2.107;
-  h.M_uw = 1.591;
-  h.M_uq = -1.325;
-  h.N_rdot = -2.918;
-  return v;
-}
+// The shipped Table 1 vehicle: the controllers use its inertias and N/M coefficients.
+Vehicle table1_vehicle() { return auvsim::test::sprite200(); }
 
 constexpr double kControlDt = 0.005;
 constexpr int kSubsteps = 5;

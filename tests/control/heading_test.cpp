@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "../test_support.hpp"
 #include "auvsim/control/bc.hpp"
 #include "auvsim/control/bismc.hpp"
 #include "auvsim/control/common.hpp"
@@ -19,27 +20,8 @@ namespace {
 using namespace auvsim;
 using namespace auvsim::control;
 
-Vehicle table1_vehicle() {
-  Vehicle v;
-  v.mass_kg = 11;
-  v.Iyy_kg_m2 = 0.8;
-  v.Izz_kg_m2 = 0.8;
-  v.weight_N = 106;
-  v.buoyancy_N = 107.9;
-  v.z_B_m = 0.0296;
-  auto& h = v.hydro;
-  h.N_rdot = -2.918;
-  h.N_rr = -56.21;
-  h.N_vv = -2.107;
-  h.N_uv = -1.591;
-  h.N_ur = -1.325;
-  h.M_qdot = -2.918;
-  h.M_qq = -112.4;
-  h.M_ww = 2.107;
-  h.M_uw = 1.591;
-  h.M_uq = -1.325;
-  return v;
-}
+// The shipped Table 1 vehicle: the controllers use its inertias and N/M coefficients.
+Vehicle table1_vehicle() { return auvsim::test::sprite200(); }
 
 constexpr double kControlDt = 0.005;
 constexpr int kSubsteps = 5;

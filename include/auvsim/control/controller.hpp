@@ -17,9 +17,9 @@ namespace auvsim {
 /// North-East-Down inertial frame {I}; velocities in the body frame {B}.
 struct Measurement {
   double time_s = 0;
-  double x_m = 0, y_m = 0, z_m = 0;  ///< {I}, z positive down
-  double theta_rad = 0;              ///< pitch, nose-up positive
-  double psi_rad = 0;                ///< yaw, wrapped to (−π, π]
+  double x_m = 0, y_m = 0, z_m = 0;        ///< {I}, z positive down
+  double theta_rad = 0;                    ///< pitch, nose-up positive
+  double psi_rad = 0;                      ///< yaw, wrapped to (−π, π]
   double u_mps = 0, v_mps = 0, w_mps = 0;  ///< absolute (over-ground) body velocity
   double q_radps = 0, r_radps = 0;         ///< body angular rates
 };
@@ -63,12 +63,12 @@ struct GainEntry {
 /// A controller as a scenario names it: its type and any gain overrides. Gains not given take
 /// the defaults of the paper's Tables 2 and 3.
 struct ControllerSpec {
-  std::string type;            ///< "none", "fixed", "bc", "smc", "bismc"
+  std::string type;  ///< "none", "fixed", "bc", "smc", "bismc"
   std::vector<GainEntry> gains;
-  std::string file;            ///< scenario file, for messages
-  std::string table;           ///< e.g. "heading.controller", for messages
-  int line = 0;                ///< line of the table
-  double fixed_fin_rad = 0;    ///< for type "fixed": the open-loop fin angle command
+  std::string file;          ///< scenario file, for messages
+  std::string table;         ///< e.g. "heading.controller", for messages
+  int line = 0;              ///< line of the table
+  double fixed_fin_rad = 0;  ///< for type "fixed": the open-loop fin angle command
 };
 
 /// Builds the heading controller a spec names. Returns nullptr for "none" and "fixed" (the
