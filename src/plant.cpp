@@ -31,9 +31,13 @@ double speed_through_water(const PlantState& s) {
   return std::sqrt(s[kUr] * s[kUr] + s[kVr] * s[kVr] + s[kWr] * s[kWr]);
 }
 
-double pitch_restoring_moment(const Vehicle& vehicle, double theta_rad) {
-  const double magnitude = vehicle.z_B_m * vehicle.buoyancy_N * std::sin(theta_rad);
+double pitch_restoring_coefficient(const Vehicle& vehicle) {
+  const double magnitude = vehicle.z_B_m * vehicle.buoyancy_N;
   return vehicle.pitch_restoring_sign == PitchRestoringSign::physical ? -magnitude : magnitude;
+}
+
+double pitch_restoring_moment(const Vehicle& vehicle, double theta_rad) {
+  return pitch_restoring_coefficient(vehicle) * std::sin(theta_rad);
 }
 
 PlantState plant_derivative(const Vehicle& vehicle, const PlantState& s, const PlantInput& input,

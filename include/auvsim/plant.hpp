@@ -54,7 +54,11 @@ Vector3 absolute_body_velocity(const PlantState& state, const Vector3& current_I
 /// Speed through the water V = |[u_r v_r w_r]| [m/s].
 double speed_through_water(const PlantState& state);
 
-/// Pitch restoring moment g_θ [N·m] with the vehicle's sign choice.
+/// The coefficient of sin θ in the pitch restoring moment [N·m]: −Z_B·B for the physical sign,
+/// +Z_B·B for the paper's printed one. The plant and the model-based controllers share it.
+double pitch_restoring_coefficient(const Vehicle& vehicle);
+
+/// Pitch restoring moment g_θ = pitch_restoring_coefficient · sin θ [N·m].
 double pitch_restoring_moment(const Vehicle& vehicle, double theta_rad);
 
 /// The state derivative (eqs. 2, 3, 6, 7). current_I is the current velocity in {I}.

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "auvsim/error.hpp"
+#include "auvsim/plant.hpp"
 #include "auvsim/util.hpp"
 
 namespace auvsim::control {
@@ -26,9 +27,7 @@ PitchModel PitchModel::from(const Vehicle& vehicle) {
   model.M_qq = vehicle.hydro.M_qq;
   model.M_ww = vehicle.hydro.M_ww;
   model.M_uq = vehicle.hydro.M_uq;
-  const double magnitude = vehicle.z_B_m * vehicle.buoyancy_N;
-  model.restoring_Nm =
-      vehicle.pitch_restoring_sign == PitchRestoringSign::physical ? -magnitude : magnitude;
+  model.restoring_Nm = pitch_restoring_coefficient(vehicle);
   return model;
 }
 

@@ -31,9 +31,11 @@ Vehicle table1_vehicle() { return auvsim::test::sprite200(); }
 
 constexpr double kControlDt = 0.005;
 constexpr int kSubsteps = 5;
-constexpr double kFinK = 0.5 * 1000 * 0.01082 * 3.12 * 0.576;
-constexpr double kFinMax = 30.0 * kPi / 180.0;
-constexpr double kServoT = 0.1;
+// Elevator and servo of the same vehicle, so the test plant and the controllers agree.
+const Vehicle kVehicle = table1_vehicle();
+const double kFinK = kVehicle.elevator.moment_coefficient(kVehicle.water_density_kg_m3);
+const double kFinMax = kVehicle.servo.max_angle_rad;
+const double kServoT = kVehicle.servo.time_constant_s;
 
 struct LongitudinalPlant {
   Vehicle v = table1_vehicle();
