@@ -42,3 +42,9 @@ if(NOT AUVSIM_SANITIZE)
   target_compile_definitions(auvsim_alloc_tests PRIVATE AUVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   gtest_discover_tests(auvsim_alloc_tests DISCOVERY_TIMEOUT 60)
 endif()
+
+# The reproduction, bit for bit against the golden numbers made before the architecture step.
+find_program(AUVSIM_GOLDEN_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+add_test(NAME golden.reproduction
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/golden/check.sh $<TARGET_FILE:auvsim> ${CMAKE_SOURCE_DIR})
+set_tests_properties(golden.reproduction PROPERTIES TIMEOUT 600 LABELS golden)
