@@ -9,8 +9,13 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(AUVSIM_BUILD_TESTS "Build the tests" ON)
 option(AUVSIM_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(AUVSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(AUVSIM_BUILD_EXAMPLES "Build the examples" ON)
 option(AUVSIM_WERROR "Treat warnings as errors" ON)
 
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# Build settings for the project's own targets (not exported: users choose their own flags).
 add_library(auvsim_warnings INTERFACE)
 target_compile_options(auvsim_warnings INTERFACE -Wall -Wextra -Wpedantic)
 if(AUVSIM_WERROR)
@@ -27,22 +32,99 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
-file(GLOB AUVSIM_LIB_SOURCES CONFIGURE_DEPENDS src/*.cpp src/control/*.cpp)
-add_library(auvsim_core STATIC ${AUVSIM_LIB_SOURCES})
-target_include_directories(auvsim_core PUBLIC include)
-target_link_libraries(auvsim_core PUBLIC auvsim_warnings PRIVATE tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
-target_compile_definitions(auvsim_core PRIVATE AUVSIM_VERSION="${PROJECT_VERSION}")
+# The library: one folder per part (docs/architecture.md).
+add_library(auvsim
+  src/core/frames.cpp
+  src/core/text.cpp
+  src/model/vehicle.cpp
+  src/model/sprite200.cpp
+  src/environment/current.cpp
+  src/actuators/fins.cpp
+  src/actuators/fin_allocation.cpp
+  src/guidance/reference.cpp
+  src/control/common.cpp
+  src/control/bc.cpp
+  src/control/smc.cpp
+  src/control/bismc.cpp
+  src/control/factory.cpp
+  src/control/autopilot.cpp
+  src/sim/scenario.cpp
+  src/sim/simulator.cpp
+  src/sim/trace_recorder.cpp
+  src/sim/simulate.cpp
+  src/sim/turning_test.cpp
+  src/analysis/metrics.cpp
+  src/analysis/turning.cpp
+  src/io/toml_reader.cpp
+  src/io/gain_tables.cpp
+  src/io/vehicle_file.cpp
+  src/io/scenario_file.cpp
+  src/io/profile_file.cpp
+  src/io/file_kind.cpp
+  src/io/json.cpp
+  src/io/outputs.cpp
+)
+add_library(auvsim::auvsim ALIAS auvsim)
+set_target_properties(auvsim PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME auvsim)
+target_include_directories(auvsim PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(auvsim PUBLIC cxx_std_20)
+target_link_libraries(auvsim
+  PUBLIC nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE $<BUILD_INTERFACE:auvsim_warnings> tomlplusplus::tomlplusplus fmt::fmt)
 
-add_executable(auvsim apps/auvsim/main.cpp)
-target_link_libraries(auvsim PRIVATE auvsim_core CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
-target_compile_definitions(auvsim PRIVATE AUVSIM_VERSION="${PROJECT_VERSION}"
+# The paper's reproduction: a user of the library's public API, in its own target.
+add_library(auvsim_paper STATIC
+  paper/src/study.cpp
+  paper/src/paper_tables.cpp
+  paper/src/claims.cpp
+  paper/src/report.cpp
+  paper/src/reproduce.cpp
+  paper/src/calibration.cpp
+)
+target_include_directories(auvsim_paper PUBLIC paper/include)
+target_link_libraries(auvsim_paper PUBLIC auvsim::auvsim PRIVATE auvsim_warnings fmt::fmt)
+
+add_executable(auvsim_cli
+  apps/auvsim/main.cpp
+  apps/auvsim/command.cpp
+  apps/auvsim/run.cpp
+  apps/auvsim/turn.cpp
+  apps/auvsim/validate.cpp
+  apps/auvsim/reproduce.cpp
+  apps/auvsim/calibrate.cpp
+  apps/auvsim/plot.cpp
+)
+set_target_properties(auvsim_cli PROPERTIES OUTPUT_NAME auvsim)
+target_link_libraries(auvsim_cli PRIVATE auvsim_paper auvsim_warnings CLI11::CLI11 fmt::fmt)
+target_compile_definitions(auvsim_cli PRIVATE AUVSIM_VERSION="${PROJECT_VERSION}"
   AUVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# Installation: the library, its headers, the command, and a package for find_package(auvsim).
+install(TARGETS auvsim EXPORT auvsimTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/auvsim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS auvsim_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(EXPORT auvsimTargets NAMESPACE auvsim:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/auvsim)
+configure_package_config_file(cmake/auvsimConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/auvsimConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/auvsim)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/auvsimConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/auvsimConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/auvsimConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/auvsim)
 
 if(AUVSIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
-add_subdirectory(examples)
+if(AUVSIM_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
 if(AUVSIM_BUILD_BENCHMARKS AND NOT AUVSIM_SANITIZE)
   add_subdirectory(bench)
 endif()

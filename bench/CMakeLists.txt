@@ -1,5 +1,4 @@
 find_package(benchmark REQUIRED)
-file(GLOB AUVSIM_BENCH_SOURCES CONFIGURE_DEPENDS *_bench.cpp)
-add_executable(auvsim_bench ${AUVSIM_BENCH_SOURCES})
-target_link_libraries(auvsim_bench PRIVATE auvsim_core benchmark::benchmark_main)
+add_executable(auvsim_bench simulation_bench.cpp)
+target_link_libraries(auvsim_bench PRIVATE auvsim_paper auvsim_warnings benchmark::benchmark_main)
 target_compile_definitions(auvsim_bench PRIVATE AUVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

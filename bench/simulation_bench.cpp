@@ -4,12 +4,15 @@
 
 #include <string>
 
-#include "auvsim/control/controller.hpp"
-#include "auvsim/current.hpp"
-#include "auvsim/plant.hpp"
-#include "auvsim/reproduce.hpp"
-#include "auvsim/scenario.hpp"
-#include "auvsim/simulation.hpp"
+#include "auvsim/control/autopilot.hpp"
+#include "auvsim/control/factory.hpp"
+#include "auvsim/environment/current.hpp"
+#include "auvsim/io/scenario_file.hpp"
+#include "auvsim/io/vehicle_file.hpp"
+#include "auvsim/model/sprite200.hpp"
+#include "auvsim/paper/reproduce.hpp"
+#include "auvsim/sim/simulate.hpp"
+#include "auvsim/sim/simulator.hpp"
 
 namespace {
 
@@ -53,11 +56,12 @@ void BM_Rk4Step(benchmark::State& state) {
   config.heading_amplitude_rad = config.elevation_amplitude_rad = 0.1745;
   config.angular_frequency_radps = 0.2;
   const CurrentField current(config, 1, 200);
+  const Sprite200Model model(vehicle);
   PlantState s = cruising_state();
   const PlantInput input{0.1, -0.05, 38.0};
   double t = 0;
   for (auto _ : state) {
-    s = rk4_step(vehicle, s, input, current, t, 0.005);
+    s = rk4_step(model, s, input, current, t, 0.005);
     t += 0.005;
     if (t > 100) {
       s = cruising_state();
@@ -70,10 +74,11 @@ BENCHMARK(BM_Rk4Step);
 
 void BM_ControllerUpdate(benchmark::State& state, const char* family) {
   const Scenario scenario = load_scenario(source("data/scenarios/case1.toml"));
-  ControllerSpec heading_spec, depth_spec;
-  heading_spec.type = depth_spec.type = family;
-  auto heading = make_heading_controller(heading_spec, scenario.vehicle);
-  auto depth = make_depth_controller(depth_spec, scenario.vehicle);
+  HeadingControlConfig heading_config;
+  DepthControlConfig depth_config;
+  heading_config.type = depth_config.type = *parse_controller_type(family);
+  auto heading = make_heading_controller(heading_config, scenario.vehicle);
+  auto depth = make_depth_controller(depth_config, scenario.vehicle);
   Measurement m;
   m.u_mps = 2.5;
   m.psi_rad = 0.1;
@@ -89,14 +94,46 @@ BENCHMARK_CAPTURE(BM_ControllerUpdate, bc, "bc");
 BENCHMARK_CAPTURE(BM_ControllerUpdate, smc, "smc");
 BENCHMARK_CAPTURE(BM_ControllerUpdate, bismc, "bismc");
 
-void BM_Case1Run(benchmark::State& state, const char* family) {
+void BM_AutopilotUpdate(benchmark::State& state) {
   Scenario scenario = load_scenario(source("data/scenarios/case1.toml"));
-  select_controller_family(scenario, family, family);
+  Autopilot autopilot(scenario.autopilot_config(), scenario.vehicle);
+  Measurement m;
+  m.u_mps = 2.5;
+  m.psi_rad = 0.1;
+  m.z_m = -2;
+  for (auto _ : state) {
+    m.time_s += 0.01;
+    benchmark::DoNotOptimize(autopilot.update(m));
+  }
+}
+BENCHMARK(BM_AutopilotUpdate);
+
+Scenario paper_case(const char* file, const char* family) {
+  Scenario scenario = load_scenario(source(file));
+  const ControllerType type = *parse_controller_type(family);
+  select_controller_family(scenario, type, type);
+  return scenario;
+}
+
+// A whole 200 s run with the trace kept at every tick (20 001 records) and the metrics.
+void BM_Case1Run(benchmark::State& state, const char* family) {
+  const Scenario scenario = paper_case("data/scenarios/case1.toml", family);
   for (auto _ : state) {
     benchmark::DoNotOptimize(simulate(scenario));
   }
 }
 BENCHMARK_CAPTURE(BM_Case1Run, fixed_fins, "fixed")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Case1Run, bismc, "bismc")->Unit(benchmark::kMillisecond);
+
+// A whole 200 s Case 4 run (random current), metrics only: what a campaign runs.
+void BM_Case4MetricsOnly(benchmark::State& state) {
+  const Scenario scenario = paper_case("data/scenarios/case4.toml", "bismc");
+  SimulationOptions metrics_only;
+  metrics_only.keep_trace = false;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(simulate(scenario, metrics_only));
+  }
+}
+BENCHMARK(BM_Case4MetricsOnly)->Unit(benchmark::kMillisecond);
 
 }  // namespace

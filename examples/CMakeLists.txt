@@ -1,9 +1,26 @@
-# Small programs that show the library's use, compiled with every build and run by CTest.
+# Small programs that show the library's use. Built with the project (and run by CTest), and
+# also on their own against an installed auvsim:
+#   cmake -S examples -B build-examples -DCMAKE_PREFIX_PATH=<prefix> && cmake --build build-examples
+cmake_minimum_required(VERSION 3.25)
+if(NOT TARGET auvsim::auvsim)
+  project(auvsim_examples LANGUAGES CXX)
+  set(CMAKE_CXX_STANDARD 20)
+  set(CMAKE_CXX_STANDARD_REQUIRED ON)
+  find_package(auvsim REQUIRED)
+  enable_testing()
+  set(AUVSIM_EXAMPLE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../data" CACHE PATH
+      "Folder with vehicles/ and scenarios/ for the examples' default inputs")
+else()
+  set(AUVSIM_EXAMPLE_DATA_DIR "${CMAKE_SOURCE_DIR}/data")
+endif()
+
 foreach(example embed_controller run_case)
   add_executable(example_${example} ${example}.cpp)
-  target_link_libraries(example_${example} PRIVATE auvsim_core)
-  target_compile_definitions(example_${example} PRIVATE AUVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  if(AUVSIM_BUILD_TESTS)
-    add_test(NAME example.${example} COMMAND example_${example})
+  target_link_libraries(example_${example} PRIVATE auvsim::auvsim)
+  target_compile_definitions(example_${example} PRIVATE
+    AUVSIM_EXAMPLE_DATA_DIR="${AUVSIM_EXAMPLE_DATA_DIR}")
+  if(TARGET auvsim_warnings)
+    target_link_libraries(example_${example} PRIVATE auvsim_warnings)
   endif()
+  add_test(NAME example.${example} COMMAND example_${example})
 endforeach()

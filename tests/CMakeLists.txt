@@ -1,17 +1,41 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-file(GLOB AUVSIM_TEST_SOURCES CONFIGURE_DEPENDS *_test.cpp control/*_test.cpp)
-add_executable(auvsim_tests ${AUVSIM_TEST_SOURCES})
-target_link_libraries(auvsim_tests PRIVATE auvsim_core GTest::gtest_main Threads::Threads)
+add_executable(auvsim_tests
+  util_test.cpp
+  parameters_test.cpp
+  plant_test.cpp
+  vehicle_test.cpp
+  current_test.cpp
+  scenario_test.cpp
+  simulation_test.cpp
+  metrics_test.cpp
+  reference_turning_test.cpp
+  control/common_test.cpp
+  control/heading_test.cpp
+  control/depth_test.cpp
+  control/factory_test.cpp
+  control/autopilot_test.cpp
+)
+target_link_libraries(auvsim_tests PRIVATE auvsim::auvsim auvsim_warnings GTest::gtest_main Threads::Threads)
 target_compile_definitions(auvsim_tests PRIVATE AUVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(auvsim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
+# The paper's claims on the 12-run reproduction: two processes (each runs the 12 runs once).
+add_executable(auvsim_paper_tests claims_test.cpp)
+target_link_libraries(auvsim_paper_tests PRIVATE auvsim_paper auvsim_warnings GTest::gtest_main)
+target_compile_definitions(auvsim_paper_tests PRIVATE AUVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_test(NAME paper.claims COMMAND auvsim_paper_tests --gtest_filter=ClaimsTest.*)
+add_test(NAME paper.claims_characterisation
+         COMMAND auvsim_paper_tests --gtest_filter=ClaimsCharacterisationTest.*)
+set_tests_properties(paper.claims PROPERTIES LABELS paper TIMEOUT 300)
+set_tests_properties(paper.claims_characterisation PROPERTIES LABELS "paper;characterisation"
+                     TIMEOUT 300)
+
 # Command-line and tool tests run the built binary.
-file(GLOB AUVSIM_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
-foreach(script ${AUVSIM_CLI_TESTS})
-  get_filename_component(name ${script} NAME_WE)
-  add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:auvsim> ${CMAKE_SOURCE_DIR})
+foreach(name bad_input determinism help_version no_partial run_outputs turn validate_shipped)
+  add_test(NAME cli.${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${name}.sh
+           $<TARGET_FILE:auvsim_cli> ${CMAKE_SOURCE_DIR})
   set_tests_properties(cli.${name} PROPERTIES TIMEOUT 300)
 endforeach()
 
@@ -23,7 +47,7 @@ if(AUVSIM_PYTHON3)
            COMMAND ${AUVSIM_PYTHON3} -m unittest discover -s ${CMAKE_SOURCE_DIR}/tests/python)
   set(AUVSIM_REAL_RESULTS ${CMAKE_CURRENT_BINARY_DIR}/real_results)
   add_test(NAME python.make_real_results
-           COMMAND $<TARGET_FILE:auvsim> reproduce --out ${AUVSIM_REAL_RESULTS} --no-plots
+           COMMAND $<TARGET_FILE:auvsim_cli> reproduce --out ${AUVSIM_REAL_RESULTS} --no-plots
                    --report ${AUVSIM_REAL_RESULTS}/reproduction.md
                    --scenarios ${CMAKE_SOURCE_DIR}/data/scenarios
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
@@ -38,7 +62,7 @@ endif()
 
 if(NOT AUVSIM_SANITIZE)
   add_executable(auvsim_alloc_tests alloc/no_allocation_test.cpp)
-  target_link_libraries(auvsim_alloc_tests PRIVATE auvsim_core GTest::gtest_main)
+  target_link_libraries(auvsim_alloc_tests PRIVATE auvsim::auvsim auvsim_warnings GTest::gtest_main)
   target_compile_definitions(auvsim_alloc_tests PRIVATE AUVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   gtest_discover_tests(auvsim_alloc_tests DISCOVERY_TIMEOUT 60)
 endif()
@@ -46,5 +70,12 @@ endif()
 # The reproduction, bit for bit against the golden numbers made before the architecture step.
 find_program(AUVSIM_GOLDEN_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 add_test(NAME golden.reproduction
-         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/golden/check.sh $<TARGET_FILE:auvsim> ${CMAKE_SOURCE_DIR})
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/golden/check.sh $<TARGET_FILE:auvsim_cli> ${CMAKE_SOURCE_DIR})
 set_tests_properties(golden.reproduction PROPERTIES TIMEOUT 600 LABELS golden)
+
+# The installed package: examples built against it with find_package(auvsim).
+if(NOT AUVSIM_SANITIZE)
+  add_test(NAME install.find_package
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/install/check.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+  set_tests_properties(install.find_package PROPERTIES LABELS install TIMEOUT 600)
+endif()

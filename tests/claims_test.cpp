@@ -1,16 +1,20 @@
-// The paper's claims as integration tests on the paper-literal reproduction (12 full runs).
-// Where a claim does not hold in our model the test asserts what does hold instead, and
-// docs/reproduction.md (generated) says which claim failed and why.
-#include "auvsim/claims.hpp"
+// The paper's claims as integration tests on the paper-literal reproduction (12 full runs,
+// once per test process: CTest runs this file as two processes, not one per test).
+// ClaimsTest: claims that hold. ClaimsCharacterisationTest: claims that do not hold in our
+// model; those tests pin today's outcome (EXPECT_FALSE(claim.holds)) and assert what does hold
+// instead, and docs/reproduction.md (generated) says which claim failed and why. A change that
+// makes one of them hold should update the test and the report, not be silenced.
+#include "auvsim/paper/claims.hpp"
 
 #include <gtest/gtest.h>
 
 #include <map>
 
-#include "auvsim/reproduce.hpp"
+#include "auvsim/io/profile_file.hpp"
+#include "auvsim/paper/study.hpp"
 #include "test_support.hpp"
 
-namespace auvsim {
+namespace auvsim::paper {
 namespace {
 
 class ClaimsTest : public ::testing::Test {
@@ -21,7 +25,7 @@ class ClaimsTest : public ::testing::Test {
     options.profile = "paper-literal";
     const Profile profile = load_profile(profile_file(options));
     for (int c = 1; c <= 4; ++c) {
-      for (const std::string& family : paper_families()) {
+      for (const std::string& family : families()) {
         results_->push_back({c, family, run_case(options, profile, c, family)});
       }
     }
@@ -39,10 +43,13 @@ class ClaimsTest : public ::testing::Test {
   static inline std::map<std::string, ClaimCheck>* checks_ = new std::map<std::string, ClaimCheck>;
 };
 
+/// Claims that do not hold in our runs: characterisation of today's outcome.
+class ClaimsCharacterisationTest : public ClaimsTest {};
+
 // Claim: BISMC converges fastest in Case 1. In our model it does not: with Table 2's gains BC
 // (k1 = 2, k2 = 10) is the fastest heading loop and SMC (c1 = 1) the slowest; the three depth
 // loops are all limited by the same 30° pitch limit and end within 1 % of each other.
-TEST_F(ClaimsTest, Case1ConvergenceOrder) {
+TEST_F(ClaimsCharacterisationTest, Case1ConvergenceOrder) {
   EXPECT_FALSE(claim("case1_bismc_fastest_heading").holds);
   EXPECT_LT(m(1, "bc").heading_deg.IAE, m(1, "bismc").heading_deg.IAE);
   EXPECT_LT(m(1, "bismc").heading_deg.IAE, m(1, "smc").heading_deg.IAE);
@@ -85,9 +92,9 @@ TEST_F(ClaimsTest, SmcChattersBismcDoesNot) {
 // all three touch the limit briefly at the large depth steps; BISMC's double loop, driven by
 // the outer loop's θ_d jump (E1 = 10 through a 30° limit), touches it longest. What holds: no
 // controller sits at the limit for more than 5 % of the run.
-TEST_F(ClaimsTest, ElevatorSaturationIsBrief) {
+TEST_F(ClaimsCharacterisationTest, ElevatorSaturationIsBrief) {
   EXPECT_FALSE(claim("case1_bc_smc_saturate_elevator").holds);
-  for (const std::string& family : paper_families()) {
+  for (const std::string& family : families()) {
     EXPECT_GT(m(1, family).elevator.saturated_fraction, 0.0) << family;
     EXPECT_LT(m(1, family).elevator.saturated_fraction, 0.05) << family;
   }
@@ -96,7 +103,7 @@ TEST_F(ClaimsTest, ElevatorSaturationIsBrief) {
 // Claim: in Case 4 SMC has the smallest steady error. Holds for heading; for depth BISMC's
 // integral makes its error the smallest and SMC's depth model error (ż ≈ −uθ ignores the
 // vertical current) leaves it the largest.
-TEST_F(ClaimsTest, Case4SteadyErrors) {
+TEST_F(ClaimsCharacterisationTest, Case4SteadyErrors) {
   EXPECT_TRUE(claim("case4_smc_smallest_heading_steady_error").holds);
   EXPECT_FALSE(claim("case4_smc_smallest_depth_steady_error").holds);
   EXPECT_LT(m(4, "bismc").depth_m.ASSE, m(4, "bc").depth_m.ASSE);
@@ -108,4 +115,4 @@ TEST(ClaimsInputTest, MissingResultsAreAnError) {
 }
 
 }  // namespace
-}  // namespace auvsim
+}  // namespace auvsim::paper

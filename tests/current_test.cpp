@@ -1,11 +1,12 @@
 // Current models: eq. (4), the start time, and the Gauss–Markov speed's statistics.
-#include "auvsim/current.hpp"
+#include "auvsim/environment/current.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "auvsim/util.hpp"
+#include "auvsim/core/numeric.hpp"
+#include "auvsim/core/text.hpp"
 
 namespace auvsim {
 namespace {

@@ -1,11 +1,12 @@
 // Metrics on signals whose integrals are known exactly.
-#include "auvsim/metrics.hpp"
+#include "auvsim/analysis/metrics.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "auvsim/simulation.hpp"
+#include "auvsim/sim/simulate.hpp"
+#include "auvsim/sim/simulator.hpp"
 
 namespace auvsim {
 namespace {
@@ -84,23 +85,45 @@ namespace {
 // over 0–60 s is exactly 600 deg·s and the first segment's ASSE is exactly 0.
 TEST(MetricsTest, ReferenceStepIsADiscontinuity) {
   Scenario s;
-  s.heading_reference =
+  s.guidance.heading =
       ReferenceSchedule(ReferenceSchedule::Kind::steps, {0, 30}, {0, 0.349065850398866});
-  s.depth_reference = ReferenceSchedule(ReferenceSchedule::Kind::steps, {0}, {0});
+  s.guidance.depth = ReferenceSchedule(ReferenceSchedule::Kind::steps, {0}, {0});
   s.metrics.heading_end_s = 60;
   s.metrics.depth_end_s = 60;
   s.metrics.asse_tail_fraction = 0.5;
-  std::vector<TraceSample> trace;
+  std::vector<LogRecord> trace;
   for (int k = 0; k <= 6000; ++k) {
-    TraceSample& sample = trace.emplace_back();
+    LogRecord& sample = trace.emplace_back();
     sample.time_s = k * 0.01;
-    sample.psi_reference_rad = s.heading_reference.sample(sample.time_s).value;
+    sample.tick = static_cast<std::size_t>(k);
+    sample.psi_reference_rad = s.guidance.heading.sample(sample.time_s).value;
   }
-  const RunMetrics m = compute_metrics(s, trace);
+  const RunMetrics m = compute_metrics(metrics_spec(s), trace);
   EXPECT_NEAR(m.heading_deg.IAE, 600.0, 1e-9);
   // Tails 15–30 s (error 0) and 45–60 s (error 20°): mean 10°.
   EXPECT_NEAR(m.heading_deg.ASSE, 10.0, 1e-9);
   EXPECT_EQ(m.depth_m.IAE, 0.0);
+}
+
+// Streaming and batch give the same numbers, bit for bit, whatever the feeding order of calls.
+TEST(MetricsTest, StreamingAccumulatorEqualsTheBatchFunctions) {
+  std::vector<double> t, e;
+  for (int k = 0; k <= 500; ++k) {
+    t.push_back(k * 0.1);
+    e.push_back(std::sin(0.37 * k) * std::exp(-0.01 * k));
+  }
+  TrackingAccumulator streaming(2.0, 45.0, {10.0, 30.0}, 0.5);
+  for (std::size_t k = 0; k < t.size(); ++k) streaming.add(t[k], e[k]);
+  const TrackingMetrics a = streaming.result();
+  const TrackingMetrics b = tracking_metrics(t, e, 2.0, 45.0, {10.0, 30.0}, 0.5);
+  EXPECT_EQ(a.IAE, b.IAE);
+  EXPECT_EQ(a.ITAE, b.ITAE);
+  EXPECT_EQ(a.ASSE, b.ASSE);
+  EXPECT_GT(a.IAE, 0);
+  // Against a direct trapezoid sum over the whole window [2, 45].
+  double direct = 0;
+  for (std::size_t k = 21; k <= 450; ++k) direct += 0.05 * (std::abs(e[k - 1]) + std::abs(e[k]));
+  EXPECT_NEAR(a.IAE, direct, 1e-12);
 }
 
 }  // namespace

@@ -1,14 +1,15 @@
 // Physics of the plant by invariants and limits: steady states, symmetry, frame changes.
-#include "auvsim/plant.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "auvsim/actuators.hpp"
-#include "auvsim/current.hpp"
-#include "auvsim/simulation.hpp"
-#include "auvsim/util.hpp"
+#include "auvsim/actuators/fins.hpp"
+#include "auvsim/core/numeric.hpp"
+#include "auvsim/core/text.hpp"
+#include "auvsim/environment/current.hpp"
+#include "auvsim/model/sprite200.hpp"
+#include "auvsim/sim/simulate.hpp"
+#include "auvsim/sim/simulator.hpp"
 #include "test_support.hpp"
 
 namespace auvsim {
@@ -54,21 +55,20 @@ TEST(PlantTest, ThrustBalancesDragAt2p5MetresPerSecondAt1200Rpm) {
 TEST(PlantTest, StraightRunSettlesAt2p5MetresPerSecond) {
   Scenario s = test::open_loop_scenario(60.0);
   const SimulationResult r = simulate(s);
-  const PlantState& end = r.trace.back().state;
   // The surge time constant is (m − X_u̇)/(2|X_uu| u) ≈ 1.6 s: after 60 s it has settled.
-  EXPECT_NEAR(end[kUr], 2.5, 0.002);
+  EXPECT_NEAR(r.trace.back().vehicle.u_r_mps, 2.5, 0.002);
 }
 
 TEST(PlantTest, ZeroFinsAndNoCurrentGiveAStraightLevelPath) {
   const SimulationResult r = simulate(test::open_loop_scenario(100.0));
-  for (const TraceSample& sample : r.trace) {
-    EXPECT_EQ(sample.state[kY], 0.0);
-    EXPECT_EQ(sample.state[kPsi], 0.0);
+  for (const LogRecord& sample : r.trace) {
+    EXPECT_EQ(sample.vehicle.y_m, 0.0);
+    EXPECT_EQ(sample.vehicle.psi_rad, 0.0);
     // The physical restoring moment and no net buoyancy keep the vehicle level to rounding.
-    EXPECT_NEAR(sample.state[kZ], 0.0, 1e-9);
-    EXPECT_NEAR(sample.state[kTheta], 0.0, 1e-12);
+    EXPECT_NEAR(sample.vehicle.z_m, 0.0, 1e-9);
+    EXPECT_NEAR(sample.vehicle.theta_rad, 0.0, 1e-12);
   }
-  EXPECT_GT(r.trace.back().state[kX], 200.0);
+  EXPECT_GT(r.trace.back().vehicle.x_m, 200.0);
 }
 
 TEST(PlantTest, ZeroThrustVehicleDriftsWithTheCurrent) {
@@ -81,14 +81,14 @@ TEST(PlantTest, ZeroThrustVehicleDriftsWithTheCurrent) {
   // After the transient the water-relative velocity has decayed, so the vehicle moves with the
   // water: over-ground velocity = current velocity. Quadratic drag decays slowly (1/t), hence
   // the loose tolerance.
-  const TraceSample& a = r.trace[r.trace.size() - 1001];
-  const TraceSample& b = r.trace.back();
+  const LogRecord& a = r.trace[r.trace.size() - 1001];
+  const LogRecord& b = r.trace.back();
   const double dt = b.time_s - a.time_s;
   const Vector3 c = CurrentField(s.current, 1, 400).velocity_I(399);
-  EXPECT_NEAR((b.state[kX] - a.state[kX]) / dt, c.x, 0.01);
-  EXPECT_NEAR((b.state[kY] - a.state[kY]) / dt, c.y, 0.01);
-  EXPECT_NEAR((b.state[kZ] - a.state[kZ]) / dt, c.z, 0.01);
-  EXPECT_LT(speed_through_water(b.state), 0.01);
+  EXPECT_NEAR((b.vehicle.x_m - a.vehicle.x_m) / dt, c.x, 0.01);
+  EXPECT_NEAR((b.vehicle.y_m - a.vehicle.y_m) / dt, c.y, 0.01);
+  EXPECT_NEAR((b.vehicle.z_m - a.vehicle.z_m) / dt, c.z, 0.01);
+  EXPECT_LT(std::hypot(b.vehicle.u_r_mps, b.vehicle.v_r_mps, b.vehicle.w_r_mps), 0.01);
 }
 
 TEST(PlantTest, MirroredRudderGivesMirroredPath) {
@@ -96,12 +96,12 @@ TEST(PlantTest, MirroredRudderGivesMirroredPath) {
   const SimulationResult right = simulate(test::open_loop_scenario(60.0, 15.0));
   ASSERT_EQ(left.trace.size(), right.trace.size());
   for (std::size_t k = 0; k < left.trace.size(); k += 100) {
-    const PlantState& l = left.trace[k].state;
-    const PlantState& r = right.trace[k].state;
-    EXPECT_NEAR(l[kX], r[kX], 1e-9);
-    EXPECT_NEAR(l[kY], -r[kY], 1e-9);
-    EXPECT_NEAR(l[kPsi], -r[kPsi], 1e-12);
-    EXPECT_NEAR(l[kZ], r[kZ], 1e-9);
+    const VehicleLog& l = left.trace[k].vehicle;
+    const VehicleLog& r = right.trace[k].vehicle;
+    EXPECT_NEAR(l.x_m, r.x_m, 1e-9);
+    EXPECT_NEAR(l.y_m, -r.y_m, 1e-9);
+    EXPECT_NEAR(l.psi_rad, -r.psi_rad, 1e-12);
+    EXPECT_NEAR(l.z_m, r.z_m, 1e-9);
   }
 }
 
@@ -109,17 +109,17 @@ TEST(PlantTest, PhysicalRestoringMomentRightsThePitch) {
   Vehicle v = test::sprite200();
   EXPECT_LT(pitch_restoring_moment(v, 0.2), 0.0);
   EXPECT_GT(pitch_restoring_moment(v, -0.2), 0.0);
-  v.pitch_restoring_sign = PitchRestoringSign::paper_literal;
+  v.model.pitch_restoring_sign = PitchRestoringSign::paper_literal;
   EXPECT_GT(pitch_restoring_moment(v, 0.2), 0.0);
 }
 
 TEST(PlantTest, NetBuoyancyOptionMakesTheVehicleRiseWhenStill) {
   Scenario s = test::open_loop_scenario(30.0, 0, 0, 0.0);
-  s.vehicle.include_net_buoyancy = true;  // B > W by 1.9 N
+  s.vehicle.model.include_net_buoyancy = true;  // B > W by 1.9 N
   const SimulationResult r = simulate(s);
-  EXPECT_LT(r.trace.back().state[kZ], -0.1);  // NED: negative z is up
-  s.vehicle.include_net_buoyancy = false;
-  EXPECT_EQ(simulate(s).trace.back().state[kZ], 0.0);
+  EXPECT_LT(r.trace.back().vehicle.z_m, -0.1);  // NED: negative z is up
+  s.vehicle.model.include_net_buoyancy = false;
+  EXPECT_EQ(simulate(s).trace.back().vehicle.z_m, 0.0);
 }
 
 TEST(ActuatorTest, FinInverseRoundTrips) {
@@ -144,7 +144,7 @@ TEST(ActuatorTest, ServoIsFirstOrderAndSaturates) {
   // Closed-loop step: after one time constant 63.2 % of the step is reached.
   Scenario s = test::open_loop_scenario(1.0, 10.0);
   const SimulationResult r = simulate(s);
-  const double at_tau = r.trace[10].state[kRudder];  // t = 0.1 s
+  const double at_tau = r.trace[10].vehicle.rudder_rad;  // t = 0.1 s
   EXPECT_NEAR(at_tau / deg_to_rad(10.0), 1.0 - std::exp(-1.0), 1e-3);
 }
 

@@ -3,9 +3,10 @@
 
 #include <cmath>
 
-#include "auvsim/reference.hpp"
-#include "auvsim/turning.hpp"
-#include "auvsim/util.hpp"
+#include "auvsim/core/numeric.hpp"
+#include "auvsim/core/text.hpp"
+#include "auvsim/guidance/reference.hpp"
+#include "auvsim/sim/turning_test.hpp"
 #include "test_support.hpp"
 
 namespace auvsim {
@@ -56,7 +57,7 @@ TEST(TurningTest, SteadyCircleIsConsistent) {
   EXPECT_NEAR(m.tactical_diameter_m / (2 * m.turning_radius_m), 1.0, 0.1);
   EXPECT_NEAR(m.transfer_m / m.turning_radius_m, 1.0, 0.15);
   // Positive rudder gives a positive (starboard) yaw moment: ψ grows, y grows.
-  EXPECT_GT(run.result.trace.back().state[kPsi], 0.0);
+  EXPECT_GT(run.result.trace.back().vehicle.psi_rad, 0.0);
   EXPECT_GT(m.transfer_m, 0.0);
 }
 

@@ -2,8 +2,6 @@
 // that names the file, the line (where one is knowable) and the dotted key, and says what would
 // be valid. Each bad file is a shipped file with one thing changed, written to a temporary
 // folder that mirrors data/ (so "../vehicles/..." paths still resolve).
-#include "auvsim/scenario.hpp"
-
 #include <gtest/gtest.h>
 #include <stdlib.h>
 
@@ -15,8 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "auvsim/error.hpp"
-#include "auvsim/util.hpp"
+#include "auvsim/core/error.hpp"
+#include "auvsim/core/numeric.hpp"
+#include "auvsim/core/text.hpp"
+#include "auvsim/io/scenario_file.hpp"
 #include "file_edit_support.hpp"
 #include "test_support.hpp"
 
@@ -165,11 +165,11 @@ TEST(ScenarioTest, ShippedCasesReadAsDocumented) {
   EXPECT_DOUBLE_EQ(c1.timing.control_period_s, 0.01);
   EXPECT_DOUBLE_EQ(c1.timing.duration_s, 200);
   EXPECT_DOUBLE_EQ(c1.propeller_rpm, 1200);
-  EXPECT_EQ(c1.heading_controller.type, "bismc");
-  EXPECT_EQ(c1.depth_controller.type, "bismc");
-  ASSERT_EQ(c1.heading_reference.values().size(), 4u);
-  EXPECT_NEAR(c1.heading_reference.values()[1], deg_to_rad(20), 1e-15);  // degrees in, rad inside
-  EXPECT_DOUBLE_EQ(c1.depth_reference.values()[1], -10.0);               // metres, NED, as given
+  EXPECT_EQ(c1.heading.type, ControllerType::bismc);
+  EXPECT_EQ(c1.depth.type, ControllerType::bismc);
+  ASSERT_EQ(c1.guidance.heading.values().size(), 4u);
+  EXPECT_NEAR(c1.guidance.heading.values()[1], deg_to_rad(20), 1e-15);  // degrees in, rad inside
+  EXPECT_DOUBLE_EQ(c1.guidance.depth.values()[1], -10.0);               // metres, NED, as given
   EXPECT_DOUBLE_EQ(c1.metrics.heading_end_s, 120);
 
   const Scenario c2 = load_scenario(test::source_path("data/scenarios/case2.toml"));
@@ -187,9 +187,9 @@ TEST(ScenarioTest, ShippedCasesReadAsDocumented) {
   EXPECT_GT(c4.current.correlation_time_s, 0);
 
   const Scenario turning = load_scenario(test::source_path("data/scenarios/turning.toml"));
-  EXPECT_EQ(turning.heading_controller.type, "fixed");
-  EXPECT_NEAR(turning.heading_controller.fixed_fin_rad, deg_to_rad(20), 1e-15);
-  EXPECT_DOUBLE_EQ(turning.initial_state[kUr], 2.5);
+  EXPECT_EQ(turning.heading.type, ControllerType::fixed);
+  EXPECT_NEAR(turning.heading.fixed_fin_rad, deg_to_rad(20), 1e-15);
+  EXPECT_DOUBLE_EQ(turning.initial.u_r_mps, 2.5);
 }
 
 // --- keys ----------------------------------------------------------------------------------------
@@ -457,7 +457,7 @@ TEST_F(ScenarioFileTest, ReferenceKindAndPrefilter) {
   EXPECT_TRUE(Rejects(prefilter, "prefilter_time_constant_s",
                       "heading.reference.prefilter_time_constant_s", {"≥ 0"}));
   const std::string breakpoints = edit("case1", {{"kind", "\"breakpoints\""}}, "breakpoints");
-  EXPECT_EQ(load_scenario(breakpoints).heading_reference.kind(),
+  EXPECT_EQ(load_scenario(breakpoints).guidance.heading.kind(),
             ReferenceSchedule::Kind::breakpoints);
 }
 
@@ -592,18 +592,14 @@ TEST_F(ScenarioFileTest, GoodGainsAreKept) {
   const std::string path =
       variant("case1", "\n[depth]\n", with_gains("[heading.gains.bc]", "k1 = 2.5"));
   const Scenario s = load_scenario(path);
-  ASSERT_EQ(s.heading_gains.size(), 1u);
-  EXPECT_EQ(s.heading_gains[0].type, "bc");
-  ASSERT_EQ(s.heading_gains[0].gains.size(), 1u);
-  EXPECT_EQ(s.heading_gains[0].gains[0].key, "k1");
-  EXPECT_DOUBLE_EQ(s.heading_gains[0].gains[0].value, 2.5);
-  EXPECT_EQ(s.heading_gains[0].gains[0].line, line_in(path, "k1 = 2.5"));
+  EXPECT_DOUBLE_EQ(s.heading.gains.bc.k1, 2.5);
+  EXPECT_DOUBLE_EQ(s.heading.gains.bc.k2, control::BcHeadingGains{}.k2);  // the rest: Table 2
   Scenario switched = s;
-  select_controller_family(switched, "bc", "smc");
-  EXPECT_EQ(switched.heading_controller.type, "bc");
-  ASSERT_EQ(switched.heading_controller.gains.size(), 1u);
-  EXPECT_EQ(switched.depth_controller.type, "smc");
-  EXPECT_TRUE(switched.depth_controller.gains.empty());
+  select_controller_family(switched, ControllerType::bc, ControllerType::smc);
+  EXPECT_EQ(switched.heading.type, ControllerType::bc);
+  EXPECT_DOUBLE_EQ(switched.heading.gains.bc.k1, 2.5);  // the override travels with the family
+  EXPECT_EQ(switched.depth.type, ControllerType::smc);
+  EXPECT_DOUBLE_EQ(switched.depth.gains.smc.c1, control::SmcDepthGains{}.c1);
 }
 
 // --- other limits --------------------------------------------------------------------------------

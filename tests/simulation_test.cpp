@@ -1,13 +1,18 @@
 // The simulation loop: determinism, re-entrancy, step convergence, divergence detection.
-#include "auvsim/simulation.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <thread>
 
-#include "auvsim/error.hpp"
-#include "auvsim/util.hpp"
+#include "auvsim/core/error.hpp"
+#include "auvsim/core/numeric.hpp"
+#include "auvsim/core/text.hpp"
+#include "auvsim/io/outputs.hpp"
+#include "auvsim/sim/simulate.hpp"
+#include "auvsim/sim/simulator.hpp"
+#include "auvsim/sim/trace_recorder.hpp"
+#include "file_edit_support.hpp"
 #include "test_support.hpp"
 
 namespace auvsim {
@@ -16,16 +21,28 @@ namespace {
 Scenario paper_case(int number, const std::string& family) {
   Scenario s =
       load_scenario(test::source_path("data/scenarios/case" + std::to_string(number) + ".toml"));
-  select_controller_family(s, family, family);
+  const ControllerType type = *parse_controller_type(family);
+  select_controller_family(s, type, type);
   return s;
 }
 
-bool identical(const std::vector<TraceSample>& a, const std::vector<TraceSample>& b) {
+bool same_vehicle(const VehicleLog& a, const VehicleLog& b) {
+  const double av[] = {a.x_m,     a.y_m,     a.z_m,     a.phi_rad,    a.theta_rad,   a.psi_rad,
+                       a.u_mps,   a.v_mps,   a.w_mps,   a.u_r_mps,    a.v_r_mps,     a.w_r_mps,
+                       a.p_radps, a.q_radps, a.r_radps, a.rudder_rad, a.elevator_rad};
+  const double bv[] = {b.x_m,     b.y_m,     b.z_m,     b.phi_rad,    b.theta_rad,   b.psi_rad,
+                       b.u_mps,   b.v_mps,   b.w_mps,   b.u_r_mps,    b.v_r_mps,     b.w_r_mps,
+                       b.p_radps, b.q_radps, b.r_radps, b.rudder_rad, b.elevator_rad};
+  for (std::size_t i = 0; i < std::size(av); ++i) {
+    if (av[i] != bv[i]) return false;
+  }
+  return true;
+}
+
+bool identical(const std::vector<LogRecord>& a, const std::vector<LogRecord>& b) {
   if (a.size() != b.size()) return false;
   for (std::size_t k = 0; k < a.size(); ++k) {
-    for (int i = 0; i < kStateSize; ++i) {
-      if (a[k].state[i] != b[k].state[i]) return false;
-    }
+    if (a[k].time_s != b[k].time_s || !same_vehicle(a[k].vehicle, b[k].vehicle)) return false;
     if (a[k].rudder_command_rad != b[k].rudder_command_rad) return false;
     if (a[k].current_speed_mps != b[k].current_speed_mps) return false;
   }
@@ -96,6 +113,7 @@ TEST(SimulationTest, ControllerPeriodIsHonoured) {
   Scenario s = paper_case(1, "smc");
   s.timing.duration_s = 5;
   s.timing.control_period_s = 0.05;
+  s.timing.log_period_s = 0.05;
   const SimulationResult r = simulate(s);
   ASSERT_EQ(r.trace.size(), 101u);
   EXPECT_NEAR(r.trace[1].time_s, 0.05, 1e-12);
@@ -125,10 +143,92 @@ TEST(SimulationTest, PitchBeyondEightyFiveDegreesStops) {
 TEST(SimulationTest, PrefilterSmoothsTheReferenceTheControllerSees) {
   Scenario raw = paper_case(1, "bismc");
   Scenario filtered = raw;
-  filtered.heading_prefilter.time_constant_s = 2.0;
+  filtered.guidance.heading_prefilter.time_constant_s = 2.0;
   // The prefilter is an option that changes the behaviour: slower heading response, larger IAE
   // against the raw reference.
   EXPECT_GT(simulate(filtered).metrics.heading_deg.IAE, simulate(raw).metrics.heading_deg.IAE + 20);
+}
+
+// --- the Simulator and its sinks ------------------------------------------------------------
+
+TEST(SimulatorTest, SteppingByHandGivesTheSameRunAsSimulate) {
+  const Scenario s = paper_case(4, "bismc");
+  const SimulationResult whole = simulate(s);
+  Simulator simulator = make_simulator(s);
+  TraceRecorder trace(1);
+  MetricsAccumulator metrics(metrics_spec(s), s.timing.duration_s);
+  simulator.add_sink(trace);
+  simulator.add_sink(metrics);
+  simulator.advance_to(50.0);
+  EXPECT_NEAR(simulator.time_s(), 50.0, 1e-9);
+  EXPECT_EQ(trace.records().size(), 5000u);  // ticks 0 … 4999 logged, the state is at 50 s
+  while (!simulator.done()) simulator.step();
+  EXPECT_THROW(simulator.step(), std::logic_error);
+  EXPECT_TRUE(identical(trace.records(), whole.trace));
+  EXPECT_EQ(metrics.result().heading_deg.IAE, whole.metrics.heading_deg.IAE);
+  EXPECT_EQ(metrics.result().depth_m.ITAE, whole.metrics.depth_m.ITAE);
+  EXPECT_EQ(simulator.state()[kZ], whole.trace.back().vehicle.z_m);
+}
+
+TEST(SimulatorTest, MetricsOnlyRunsKeepNoTraceAndGiveTheSameMetrics) {
+  const Scenario s = paper_case(2, "smc");
+  SimulationOptions metrics_only;
+  metrics_only.keep_trace = false;
+  const SimulationResult lean = simulate(s, metrics_only);
+  const SimulationResult full = simulate(s);
+  EXPECT_TRUE(lean.trace.empty());
+  EXPECT_EQ(lean.metrics.heading_deg.IAE, full.metrics.heading_deg.IAE);
+  EXPECT_EQ(lean.metrics.depth_m.ASSE, full.metrics.depth_m.ASSE);
+  EXPECT_EQ(lean.metrics.rudder.total_variation_degps, full.metrics.rudder.total_variation_degps);
+}
+
+TEST(SimulatorTest, TheTraceIsKeptAtTheLogPeriodOnly) {
+  // Memory is bounded by what is logged: 200 s at a 1 s log period is 201 records, not 20 001.
+  Scenario s = paper_case(1, "bc");
+  s.timing.log_period_s = 1.0;
+  const SimulationResult r = simulate(s);
+  ASSERT_EQ(r.trace.size(), 201u);
+  EXPECT_DOUBLE_EQ(r.trace[7].time_s, 7.0);
+  const SimulationResult every_tick = simulate(paper_case(1, "bc"));
+  EXPECT_EQ(r.trace[7].vehicle.x_m, every_tick.trace[700].vehicle.x_m);
+  EXPECT_EQ(r.metrics.heading_deg.IAE, every_tick.metrics.heading_deg.IAE);  // metrics every tick
+}
+
+TEST(SimulatorTest, UserCallbacksSeeEveryTickInOrder) {
+  Scenario s = paper_case(1, "bismc");
+  s.timing.duration_s = 2.0;
+  std::size_t calls = 0;
+  bool in_order = true;
+  CallbackSink callback([&](const LogRecord& r) {
+    in_order = in_order && r.tick == calls;
+    ++calls;
+  });
+  simulate(s, {}, {&callback});
+  EXPECT_EQ(calls, 201u);
+  EXPECT_TRUE(in_order);
+}
+
+TEST(SimulatorTest, CsvSinkStreamsTheSameFileAsTheRecordedTrace) {
+  Scenario s = paper_case(3, "bismc");
+  s.timing.duration_s = 20.0;
+  const auto dir = std::filesystem::temp_directory_path() / "auvsim_csv_sink_test";
+  std::filesystem::remove_all(dir);
+  const std::string path = (dir / "trace.csv").string();
+  {
+    CsvTraceSink csv(path, 7);  // a stride that does not divide the run: the last row is added
+    const SimulationResult r = simulate(s, {}, {&csv});
+    EXPECT_EQ(test::read_text(path), trace_to_csv(r.trace, 7));
+  }
+  EXPECT_FALSE(std::filesystem::exists(path + ".partial"));
+  {
+    // A run that stops early leaves no file behind.
+    CsvTraceSink csv((dir / "unfinished.csv").string());
+    Simulator simulator = make_simulator(s);
+    simulator.add_sink(csv);
+    simulator.advance_to(1.0);
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "unfinished.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "unfinished.csv.partial"));
 }
 
 }  // namespace

@@ -3,8 +3,9 @@
 
 #include <string>
 
-#include "auvsim/scenario.hpp"
-#include "auvsim/vehicle.hpp"
+#include "auvsim/io/scenario_file.hpp"
+#include "auvsim/io/vehicle_file.hpp"
+#include "auvsim/sim/scenario.hpp"
 
 namespace auvsim::test {
 
@@ -22,10 +23,10 @@ inline Scenario open_loop_scenario(double duration_s, double rudder_deg = 0,
   s.vehicle = sprite200();
   s.timing.duration_s = duration_s;
   s.propeller_rpm = rpm;
-  s.heading_controller.type = "fixed";
-  s.heading_controller.fixed_fin_rad = rudder_deg * 3.14159265358979323846 / 180.0;
-  s.depth_controller.type = "fixed";
-  s.depth_controller.fixed_fin_rad = elevator_deg * 3.14159265358979323846 / 180.0;
+  s.heading.type = ControllerType::fixed;
+  s.heading.fixed_fin_rad = rudder_deg * 3.14159265358979323846 / 180.0;
+  s.depth.type = ControllerType::fixed;
+  s.depth.fixed_fin_rad = elevator_deg * 3.14159265358979323846 / 180.0;
   s.metrics.heading_end_s = duration_s;
   s.metrics.depth_end_s = duration_s;
   return s;

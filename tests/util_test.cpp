@@ -1,7 +1,8 @@
 // Text and angle helpers.
-#include "auvsim/util.hpp"
-
 #include <gtest/gtest.h>
+
+#include "auvsim/core/numeric.hpp"
+#include "auvsim/core/text.hpp"
 
 namespace auvsim {
 namespace {
@@ -11,8 +12,8 @@ TEST(UtilTest, ClosestMatchFindsTyposIncludingSwappedLetters) {
   EXPECT_EQ(closest_match("tua", gains), "tau");  // a swap counts as one edit
   EXPECT_EQ(closest_match("taus", gains), "tau");
   EXPECT_EQ(closest_match("zzzzzz", gains), "");
-  EXPECT_NE(suggestion_text("zzzzzz", gains).find("valid: k1, tau"), std::string::npos);
-  EXPECT_EQ(suggestion_text("TAU", gains), "did you mean 'tau'?");
+  EXPECT_NE(suggestion("zzzzzz", gains).find("valid: k1, tau"), std::string::npos);
+  EXPECT_EQ(suggestion("TAU", gains), "did you mean 'tau'?");
 }
 
 TEST(UtilTest, WrapAngleMapsIntoHalfOpenInterval) {

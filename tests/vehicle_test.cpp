@@ -1,8 +1,6 @@
 // Vehicle files: the shipped files load with the values they document, and every bad input is
 // refused naming the file, the line and the dotted key, with what would be valid. Bad files are
 // the shipped sprite200.toml with one thing changed, written to a temporary folder.
-#include "auvsim/vehicle.hpp"
-
 #include <gtest/gtest.h>
 #include <stdlib.h>
 
@@ -16,8 +14,10 @@
 #include <utility>
 #include <vector>
 
-#include "auvsim/error.hpp"
-#include "auvsim/util.hpp"
+#include "auvsim/core/error.hpp"
+#include "auvsim/core/numeric.hpp"
+#include "auvsim/core/text.hpp"
+#include "auvsim/io/vehicle_file.hpp"
 #include "file_edit_support.hpp"
 #include "test_support.hpp"
 
@@ -111,7 +111,7 @@ TEST(VehicleTest, EveryShippedVehicleLoads) {
     ASSERT_NO_THROW(v = load_vehicle(entry.path().string()));
     EXPECT_FALSE(v.name.empty());
     EXPECT_EQ(v.source_file, entry.path().string());
-    EXPECT_NO_THROW(validate_vehicle(v));
+    EXPECT_FALSE(v.validate().has_value());
     EXPECT_GT(v.surge_mass(), 0);
     EXPECT_GT(v.sway_mass(), 0);
     EXPECT_GT(v.heave_mass(), 0);
@@ -124,16 +124,16 @@ TEST(VehicleTest, EveryShippedVehicleLoads) {
 
 TEST(VehicleTest, Sprite200ReadsTable1AsPrinted) {
   const Vehicle v = test::sprite200();
-  EXPECT_DOUBLE_EQ(v.mass_kg, 11.0);
-  EXPECT_DOUBLE_EQ(v.length_m, 1.2);
-  EXPECT_DOUBLE_EQ(v.Iyy_kg_m2, 0.8);
+  EXPECT_DOUBLE_EQ(v.body.mass_kg, 11.0);
+  EXPECT_DOUBLE_EQ(v.body.length_m, 1.2);
+  EXPECT_DOUBLE_EQ(v.body.Iyy_kg_m2, 0.8);
   EXPECT_DOUBLE_EQ(v.hydro.X_udot, -0.683);
   EXPECT_DOUBLE_EQ(v.hydro.N_rdot, -2.918);
   EXPECT_DOUBLE_EQ(v.hydro.Z_qq, -41.9);  // printed value, not the corrected one
   EXPECT_DOUBLE_EQ(v.pitch_inertia(), 0.8 + 2.918);
   EXPECT_NEAR(v.servo.max_angle_rad, deg_to_rad(30), 1e-15);  // degrees in the file
-  EXPECT_EQ(v.pitch_restoring_sign, PitchRestoringSign::physical);
-  EXPECT_FALSE(v.include_net_buoyancy);
+  EXPECT_EQ(v.model.pitch_restoring_sign, PitchRestoringSign::physical);
+  EXPECT_FALSE(v.model.include_net_buoyancy);
 
   const Vehicle corrected =
       load_vehicle(test::source_path("data/vehicles/sprite200-corrected.toml"));
@@ -154,7 +154,8 @@ TEST_F(VehicleFileTest, NonPositiveBodyValues) {
            {"Ixx_kg_m2", "0.0", "0"}}) {
     SCOPED_TRACE(key + " = " + value);
     const std::string path = edit({{key, value}});
-    EXPECT_TRUE(Rejects(path, key + " = " + value, "body." + key, {"must be > 0, got " + shown}));
+    EXPECT_TRUE(Rejects(path, key + " = " + value, "body." + key,
+                        {"must be a finite number > 0", "(got " + shown + ")"}));
   }
 }
 
@@ -181,22 +182,20 @@ TEST_F(VehicleFileTest, AddedInertiaMustLeaveAPositiveEffectiveInertia) {
   EXPECT_NEAR(load_vehicle(edge).yaw_inertia(), 0.01, 1e-12);
 }
 
-TEST(VehicleTest, ValidateVehicleChecksAVehicleBuiltInCode) {
+TEST(VehicleTest, ValidateChecksAVehicleBuiltInCode) {
+  // No file and no line: validate() names the key only (the loaders add where it was written).
   Vehicle v = test::sprite200();
-  v.hydro.M_qdot = v.Iyy_kg_m2 + 1;
-  try {
-    validate_vehicle(v);
-    ADD_FAILURE() << "did not throw";
-  } catch (const InputError& error) {
-    EXPECT_EQ(error.key(), "hydro.M_qdot");
-    EXPECT_EQ(error.line(), 0);  // no file lines for a vehicle built in code
-  }
+  v.hydro.M_qdot = v.body.Iyy_kg_m2 + 1;
+  ASSERT_TRUE(v.validate().has_value());
+  EXPECT_EQ(v.validate()->key, "hydro.M_qdot");
   v = test::sprite200();
   v.hydro.N_uv = std::nan("");
-  EXPECT_THROW(validate_vehicle(v), InputError);
+  ASSERT_TRUE(v.validate().has_value());
+  EXPECT_EQ(v.validate()->key, "hydro.N_uv");
   v = test::sprite200();
   v.servo.max_angle_rad = deg_to_rad(95);
-  EXPECT_THROW(validate_vehicle(v), InputError);
+  ASSERT_TRUE(v.validate().has_value());
+  EXPECT_EQ(v.validate()->key, "servo.max_angle_deg");
 }
 
 TEST_F(VehicleFileTest, FinsServoAndThruster) {
@@ -214,7 +213,7 @@ TEST_F(VehicleFileTest, FinsServoAndThruster) {
         Case{"time_constant_s", "-0.1", "servo.time_constant_s", "> 0"},
         Case{"max_angle_deg", "95", "servo.max_angle_deg", "(0, 90)"},
         Case{"max_angle_deg", "90", "servo.max_angle_deg", "(0, 90)"},
-        Case{"max_angle_deg", "-5", "servo.max_angle_deg", "> 0"},
+        Case{"max_angle_deg", "-5", "servo.max_angle_deg", "(0, 90)"},
         Case{"thrust_coefficient_N_per_rpm2", "0", "thruster.thrust_coefficient_N_per_rpm2", "> 0"},
         Case{"max_rpm", "-3000", "thruster.max_rpm", "> 0"}}) {
     SCOPED_TRACE(std::string(c.key) + " = " + c.value);
@@ -298,21 +297,21 @@ TEST_F(VehicleFileTest, ChoicesSuggest) {
   EXPECT_TRUE(Rejects(path, "pitch_restoring_sign", "model.pitch_restoring_sign",
                       {"unknown value 'physicl'", "did you mean 'physical'?", "paper_literal"}));
   const std::string literal = edit({{"pitch_restoring_sign", "\"paper_literal\""}}, "literal");
-  EXPECT_EQ(load_vehicle(literal).pitch_restoring_sign, PitchRestoringSign::paper_literal);
+  EXPECT_EQ(load_vehicle(literal).model.pitch_restoring_sign, PitchRestoringSign::paper_literal);
 }
 
 TEST_F(VehicleFileTest, OptionalPartsTakeTheirDefaults) {
   std::string text = shipped_;
   text.erase(text.find("[model]"));  // the last table
   const Vehicle v = load_vehicle(write(edit_lines(text, {{"max_rpm", ""}}), "defaults"));
-  EXPECT_EQ(v.pitch_restoring_sign, PitchRestoringSign::physical);
-  EXPECT_FALSE(v.include_net_buoyancy);
+  EXPECT_EQ(v.model.pitch_restoring_sign, PitchRestoringSign::physical);
+  EXPECT_FALSE(v.model.include_net_buoyancy);
   EXPECT_DOUBLE_EQ(v.thruster.max_rpm, 3000);
 }
 
 TEST_F(VehicleFileTest, IntegersAreAcceptedWhereNumbersAre) {
   const std::string path = edit({{"mass_kg", "11"}});
-  EXPECT_DOUBLE_EQ(load_vehicle(path).mass_kg, 11.0);
+  EXPECT_DOUBLE_EQ(load_vehicle(path).body.mass_kg, 11.0);
 }
 
 // --- files ---------------------------------------------------------------------------------------
@@ -334,7 +333,8 @@ TEST_F(VehicleFileTest, MessageFormatIsFileLineKeyWhat) {
     ADD_FAILURE() << "did not throw";
   } catch (const InputError& error) {
     EXPECT_EQ(std::string(error.what()),
-              path + ":" + std::to_string(line) + ": key 'body.mass_kg': must be > 0, got -11");
+              path + ":" + std::to_string(line) +
+                  ": key 'body.mass_kg': must be a finite number > 0 kg (got -11)");
   }
 }
 

@@ -1,16 +1,42 @@
 #include "auvsim/control/bc.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
-#include "auvsim/util.hpp"
+#include "auvsim/core/numeric.hpp"
 
 namespace auvsim::control {
 
-BcHeadingController::BcHeadingController(const Vehicle& vehicle, const BcHeadingGains& gains,
-                                         const GainOrigin& origin)
+namespace {
+using R = Range;
+constexpr std::array kHeadingParameters{
+    real_parameter<&BcHeadingGains::k1>("k1", "1/s", R::positive(),
+                                        "heading-error gain of the virtual rate a1"),
+    real_parameter<&BcHeadingGains::k2>("k2", "1/s", R::positive(), "rate-error gain"),
+};
+constexpr std::array kDepthParameters{
+    real_parameter<&BcDepthGains::k1>("k1", "1/s", R::positive(),
+                                      "depth-error gain (step 1, virtual pitch)"),
+    real_parameter<&BcDepthGains::k2>("k2", "1/s", R::positive(),
+                                      "pitch-error gain (step 2, virtual pitch rate)"),
+    real_parameter<&BcDepthGains::k3>("k3", "1/s", R::positive(),
+                                      "pitch-rate-error gain (step 3, moment)"),
+    real_parameter<&BcDepthGains::theta_limit_deg>("theta_limit_deg", "deg", R::open(0, 90),
+                                                   "pitch limit shared by all depth controllers"),
+};
+}  // namespace
+
+std::span<const Parameter<BcHeadingGains>> BcHeadingGains::parameters() {
+  return kHeadingParameters;
+}
+std::optional<ParameterError> BcHeadingGains::validate() const { return check_ranges(*this); }
+std::span<const Parameter<BcDepthGains>> BcDepthGains::parameters() { return kDepthParameters; }
+std::optional<ParameterError> BcDepthGains::validate() const { return check_ranges(*this); }
+
+BcHeadingController::BcHeadingController(const Vehicle& vehicle, const BcHeadingGains& gains)
     : g_(gains), model_(YawModel::from(vehicle)) {
-  origin.require_positive("k1", g_.k1);
-  origin.require_positive("k2", g_.k2);
+  throw_if_invalid(g_.validate());
 }
 
 double BcHeadingController::update(const Measurement& m, const ReferenceSample& psi_ref,
@@ -24,13 +50,9 @@ double BcHeadingController::update(const Measurement& m, const ReferenceSample& 
          model_.moment(m.u_mps, m.v_mps, m.r_radps);
 }
 
-BcDepthController::BcDepthController(const Vehicle& vehicle, const BcDepthGains& gains,
-                                     const GainOrigin& origin)
+BcDepthController::BcDepthController(const Vehicle& vehicle, const BcDepthGains& gains)
     : g_(gains), model_(PitchModel::from(vehicle)) {
-  origin.require_positive("k1", g_.k1);
-  origin.require_positive("k2", g_.k2);
-  origin.require_positive("k3", g_.k3);
-  origin.require_open_range("theta_limit_deg", g_.theta_limit_deg, 0, 90);
+  throw_if_invalid(g_.validate());
   theta_limit_rad_ = deg_to_rad(g_.theta_limit_deg);
 }
 
@@ -42,14 +64,14 @@ double BcDepthController::update(const Measurement& m, const ReferenceSample& z_
   // Bounded depth error: inside the bound the law is the textbook three-step backstepping.
   const double z_lim = theta_limit_rad_ / (g_.k1 / u + u / g_.k2);
   const bool error_limited = std::abs(z_e) >= z_lim;
-  const double zh = clamp(z_e, -z_lim, z_lim);
+  const double zh = std::clamp(z_e, -z_lim, z_lim);
   const double zh_dot = error_limited ? 0.0 : measured_depth_rate(m) - z_ref.rate;
   const double zh_ddot = error_limited ? 0.0 : -u * m.q_radps - z_ref.accel;
 
   // Step 1: virtual pitch.
   const double theta_raw = (g_.k1 * zh - z_ref.rate) / u;
   const bool theta_limited = std::abs(theta_raw) > theta_limit_rad_;
-  theta_d_ = clamp(theta_raw, -theta_limit_rad_, theta_limit_rad_);
+  theta_d_ = std::clamp(theta_raw, -theta_limit_rad_, theta_limit_rad_);
   const double theta_d_dot = theta_limited ? 0.0 : (g_.k1 * zh_dot - z_ref.accel) / u;
   const double theta_d_ddot = theta_limited ? 0.0 : g_.k1 * zh_ddot / u;
 

@@ -1,23 +1,57 @@
 #include "auvsim/control/bismc.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
-#include "auvsim/util.hpp"
+#include "auvsim/core/numeric.hpp"
 
 namespace auvsim::control {
 
 namespace {
 
-constexpr std::string_view kFormMeaning = "0 = paper form, 1 = lyapunov form";
+using R = Range;
+using HG = BismcHeadingGains;
+using DG = BismcDepthGains;
+constexpr std::array kHeadingParameters{
+    real_parameter<&HG::k1>("k1", "1/s", R::positive(),
+                            "heading-error gain of the virtual rate a1"),
+    real_parameter<&HG::tau>("tau", "s", R::positive(), "dynamic-surface filter time constant"),
+    real_parameter<&HG::c1>("c1", "1/s", R::positive(), "integral weight of the sliding surface"),
+    real_parameter<&HG::E>("E", "rad/s²", R::positive(), "switching gain (through sat(s/M))"),
+    real_parameter<&HG::P>("P", "1/s", R::positive(), "proportional gain of the reaching law"),
+    real_parameter<&HG::M>("M", "rad/s", R::positive(), "boundary layer of sat(s/M)"),
+    choice_parameter<&HG::form>("form", kBismcFormNames, "law of eq. (19), or with −λ∫r_e"),
+    derivable_parameter<&HG::lambda>("lambda", "1/s²", R::any(),
+                                     "λ of the lyapunov form, > c1/(4 k1); absent: c1/(2 k1)"),
+};
+constexpr std::array kDepthParameters{
+    real_parameter<&DG::outer_c1>("outer_c1", "1/s", R::positive(), "c1 of s_z = z_e + c1∫z_e"),
+    real_parameter<&DG::outer_E>("outer_E", "m/s", R::positive(), "E1, switching gain"),
+    real_parameter<&DG::outer_P>("outer_P", "1/s", R::positive(), "P1, proportional gain"),
+    real_parameter<&DG::outer_M>("outer_M", "m", R::positive(), "M1, boundary layer"),
+    real_parameter<&DG::inner_k1>("inner_k1", "1/s", R::positive(), "k1 of a2 = −k1 θ_e + θ̇_d"),
+    real_parameter<&DG::inner_tau>("inner_tau", "s", R::positive(),
+                                   "dynamic-surface filter time constant"),
+    real_parameter<&DG::inner_c2>("inner_c2", "1/s", R::positive(), "c2 of s_θ = q_e + c2∫q_e"),
+    real_parameter<&DG::inner_E>("inner_E", "rad/s²", R::positive(), "E2, switching gain"),
+    real_parameter<&DG::inner_P>("inner_P", "1/s", R::positive(), "P2, proportional gain"),
+    real_parameter<&DG::inner_M>("inner_M", "rad/s", R::positive(), "M2, boundary layer"),
+    choice_parameter<&DG::inner_form>("inner_form", kBismcFormNames,
+                                      "law of eq. (28), or with −λ∫q_e"),
+    derivable_parameter<&DG::inner_lambda>(
+        "inner_lambda", "1/s²", R::any(), "λ of the lyapunov form, > c2/(4 k1); absent: c2/(2 k1)"),
+    real_parameter<&DG::theta_limit_deg>("theta_limit_deg", "deg", R::open(0, 90),
+                                         "|θ_d| limit shared by all depth controllers"),
+    choice_parameter<&DG::theta_d_rate>("theta_d_rate", kPitchRateMethodNames,
+                                        "how θ̇_d is obtained for the inner loop"),
+    real_parameter<&DG::theta_d_rate_tau>("theta_d_rate_tau", "s", R::positive(),
+                                          "filter time constant of theta_d_rate = \"filtered\""),
+};
 
-// Validates the form option and resolves the lyapunov-form λ (NaN: twice the bound c/(4 k1)).
-// Returns the loop gains; throws InputError naming the key on any problem.
-BismcLoopGains loop_gains(const GainOrigin& origin, std::string_view prefix, std::string_view c_key,
-                          double k1, double tau, double c, double E, double P, double M,
-                          double form, double& lambda) {
-  const std::string p(prefix);
-  origin.require_choice(p + "form", form, {0, 1}, kFormMeaning);
+BismcLoopGains loop_gains(double k1, double tau, double c, double E, double P, double M,
+                          BismcForm form, double lambda) {
   BismcLoopGains g;
   g.k1 = k1;
   g.tau = tau;
@@ -25,37 +59,44 @@ BismcLoopGains loop_gains(const GainOrigin& origin, std::string_view prefix, std
   g.E = E;
   g.P = P;
   g.M = M;
-  g.form = form == 1 ? BismcForm::lyapunov : BismcForm::paper;
-  if (g.form == BismcForm::paper) {
-    if (!std::isnan(lambda)) {
-      origin.fail(p + "lambda", "applies only to the lyapunov form (" + p +
-                                    "form = 1); this controller uses " + p + "form = 0");
-    }
-    g.lambda = 0;
-  } else {
-    // Positivity of k1 and c is checked below; guard the division for the default here.
-    if (std::isnan(lambda) && k1 > 0) lambda = c / (2 * k1);
-    g.lambda = lambda;
-  }
-  validate_bismc_loop(origin, g, prefix, c_key);
+  g.form = form;
+  g.lambda = resolved_lambda(form, k1, c, lambda);
   return g;
 }
 
-BismcLoopGains heading_loop(BismcHeadingGains& g, const GainOrigin& origin) {
-  return loop_gains(origin, "", "c1", g.k1, g.tau, g.c1, g.E, g.P, g.M, g.form, g.lambda);
+BismcLoopGains heading_loop(const BismcHeadingGains& g) {
+  throw_if_invalid(g.validate());
+  return loop_gains(g.k1, g.tau, g.c1, g.E, g.P, g.M, g.form, g.lambda);
 }
 
-BismcLoopGains pitch_loop(BismcDepthGains& g, const GainOrigin& origin) {
-  return loop_gains(origin, "inner_", "c2", g.inner_k1, g.inner_tau, g.inner_c2, g.inner_E,
-                    g.inner_P, g.inner_M, g.inner_form, g.inner_lambda);
+BismcLoopGains pitch_loop(const BismcDepthGains& g) {
+  throw_if_invalid(g.validate());
+  return loop_gains(g.inner_k1, g.inner_tau, g.inner_c2, g.inner_E, g.inner_P, g.inner_M,
+                    g.inner_form, g.inner_lambda);
 }
 
 }  // namespace
 
+std::span<const Parameter<BismcHeadingGains>> BismcHeadingGains::parameters() {
+  return kHeadingParameters;
+}
+std::optional<ParameterError> BismcHeadingGains::validate() const {
+  if (auto error = check_ranges(*this)) return error;
+  return check_bismc_lambda(form, k1, c1, lambda, "", "c1");
+}
+std::span<const Parameter<BismcDepthGains>> BismcDepthGains::parameters() {
+  return kDepthParameters;
+}
+std::optional<ParameterError> BismcDepthGains::validate() const {
+  if (auto error = check_ranges(*this)) return error;
+  return check_bismc_lambda(inner_form, inner_k1, inner_c2, inner_lambda, "inner_", "c2");
+}
+
 BismcHeadingController::BismcHeadingController(const Vehicle& vehicle,
-                                               const BismcHeadingGains& gains,
-                                               const GainOrigin& origin)
-    : g_(gains), model_(YawModel::from(vehicle)), loop_(heading_loop(g_, origin)) {}
+                                               const BismcHeadingGains& gains)
+    : g_(gains), model_(YawModel::from(vehicle)), loop_(heading_loop(g_)) {
+  if (g_.form == BismcForm::lyapunov) g_.lambda = loop_.gains().lambda;
+}
 
 double BismcHeadingController::update(const Measurement& m, const ReferenceSample& psi_ref,
                                       double dt_s) {
@@ -64,25 +105,13 @@ double BismcHeadingController::update(const Measurement& m, const ReferenceSampl
   return model_.inertia * r_dot_cmd - model_.moment(m.u_mps, m.v_mps, m.r_radps);
 }
 
-BismcDepthController::BismcDepthController(const Vehicle& vehicle, const BismcDepthGains& gains,
-                                           const GainOrigin& origin)
+BismcDepthController::BismcDepthController(const Vehicle& vehicle, const BismcDepthGains& gains)
     : g_(gains),
       model_(PitchModel::from(vehicle)),
-      inner_(pitch_loop(g_, origin)),
-      rate_method_(PitchRateMethod::analytic),
-      theta_limit_rad_(0),
-      theta_d_filter_(1.0) {
-  origin.require_positive("outer_c1", g_.outer_c1);
-  origin.require_positive("outer_E", g_.outer_E);
-  origin.require_positive("outer_P", g_.outer_P);
-  origin.require_positive("outer_M", g_.outer_M);
-  origin.require_open_range("theta_limit_deg", g_.theta_limit_deg, 0, 90);
-  origin.require_choice("theta_d_rate", g_.theta_d_rate, {0, 1, 2},
-                        "0 = zero, 1 = filtered finite difference, 2 = analytic");
-  origin.require_positive("theta_d_rate_tau", g_.theta_d_rate_tau);
-  theta_limit_rad_ = deg_to_rad(g_.theta_limit_deg);
-  rate_method_ = static_cast<PitchRateMethod>(static_cast<int>(g_.theta_d_rate));
-  theta_d_filter_ = FirstOrderFilter(g_.theta_d_rate_tau);
+      inner_(pitch_loop(g_)),
+      theta_limit_rad_(deg_to_rad(g_.theta_limit_deg)),
+      theta_d_filter_(g_.theta_d_rate_tau) {
+  if (g_.inner_form == BismcForm::lyapunov) g_.inner_lambda = inner_.gains().lambda;
 }
 
 void BismcDepthController::reset() {
@@ -105,10 +134,10 @@ double BismcDepthController::update(const Measurement& m, const ReferenceSample&
   const double theta_raw =
       (g_.outer_E * T1 + g_.outer_P * s_z_ + g_.outer_c1 * z_e - z_ref.rate) / u;
   const int limited = theta_raw > theta_limit_rad_ ? 1 : (theta_raw < -theta_limit_rad_ ? -1 : 0);
-  theta_d_ = clamp(theta_raw, -theta_limit_rad_, theta_limit_rad_);
+  theta_d_ = std::clamp(theta_raw, -theta_limit_rad_, theta_limit_rad_);
 
   // θ̇_d for the inner loop.
-  switch (rate_method_) {
+  switch (g_.theta_d_rate) {
     case PitchRateMethod::zero:
       theta_d_rate_ = 0;
       break;

@@ -1,12 +1,10 @@
 #include "auvsim/control/common.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <string>
 
-#include "auvsim/error.hpp"
-#include "auvsim/plant.hpp"
-#include "auvsim/util.hpp"
+#include "auvsim/core/text.hpp"
+#include "auvsim/model/sprite200.hpp"
 
 namespace auvsim::control {
 
@@ -31,118 +29,29 @@ PitchModel PitchModel::from(const Vehicle& vehicle) {
   return model;
 }
 
-GainOrigin GainOrigin::from(const ControllerSpec& spec) {
-  GainOrigin origin;
-  origin.file = spec.file;
-  origin.table = spec.table;
-  origin.table_line = spec.line;
-  origin.entries = spec.gains;
-  return origin;
-}
-
-int GainOrigin::line_of(std::string_view key) const {
-  for (const auto& entry : entries) {
-    if (entry.key == key) return entry.line > 0 ? entry.line : table_line;
-  }
-  return table_line;
-}
-
-std::string GainOrigin::qualified(std::string_view key) const {
-  if (table.empty()) return std::string(key);
-  return table + "." + std::string(key);
-}
-
-void GainOrigin::fail(std::string_view key, const std::string& message) const {
-  throw InputError(file, line_of(key), qualified(key), message);
-}
-
-namespace {
-std::string number(double value) {
-  // Shortest round-trip-ish text for messages (to_string prints 6 fixed decimals).
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", value);
-  return buffer;
-}
-}  // namespace
-
-void GainOrigin::require_positive(std::string_view key, double value) const {
-  if (!(value > 0) || !std::isfinite(value)) {
-    fail(key, "must be a positive number (got " + number(value) + ")");
-  }
-}
-
-void GainOrigin::require_open_range(std::string_view key, double value, double lo,
-                                    double hi) const {
-  if (!(value > lo && value < hi)) {
-    fail(key, "must lie strictly between " + number(lo) + " and " + number(hi) + " (got " +
-                  number(value) + ")");
-  }
-}
-
-void GainOrigin::require_choice(std::string_view key, double value,
-                                std::initializer_list<int> options,
-                                std::string_view meaning) const {
-  for (int option : options) {
-    if (value == static_cast<double>(option)) return;
-  }
-  std::string valid;
-  for (int option : options) {
-    if (!valid.empty()) valid += ", ";
-    valid += std::to_string(option);
-  }
-  fail(key, "must be one of " + valid + " (" + std::string(meaning) + "); got " + number(value));
-}
-
-void apply_gain_overrides(const ControllerSpec& spec, std::span<const GainSlot> slots) {
-  const GainOrigin origin = GainOrigin::from(spec);
-  std::vector<std::string> names;
-  names.reserve(slots.size());
-  for (const auto& slot : slots) names.emplace_back(slot.key);
-
-  for (std::size_t i = 0; i < spec.gains.size(); ++i) {
-    const GainEntry& entry = spec.gains[i];
-    const auto qualified = origin.qualified(entry.key);
-    const int line = entry.line > 0 ? entry.line : spec.line;
-    const GainSlot* target = nullptr;
-    for (const auto& slot : slots) {
-      if (slot.key == entry.key) target = &slot;
-    }
-    if (target == nullptr) {
-      std::string message = "unknown gain for controller type '" + spec.type + "'; " +
-                            suggestion_text(entry.key, names);
-      throw InputError(spec.file, line, qualified, message);
-    }
-    for (std::size_t j = 0; j < i; ++j) {
-      if (spec.gains[j].key == entry.key) {
-        throw InputError(spec.file, line, qualified,
-                         "given twice (first at line " + std::to_string(spec.gains[j].line) + ")");
-      }
-    }
-    if (!std::isfinite(entry.value)) {
-      throw InputError(spec.file, line, qualified, "must be a finite number");
-    }
-    *target->value = entry.value;
-    if (target->given != nullptr) *target->given = true;
-  }
-}
-
-void validate_bismc_loop(const GainOrigin& origin, const BismcLoopGains& gains,
-                         std::string_view prefix, std::string_view c_key) {
+std::optional<ParameterError> check_bismc_lambda(BismcForm form, double k1, double c, double lambda,
+                                                 std::string_view prefix, std::string_view c_key) {
   const std::string p(prefix);
-  origin.require_positive(p + "k1", gains.k1);
-  origin.require_positive(p + "tau", gains.tau);
-  origin.require_positive(p + std::string(c_key), gains.c);
-  origin.require_positive(p + "E", gains.E);
-  origin.require_positive(p + "P", gains.P);
-  origin.require_positive(p + "M", gains.M);
-  if (gains.form == BismcForm::lyapunov) {
-    const double bound = gains.c / (4 * gains.k1);
-    if (!(gains.lambda > bound) || !std::isfinite(gains.lambda)) {
-      origin.fail(p + "lambda", "must exceed " + p + std::string(c_key) + "/(4 " + p +
-                                    "k1) = " + number(bound) + " for the lyapunov form (got " +
-                                    number(gains.lambda) + ")");
-    }
+  if (form == BismcForm::paper) {
+    if (std::isnan(lambda)) return std::nullopt;
+    return ParameterError{p + "lambda", "applies only to the lyapunov form (" + p +
+                                            "form = \"lyapunov\"); this controller uses " + p +
+                                            "form = \"paper\""};
   }
+  if (std::isnan(lambda)) return std::nullopt;  // resolved to twice the bound
+  const double bound = c / (4 * k1);
+  if (!(lambda > bound) || !std::isfinite(lambda)) {
+    return ParameterError{p + "lambda", "must exceed " + p + std::string(c_key) + "/(4 " + p +
+                                            "k1) = " + number_text(bound) +
+                                            " for the lyapunov form (got " + number_text(lambda) +
+                                            ")"};
+  }
+  return std::nullopt;
+}
+
+double resolved_lambda(BismcForm form, double k1, double c, double lambda) {
+  if (form == BismcForm::paper) return 0;
+  return std::isnan(lambda) ? c / (2 * k1) : lambda;
 }
 
 }  // namespace auvsim::control

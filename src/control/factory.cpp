@@ -1,16 +1,6 @@
-// The factories behind controller.hpp: map a scenario's controller table (type and gain
-// overrides) to a controller, with every error naming the file, line and key.
-#include <array>
-#include <memory>
-#include <string>
+#include "auvsim/control/factory.hpp"
 
-#include "auvsim/control/bc.hpp"
-#include "auvsim/control/bismc.hpp"
-#include "auvsim/control/common.hpp"
-#include "auvsim/control/controller.hpp"
-#include "auvsim/control/smc.hpp"
-#include "auvsim/error.hpp"
-#include "auvsim/util.hpp"
+#include <array>
 
 namespace auvsim {
 
@@ -19,120 +9,72 @@ const std::vector<std::string>& controller_type_names() {
   return names;
 }
 
-namespace {
+const std::vector<std::string>& controller_family_names() {
+  static const std::vector<std::string> names{"bc", "smc", "bismc"};
+  return names;
+}
 
-using control::GainOrigin;
-using control::GainSlot;
-
-enum class Kind { none, fixed, bc, smc, bismc };
-
-Kind parse_kind(const ControllerSpec& spec) {
+std::optional<ControllerType> parse_controller_type(std::string_view name) {
   const auto& names = controller_type_names();
-  constexpr std::array kinds{Kind::none, Kind::fixed, Kind::bc, Kind::smc, Kind::bismc};
   for (std::size_t i = 0; i < names.size(); ++i) {
-    if (spec.type == names[i]) return kinds[i];
+    if (names[i] == name) return static_cast<ControllerType>(i);
   }
-  std::string valid;
-  for (const auto& name : names) {
-    if (!valid.empty()) valid += ", ";
-    valid += "'" + name + "'";
-  }
-  std::string message = "unknown controller type '" + spec.type + "'; ";
-  const std::string match = closest_match(spec.type, names);
-  if (!match.empty()) message += "did you mean '" + match + "'? ";
-  message += "valid types: " + valid;
-  const std::string key = spec.table.empty() ? std::string("type") : spec.table + ".type";
-  throw InputError(spec.file, spec.line, key, message);
+  return std::nullopt;
 }
 
-// "none" and "fixed" run no control law, so any gain given to them is a mistake.
-void reject_gains(const ControllerSpec& spec) {
-  if (spec.gains.empty()) return;
-  const GainEntry& first = spec.gains.front();
-  const std::string key = spec.table.empty() ? first.key : spec.table + "." + first.key;
-  throw InputError(spec.file, first.line > 0 ? first.line : spec.line, key,
-                   "controller type '" + spec.type + "' takes no gains");
+std::string_view to_string(ControllerType type) {
+  return controller_type_names().at(static_cast<std::size_t>(type));
 }
 
+namespace {
+template <class Gains>
+std::optional<ParameterError> prefixed(const Gains& gains, const char* family) {
+  auto error = gains.validate();
+  if (error) error->key = std::string(family) + "." + error->key;
+  return error;
+}
 }  // namespace
 
-std::unique_ptr<HeadingController> make_heading_controller(const ControllerSpec& spec,
+std::optional<ParameterError> HeadingGainSet::validate() const {
+  if (auto e = prefixed(bc, "bc")) return e;
+  if (auto e = prefixed(smc, "smc")) return e;
+  return prefixed(bismc, "bismc");
+}
+
+std::optional<ParameterError> DepthGainSet::validate() const {
+  if (auto e = prefixed(bc, "bc")) return e;
+  if (auto e = prefixed(smc, "smc")) return e;
+  return prefixed(bismc, "bismc");
+}
+
+std::unique_ptr<HeadingController> make_heading_controller(const HeadingControlConfig& config,
                                                            const Vehicle& vehicle) {
-  const GainOrigin origin = GainOrigin::from(spec);
-  switch (parse_kind(spec)) {
-    case Kind::none:
-    case Kind::fixed:
-      reject_gains(spec);
+  switch (config.type) {
+    case ControllerType::none:
+    case ControllerType::fixed:
       return nullptr;
-    case Kind::bc: {
-      control::BcHeadingGains g;
-      const GainSlot slots[] = {{"k1", &g.k1}, {"k2", &g.k2}};
-      control::apply_gain_overrides(spec, slots);
-      return std::make_unique<control::BcHeadingController>(vehicle, g, origin);
-    }
-    case Kind::smc: {
-      control::SmcHeadingGains g;
-      const GainSlot slots[] = {{"c1", &g.c1}, {"E", &g.E}, {"P", &g.P}};
-      control::apply_gain_overrides(spec, slots);
-      return std::make_unique<control::SmcHeadingController>(vehicle, g, origin);
-    }
-    case Kind::bismc: {
-      control::BismcHeadingGains g;
-      const GainSlot slots[] = {{"k1", &g.k1},     {"tau", &g.tau},      {"c1", &g.c1},
-                                {"E", &g.E},       {"P", &g.P},          {"M", &g.M},
-                                {"form", &g.form}, {"lambda", &g.lambda}};
-      control::apply_gain_overrides(spec, slots);
-      return std::make_unique<control::BismcHeadingController>(vehicle, g, origin);
-    }
+    case ControllerType::bc:
+      return std::make_unique<control::BcHeadingController>(vehicle, config.gains.bc);
+    case ControllerType::smc:
+      return std::make_unique<control::SmcHeadingController>(vehicle, config.gains.smc);
+    case ControllerType::bismc:
+      return std::make_unique<control::BismcHeadingController>(vehicle, config.gains.bismc);
   }
   return nullptr;
 }
 
-std::unique_ptr<DepthController> make_depth_controller(const ControllerSpec& spec,
+std::unique_ptr<DepthController> make_depth_controller(const DepthControlConfig& config,
                                                        const Vehicle& vehicle) {
-  const GainOrigin origin = GainOrigin::from(spec);
-  switch (parse_kind(spec)) {
-    case Kind::none:
-    case Kind::fixed:
-      reject_gains(spec);
+  switch (config.type) {
+    case ControllerType::none:
+    case ControllerType::fixed:
       return nullptr;
-    case Kind::bc: {
-      control::BcDepthGains g;
-      const GainSlot slots[] = {
-          {"k1", &g.k1}, {"k2", &g.k2}, {"k3", &g.k3}, {"theta_limit_deg", &g.theta_limit_deg}};
-      control::apply_gain_overrides(spec, slots);
-      return std::make_unique<control::BcDepthController>(vehicle, g, origin);
-    }
-    case Kind::smc: {
-      control::SmcDepthGains g;
-      const GainSlot slots[] = {{"c1", &g.c1},
-                                {"c2", &g.c2},
-                                {"E", &g.E},
-                                {"P", &g.P},
-                                {"theta_limit_deg", &g.theta_limit_deg}};
-      control::apply_gain_overrides(spec, slots);
-      return std::make_unique<control::SmcDepthController>(vehicle, g, origin);
-    }
-    case Kind::bismc: {
-      control::BismcDepthGains g;
-      const GainSlot slots[] = {{"outer_c1", &g.outer_c1},
-                                {"outer_E", &g.outer_E},
-                                {"outer_P", &g.outer_P},
-                                {"outer_M", &g.outer_M},
-                                {"inner_k1", &g.inner_k1},
-                                {"inner_tau", &g.inner_tau},
-                                {"inner_c2", &g.inner_c2},
-                                {"inner_E", &g.inner_E},
-                                {"inner_P", &g.inner_P},
-                                {"inner_M", &g.inner_M},
-                                {"inner_form", &g.inner_form},
-                                {"inner_lambda", &g.inner_lambda},
-                                {"theta_limit_deg", &g.theta_limit_deg},
-                                {"theta_d_rate", &g.theta_d_rate},
-                                {"theta_d_rate_tau", &g.theta_d_rate_tau}};
-      control::apply_gain_overrides(spec, slots);
-      return std::make_unique<control::BismcDepthController>(vehicle, g, origin);
-    }
+    case ControllerType::bc:
+      return std::make_unique<control::BcDepthController>(vehicle, config.gains.bc);
+    case ControllerType::smc:
+      return std::make_unique<control::SmcDepthController>(vehicle, config.gains.smc);
+    case ControllerType::bismc:
+      return std::make_unique<control::BismcDepthController>(vehicle, config.gains.bismc);
   }
   return nullptr;
 }

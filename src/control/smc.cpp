@@ -1,17 +1,47 @@
 #include "auvsim/control/smc.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
-#include "auvsim/util.hpp"
+#include "auvsim/core/numeric.hpp"
 
 namespace auvsim::control {
 
-SmcHeadingController::SmcHeadingController(const Vehicle& vehicle, const SmcHeadingGains& gains,
-                                           const GainOrigin& origin)
+namespace {
+using R = Range;
+constexpr std::array kHeadingParameters{
+    real_parameter<&SmcHeadingGains::c1>("c1", "1/s", R::positive(),
+                                         "slope of the sliding surface"),
+    real_parameter<&SmcHeadingGains::E>("E", "1/s²", R::positive(),
+                                        "switching gain of the reaching law"),
+    real_parameter<&SmcHeadingGains::P>("P", "1/s", R::positive(),
+                                        "proportional gain of the reaching law"),
+};
+constexpr std::array kDepthParameters{
+    real_parameter<&SmcDepthGains::c1>("c1", "1/s²", R::positive(),
+                                       "depth-error weight of the sliding surface"),
+    real_parameter<&SmcDepthGains::c2>("c2", "1/s", R::positive(),
+                                       "depth-rate weight of the sliding surface"),
+    real_parameter<&SmcDepthGains::E>("E", "m/s³", R::positive(),
+                                      "switching gain of the reaching law"),
+    real_parameter<&SmcDepthGains::P>("P", "1/s", R::positive(),
+                                      "proportional gain of the reaching law"),
+    real_parameter<&SmcDepthGains::theta_limit_deg>("theta_limit_deg", "deg", R::open(0, 90),
+                                                    "pitch limit shared by all depth controllers"),
+};
+}  // namespace
+
+std::span<const Parameter<SmcHeadingGains>> SmcHeadingGains::parameters() {
+  return kHeadingParameters;
+}
+std::optional<ParameterError> SmcHeadingGains::validate() const { return check_ranges(*this); }
+std::span<const Parameter<SmcDepthGains>> SmcDepthGains::parameters() { return kDepthParameters; }
+std::optional<ParameterError> SmcDepthGains::validate() const { return check_ranges(*this); }
+
+SmcHeadingController::SmcHeadingController(const Vehicle& vehicle, const SmcHeadingGains& gains)
     : g_(gains), model_(YawModel::from(vehicle)) {
-  origin.require_positive("c1", g_.c1);
-  origin.require_positive("E", g_.E);
-  origin.require_positive("P", g_.P);
+  throw_if_invalid(g_.validate());
 }
 
 double SmcHeadingController::update(const Measurement& m, const ReferenceSample& psi_ref,
@@ -23,14 +53,9 @@ double SmcHeadingController::update(const Measurement& m, const ReferenceSample&
          model_.moment(m.u_mps, m.v_mps, m.r_radps);
 }
 
-SmcDepthController::SmcDepthController(const Vehicle& vehicle, const SmcDepthGains& gains,
-                                       const GainOrigin& origin)
+SmcDepthController::SmcDepthController(const Vehicle& vehicle, const SmcDepthGains& gains)
     : g_(gains), model_(PitchModel::from(vehicle)) {
-  origin.require_positive("c1", g_.c1);
-  origin.require_positive("c2", g_.c2);
-  origin.require_positive("E", g_.E);
-  origin.require_positive("P", g_.P);
-  origin.require_open_range("theta_limit_deg", g_.theta_limit_deg, 0, 90);
+  throw_if_invalid(g_.validate());
   theta_limit_rad_ = deg_to_rad(g_.theta_limit_deg);
 }
 
@@ -40,7 +65,7 @@ double SmcDepthController::update(const Measurement& m, const ReferenceSample& z
   const double z_e = m.z_m - z_ref.value;
   const double z_lim = theta_limit_rad_ * g_.c2 * u / g_.c1;
   const bool error_limited = std::abs(z_e) >= z_lim;
-  const double zh = clamp(z_e, -z_lim, z_lim);
+  const double zh = std::clamp(z_e, -z_lim, z_lim);
 
   // The paper's depth model (21): ż ≈ −u θ, z̈ ≈ −u q.
   const double z_e_dot = -u * m.theta_rad - z_ref.rate;

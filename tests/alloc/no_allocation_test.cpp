@@ -8,9 +8,10 @@
 #include <cstdlib>
 #include <new>
 
-#include "auvsim/control/controller.hpp"
-#include "auvsim/scenario.hpp"
-#include "auvsim/simulation.hpp"
+#include "auvsim/control/factory.hpp"
+#include "auvsim/io/scenario_file.hpp"
+#include "auvsim/sim/simulate.hpp"
+#include "auvsim/sim/simulator.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -39,15 +40,16 @@ long allocations_of(const auto& work) {
 Scenario case_scenario(int number, const std::string& family) {
   Scenario s = load_scenario(std::string(AUVSIM_SOURCE_DIR) + "/data/scenarios/case" +
                              std::to_string(number) + ".toml");
-  select_controller_family(s, family, family);
+  const ControllerType type = *parse_controller_type(family);
+  select_controller_family(s, type, type);
   return s;
 }
 
 TEST(NoAllocationTest, ControllerUpdatesDoNotAllocate) {
   for (const char* family : {"bc", "smc", "bismc"}) {
     const Scenario s = case_scenario(1, family);
-    auto heading = make_heading_controller(s.heading_controller, s.vehicle);
-    auto depth = make_depth_controller(s.depth_controller, s.vehicle);
+    auto heading = make_heading_controller(s.heading, s.vehicle);
+    auto depth = make_depth_controller(s.depth, s.vehicle);
     Measurement m;
     m.u_mps = 2.5;
     const long count = allocations_of([&] {
@@ -57,6 +59,25 @@ TEST(NoAllocationTest, ControllerUpdatesDoNotAllocate) {
         m.z_m = -0.01 * k;
         heading->update(m, {0.35, 0, 0}, 0.01);
         depth->update(m, {-10, 0, 0}, 0.01);
+      }
+    });
+    EXPECT_EQ(count, 0) << family;
+  }
+}
+
+TEST(NoAllocationTest, AutopilotUpdatesDoNotAllocate) {
+  for (const char* family : {"bc", "smc", "bismc"}) {
+    Scenario s = case_scenario(1, family);
+    s.guidance.heading_prefilter.time_constant_s = 2.0;
+    Autopilot autopilot(s.autopilot_config(), s.vehicle);
+    Measurement m;
+    m.u_mps = 2.5;
+    const long count = allocations_of([&] {
+      for (int k = 0; k < 1000; ++k) {
+        m.time_s = k * 0.01;
+        m.psi_rad = 0.001 * k;
+        m.z_m = -0.01 * k;
+        (void)autopilot.update(m);
       }
     });
     EXPECT_EQ(count, 0) << family;

@@ -5,7 +5,8 @@
 
 #include <cmath>
 
-#include "auvsim/util.hpp"
+#include "auvsim/core/numeric.hpp"
+#include "auvsim/core/text.hpp"
 
 namespace {
 
@@ -84,10 +85,10 @@ TEST(Integrator, ConditionalIntegrationAndClamping) {
 
 TEST(ModelTerms, YawAndPitchMomentsFollowEq7) {
   Vehicle v;
-  v.Izz_kg_m2 = 0.8;
-  v.Iyy_kg_m2 = 0.8;
-  v.buoyancy_N = 107.9;
-  v.z_B_m = 0.0296;
+  v.body.Izz_kg_m2 = 0.8;
+  v.body.Iyy_kg_m2 = 0.8;
+  v.body.buoyancy_N = 107.9;
+  v.body.z_B_m = 0.0296;
   v.hydro.N_rdot = -2.918;
   v.hydro.N_vv = -2.107;
   v.hydro.N_uv = -1.591;
@@ -112,7 +113,7 @@ TEST(ModelTerms, YawAndPitchMomentsFollowEq7) {
   // Physical sign: nose-up pitch gives a nose-down (righting) moment.
   EXPECT_NEAR(pitch.moment(u, w, q, theta), hydro - 0.0296 * 107.9 * std::sin(theta), 1e-12);
   EXPECT_LT(pitch.moment(0, 0, 0, theta), 0.0);
-  v.pitch_restoring_sign = PitchRestoringSign::paper_literal;
+  v.model.pitch_restoring_sign = PitchRestoringSign::paper_literal;
   EXPECT_NEAR(PitchModel::from(v).moment(u, w, q, theta), hydro + 0.0296 * 107.9 * std::sin(theta),
               1e-12);
 }
@@ -126,7 +127,7 @@ TEST(Kinematics, YawRateAndDepthRate) {
   m.w_mps = 0.1;
   m.theta_rad = 0.5;
   EXPECT_DOUBLE_EQ(measured_depth_rate(m), -2.0 * std::sin(0.5) + 0.1 * std::cos(0.5));
-  EXPECT_EQ(floored_speed(0.1), kMinControlSpeed_mps);
+  EXPECT_EQ(floored_speed(0.1), kSpeedFloor_mps);
   EXPECT_EQ(floored_speed(2.5), 2.5);
 }
 

@@ -9,6 +9,7 @@
 // every 5 ms.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <memory>
@@ -19,7 +20,8 @@
 #include "auvsim/control/bismc.hpp"
 #include "auvsim/control/common.hpp"
 #include "auvsim/control/smc.hpp"
-#include "auvsim/util.hpp"
+#include "auvsim/core/numeric.hpp"
+#include "auvsim/core/text.hpp"
 
 namespace {
 
@@ -33,7 +35,7 @@ constexpr double kControlDt = 0.005;
 constexpr int kSubsteps = 5;
 // Elevator and servo of the same vehicle, so the test plant and the controllers agree.
 const Vehicle kVehicle = table1_vehicle();
-const double kFinK = kVehicle.elevator.moment_coefficient(kVehicle.water_density_kg_m3);
+const double kFinK = kVehicle.elevator.moment_coefficient(kVehicle.body.water_density_kg_m3);
 const double kFinMax = kVehicle.servo.max_angle_rad;
 const double kServoT = kVehicle.servo.time_constant_s;
 
@@ -49,7 +51,7 @@ struct LongitudinalPlant {
     const auto& h = v.hydro;
     const double q = s[2], w = s[3];
     const double w_dot = (h.Z_uq * u_r * q + h.Z_ww * w * std::abs(w) + h.Z_qq * q * std::abs(q) +
-                          h.Z_uw * u_r * w + v.mass_kg * u_r * q) /
+                          h.Z_uw * u_r * w + v.body.mass_kg * u_r * q) /
                          v.heave_mass();
     const double fin = kFinK * u_r * u_r * s[4];
     const double q_dot = (pitch.moment(u_r, w, q, s[1]) + fin) / pitch.inertia;
@@ -58,7 +60,7 @@ struct LongitudinalPlant {
     return {z_dot, q, q_dot, w_dot, d_dot};
   }
   void step(double tau_cmd, double dt) {
-    const double cmd = clamp(tau_cmd / (kFinK * u_r * u_r), -kFinMax, kFinMax);
+    const double cmd = std::clamp(tau_cmd / (kFinK * u_r * u_r), -kFinMax, kFinMax);
     const double h = dt / kSubsteps;
     for (int i = 0; i < kSubsteps; ++i) {
       auto add = [](std::array<double, 5> a, const std::array<double, 5>& b, double f) {
@@ -70,7 +72,7 @@ struct LongitudinalPlant {
       const auto k3 = rate(add(x, k2, 0.5 * h), cmd);
       const auto k4 = rate(add(x, k3, h), cmd);
       for (int j = 0; j < 5; ++j) x[j] += h / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
-      x[4] = clamp(x[4], -kFinMax, kFinMax);
+      x[4] = std::clamp(x[4], -kFinMax, kFinMax);
     }
   }
   Measurement measure(double t) const {
@@ -121,7 +123,8 @@ std::vector<std::unique_ptr<DepthController>> all_depth_controllers() {
   std::vector<std::unique_ptr<DepthController>> out;
   out.push_back(std::make_unique<BcDepthController>(v));
   out.push_back(std::make_unique<SmcDepthController>(v));
-  for (double method : {0.0, 1.0, 2.0}) {
+  for (PitchRateMethod method :
+       {PitchRateMethod::zero, PitchRateMethod::filtered, PitchRateMethod::analytic}) {
     BismcDepthGains g;
     g.theta_d_rate = method;
     out.push_back(std::make_unique<BismcDepthController>(v, g));
@@ -187,9 +190,11 @@ TEST(DepthControllers, EachConvergesToAStep) {
     // (E1/M1 + P1 + c1) ≈ 6/s) is faster than the pitch loop (k1 = 1.5/s); without the
     // feed-forward θ̇_d the inner loop lags, the fins saturate, ∫q_e winds up and the depth
     // settles into a ±0.7 m limit cycle on this plant (docs/controllers.md, "θ̇_d").
-    if (bismc != nullptr && bismc->gains().theta_d_rate == 0) continue;
-    SCOPED_TRACE(std::string(controller->name()) +
-                 (bismc ? " theta_d_rate=" + std::to_string(bismc->gains().theta_d_rate) : ""));
+    if (bismc != nullptr && bismc->gains().theta_d_rate == PitchRateMethod::zero) continue;
+    SCOPED_TRACE(
+        std::string(controller->name()) +
+        (bismc ? " theta_d_rate=" + std::to_string(static_cast<int>(bismc->gains().theta_d_rate))
+               : ""));
     const DepthRun run = simulate(*controller, -10.0, 80.0);
     // 10 m at ≈ 1.25 m/s takes ≈ 8 s; every law settles well within the remaining 70 s.
     EXPECT_NEAR(run.z.back(), -10.0, 0.01);
@@ -244,7 +249,7 @@ TEST(DepthBismc, AnalyticPitchRateMatchesTheDerivativeOfThePitchReference) {
   // difference is O(dt): the rectangle-rule integral and u̇ ≈ 0 (u here is constant) —
   // 2 % of the largest rate plus 1e-3 rad/s.
   BismcDepthGains g;
-  g.theta_d_rate = 2;
+  g.theta_d_rate = PitchRateMethod::analytic;
   BismcDepthController c(table1_vehicle(), g);
   const DepthRun run = simulate(c, -0.05, 10.0);
   double max_rate = 0;
@@ -260,9 +265,9 @@ TEST(DepthBismc, AnalyticPitchRateMatchesTheDerivativeOfThePitchReference) {
 TEST(DepthBismc, PitchRateMethods) {
   const Vehicle v = table1_vehicle();
   BismcDepthGains zero;
-  zero.theta_d_rate = 0;
+  zero.theta_d_rate = PitchRateMethod::zero;
   BismcDepthGains filtered;
-  filtered.theta_d_rate = 1;
+  filtered.theta_d_rate = PitchRateMethod::filtered;
   filtered.theta_d_rate_tau = 0.1;
   BismcDepthController c0(v, zero), c1(v, filtered);
   const DepthRun r0 = simulate(c0, -0.05, 5.0);

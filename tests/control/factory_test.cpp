@@ -1,103 +1,89 @@
-// Factories and gain validation: every bad input is an InputError naming file, line and key.
+// Controller types, the factories, and gain tables in files: every bad gain is an InputError
+// naming the file, the line of the gain and the key "<axis>.gains.<family>.<gain>".
+#include "auvsim/control/factory.hpp"
+
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 
+#include "../file_edit_support.hpp"
+#include "../test_support.hpp"
 #include "auvsim/control/bc.hpp"
 #include "auvsim/control/bismc.hpp"
-#include "auvsim/control/controller.hpp"
 #include "auvsim/control/smc.hpp"
-#include "auvsim/error.hpp"
+#include "auvsim/core/error.hpp"
+#include "auvsim/io/scenario_file.hpp"
+#include "auvsim/io/vehicle_file.hpp"
 
-#ifndef AUVSIM_SOURCE_DIR
-#define AUVSIM_SOURCE_DIR "."
-#endif
-
+namespace auvsim {
 namespace {
 
-using namespace auvsim;
-
-Vehicle simple_vehicle() {
-  Vehicle v;
-  v.mass_kg = 11;
-  v.Iyy_kg_m2 = 0.8;
-  v.Izz_kg_m2 = 0.8;
-  v.buoyancy_N = 107.9;
-  v.z_B_m = 0.0296;
-  v.hydro.M_qdot = -2.918;
-  v.hydro.N_rdot = -2.918;
-  return v;
+/// Case 1 with `extra` appended (gain tables), written to a temporary file. Returns the path
+/// and sets `first_extra_line` to the file line of the first line of `extra`.
+std::string case1_with(const std::string& extra, int& first_extra_line) {
+  std::string text = test::read_text(test::source_path("data/scenarios/case1.toml"));
+  const std::string vehicle = "vehicle = \"../vehicles/sprite200.toml\"";
+  text.replace(text.find(vehicle), vehicle.size(),
+               "vehicle = \"" + test::source_path("data/vehicles/sprite200.toml") + "\"");
+  if (text.back() != '\n') text += "\n";
+  first_extra_line = static_cast<int>(std::count(text.begin(), text.end(), '\n')) + 1;
+  const auto dir = std::filesystem::temp_directory_path() / "auvsim_factory_test";
+  std::filesystem::create_directories(dir);
+  const std::string path =
+      (dir / (std::to_string(std::hash<std::string>{}(extra)) + ".toml")).string();
+  std::ofstream(path) << text << extra;
+  return path;
 }
 
-ControllerSpec spec(const std::string& type, std::vector<GainEntry> gains = {},
-                    const std::string& table = "heading.controller") {
-  ControllerSpec s;
-  s.type = type;
-  s.gains = std::move(gains);
-  s.file = "scenario.toml";
-  s.table = table;
-  s.line = 12;
-  return s;
-}
-
-// Runs `make` and returns the InputError it throws (fails the test when none is thrown).
-template <class F>
-InputError expect_input_error(F&& make) {
+InputError load_error(const std::string& extra, int& first_line, std::string& path) {
+  path = case1_with(extra, first_line);
   try {
-    make();
+    (void)load_scenario(path);
   } catch (const InputError& e) {
     return e;
   }
-  ADD_FAILURE() << "no InputError thrown";
+  ADD_FAILURE() << "no InputError for:\n" << extra;
   return InputError("", 0, "", "");
 }
 
-TEST(ControllerFactory, TypeNames) {
+TEST(ControllerFactory, TypeNamesRoundTrip) {
   const auto& names = controller_type_names();
   EXPECT_EQ(names, (std::vector<std::string>{"none", "fixed", "bc", "smc", "bismc"}));
+  for (const std::string& name : names) EXPECT_EQ(to_string(*parse_controller_type(name)), name);
+  EXPECT_FALSE(parse_controller_type("BISMC").has_value());
 }
 
-TEST(ControllerFactory, NoneAndFixedGiveNoController) {
-  const Vehicle v = simple_vehicle();
-  EXPECT_EQ(make_heading_controller(spec("none"), v), nullptr);
-  EXPECT_EQ(make_heading_controller(spec("fixed"), v), nullptr);
-  EXPECT_EQ(make_depth_controller(spec("none"), v), nullptr);
-  EXPECT_EQ(make_depth_controller(spec("fixed"), v), nullptr);
-  const InputError e = expect_input_error([&] {
-    make_heading_controller(spec("fixed", {{"k1", 1, 14}}), v);
-  });
-  EXPECT_EQ(e.key(), "heading.controller.k1");
-  EXPECT_EQ(e.line(), 14);
-}
-
-TEST(ControllerFactory, BuildsEveryTypeWithItsName) {
-  const Vehicle v = simple_vehicle();
-  for (const char* type : {"bc", "smc", "bismc"}) {
-    auto h = make_heading_controller(spec(type), v);
-    auto d = make_depth_controller(spec(type, {}, "depth.controller"), v);
-    ASSERT_NE(h, nullptr);
-    ASSERT_NE(d, nullptr);
-    EXPECT_EQ(h->name(), type);
-    EXPECT_EQ(d->name(), type);
+TEST(ControllerFactory, NoneAndFixedGiveNoControllerTheOthersTheirName) {
+  const Vehicle v = test::sprite200();
+  for (ControllerType type : {ControllerType::none, ControllerType::fixed}) {
+    HeadingControlConfig h;
+    h.type = type;
+    DepthControlConfig d;
+    d.type = type;
+    EXPECT_EQ(make_heading_controller(h, v), nullptr);
+    EXPECT_EQ(make_depth_controller(d, v), nullptr);
+  }
+  for (ControllerType type : {ControllerType::bc, ControllerType::smc, ControllerType::bismc}) {
+    HeadingControlConfig h;
+    h.type = type;
+    DepthControlConfig d;
+    d.type = type;
+    EXPECT_EQ(make_heading_controller(h, v)->name(), to_string(type));
+    EXPECT_EQ(make_depth_controller(d, v)->name(), to_string(type));
   }
 }
 
-TEST(ControllerFactory, DefaultsAreTheTablesAndOverridesApply) {
-  const Vehicle v = simple_vehicle();
-  auto h = make_heading_controller(spec("bismc", {{"k1", 3, 13}, {"tau", 0.05, 14}}), v);
-  const auto* b = dynamic_cast<const control::BismcHeadingController*>(h.get());
-  ASSERT_NE(b, nullptr);
-  EXPECT_EQ(b->gains().k1, 3);
-  EXPECT_EQ(b->gains().tau, 0.05);
-  EXPECT_EQ(b->gains().c1, 0.5);
-  EXPECT_EQ(b->gains().E, 6);
-  EXPECT_EQ(b->gains().P, 2);
-  EXPECT_EQ(b->gains().M, 5);
-
-  auto d = make_depth_controller(spec("bismc", {}, "depth.controller"), v);
-  const auto* bd = dynamic_cast<const control::BismcDepthController*>(d.get());
-  ASSERT_NE(bd, nullptr);
-  const auto& g = bd->gains();
+TEST(ControllerFactory, DefaultsAreThePapersTables) {
+  const control::BismcHeadingGains bh;
+  EXPECT_EQ(bh.k1, 2);
+  EXPECT_EQ(bh.tau, 0.025);
+  EXPECT_EQ(bh.c1, 0.5);
+  EXPECT_EQ(bh.E, 6);
+  EXPECT_EQ(bh.P, 2);
+  EXPECT_EQ(bh.M, 5);
+  const control::BismcDepthGains g;
   EXPECT_EQ(g.outer_c1, 1);
   EXPECT_EQ(g.outer_E, 10);
   EXPECT_EQ(g.outer_P, 3);
@@ -109,7 +95,6 @@ TEST(ControllerFactory, DefaultsAreTheTablesAndOverridesApply) {
   EXPECT_EQ(g.inner_P, 3);
   EXPECT_EQ(g.inner_M, 5);
   EXPECT_EQ(g.theta_limit_deg, 30);
-
   const control::BcDepthGains bc;
   EXPECT_EQ(bc.k1, 1.5);
   EXPECT_EQ(bc.k2, 6);
@@ -128,166 +113,160 @@ TEST(ControllerFactory, DefaultsAreTheTablesAndOverridesApply) {
   EXPECT_EQ(smch.P, 2);
 }
 
-TEST(ControllerFactory, UnknownTypeListsTheValidTypes) {
-  const Vehicle v = simple_vehicle();
-  const InputError e = expect_input_error([&] { make_heading_controller(spec("pid"), v); });
-  EXPECT_EQ(e.file(), "scenario.toml");
-  EXPECT_EQ(e.line(), 12);
-  EXPECT_EQ(e.key(), "heading.controller.type");
-  const std::string what = e.what();
-  for (const char* t : {"none", "fixed", "bc", "smc", "bismc"}) {
-    EXPECT_NE(what.find(std::string("'") + t + "'"), std::string::npos) << what;
-  }
-  const InputError typo = expect_input_error([&] { make_depth_controller(spec("BISMC"), v); });
-  EXPECT_NE(std::string(typo.what()).find("did you mean 'bismc'"), std::string::npos)
-      << typo.what();
+TEST(ControllerFactory, FileOverridesApplyAndTheRestStayAtTheTables) {
+  int line = 0;
+  const Scenario s =
+      load_scenario(case1_with("[heading.gains.bismc]\nk1 = 3\ntau = 0.05\nform = \"lyapunov\"\n"
+                               "[depth.gains.bismc]\ntheta_d_rate = \"filtered\"\n",
+                               line));
+  EXPECT_EQ(s.heading.gains.bismc.k1, 3);
+  EXPECT_EQ(s.heading.gains.bismc.tau, 0.05);
+  EXPECT_EQ(s.heading.gains.bismc.c1, 0.5);
+  EXPECT_EQ(s.heading.gains.bismc.form, control::BismcForm::lyapunov);
+  EXPECT_EQ(s.depth.gains.bismc.theta_d_rate, control::PitchRateMethod::filtered);
+  EXPECT_EQ(s.depth.gains.bismc.outer_E, 10);
+  HeadingControlConfig config = s.heading;
+  auto h = make_heading_controller(config, s.vehicle);
+  const auto* b = dynamic_cast<const control::BismcHeadingController*>(h.get());
+  ASSERT_NE(b, nullptr);
+  EXPECT_DOUBLE_EQ(b->gains().lambda, 0.5 / (2 * 3.0));  // resolved: c1/(2 k1)
 }
 
-TEST(ControllerFactory, UnknownGainSuggestsTheClosestKey) {
-  const Vehicle v = simple_vehicle();
-  const InputError e = expect_input_error([&] {
-    make_heading_controller(spec("bismc", {{"taau", 1, 17}}), v);
-  });
-  EXPECT_EQ(e.line(), 17);
-  EXPECT_EQ(e.key(), "heading.controller.taau");
-  EXPECT_NE(std::string(e.what()).find("did you mean 'tau'"), std::string::npos) << e.what();
+TEST(ControllerFactory, UnknownFamilyAndGainSuggest) {
+  int line = 0;
+  std::string path;
+  const InputError family = load_error("[heading.gains.bimsc]\nk1 = 1\n", line, path);
+  EXPECT_EQ(family.key(), "heading.gains.bimsc");
+  EXPECT_NE(std::string(family.what()).find("did you mean 'bismc'"), std::string::npos)
+      << family.what();
 
-  const InputError d = expect_input_error([&] {
-    make_depth_controller(spec("bismc", {{"outer_c", 1, 21}}, "depth.controller"), v);
-  });
-  EXPECT_EQ(d.key(), "depth.controller.outer_c");
-  EXPECT_NE(std::string(d.what()).find("did you mean 'outer_c1'"), std::string::npos) << d.what();
+  const InputError gain = load_error("[heading.gains.bismc]\ntaau = 1\n", line, path);
+  EXPECT_EQ(gain.file(), path);
+  EXPECT_EQ(gain.line(), line + 1);
+  EXPECT_EQ(gain.key(), "heading.gains.bismc.taau");
+  EXPECT_NE(std::string(gain.what()).find("did you mean 'tau'"), std::string::npos) << gain.what();
 
-  // A gain of another type is unknown to this one.
-  const InputError k3 = expect_input_error([&] {
-    make_heading_controller(spec("bc", {{"k3", 1, 18}}), v);
-  });
-  EXPECT_EQ(k3.key(), "heading.controller.k3");
+  const InputError depth = load_error("[depth.gains.bismc]\nouter_c = 1\n", line, path);
+  EXPECT_NE(std::string(depth.what()).find("did you mean 'outer_c1'"), std::string::npos);
+  // A gain of another family is unknown to this one.
+  const InputError k3 = load_error("[heading.gains.bc]\nk3 = 1\n", line, path);
+  EXPECT_EQ(k3.key(), "heading.gains.bc.k3");
 }
 
-TEST(ControllerFactory, DuplicateGainIsAnError) {
-  const Vehicle v = simple_vehicle();
-  const InputError e = expect_input_error([&] {
-    make_heading_controller(spec("bc", {{"k1", 1, 13}, {"k1", 2, 15}}), v);
-  });
-  EXPECT_EQ(e.line(), 15);
-  EXPECT_EQ(e.key(), "heading.controller.k1");
+TEST(ControllerFactory, ChoicesAreNamesNotNumbers) {
+  int line = 0;
+  std::string path;
+  const InputError number = load_error("[heading.gains.bismc]\nform = 1\n", line, path);
+  EXPECT_EQ(number.line(), line + 1);
+  EXPECT_NE(std::string(number.what()).find("paper, lyapunov"), std::string::npos) << number.what();
+  const InputError name =
+      load_error("[depth.gains.bismc]\ntheta_d_rate = \"analytc\"\n", line, path);
+  EXPECT_NE(std::string(name.what()).find("did you mean 'analytic'"), std::string::npos)
+      << name.what();
 }
 
 struct BadGain {
-  const char* type;
-  const char* table;
+  const char* table;  // e.g. "heading.gains.bc"
   const char* key;
-  double value;
+  const char* value;
 };
 
 class BadGains : public ::testing::TestWithParam<BadGain> {};
 
-TEST_P(BadGains, ThrowInputErrorNamingTheKey) {
-  const Vehicle v = simple_vehicle();
+TEST_P(BadGains, ThrowInputErrorAtTheLineOfTheGain) {
   const BadGain& bad = GetParam();
-  const ControllerSpec s = spec(bad.type, {{bad.key, bad.value, 30}}, bad.table);
-  const InputError e = expect_input_error([&] {
-    if (std::string(bad.table).starts_with("heading"))
-      make_heading_controller(s, v);
-    else
-      make_depth_controller(s, v);
-  });
+  int line = 0;
+  std::string path;
+  // Two lines before the bad gain, so the line must be the gain's, not the table's.
+  const std::string extra =
+      std::string("[") + bad.table + "]\n# a comment\n" + bad.key + " = " + bad.value + "\n";
+  const InputError e = load_error(extra, line, path);
   EXPECT_EQ(e.key(), std::string(bad.table) + "." + bad.key);
-  EXPECT_EQ(e.line(), 30);
-  EXPECT_EQ(e.file(), "scenario.toml");
-  EXPECT_NE(std::string(e.what()).find(bad.key), std::string::npos);
+  EXPECT_EQ(e.line(), line + 2);
+  EXPECT_EQ(e.file(), path);
 }
 
 INSTANTIATE_TEST_SUITE_P(
     AllLaws, BadGains,
     ::testing::Values(
-        BadGain{"bc", "heading.controller", "k1", 0}, BadGain{"bc", "heading.controller", "k2", -1},
-        BadGain{"smc", "heading.controller", "c1", 0},
-        BadGain{"smc", "heading.controller", "E", -6}, BadGain{"smc", "heading.controller", "P", 0},
-        BadGain{"bismc", "heading.controller", "k1", -2},
-        BadGain{"bismc", "heading.controller", "tau", 0},
-        BadGain{"bismc", "heading.controller", "c1", 0},
-        BadGain{"bismc", "heading.controller", "E", 0},
-        BadGain{"bismc", "heading.controller", "P", -2},
-        BadGain{"bismc", "heading.controller", "M", 0},
-        BadGain{"bismc", "heading.controller", "form", 2},
-        BadGain{"bismc", "heading.controller", "form", 0.5},
+        BadGain{"heading.gains.bc", "k1", "0"}, BadGain{"heading.gains.bc", "k2", "-1"},
+        BadGain{"heading.gains.smc", "c1", "0"}, BadGain{"heading.gains.smc", "E", "-6"},
+        BadGain{"heading.gains.smc", "P", "0"}, BadGain{"heading.gains.bismc", "k1", "-2"},
+        BadGain{"heading.gains.bismc", "tau", "0"}, BadGain{"heading.gains.bismc", "c1", "0"},
+        BadGain{"heading.gains.bismc", "E", "0"}, BadGain{"heading.gains.bismc", "P", "-2"},
+        BadGain{"heading.gains.bismc", "M", "0"}, BadGain{"heading.gains.bismc", "form", "2"},
+        BadGain{"heading.gains.bismc", "form", "\"lyapunv2\""},
         // lambda with the paper form is refused (it would be silently unused)
-        BadGain{"bismc", "heading.controller", "lambda", 1},
-        BadGain{"bc", "depth.controller", "k1", 0}, BadGain{"bc", "depth.controller", "k2", -6},
-        BadGain{"bc", "depth.controller", "k3", 0},
-        BadGain{"bc", "depth.controller", "theta_limit_deg", 0},
-        BadGain{"bc", "depth.controller", "theta_limit_deg", 90},
-        BadGain{"smc", "depth.controller", "c1", 0}, BadGain{"smc", "depth.controller", "c2", -4},
-        BadGain{"smc", "depth.controller", "E", 0}, BadGain{"smc", "depth.controller", "P", 0},
-        BadGain{"smc", "depth.controller", "theta_limit_deg", -30},
-        BadGain{"bismc", "depth.controller", "outer_c1", 0},
-        BadGain{"bismc", "depth.controller", "outer_E", -10},
-        BadGain{"bismc", "depth.controller", "outer_P", 0},
-        BadGain{"bismc", "depth.controller", "outer_M", 0},
-        BadGain{"bismc", "depth.controller", "inner_k1", 0},
-        BadGain{"bismc", "depth.controller", "inner_tau", -0.025},
-        BadGain{"bismc", "depth.controller", "inner_c2", 0},
-        BadGain{"bismc", "depth.controller", "inner_E", 0},
-        BadGain{"bismc", "depth.controller", "inner_P", 0},
-        BadGain{"bismc", "depth.controller", "inner_M", -5},
-        BadGain{"bismc", "depth.controller", "inner_form", 3},
-        BadGain{"bismc", "depth.controller", "inner_lambda", 0.2},
-        BadGain{"bismc", "depth.controller", "theta_limit_deg", 120},
-        BadGain{"bismc", "depth.controller", "theta_d_rate", 3},
-        BadGain{"bismc", "depth.controller", "theta_d_rate", 1.5},
-        BadGain{"bismc", "depth.controller", "theta_d_rate_tau", 0}));
+        BadGain{"heading.gains.bismc", "lambda", "1"}, BadGain{"depth.gains.bc", "k1", "0"},
+        BadGain{"depth.gains.bc", "k2", "-6"}, BadGain{"depth.gains.bc", "k3", "0"},
+        BadGain{"depth.gains.bc", "theta_limit_deg", "0"},
+        BadGain{"depth.gains.bc", "theta_limit_deg", "90"}, BadGain{"depth.gains.smc", "c1", "0"},
+        BadGain{"depth.gains.smc", "c2", "-4"}, BadGain{"depth.gains.smc", "E", "0"},
+        BadGain{"depth.gains.smc", "P", "0"}, BadGain{"depth.gains.smc", "theta_limit_deg", "-30"},
+        BadGain{"depth.gains.bismc", "outer_c1", "0"},
+        BadGain{"depth.gains.bismc", "outer_E", "-10"},
+        BadGain{"depth.gains.bismc", "outer_P", "0"}, BadGain{"depth.gains.bismc", "outer_M", "0"},
+        BadGain{"depth.gains.bismc", "inner_k1", "0"},
+        BadGain{"depth.gains.bismc", "inner_tau", "-0.025"},
+        BadGain{"depth.gains.bismc", "inner_c2", "0"}, BadGain{"depth.gains.bismc", "inner_E", "0"},
+        BadGain{"depth.gains.bismc", "inner_P", "0"}, BadGain{"depth.gains.bismc", "inner_M", "-5"},
+        BadGain{"depth.gains.bismc", "inner_form", "3"},
+        BadGain{"depth.gains.bismc", "inner_lambda", "0.2"},
+        BadGain{"depth.gains.bismc", "theta_limit_deg", "120"},
+        BadGain{"depth.gains.bismc", "theta_d_rate", "\"fast\""},
+        BadGain{"depth.gains.bismc", "theta_d_rate_tau", "0"}));
 
 TEST(ControllerFactory, LyapunovLambdaMustExceedTheBound) {
-  const Vehicle v = simple_vehicle();
+  int line = 0;
+  std::string path;
   // Bound c1/(4 k1) = 0.5/8 = 0.0625.
-  const InputError e = expect_input_error([&] {
-    make_heading_controller(spec("bismc", {{"form", 1, 20}, {"lambda", 0.06, 21}}), v);
-  });
-  EXPECT_EQ(e.key(), "heading.controller.lambda");
-  EXPECT_EQ(e.line(), 21);
+  const InputError e =
+      load_error("[heading.gains.bismc]\nform = \"lyapunov\"\nlambda = 0.06\n", line, path);
+  EXPECT_EQ(e.key(), "heading.gains.bismc.lambda");
+  EXPECT_EQ(e.line(), line + 2);
   EXPECT_NE(std::string(e.what()).find("0.0625"), std::string::npos) << e.what();
-  EXPECT_NE(make_heading_controller(spec("bismc", {{"form", 1, 20}, {"lambda", 0.07, 21}}), v),
-            nullptr);
-  EXPECT_NE(make_depth_controller(
-                spec("bismc", {{"inner_form", 1, 20}, {"inner_lambda", 0.2, 21}}, "depth.c"), v),
-            nullptr);
-  const InputError d = expect_input_error([&] {
-    make_depth_controller(
-        spec("bismc", {{"inner_form", 1, 20}, {"inner_lambda", 0.05, 21}}, "depth.c"), v);
-  });
-  EXPECT_EQ(d.key(), "depth.c.inner_lambda");
+  EXPECT_NO_THROW(load_scenario(
+      case1_with("[heading.gains.bismc]\nform = \"lyapunov\"\nlambda = 0.07\n", line)));
+  EXPECT_NO_THROW(load_scenario(
+      case1_with("[depth.gains.bismc]\ninner_form = \"lyapunov\"\ninner_lambda = 0.2\n", line)));
+  const InputError d = load_error(
+      "[depth.gains.bismc]\ninner_form = \"lyapunov\"\ninner_lambda = 0.05\n", line, path);
+  EXPECT_EQ(d.key(), "depth.gains.bismc.inner_lambda");
 }
 
-TEST(ControllerFactory, ConstructorsValidateWithoutASpec) {
+TEST(ControllerFactory, ConstructorsValidateWithoutAFile) {
   // Built directly, a controller still refuses bad gains; the key is then the bare gain name.
-  const Vehicle v = simple_vehicle();
+  const Vehicle v = test::sprite200();
   control::BcHeadingGains g;
   g.k2 = 0;
   try {
     control::BcHeadingController c(v, g);
-    FAIL() << "no InputError";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.key(), "k2");
+    FAIL() << "no InvalidParameterError";
+  } catch (const InvalidParameterError& e) {
+    EXPECT_EQ(e.error().key, "k2");
   }
 }
 
-TEST(ControllerFactory, BuildsFromTheShippedVehicleFile) {
-  // Integration with the vehicle loader: both vehicle files give working controllers whose
-  // first output at rest on the reference is zero (no error, no motion, g_θ(0) = 0).
+TEST(ControllerFactory, BuildsFromTheShippedVehicleFiles) {
+  // Both vehicle files give working controllers whose first output at rest on the reference
+  // is zero (no error, no motion, g_θ(0) = 0).
   for (const char* file : {"sprite200.toml", "sprite200-corrected.toml"}) {
     SCOPED_TRACE(file);
-    const Vehicle v = load_vehicle(std::string(AUVSIM_SOURCE_DIR) + "/data/vehicles/" + file);
-    for (const char* type : {"bc", "smc", "bismc"}) {
-      auto h = make_heading_controller(spec(type), v);
-      auto d = make_depth_controller(spec(type, {}, "depth.controller"), v);
+    const Vehicle v = load_vehicle(test::source_path(std::string("data/vehicles/") + file));
+    for (ControllerType type : {ControllerType::bc, ControllerType::smc, ControllerType::bismc}) {
+      HeadingControlConfig hc;
+      hc.type = type;
+      DepthControlConfig dc;
+      dc.type = type;
+      auto h = make_heading_controller(hc, v);
+      auto d = make_depth_controller(dc, v);
       Measurement m;
       m.u_mps = 2.5;
-      EXPECT_EQ(h->update(m, {}, 0.005), 0.0) << type;
-      EXPECT_EQ(d->update(m, {}, 0.005), 0.0) << type;
+      EXPECT_EQ(h->update(m, {}, 0.005), 0.0) << to_string(type);
+      EXPECT_EQ(d->update(m, {}, 0.005), 0.0) << to_string(type);
     }
   }
 }
 
 }  // namespace
+}  // namespace auvsim

@@ -13,7 +13,8 @@
 #include "auvsim/control/bismc.hpp"
 #include "auvsim/control/common.hpp"
 #include "auvsim/control/smc.hpp"
-#include "auvsim/util.hpp"
+#include "auvsim/core/numeric.hpp"
+#include "auvsim/core/text.hpp"
 
 namespace {
 
@@ -104,7 +105,7 @@ std::vector<std::unique_ptr<HeadingController>> all_heading_controllers() {
   out.push_back(std::make_unique<SmcHeadingController>(v));
   out.push_back(std::make_unique<BismcHeadingController>(v));
   BismcHeadingGains lyapunov;
-  lyapunov.form = 1;
+  lyapunov.form = BismcForm::lyapunov;
   out.push_back(std::make_unique<BismcHeadingController>(v, lyapunov));
   return out;
 }
@@ -128,7 +129,7 @@ TEST(HeadingControllers, IntegralRemovesSteadyErrorUnderConstantMomentWhileBcKee
   BcHeadingController bc(v);
   BismcHeadingController bismc(v);
   BismcHeadingGains lyap_gains;
-  lyap_gains.form = 1;
+  lyap_gains.form = BismcForm::lyapunov;
   BismcHeadingController bismc_lyapunov(v, lyap_gains);
 
   const HeadingRun bc_run = simulate(bc, 0.0, deg_to_rad(20), 60.0, d);
@@ -246,7 +247,7 @@ TEST(HeadingBismc, LyapunovFormAddsTheIntegralTerm) {
   const Vehicle v = table1_vehicle();
   BismcHeadingGains paper_gains;
   BismcHeadingGains lyap_gains;
-  lyap_gains.form = 1;
+  lyap_gains.form = BismcForm::lyapunov;
   lyap_gains.lambda = 0.3;
   BismcHeadingController paper(v, paper_gains);
   BismcHeadingController lyap(v, lyap_gains);
@@ -266,7 +267,7 @@ TEST(HeadingBismc, LyapunovFormAddsTheIntegralTerm) {
 
 TEST(HeadingBismc, LambdaDefaultsToTwiceTheBound) {
   BismcHeadingGains g;
-  g.form = 1;
+  g.form = BismcForm::lyapunov;
   BismcHeadingController c(table1_vehicle(), g);
   EXPECT_DOUBLE_EQ(c.gains().lambda, 0.5 / (2 * 2.0));
 }

@@ -7,11 +7,7 @@ auvsim=$1
 cd "$2"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-"$auvsim" reproduce --out "$work/main" --no-plots --report "" >/dev/null
-"$auvsim" reproduce --out "$work/exp" --no-plots --no-turn --report "" \
-  --profile-dir data/profiles/experiments \
-  --profile weak-rudder-0.25,theta-d-rate-zero,theta-d-rate-filtered,bismc-lyapunov,corrected-coefficients \
-  >/dev/null
+tests/golden/produce.sh "$auvsim" "$work"
 compare() { /usr/bin/python3 tests/golden/compare.py "tests/golden/$1" "$2"; }
 status=0
 compare paper-literal.json "$work/main/metrics.json" || status=1

@@ -8,11 +8,7 @@ cd "$(dirname "$0")/../.."
 auvsim=${1:-build/release/auvsim}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-"$auvsim" reproduce --out "$work/main" --no-plots --report "" >/dev/null
-"$auvsim" reproduce --out "$work/exp" --no-plots --no-turn --report "" \
-  --profile-dir data/profiles/experiments \
-  --profile weak-rudder-0.25,theta-d-rate-zero,theta-d-rate-filtered,bismc-lyapunov,corrected-coefficients \
-  >/dev/null
+tests/golden/produce.sh "$auvsim" "$work"
 cp "$work/main/metrics.json" tests/golden/paper-literal.json
 cp "$work/main/profiles/calibrated/metrics.json" tests/golden/calibrated.json
 for p in weak-rudder-0.25 theta-d-rate-zero theta-d-rate-filtered bismc-lyapunov corrected-coefficients; do

@@ -1,12 +1,15 @@
 // Backstepping control (BC), the paper's first baseline. The paper gives only the gains
-// (Tables 2 and 3); the laws below are the project's definitions (paper-notes §3 "Baselines").
+// (Tables 2 and 3); the laws below are the project's definitions (docs/controllers.md,
+// "Baselines").
 #pragma once
 
+#include <optional>
+#include <span>
 #include <string_view>
 
 #include "auvsim/control/common.hpp"
 #include "auvsim/control/controller.hpp"
-#include "auvsim/vehicle.hpp"
+#include "auvsim/model/vehicle.hpp"
 
 namespace auvsim::control {
 
@@ -14,6 +17,8 @@ namespace auvsim::control {
 struct BcHeadingGains {
   double k1 = 2;   ///< heading-error gain of the virtual rate a1
   double k2 = 10;  ///< rate-error gain
+  static std::span<const Parameter<BcHeadingGains>> parameters();
+  std::optional<ParameterError> validate() const;
 };
 
 /// Heading backstepping on the paper's model (8), ψ̇ = r, I_r ṙ = f_N + τ_r:
@@ -24,8 +29,7 @@ struct BcHeadingGains {
 /// constant moment d leaves ψ_e = d / (I_r (1 + k1 k2)).
 class BcHeadingController final : public HeadingController {
  public:
-  BcHeadingController(const Vehicle& vehicle, const BcHeadingGains& gains = {},
-                      const GainOrigin& origin = {});
+  BcHeadingController(const Vehicle& vehicle, const BcHeadingGains& gains = {});
   void reset() override {}
   double update(const Measurement& m, const ReferenceSample& psi_ref, double dt_s) override;
   std::string_view name() const override { return "bc"; }
@@ -42,6 +46,8 @@ struct BcDepthGains {
   double k2 = 6;                ///< pitch-error gain (step 2, virtual pitch rate q_d)
   double k3 = 2;                ///< pitch-rate-error gain (step 3, moment)
   double theta_limit_deg = 30;  ///< pitch limit shared by all depth controllers
+  static std::span<const Parameter<BcDepthGains>> parameters();
+  std::optional<ParameterError> validate() const;
 };
 
 /// Three-step depth backstepping z → θ → q on the paper's depth model (21), ż ≈ −u θ,
@@ -59,8 +65,7 @@ struct BcDepthGains {
 /// settles at (θ_d + u_f ẑ_e / k2) equals θ_lim: BC asks for no more pitch than BISMC.
 class BcDepthController final : public DepthController {
  public:
-  BcDepthController(const Vehicle& vehicle, const BcDepthGains& gains = {},
-                    const GainOrigin& origin = {});
+  BcDepthController(const Vehicle& vehicle, const BcDepthGains& gains = {});
   void reset() override { theta_d_ = 0; }
   double update(const Measurement& m, const ReferenceSample& z_ref, double dt_s) override;
   double pitch_reference_rad() const override { return theta_d_; }

@@ -3,17 +3,20 @@
 // depth error into a pitch reference, and a BISMC inner loop on pitch.
 #pragma once
 
+#include <array>
 #include <limits>
+#include <optional>
+#include <span>
 #include <string_view>
 
 #include "auvsim/control/common.hpp"
 #include "auvsim/control/controller.hpp"
-#include "auvsim/vehicle.hpp"
+#include "auvsim/model/vehicle.hpp"
 
 namespace auvsim::control {
 
 /// Gains of BismcHeadingController (Table 2, "BISMC"). Keys: "k1", "tau", "c1", "E", "P",
-/// "M", "form", "lambda".
+/// "M", "form" ("paper" or "lyapunov"), "lambda".
 struct BismcHeadingGains {
   double k1 = 2;       ///< heading-error gain of the virtual rate a1
   double tau = 0.025;  ///< dynamic-surface filter time constant τ [s]
@@ -21,23 +24,24 @@ struct BismcHeadingGains {
   double E = 6;        ///< switching gain (through sat(s/M))
   double P = 2;        ///< proportional gain of the reaching law
   double M = 5;        ///< boundary layer of sat(s/M)
-  double form = 0;     ///< 0 = paper form (default), 1 = lyapunov form
+  BismcForm form = BismcForm::paper;
   /// Gain of −λ∫r_e in the lyapunov form; must exceed c1/(4 k1). NaN (the default) means
   /// c1/(2 k1), twice the bound. Only meaningful with form = 1.
   double lambda = std::numeric_limits<double>::quiet_NaN();
+  static std::span<const Parameter<BismcHeadingGains>> parameters();
+  std::optional<ParameterError> validate() const;
 };
 
-/// Heading BISMC, eqs. (14)–(20) as reconstructed in paper-notes §3:
+/// Heading BISMC, eqs. (14)–(20) as reconstructed in docs/controllers.md:
 ///   ψ_e = wrap(ψ − ψ_d);  a1 = −k1 ψ_e + ψ̇_d                                  (14)
 ///   τ ṙ_d + r_d = a1,  r_d(0) = a1(0);  ṙ_d = (a1 − r_d)/τ                      (15)
 ///   r_e = r − r_d;  s_ψ = r_e + c1 ∫ r_e dt                                       (16)
 ///   T_ψ = sat(s_ψ / M)                                                            (20)
 ///   τ_r = I_r [−E T_ψ − P s_ψ − c1 r_e + ṙ_d − ψ_e (− λ ∫ r_e dt)] − f_N(v, u, r)   (19)
-/// The bracketed −λ∫r_e term is present only in the lyapunov form (form = 1).
+/// The bracketed −λ∫r_e term is present only in the lyapunov form (form = "lyapunov").
 class BismcHeadingController final : public HeadingController {
  public:
-  BismcHeadingController(const Vehicle& vehicle, const BismcHeadingGains& gains = {},
-                         const GainOrigin& origin = {});
+  BismcHeadingController(const Vehicle& vehicle, const BismcHeadingGains& gains = {});
   void reset() override { loop_.reset(); }
   double update(const Measurement& m, const ReferenceSample& psi_ref, double dt_s) override;
   std::string_view name() const override { return "bismc"; }
@@ -58,6 +62,9 @@ enum class PitchRateMethod {
   filtered = 1,  ///< derivative of θ_d passed through a first-order filter (theta_d_rate_tau)
   analytic = 2,  ///< eq. (25) differentiated with the measured vertical rate
 };
+/// The names of PitchRateMethod's values as files write them.
+inline constexpr std::array<std::string_view, 3> kPitchRateMethodNames{"zero", "filtered",
+                                                                       "analytic"};
 
 /// Gains of BismcDepthController (Table 3, "ISMC" outer loop and "BISMC" inner loop).
 struct BismcDepthGains {
@@ -73,12 +80,14 @@ struct BismcDepthGains {
   double inner_E = 10;       ///< E2
   double inner_P = 3;        ///< P2
   double inner_M = 5;        ///< M2
-  double inner_form = 0;     ///< 0 = paper form (default), 1 = lyapunov form
+  BismcForm inner_form = BismcForm::paper;
   double inner_lambda = std::numeric_limits<double>::quiet_NaN();  ///< > c2/(4 k1); NaN: c2/(2 k1)
   // Coupling.
-  double theta_limit_deg = 30;    ///< |θ_d| ≤ theta_limit (shared by all depth controllers)
-  double theta_d_rate = 2;        ///< PitchRateMethod: 0 zero, 1 filtered, 2 analytic
+  double theta_limit_deg = 30;  ///< |θ_d| ≤ theta_limit (shared by all depth controllers)
+  PitchRateMethod theta_d_rate = PitchRateMethod::analytic;
   double theta_d_rate_tau = 0.1;  ///< filter time constant of method 1 [s]
+  static std::span<const Parameter<BismcDepthGains>> parameters();
+  std::optional<ParameterError> validate() const;
 };
 
 /// Depth double loop, eqs. (21)–(29), with u_f = max(u, 0.5 m/s):
@@ -92,8 +101,7 @@ struct BismcDepthGains {
 /// the outer law gives: ṡ_z = ż_e + c1 z_e = −u θ − ż_d + c1 z_e = −E1 T1 − P1 s_z at θ = θ_d.
 class BismcDepthController final : public DepthController {
  public:
-  BismcDepthController(const Vehicle& vehicle, const BismcDepthGains& gains = {},
-                       const GainOrigin& origin = {});
+  BismcDepthController(const Vehicle& vehicle, const BismcDepthGains& gains = {});
   void reset() override;
   double update(const Measurement& m, const ReferenceSample& z_ref, double dt_s) override;
   double pitch_reference_rad() const override { return theta_d_; }
@@ -110,7 +118,6 @@ class BismcDepthController final : public DepthController {
   BismcDepthGains g_;
   PitchModel model_;
   BismcLoop inner_;
-  PitchRateMethod rate_method_;
   double theta_limit_rad_;
   Integrator depth_integral_;
   FirstOrderFilter theta_d_filter_;

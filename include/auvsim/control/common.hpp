@@ -1,7 +1,7 @@
-// Pieces shared by the heading and depth autopilots: the dynamic-surface filter, an integrator
-// with anti-windup, the model terms f_N and f_M of the paper's eq. (7)/(8)/(21), the BISMC
-// construction used by both the heading loop and the inner pitch loop, and the gain-table
-// plumbing (overrides, validation, error messages).
+// Pieces shared by the heading and depth controllers: the model terms f_N and f_M of the
+// paper's eqs. (8) and (21) read from the vehicle, the speed floor, ψ̇ and ż from a
+// measurement, and the BISMC construction used by both the heading loop and the inner pitch
+// loop. Filters and integrators are in core/filters.hpp.
 //
 // Sampling convention (all controllers): update(m, ref, dt) is called at time t_k and its output
 // is held over [t_k, t_k + dt]. Every internal state (filters, integrals) is read at t_k and then
@@ -9,31 +9,27 @@
 // the discretisation is exact for piecewise-constant inputs.
 #pragma once
 
+#include <array>
 #include <cmath>
-#include <initializer_list>
-#include <limits>
-#include <span>
+#include <optional>
 #include <string>
 #include <string_view>
-#include <vector>
 
 #include "auvsim/control/controller.hpp"
-#include "auvsim/util.hpp"
-#include "auvsim/vehicle.hpp"
+#include "auvsim/core/filters.hpp"
+#include "auvsim/core/numeric.hpp"
+#include "auvsim/core/parameters.hpp"
+#include "auvsim/model/vehicle.hpp"
 
 namespace auvsim::control {
-
-/// Below this forward speed the laws that divide by u (depth kinematics ż ≈ −u θ) use this
-/// value instead [m/s], so a slow vehicle is never asked for an unbounded pitch.
-inline constexpr double kMinControlSpeed_mps = 0.5;
 
 /// |cos θ| is floored at this value where ψ̇ = r / cos θ is formed, so the heading laws stay
 /// finite if a run approaches the kinematic singularity at θ = ±90°.
 inline constexpr double kMinCosPitch = 1e-3;
 
-/// The forward speed the depth laws divide by: max(u, kMinControlSpeed_mps).
+/// The forward speed the depth laws divide by: max(u, kSpeedFloor_mps).
 inline double floored_speed(double u_mps) {
-  return u_mps > kMinControlSpeed_mps ? u_mps : kMinControlSpeed_mps;
+  return u_mps > kSpeedFloor_mps ? u_mps : kSpeedFloor_mps;
 }
 
 /// ψ̇ = r / cos θ (paper eq. 6), with |cos θ| floored at kMinCosPitch.
@@ -48,79 +44,6 @@ inline double yaw_angle_rate(double r_radps, double theta_rad) {
 inline double measured_depth_rate(const Measurement& m) {
   return -m.u_mps * std::sin(m.theta_rad) + m.w_mps * std::cos(m.theta_rad);
 }
-
-/// First-order dynamic-surface filter τ ẋ + x = input (paper eq. 15), discretised exactly:
-///   x_{k+1} = x_k + (1 − e^{−dt/τ}) (input_k − x_k),
-/// initialised to the first input after construction or reset (x(0) = a(0)), with the
-/// derivative ẋ_k = (input_k − x_k)/τ available at every tick.
-class FirstOrderFilter {
- public:
-  explicit FirstOrderFilter(double tau_s = 1.0) : tau_(tau_s) {}
-
-  void reset() {
-    initialised_ = false;
-    x_ = 0;
-    in_ = 0;
-  }
-  /// Samples the input at this tick and returns the filter state x_k. The first sample after
-  /// construction or reset initialises the state to the input.
-  double sample(double input) {
-    if (!initialised_) {
-      x_ = input;
-      initialised_ = true;
-    }
-    in_ = input;
-    return x_;
-  }
-  double value() const { return x_; }
-  /// ẋ = (input − x)/τ with the input last sampled.
-  double rate() const { return (in_ - x_) / tau_; }
-  /// Advances the state over dt with the last sampled input held.
-  void advance(double dt_s) {
-    if (!initialised_ || !(dt_s > 0)) return;
-    if (dt_s != cached_dt_) {
-      cached_dt_ = dt_s;
-      cached_alpha_ = -std::expm1(-dt_s / tau_);  // 1 − e^{−dt/τ}, accurate for dt ≪ τ
-    }
-    x_ += cached_alpha_ * (in_ - x_);
-  }
-  double tau() const { return tau_; }
-  bool initialised() const { return initialised_; }
-
- private:
-  double tau_;
-  double x_ = 0;
-  double in_ = 0;
-  bool initialised_ = false;
-  double cached_dt_ = -1;
-  double cached_alpha_ = 0;
-};
-
-/// Rectangle-rule integrator ∫x dt with two anti-windup devices:
-///  * conditional integration: advance() is told whether the output the integral feeds is
-///    saturated (+1 at its upper, −1 at its lower limit, 0 free) and skips any increment that
-///    would push the output further into that limit (the integral is assumed to enter the
-///    output with a positive sign; pass the negated direction otherwise);
-///  * clamping: the value is kept in ±limit (infinite by default).
-class Integrator {
- public:
-  explicit Integrator(double limit = std::numeric_limits<double>::infinity()) : limit_(limit) {}
-
-  void reset() { value_ = 0; }
-  double value() const { return value_; }
-  /// Adds x·dt unless conditional integration forbids it, then clamps to ±limit.
-  void advance(double x, double dt_s, int saturated_direction = 0) {
-    if ((saturated_direction > 0 && x > 0) || (saturated_direction < 0 && x < 0)) return;
-    value_ += x * dt_s;
-    if (value_ > limit_) value_ = limit_;
-    if (value_ < -limit_) value_ = -limit_;
-  }
-  double limit() const { return limit_; }
-
- private:
-  double limit_;
-  double value_ = 0;
-};
 
 /// Yaw model of eq. (8): I_r ṙ = f_N(v, u, r) + τ_r with I_r = I_zz − N_ṙ and
 ///   f_N = N_vv v|v| + N_uv u v + N_ur u r + N_rr r|r|.
@@ -151,46 +74,13 @@ struct PitchModel {
   }
 };
 
-/// Where a controller's gains came from, so that a constructor can name the offending key:
-/// errors carry the file, the line of the gain (or of the table when the gain was defaulted)
-/// and the key "<table>.<gain>".
-struct GainOrigin {
-  std::string file;
-  std::string table;
-  int table_line = 0;
-  std::vector<GainEntry> entries;
-
-  static GainOrigin from(const ControllerSpec& spec);
-  int line_of(std::string_view key) const;
-  std::string qualified(std::string_view key) const;
-  [[noreturn]] void fail(std::string_view key, const std::string& message) const;
-
-  /// Throws unless value > 0 (and finite).
-  void require_positive(std::string_view key, double value) const;
-  /// Throws unless lo < value < hi.
-  void require_open_range(std::string_view key, double value, double lo, double hi) const;
-  /// Throws unless value is exactly one of the listed options; `meaning` explains them.
-  void require_choice(std::string_view key, double value, std::initializer_list<int> options,
-                      std::string_view meaning) const;
-};
-
-/// One named gain a controller accepts, bound to the field that receives an override.
-struct GainSlot {
-  std::string_view key;
-  double* value;
-  bool* given = nullptr;  ///< set to true when the spec overrides it (optional)
-};
-
-/// Applies the spec's gain overrides to the slots. Throws InputError (file, the gain's line,
-/// key "<table>.<gain>") for an unknown key (with a "did you mean" suggestion), a key given
-/// twice, or a non-finite value.
-void apply_gain_overrides(const ControllerSpec& spec, std::span<const GainSlot> slots);
-
 /// Form of the BISMC law (gain "form" / "inner_form"), see docs/controllers.md.
 enum class BismcForm {
   paper = 0,     ///< the law reconstructed from eq. (19)
   lyapunov = 1,  ///< adds −λ∫r_e so that V2 + ½λ(∫r_e)² is a Lyapunov function
 };
+/// The names of BismcForm's values as files write them.
+inline constexpr std::array<std::string_view, 2> kBismcFormNames{"paper", "lyapunov"};
 
 /// Gains of one BISMC loop (heading, or the inner pitch loop of the depth double loop).
 struct BismcLoopGains {
@@ -247,9 +137,12 @@ class BismcLoop {
   double rate_ref_ = 0;
 };
 
-/// Validates a BISMC loop's gains; `prefix` is prepended to each key ("" or "inner_") and
-/// `c_key` names the integral weight ("c1" for heading, "c2" for the inner pitch loop).
-void validate_bismc_loop(const GainOrigin& origin, const BismcLoopGains& gains,
-                         std::string_view prefix, std::string_view c_key);
+/// The lyapunov form's λ must exceed c/(4 k1); `prefix` ("" or "inner_") and `c_key` ("c1" or
+/// "c2") name the keys as the gain table spells them. λ must not be given in the paper form.
+std::optional<ParameterError> check_bismc_lambda(BismcForm form, double k1, double c, double lambda,
+                                                 std::string_view prefix, std::string_view c_key);
+
+/// λ as used: c/(2 k1) (twice the bound) where the gain table leaves it NaN, 0 in the paper form.
+double resolved_lambda(BismcForm form, double k1, double c, double lambda);
 
 }  // namespace auvsim::control

@@ -1,13 +1,16 @@
 // Sliding mode control (SMC), the paper's second baseline, with the true sign function in its
 // reaching law (it is meant to chatter: Figs. 11, 12, 14, 15). The paper gives only the gains
-// (Tables 2 and 3); the laws below are the project's definitions (paper-notes §3 "Baselines").
+// (Tables 2 and 3); the laws below are the project's definitions (docs/controllers.md,
+// "Baselines").
 #pragma once
 
+#include <optional>
+#include <span>
 #include <string_view>
 
 #include "auvsim/control/common.hpp"
 #include "auvsim/control/controller.hpp"
-#include "auvsim/vehicle.hpp"
+#include "auvsim/model/vehicle.hpp"
 
 namespace auvsim::control {
 
@@ -16,6 +19,8 @@ struct SmcHeadingGains {
   double c1 = 1;  ///< slope of the sliding surface
   double E = 6;   ///< switching gain of the reaching law
   double P = 2;   ///< proportional gain of the reaching law
+  static std::span<const Parameter<SmcHeadingGains>> parameters();
+  std::optional<ParameterError> validate() const;
 };
 
 /// Heading SMC on the model (8), I_r ψ̈ ≈ I_r ṙ = f_N + τ_r:
@@ -24,8 +29,7 @@ struct SmcHeadingGains {
 /// so that ṡ = −E sign(s) − P s on the model (reaching law, true sign).
 class SmcHeadingController final : public HeadingController {
  public:
-  SmcHeadingController(const Vehicle& vehicle, const SmcHeadingGains& gains = {},
-                       const GainOrigin& origin = {});
+  SmcHeadingController(const Vehicle& vehicle, const SmcHeadingGains& gains = {});
   void reset() override { s_ = 0; }
   double update(const Measurement& m, const ReferenceSample& psi_ref, double dt_s) override;
   std::string_view name() const override { return "smc"; }
@@ -46,6 +50,8 @@ struct SmcDepthGains {
   double E = 10;                ///< switching gain of the reaching law
   double P = 3;                 ///< proportional gain of the reaching law
   double theta_limit_deg = 30;  ///< pitch limit shared by all depth controllers
+  static std::span<const Parameter<SmcDepthGains>> parameters();
+  std::optional<ParameterError> validate() const;
 };
 
 /// Depth SMC on the paper's depth model (21), ż ≈ −u θ, z̈ ≈ −u q, I_q q̇ = f_M + τ_q, with
@@ -58,8 +64,7 @@ struct SmcDepthGains {
 /// limit θ_lim, the same one BISMC and BC respect.
 class SmcDepthController final : public DepthController {
  public:
-  SmcDepthController(const Vehicle& vehicle, const SmcDepthGains& gains = {},
-                     const GainOrigin& origin = {});
+  SmcDepthController(const Vehicle& vehicle, const SmcDepthGains& gains = {});
   void reset() override { s_ = 0; }
   double update(const Measurement& m, const ReferenceSample& z_ref, double dt_s) override;
   std::string_view name() const override { return "smc"; }

@@ -1,0 +1,53 @@
+// auvsim run SCENARIO --out DIR: one scenario, its trace and summary.
+#include <fmt/format.h>
+
+#include <chrono>
+#include <memory>
+
+#include "auvsim/io/outputs.hpp"
+#include "auvsim/io/scenario_file.hpp"
+#include "auvsim/sim/simulate.hpp"
+#include "command.hpp"
+
+namespace auvsim::cli {
+
+namespace {
+struct RunOptions {
+  std::string scenario_path;
+  std::string out_dir = "results/run";
+};
+
+int run(const RunOptions& o) {
+  const Scenario scenario = load_scenario(o.scenario_path);
+  const auto start = std::chrono::steady_clock::now();
+  const SimulationResult result = simulate(scenario);
+  const double elapsed_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  {
+    const DeferSignals defer;
+    write_run_outputs(o.out_dir, scenario, result);
+  }
+  const RunMetrics& m = result.metrics;
+  fmt::print("{}: {} s simulated in {:.1f} ms ({} samples), heading {} / depth {}\n", scenario.name,
+             scenario.timing.duration_s, elapsed_ms, result.trace.size(),
+             to_string(scenario.heading.type), to_string(scenario.depth.type));
+  fmt::print("  heading  IAE {:.2f} deg·s  AVE {:.3f} deg  ITAE {:.4g} deg·s²  ASSE {:.3f} deg\n",
+             m.heading_deg.IAE, m.heading_deg.AVE, m.heading_deg.ITAE, m.heading_deg.ASSE);
+  fmt::print("  depth    IAE {:.2f} m·s    AVE {:.3f} m    ITAE {:.4g} m·s²    ASSE {:.3f} m\n",
+             m.depth_m.IAE, m.depth_m.AVE, m.depth_m.ITAE, m.depth_m.ASSE);
+  fmt::print("  wrote {}/trace.csv and {}/summary.json\n", o.out_dir, o.out_dir);
+  return 0;
+}
+}  // namespace
+
+Command add_run_command(CLI::App& app) {
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* sub =
+      app.add_subcommand("run", "Run one scenario file; write trace.csv and summary.json");
+  sub->add_option("scenario", o->scenario_path, "Scenario TOML file (see data/scenarios/)")
+      ->required();
+  sub->add_option("--out", o->out_dir, "Output folder")->capture_default_str();
+  return {sub, [o] { return run(*o); }};
+}
+
+}  // namespace auvsim::cli

@@ -1,0 +1,139 @@
+// auvsim turn --rudder 10,20,30: the turning test (paper Sec. 4.2, Fig. 8).
+#include <fmt/format.h>
+
+#include <cmath>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "auvsim/core/error.hpp"
+#include "auvsim/core/numeric.hpp"
+#include "auvsim/io/outputs.hpp"
+#include "auvsim/io/scenario_file.hpp"
+#include "auvsim/io/vehicle_file.hpp"
+#include "auvsim/sim/turning_test.hpp"
+#include "command.hpp"
+
+namespace auvsim::cli {
+
+namespace {
+
+/// Every tenth control tick goes to the turning trace CSVs (the figure needs no more).
+constexpr std::size_t kTurnTraceStride = 10;
+
+std::vector<double> parse_angle_list(const std::string& text) {
+  std::vector<double> angles;
+  std::stringstream stream(text);
+  std::string item;
+  while (std::getline(stream, item, ',')) {
+    std::size_t used = 0;
+    double value = 0;
+    try {
+      value = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size() || !std::isfinite(value)) {
+      throw InputError("command line", 0, "--rudder",
+                       "'" + item + "' is not a number; expected a list like 10,20,30 (degrees)");
+    }
+    if (std::abs(value) >= 90 || value == 0) {
+      throw InputError("command line", 0, "--rudder", "angles must be non-zero and within ±90°");
+    }
+    angles.push_back(value);
+  }
+  if (angles.empty()) throw InputError("command line", 0, "--rudder", "give at least one angle");
+  return angles;
+}
+
+std::string format_number(double value) {
+  return std::isfinite(value) ? fmt::format("{:.2f}", value) : std::string("-");
+}
+
+nlohmann::json measures_json(const TurningMeasures& m, double length_m) {
+  const auto number = [](double v) {
+    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+  };
+  return {{"rudder_deg", m.rudder_deg},
+          {"steady_turn_rate_degps", number(m.steady_turn_rate_degps)},
+          {"turning_radius_m", number(m.turning_radius_m)},
+          {"tactical_diameter_m", number(m.tactical_diameter_m)},
+          {"advance_m", number(m.advance_m)},
+          {"transfer_m", number(m.transfer_m)},
+          {"length_m", length_m}};
+}
+
+struct TurnOptions {
+  std::string rudder = "10,20,30";
+  std::string vehicle_path;
+  std::string scenario_path = data_path("data/scenarios/turning.toml");
+  std::string out_dir = "results/turn";
+};
+
+}  // namespace
+
+int run_turning(const std::string& rudder_list, const std::string& vehicle_path,
+                const std::string& scenario_path, const std::string& out_dir) {
+  const std::vector<double> angles = parse_angle_list(rudder_list);
+  Scenario scenario = load_scenario(scenario_path);
+  if (!vehicle_path.empty()) {
+    scenario.vehicle = load_vehicle(vehicle_path);
+    validate_scenario(scenario);
+  }
+  const double max_deg = rad_to_deg(scenario.vehicle.servo.max_angle_rad);
+  for (double angle : angles) {
+    if (std::abs(angle) > max_deg * (1 + kRelativeTolerance)) {
+      throw InputError("command line", 0, "--rudder",
+                       fmt::format("{:g}° exceeds the vehicle's servo.max_angle_deg ({:g}°, in {})",
+                                   angle, max_deg, scenario.vehicle.source_file));
+    }
+  }
+  const double length = scenario.vehicle.body.length_m;
+  nlohmann::json summary = {{"vehicle", scenario.vehicle.name},
+                            {"vehicle_file", scenario.vehicle.source_file},
+                            {"length_m", length},
+                            {"speed_mps_initial", scenario.initial.u_r_mps},
+                            {"propeller_rpm", scenario.propeller_rpm},
+                            {"runs", nlohmann::json::array()}};
+  fmt::print("Turning test, {} (L = {} m), {} rpm, {} s per run\n", scenario.vehicle.name, length,
+             scenario.propeller_rpm, scenario.timing.duration_s);
+  fmt::print("{:>8} {:>12} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "rudder", "rate", "radius",
+             "radius/L", "tactical", "advance", "transfer");
+  fmt::print("{:>8} {:>12} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "[deg]", "[deg/s]", "[m]", "[-]",
+             "diam [m]", "[m]", "[m]");
+  std::vector<std::pair<std::string, std::string>> files;
+  for (double angle : angles) {
+    const TurningRun run = run_turning_test(scenario, angle);
+    const TurningMeasures& m = run.measures;
+    fmt::print("{:>8.1f} {:>12} {:>10} {:>10} {:>10} {:>10} {:>10}\n", angle,
+               format_number(m.steady_turn_rate_degps), format_number(m.turning_radius_m),
+               format_number(m.turning_radius_m / length), format_number(m.tactical_diameter_m),
+               format_number(m.advance_m), format_number(m.transfer_m));
+    const std::string name = fmt::format("turn_{:g}deg.csv", angle);
+    files.emplace_back(name, trace_to_csv(run.result.trace, kTurnTraceStride));
+    nlohmann::json entry = measures_json(m, length);
+    entry["trace"] = name;
+    summary["runs"].push_back(entry);
+  }
+  {
+    const DeferSignals defer;
+    for (const auto& [name, content] : files) write_file_atomically(out_dir + "/" + name, content);
+    write_file_atomically(out_dir + "/turn_summary.json", summary.dump(2) + "\n");
+  }
+  fmt::print("wrote {} traces and {}/turn_summary.json\n", files.size(), out_dir);
+  return 0;
+}
+
+Command add_turn_command(CLI::App& app) {
+  auto o = std::make_shared<TurnOptions>();
+  CLI::App* sub = app.add_subcommand("turn", "Turning test (paper Sec. 4.2, Fig. 8)");
+  sub->add_option("--rudder", o->rudder, "Comma-separated rudder angles [deg]")
+      ->capture_default_str();
+  sub->add_option("--vehicle", o->vehicle_path, "Vehicle TOML file (default: the scenario's)");
+  sub->add_option("--scenario", o->scenario_path, "Turning scenario file")->capture_default_str();
+  sub->add_option("--out", o->out_dir, "Output folder")->capture_default_str();
+  return {sub,
+          [o] { return run_turning(o->rudder, o->vehicle_path, o->scenario_path, o->out_dir); }};
+}
+
+}  // namespace auvsim::cli

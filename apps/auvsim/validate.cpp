@@ -1,0 +1,48 @@
+// auvsim validate FILE: check a vehicle, scenario or profile file, run nothing.
+#include <fmt/format.h>
+
+#include <memory>
+
+#include "auvsim/io/file_kind.hpp"
+#include "auvsim/io/profile_file.hpp"
+#include "auvsim/io/scenario_file.hpp"
+#include "auvsim/io/vehicle_file.hpp"
+#include "command.hpp"
+
+namespace auvsim::cli {
+
+namespace {
+int validate(const std::string& path) {
+  switch (detect_file_kind(path)) {
+    case FileKind::vehicle: {
+      const Vehicle vehicle = load_vehicle(path);
+      fmt::print("{}: valid vehicle '{}'\n", path, vehicle.name);
+      break;
+    }
+    case FileKind::scenario: {
+      const Scenario scenario = load_scenario(path);
+      fmt::print("{}: valid scenario '{}' (vehicle '{}', current '{}', heading '{}', depth '{}')\n",
+                 path, scenario.name, scenario.vehicle.name, to_string(scenario.current.model),
+                 to_string(scenario.heading.type), to_string(scenario.depth.type));
+      break;
+    }
+    case FileKind::profile: {
+      const Profile profile = load_profile(path);
+      fmt::print("{}: valid profile '{}' ({} heading and {} depth gain tables)\n", path,
+                 profile.name, profile.heading_gains.size(), profile.depth_gains.size());
+      break;
+    }
+  }
+  return 0;
+}
+}  // namespace
+
+Command add_validate_command(CLI::App& app) {
+  auto path = std::make_shared<std::string>();
+  CLI::App* sub = app.add_subcommand(
+      "validate", "Check a vehicle, scenario or profile file (its kind is read from its tables)");
+  sub->add_option("file", *path, "TOML file")->required();
+  return {sub, [path] { return validate(*path); }};
+}
+
+}  // namespace auvsim::cli

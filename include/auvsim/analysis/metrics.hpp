@@ -1,0 +1,127 @@
+// Tracking and actuator metrics (paper Section 4.3 plus fin activity and saturation), computed
+// as streaming accumulators: a run feeds them tick by tick and needs no stored trace.
+// Definitions in docs/metrics.md. Heading errors are in degrees, depth errors in metres.
+#pragma once
+
+#include <vector>
+
+#include "auvsim/sim/record.hpp"
+
+namespace auvsim {
+
+struct TrackingMetrics {
+  double IAE = 0;   ///< ∫|e| dt over the window [unit·s]
+  double AVE = 0;   ///< IAE / window length [unit]
+  double ITAE = 0;  ///< ∫ t|e| dt, absolute time [unit·s²]
+  double ASSE = 0;  ///< mean |e| over the steady tail of each reference segment [unit]
+};
+
+struct FinMetrics {
+  /// A fin counts as saturated at |δ| ≥ this share of δ_max.
+  static constexpr double kSaturationShare = 0.99;
+  /// The split between slow and fast fin motion of high_frequency_share [Hz].
+  static constexpr double kHighFrequencyCutoff_Hz = 1.0;
+
+  double total_variation_degps = 0;  ///< Σ|Δδ| / duration [deg/s]
+  /// Share of the fin signal's variation above 1 Hz: TV(δ − lowpass₁Hz(δ)) / TV(δ), in [0, 1].
+  /// High for chattering, but also for a few quick servo steps: read it with the total variation.
+  double high_frequency_share = 0;
+  double saturated_fraction = 0;  ///< fraction of time with |δ| ≥ 0.99 δ_max
+};
+
+struct RunMetrics {
+  TrackingMetrics heading_deg;
+  TrackingMetrics depth_m;
+  FinMetrics rudder;
+  FinMetrics elevator;
+};
+
+/// IAE, AVE, ITAE and ASSE of an error signal e(t_k) fed in time order: trapezoidal rule over
+/// [start, end] on the piecewise-linear interpolant of the samples. `segment_starts` are the
+/// times the reference changes (ASSE averages the last `asse_tail_fraction` of each segment).
+class TrackingAccumulator {
+ public:
+  TrackingAccumulator(double start_s, double end_s, const std::vector<double>& segment_starts,
+                      double asse_tail_fraction);
+  /// The next sample. A step reference is a discontinuity: feed the left limit (same time,
+  /// error against the previous reference) before the sample itself.
+  void add(double t_s, double error);
+  TrackingMetrics result() const;
+
+ private:
+  /// ∫ f over a window, one trapezoid at a time.
+  struct Window {
+    double lo = 0, hi = 0;
+    double sum = 0;
+    void add(double t0, double f0, double t1, double f1);
+  };
+  bool empty_;  ///< end ≤ start: all metrics are 0
+  double start_s_, end_s_;
+  Window iae_, itae_;
+  std::vector<Window> tails_;
+  bool has_previous_ = false;
+  double previous_t_ = 0, previous_magnitude_ = 0, previous_weighted_ = 0;
+};
+
+/// Fin activity of a fin angle series [rad] with limit max_angle_rad, fed in time order.
+class FinAccumulator {
+ public:
+  explicit FinAccumulator(double max_angle_rad) : max_angle_rad_(max_angle_rad) {}
+  void add(double t_s, double angle_rad);
+  FinMetrics result() const;
+
+ private:
+  double max_angle_rad_;
+  std::size_t count_ = 0;
+  double first_t_ = 0, previous_t_ = 0, previous_angle_ = 0;
+  double total_ = 0, high_ = 0, saturated_time_ = 0;
+  double lowpass_ = 0, previous_high_ = 0;
+};
+
+/// What the metrics of a run need to know before it starts.
+struct MetricsSpec {
+  double heading_start_s = 0, heading_end_s = 120;  ///< window; end clipped to the run
+  double depth_start_s = 0, depth_end_s = 200;
+  double asse_tail_fraction = 0.5;
+  std::vector<double> heading_reference_times_s;  ///< segment starts of each reference
+  std::vector<double> depth_reference_times_s;
+  /// Only step references jump; breakpoint references are continuous and need no left limit.
+  bool heading_reference_steps = true;
+  bool depth_reference_steps = true;
+  double fin_max_angle_rad = 0;
+};
+
+/// All metrics of a run as a sink. The heading error is wrap(ψ − ψ_d) in degrees, wrapped to
+/// (−180°, 180°]; errors are measured against the scheduled reference (not a prefiltered one).
+/// Where a step reference changes between two ticks, the later tick is preceded by its left
+/// limit (same time, error against the previous reference): without it the trapezoid rule
+/// would turn each step into a one-tick ramp and add Σ|Δref|·dt/2 of error that the vehicle
+/// never had.
+class MetricsAccumulator final : public TickSink {
+ public:
+  MetricsAccumulator(const MetricsSpec& spec, double run_end_s);
+  void on_tick(const LogRecord& record) override;
+  RunMetrics result() const;
+
+ private:
+  MetricsSpec spec_;
+  TrackingAccumulator heading_, depth_;
+  FinAccumulator rudder_, elevator_;
+  bool has_previous_ = false;
+  double previous_psi_reference_ = 0, previous_z_reference_ = 0;
+};
+
+/// Tracking metrics of a whole error series (feeds a TrackingAccumulator).
+TrackingMetrics tracking_metrics(const std::vector<double>& times_s,
+                                 const std::vector<double>& error, double start_s, double end_s,
+                                 const std::vector<double>& segment_starts,
+                                 double asse_tail_fraction);
+
+/// Activity metrics of a whole fin angle series [rad] (feeds a FinAccumulator).
+FinMetrics fin_metrics(const std::vector<double>& times_s, const std::vector<double>& angle_rad,
+                       double max_angle_rad);
+
+/// All metrics of a stored trace (feeds a MetricsAccumulator; the run ends at the last record).
+RunMetrics compute_metrics(const MetricsSpec& spec, const std::vector<LogRecord>& trace);
+
+}  // namespace auvsim

@@ -1,0 +1,29 @@
+// Text for messages: numbers in their shortest readable form and "did you mean" suggestions.
+// Every error message of the library and the command line composes its suggestions here.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace auvsim {
+
+/// A number for messages: shortest readable form ("0.005", "-11", "1e+06"), not to_string's
+/// six fixed decimals.
+std::string number_text(double value);
+
+/// The names joined by ", ".
+std::string join(const std::vector<std::string>& names);
+
+/// The candidate a misspelt `word` most likely meant, or "" when none is close: the smallest
+/// edit distance (insertions, deletions, substitutions, and swaps of two neighbouring letters,
+/// each one edit: "tua" is one edit from "tau"), if it is at most a third of the word's
+/// letters (at least 1). Case-insensitive.
+std::string closest_match(std::string_view word, const std::vector<std::string>& candidates);
+
+/// "did you mean 'x'?" when a candidate is close, else "valid: a, b, c". With `always_list`
+/// the valid names follow the suggestion too (for short lists of values).
+std::string suggestion(std::string_view word, const std::vector<std::string>& candidates,
+                       bool always_list = false);
+
+}  // namespace auvsim

@@ -1,0 +1,77 @@
+// Ocean current models (paper eq. 4 and Section 4.3). A current is a velocity field in {I},
+// uniform in space, that depends on time only:
+//   u_c = U_C cos θ_c cos ψ_c,  v_c = U_C cos θ_c sin ψ_c,  w_c = U_C sin θ_c.
+// Before start_s the current is zero (the paper switches it on "after the first expected
+// value"). The controllers never see it.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "auvsim/core/frames.hpp"
+#include "auvsim/core/parameters.hpp"
+
+namespace auvsim {
+
+enum class CurrentModel {
+  none,               ///< Case 1
+  constant,           ///< Case 2: fixed U_C, ψ_c, θ_c
+  varying_direction,  ///< Case 3: ψ_c, θ_c = mean + amplitude·sin(ω t)
+  random_speed,       ///< Case 4: Case 3 directions, U_C a Gauss–Markov process
+};
+
+const char* to_string(CurrentModel model);
+
+/// The model names as files write them, in enum order.
+const std::vector<std::string>& current_model_names();
+
+struct CurrentConfig {
+  CurrentModel model = CurrentModel::none;
+  double start_s = 0;                ///< the current is zero before this time
+  double speed_mps = 0;              ///< U_C (constant, varying_direction)
+  double heading_rad = 0;            ///< ψ_c mean, from north towards east
+  double elevation_rad = 0;          ///< θ_c mean, positive with a downward (NED +z) component
+  double heading_amplitude_rad = 0;  ///< varying_direction, random_speed
+  double elevation_amplitude_rad = 0;
+  double angular_frequency_radps = 0;  ///< ω of the direction oscillation
+  /// random_speed: first-order Gauss–Markov (Ornstein–Uhlenbeck) process
+  ///   dU = −(U − mean)/T_c dt + σ √(2/T_c) dW,
+  /// sampled exactly on its own grid of sample_period_s (independent of the plant step) and
+  /// interpolated linearly, then clamped at 0. Stationary mean `speed_mps`, std `speed_std_mps`.
+  double speed_std_mps = 0;
+  double correlation_time_s = 1;
+  double sample_period_s = 0.05;
+
+  /// The upper bound of speed_mps: a current faster than this is outside any ocean [m/s].
+  static constexpr double kMaxSpeed_mps = 5;
+
+  /// The keys (as under [current] in a scenario file) that `model` reads, "model" first.
+  static std::vector<std::string> keys_of(CurrentModel model);
+  /// Ranges and relations of the fields the model reads (keys as in keys_of).
+  std::optional<ParameterError> validate() const;
+};
+
+/// A current ready to be evaluated. Random models draw their whole path at construction from
+/// the seed (a portable generator: the same seed gives the same path on every platform).
+class CurrentField {
+ public:
+  CurrentField(const CurrentConfig& config, std::uint64_t seed, double duration_s);
+
+  /// Current velocity in {I} at time t [m/s].
+  Vector3 velocity_I(double t_s) const;
+  /// U_C at time t [m/s] (0 before start).
+  double speed_mps(double t_s) const;
+  /// ψ_c and θ_c at time t [rad].
+  double heading_rad(double t_s) const;
+  double elevation_rad(double t_s) const;
+
+  const CurrentConfig& config() const { return config_; }
+
+ private:
+  CurrentConfig config_;
+  std::vector<double> speed_samples_;  ///< random_speed only, at k·sample_period_s after start
+};
+
+}  // namespace auvsim

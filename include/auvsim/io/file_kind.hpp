@@ -1,0 +1,21 @@
+// What kind of auvsim file a TOML file is, decided from its parsed structure (or from a
+// declared top-level `kind = "vehicle" | "scenario" | "profile"`), never from a text search:
+//   vehicle:  a [body] table;
+//   scenario: a `vehicle` key and a [heading] or [depth] table with a `controller` or
+//             `reference` (a scenario's axes are more than gain tables);
+//   profile:  anything else with a `name` (prefilters, fin scales, gain tables only).
+#pragma once
+
+#include <string>
+
+namespace auvsim {
+
+enum class FileKind { vehicle, scenario, profile };
+
+const char* to_string(FileKind kind);
+
+/// Parses the file and tells its kind. Throws InputError for a file that cannot be read or
+/// parsed, or a declared kind that is not one of the three.
+FileKind detect_file_kind(const std::string& path);
+
+}  // namespace auvsim

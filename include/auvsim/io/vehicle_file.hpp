@@ -1,0 +1,14 @@
+// Vehicle files (TOML, see data/vehicles/sprite200.toml and docs/scenario-format.md).
+#pragma once
+
+#include <string>
+
+#include "auvsim/model/vehicle.hpp"
+
+namespace auvsim {
+
+/// Reads and validates a vehicle file. Throws InputError with file, line and key on any
+/// problem (unknown keys with a "did you mean", values out of range, inconsistent masses).
+Vehicle load_vehicle(const std::string& path);
+
+}  // namespace auvsim

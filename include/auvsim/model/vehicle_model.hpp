@@ -1,0 +1,88 @@
+// What a vehicle model is, for the simulator and the autopilot. A model is a value with
+// constant parameters (like MuJoCo's mjModel) that offers
+//   * its state layout (names, units, meaning) and a fixed-size State (std::array),
+//   * its derivative, a pure function of (parameters, state, actuator input, current),
+//   * the Measurement it gives an autopilot, and the LogRecord fields it fills,
+//   * a projection after each integration step (e.g. fin angles kept at their stops) and a
+//     check that the state is still physical (throws SimulationError).
+// The simulator is a template over this concept, so the derivative is called without virtual
+// dispatch. To add a model: a header and source under model/ that satisfy VehicleModel, and a
+// line in src/sim/simulator.cpp that instantiates the simulator for it.
+#pragma once
+
+#include <array>
+#include <concepts>
+#include <cstddef>
+#include <span>
+#include <string_view>
+
+#include "auvsim/core/frames.hpp"
+
+namespace auvsim {
+
+/// Sensor picture handed to the autopilot at each control tick: what a real vehicle measures
+/// (attitude, depth, and the absolute, over-ground body velocity a DVL with bottom lock
+/// gives), never the current. Position in {I} (NED), velocities in {B}.
+struct Measurement {
+  double time_s = 0;
+  double x_m = 0, y_m = 0, z_m = 0;        ///< {I}, z positive down
+  double phi_rad = 0;                      ///< roll (0 in 5-DOF models)
+  double theta_rad = 0;                    ///< pitch, nose-up positive
+  double psi_rad = 0;                      ///< yaw, wrapped to (−π, π]
+  double u_mps = 0, v_mps = 0, w_mps = 0;  ///< absolute (over-ground) body velocity
+  double p_radps = 0;                      ///< roll rate (0 in 5-DOF models)
+  double q_radps = 0, r_radps = 0;         ///< pitch and yaw rates
+};
+
+/// What the autopilot sends to the actuators, held over one control period.
+struct ActuatorCommand {
+  double rudder_rad = 0;    ///< δ_d of the vertical fins (saturated)
+  double elevator_rad = 0;  ///< δ_d of the horizontal fins (saturated)
+  double propeller_rpm = 0;
+};
+
+/// One row of the log every model fills at each control tick: the vehicle's part of a
+/// LogRecord (sim/record.hpp). Positions in {I}, velocities in {B}, angles in rad.
+struct VehicleLog {
+  double x_m = 0, y_m = 0, z_m = 0;
+  double phi_rad = 0, theta_rad = 0;
+  double psi_rad = 0;  ///< continuous (not wrapped), so that turns can be counted
+  double u_mps = 0, v_mps = 0, w_mps = 0;        ///< absolute (over-ground) body velocity
+  double u_r_mps = 0, v_r_mps = 0, w_r_mps = 0;  ///< relative to the water
+  double p_radps = 0, q_radps = 0, r_radps = 0;
+  double rudder_rad = 0, elevator_rad = 0;  ///< fin angles reached by the servos
+};
+
+/// Initial condition of a run as a scenario gives it (the rest of the state starts at zero).
+struct InitialCondition {
+  double u_r_mps = 0;  ///< surge through the water
+  double z_m = 0;      ///< depth (NED, positive down)
+  double psi_rad = 0;
+  double theta_rad = 0;
+};
+
+/// One state variable: its name (as in messages and logs), unit and meaning.
+struct StateVariable {
+  std::string_view name;
+  std::string_view unit;
+  std::string_view meaning;
+};
+
+template <class M>
+concept VehicleModel = requires(const M& model, typename M::State& state,
+                                const typename M::State& cstate, const typename M::Input& input,
+                                const ActuatorCommand& command, const Vector3& current_I,
+                                const InitialCondition& initial, double t_s) {
+  typename M::Params;
+  { M::state_layout() } -> std::convertible_to<std::span<const StateVariable>>;
+  { model.params() } -> std::convertible_to<const typename M::Params&>;
+  { model.initial_state(initial) } -> std::same_as<typename M::State>;
+  { model.input(command) } -> std::same_as<typename M::Input>;
+  { model.derivative(cstate, input, current_I) } -> std::same_as<typename M::State>;
+  {model.project(state)};
+  {model.check(cstate, t_s)};
+  { model.measure(cstate, current_I, t_s) } -> std::same_as<Measurement>;
+  { model.log(cstate, current_I) } -> std::same_as<VehicleLog>;
+};
+
+}  // namespace auvsim

@@ -1,0 +1,77 @@
+// A scenario: everything one run needs (vehicle, current, references, controllers, timing,
+// seed) as plain structs. Read from a TOML file by io/scenario_file.hpp, or built in code.
+// The file format is documented in docs/scenario-format.md.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "auvsim/control/autopilot.hpp"
+#include "auvsim/control/factory.hpp"
+#include "auvsim/core/parameters.hpp"
+#include "auvsim/environment/current.hpp"
+#include "auvsim/guidance/reference.hpp"
+#include "auvsim/model/vehicle.hpp"
+#include "auvsim/model/vehicle_model.hpp"
+
+namespace auvsim {
+
+struct Timing {
+  /// The longest run a scenario may ask for [s].
+  static constexpr double kMaxDuration_s = 1e6;
+  double plant_step_s = 0.01;      ///< RK4 step
+  double control_period_s = 0.01;  ///< the autopilot runs every this long (a multiple of the step)
+  double duration_s = 200;
+  double log_period_s = 0.01;  ///< trace rows every this long (a multiple of the control period)
+
+  /// RK4 substeps per control period and control ticks per run (both rounded; validate()
+  /// requires whole multiples).
+  int substeps() const;
+  std::size_t ticks() const;
+  std::size_t log_stride() const;  ///< control ticks per logged row
+};
+
+/// Windows and rules of the tracking metrics (docs/metrics.md).
+struct MetricWindows {
+  double heading_start_s = 0, heading_end_s = 120;
+  double depth_start_s = 0, depth_end_s = 200;
+  /// ASSE: the steady part of each reference segment is its final `asse_tail_fraction`.
+  double asse_tail_fraction = 0.5;
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  std::string file;  ///< where it was loaded from ("" when built in code)
+
+  Vehicle vehicle;
+  CurrentConfig current;
+  ReferenceGuidance guidance;  ///< heading (rad) and depth (m, NED) references, prefilters
+  HeadingControlConfig heading;
+  DepthControlConfig depth;
+  double propeller_rpm = 1200;
+  Timing timing;
+  MetricWindows metrics;
+  std::uint64_t seed = 1;
+  InitialCondition initial;  ///< all zero: the paper starts from rest
+
+  /// Everything checked before a run (keys as in the scenario file: "timing.plant_step_s",
+  /// "heading.gains.bismc.k1", "current.speed_mps", "vehicle: body.mass_kg", ...): the vehicle,
+  /// the timing against the vehicle's servo, the current, the gains of every family, the
+  /// fixed fin commands and the propeller against the vehicle's limits.
+  std::optional<ParameterError> validate() const;
+
+  /// The autopilot this scenario runs.
+  AutopilotConfig autopilot_config() const;
+};
+
+/// Throws InputError (the scenario's file, no line, the key) if validate() finds a problem.
+/// The file loaders report the line themselves; this is for scenarios built or edited in code.
+void validate_scenario(const Scenario& scenario);
+
+/// Switches a scenario's heading and depth controllers to other types, keeping the gains the
+/// scenario holds for every family.
+void select_controller_family(Scenario& scenario, ControllerType heading, ControllerType depth);
+
+}  // namespace auvsim

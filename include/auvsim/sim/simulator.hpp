@@ -1,0 +1,118 @@
+// The Simulator: owns the mutable state of one run (like MuJoCo's mjData or Drake's Context),
+// steps it with fixed-step RK4 and hands every control tick to its sinks. One control tick k
+// at t_k = k · control_period_s:
+//   current v_c(t_k) → model.measure → Autopilot.update → LogRecord → every sink's on_tick
+//   → RK4 substeps of the model derivative with the command held (current at each stage time)
+//   → model.project (fin stops) → model.check (throws SimulationError) → tick k + 1.
+// The last tick (t = duration) is measured, decided and logged but not integrated; then the
+// sinks' on_finish is called.
+//
+// Re-entrant: no global state; the same scenario and seed give bit-identical runs. The
+// derivative is called through the model's type (no virtual dispatch); the loop does not
+// allocate.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "auvsim/control/autopilot.hpp"
+#include "auvsim/environment/current.hpp"
+#include "auvsim/model/sprite200.hpp"
+#include "auvsim/model/vehicle_model.hpp"
+#include "auvsim/sim/record.hpp"
+#include "auvsim/sim/scenario.hpp"
+
+namespace auvsim {
+
+/// One RK4 step of length h from time t with the input held and the current evaluated at t,
+/// t + h/2 and t + h; the model's projection is applied to the result.
+template <VehicleModel Model>
+typename Model::State rk4_step(const Model& model, const typename Model::State& s,
+                               const typename Model::Input& input, const CurrentField& current,
+                               double t, double h) {
+  using State = typename Model::State;
+  const auto add_scaled = [](const State& a, const State& b, double scale) {
+    State out;
+    for (std::size_t i = 0; i < a.size(); ++i) out[i] = a[i] + scale * b[i];
+    return out;
+  };
+  const Vector3 c0 = current.velocity_I(t);
+  const Vector3 c1 = current.velocity_I(t + 0.5 * h);
+  const Vector3 c2 = current.velocity_I(t + h);
+  const State k1 = model.derivative(s, input, c0);
+  const State k2 = model.derivative(add_scaled(s, k1, 0.5 * h), input, c1);
+  const State k3 = model.derivative(add_scaled(s, k2, 0.5 * h), input, c1);
+  const State k4 = model.derivative(add_scaled(s, k3, h), input, c2);
+  State out;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    out[i] = s[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+  }
+  model.project(out);
+  return out;
+}
+
+template <VehicleModel Model>
+class BasicSimulator {
+ public:
+  using State = typename Model::State;
+
+  /// Throws InvalidParameterError for invalid gains (through the Autopilot).
+  BasicSimulator(Model model, const CurrentConfig& current, std::uint64_t seed,
+                 const AutopilotConfig& autopilot, const Timing& timing,
+                 const InitialCondition& initial)
+      : model_(std::move(model)),
+        current_(current, seed, timing.duration_s),
+        autopilot_(autopilot, model_.params()),
+        timing_(timing),
+        substeps_(timing.substeps()),
+        step_s_(timing.control_period_s / substeps_),
+        ticks_(timing.ticks()),
+        state_(model_.initial_state(initial)) {}
+
+  /// Adds an observer (not owned: it must outlive the run). Call before the first step.
+  void add_sink(TickSink& sink) { sinks_.push_back(&sink); }
+
+  /// One control tick: log tick k, then integrate to t_{k+1}. At the last tick: log it and
+  /// finish (done() becomes true). Throws std::logic_error when done.
+  void step();
+  /// Steps until time_s() ≥ t_s or the run is done.
+  void advance_to(double t_s);
+  /// Steps to the end of the run.
+  void run() {
+    while (!done_) step();
+  }
+
+  bool done() const { return done_; }
+  std::size_t tick() const { return tick_; }
+  std::size_t ticks() const { return ticks_; }
+  /// Time of the current state [s] (tick · control period, so long runs do not drift).
+  double time_s() const { return static_cast<double>(tick_) * timing_.control_period_s; }
+  const State& state() const { return state_; }
+  const Model& model() const { return model_; }
+  const Autopilot& autopilot() const { return autopilot_; }
+  const CurrentField& current() const { return current_; }
+  const Timing& timing() const { return timing_; }
+
+ private:
+  Model model_;
+  CurrentField current_;
+  Autopilot autopilot_;
+  Timing timing_;
+  int substeps_;
+  double step_s_;
+  std::size_t ticks_;
+  State state_;
+  std::size_t tick_ = 0;
+  bool done_ = false;
+  std::vector<TickSink*> sinks_;
+};
+
+/// The simulator of the paper's vehicle.
+using Simulator = BasicSimulator<Sprite200Model>;
+
+/// A simulator for a scenario (validated first: throws InputError naming the key).
+Simulator make_simulator(const Scenario& scenario);
+
+extern template class BasicSimulator<Sprite200Model>;
+
+}  // namespace auvsim

@@ -1,0 +1,19 @@
+#include "auvsim/actuators/fin_allocation.hpp"
+
+#include "auvsim/actuators/fins.hpp"
+
+namespace auvsim {
+
+double FinAllocation::rudder_for_moment(double yaw_moment_Nm, double measured_speed_mps) const {
+  return fin_angle_for_moment(rudder_, rho_, measured_speed_mps, yaw_moment_Nm) / servo_.gain;
+}
+
+double FinAllocation::elevator_for_moment(double pitch_moment_Nm, double measured_speed_mps) const {
+  return fin_angle_for_moment(elevator_, rho_, measured_speed_mps, pitch_moment_Nm) / servo_.gain;
+}
+
+double FinAllocation::saturate(double command_rad) const {
+  return saturate_fin_command(servo_, command_rad);
+}
+
+}  // namespace auvsim

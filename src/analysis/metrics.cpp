@@ -1,0 +1,158 @@
+#include "auvsim/analysis/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "auvsim/core/numeric.hpp"
+
+namespace auvsim {
+
+void TrackingAccumulator::Window::add(double t0, double f0, double t1, double f1) {
+  // ∫ f over [lo, hi] ∩ [t0, t1] of the linear interpolant of (t0, f0), (t1, f1).
+  const double a = std::max(lo, t0), b = std::min(hi, t1);
+  if (b <= a) return;
+  const double span = t1 - t0;
+  const auto at = [&](double x) { return f0 + (f1 - f0) * (x - t0) / span; };
+  sum += 0.5 * (at(a) + at(b)) * (b - a);
+}
+
+TrackingAccumulator::TrackingAccumulator(double start_s, double end_s,
+                                         const std::vector<double>& segment_starts,
+                                         double asse_tail_fraction)
+    : empty_(!(end_s > start_s)), start_s_(start_s), end_s_(end_s) {
+  iae_.lo = itae_.lo = start_s;
+  iae_.hi = itae_.hi = end_s;
+  if (empty_) return;
+  // Segments of constant reference inside the window; the steady part of each is its tail.
+  std::vector<double> bounds;
+  bounds.reserve(segment_starts.size() + 2);
+  bounds.push_back(start_s);
+  for (double s : segment_starts) {
+    if (s > start_s && s < end_s) bounds.push_back(s);
+  }
+  bounds.push_back(end_s);
+  tails_.reserve(bounds.size() - 1);
+  for (std::size_t i = 1; i < bounds.size(); ++i) {
+    const double length = bounds[i] - bounds[i - 1];
+    Window tail;
+    tail.lo = bounds[i] - asse_tail_fraction * length;
+    tail.hi = bounds[i];
+    tails_.push_back(tail);
+  }
+}
+
+void TrackingAccumulator::add(double t_s, double error) {
+  const double magnitude = std::abs(error);
+  const double weighted = t_s * magnitude;
+  if (has_previous_ && !empty_) {
+    iae_.add(previous_t_, previous_magnitude_, t_s, magnitude);
+    itae_.add(previous_t_, previous_weighted_, t_s, weighted);
+    for (Window& tail : tails_) tail.add(previous_t_, previous_magnitude_, t_s, magnitude);
+  }
+  has_previous_ = true;
+  previous_t_ = t_s;
+  previous_magnitude_ = magnitude;
+  previous_weighted_ = weighted;
+}
+
+TrackingMetrics TrackingAccumulator::result() const {
+  TrackingMetrics out;
+  if (empty_) return out;  // empty window (a run shorter than the window start)
+  out.IAE = iae_.sum;
+  out.AVE = out.IAE / (end_s_ - start_s_);
+  out.ITAE = itae_.sum;
+  double tail_integral = 0, tail_time = 0;
+  for (const Window& tail : tails_) {
+    tail_integral += tail.sum;
+    tail_time += tail.hi - tail.lo;
+  }
+  out.ASSE = tail_time > 0 ? tail_integral / tail_time : 0.0;
+  return out;
+}
+
+void FinAccumulator::add(double t_s, double angle_rad) {
+  if (count_++ == 0) {
+    first_t_ = previous_t_ = t_s;
+    previous_angle_ = lowpass_ = angle_rad;
+    return;
+  }
+  const double lowpass_tau = 1.0 / (2.0 * kPi * FinMetrics::kHighFrequencyCutoff_Hz);
+  const double dt = t_s - previous_t_;
+  total_ += std::abs(angle_rad - previous_angle_);
+  lowpass_ += (1.0 - std::exp(-dt / lowpass_tau)) * (angle_rad - lowpass_);
+  const double high_part = angle_rad - lowpass_;
+  high_ += std::abs(high_part - previous_high_);
+  previous_high_ = high_part;
+  if (std::abs(angle_rad) >= FinMetrics::kSaturationShare * max_angle_rad_) saturated_time_ += dt;
+  previous_t_ = t_s;
+  previous_angle_ = angle_rad;
+}
+
+FinMetrics FinAccumulator::result() const {
+  FinMetrics out;
+  if (count_ < 2) return out;
+  const double duration = previous_t_ - first_t_;
+  out.total_variation_degps = rad_to_deg(total_) / duration;
+  out.high_frequency_share = total_ > 0 ? std::min(1.0, high_ / total_) : 0.0;
+  out.saturated_fraction = saturated_time_ / duration;
+  return out;
+}
+
+MetricsAccumulator::MetricsAccumulator(const MetricsSpec& spec, double run_end_s)
+    : spec_(spec),
+      heading_(spec.heading_start_s, std::min(spec.heading_end_s, run_end_s),
+               spec.heading_reference_times_s, spec.asse_tail_fraction),
+      depth_(spec.depth_start_s, std::min(spec.depth_end_s, run_end_s),
+             spec.depth_reference_times_s, spec.asse_tail_fraction),
+      rudder_(spec.fin_max_angle_rad),
+      elevator_(spec.fin_max_angle_rad) {}
+
+void MetricsAccumulator::on_tick(const LogRecord& r) {
+  const double t = r.time_s;
+  const auto heading_error = [&](double reference) {
+    return rad_to_deg(wrap_angle(r.vehicle.psi_rad - reference));
+  };
+  const auto depth_error = [&](double reference) { return r.vehicle.z_m - reference; };
+  if (has_previous_ && spec_.heading_reference_steps &&
+      r.psi_reference_rad != previous_psi_reference_) {
+    heading_.add(t, heading_error(previous_psi_reference_));
+  }
+  heading_.add(t, heading_error(r.psi_reference_rad));
+  if (has_previous_ && spec_.depth_reference_steps && r.z_reference_m != previous_z_reference_) {
+    depth_.add(t, depth_error(previous_z_reference_));
+  }
+  depth_.add(t, depth_error(r.z_reference_m));
+  rudder_.add(t, r.vehicle.rudder_rad);
+  elevator_.add(t, r.vehicle.elevator_rad);
+  has_previous_ = true;
+  previous_psi_reference_ = r.psi_reference_rad;
+  previous_z_reference_ = r.z_reference_m;
+}
+
+RunMetrics MetricsAccumulator::result() const {
+  return {heading_.result(), depth_.result(), rudder_.result(), elevator_.result()};
+}
+
+TrackingMetrics tracking_metrics(const std::vector<double>& t, const std::vector<double>& error,
+                                 double start_s, double end_s,
+                                 const std::vector<double>& segment_starts,
+                                 double asse_tail_fraction) {
+  TrackingAccumulator accumulator(start_s, end_s, segment_starts, asse_tail_fraction);
+  for (std::size_t k = 0; k < t.size() && k < error.size(); ++k) accumulator.add(t[k], error[k]);
+  return accumulator.result();
+}
+
+FinMetrics fin_metrics(const std::vector<double>& t, const std::vector<double>& angle,
+                       double max_angle_rad) {
+  FinAccumulator accumulator(max_angle_rad);
+  for (std::size_t k = 0; k < t.size() && k < angle.size(); ++k) accumulator.add(t[k], angle[k]);
+  return accumulator.result();
+}
+
+RunMetrics compute_metrics(const MetricsSpec& spec, const std::vector<LogRecord>& trace) {
+  MetricsAccumulator accumulator(spec, trace.empty() ? 0.0 : trace.back().time_s);
+  for (const LogRecord& record : trace) accumulator.on_tick(record);
+  return accumulator.result();
+}
+
+}  // namespace auvsim

@@ -1,0 +1,23 @@
+#include "auvsim/core/frames.hpp"
+
+#include <cmath>
+
+namespace auvsim {
+
+Vector3 inertial_to_body(double theta_rad, double psi_rad, const Vector3& v_I) {
+  const double ct = std::cos(theta_rad), st = std::sin(theta_rad);
+  const double cp = std::cos(psi_rad), sp = std::sin(psi_rad);
+  return {v_I.x * cp * ct + v_I.y * sp * ct - v_I.z * st,  //
+          -v_I.x * sp + v_I.y * cp,                        //
+          v_I.x * cp * st + v_I.y * sp * st + v_I.z * ct};
+}
+
+Vector3 body_to_inertial(double theta_rad, double psi_rad, const Vector3& v_B) {
+  const double ct = std::cos(theta_rad), st = std::sin(theta_rad);
+  const double cp = std::cos(psi_rad), sp = std::sin(psi_rad);
+  return {v_B.x * cp * ct - v_B.y * sp + v_B.z * cp * st,  //
+          v_B.x * sp * ct + v_B.y * cp + v_B.z * sp * st,  //
+          -v_B.x * st + v_B.z * ct};
+}
+
+}  // namespace auvsim

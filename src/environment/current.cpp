@@ -1,0 +1,133 @@
+#include "auvsim/environment/current.hpp"
+
+#include <cmath>
+
+#include "auvsim/core/numeric.hpp"
+#include "auvsim/core/random.hpp"
+
+namespace auvsim {
+
+const char* to_string(CurrentModel model) {
+  switch (model) {
+    case CurrentModel::none:
+      return "none";
+    case CurrentModel::constant:
+      return "constant";
+    case CurrentModel::varying_direction:
+      return "varying_direction";
+    case CurrentModel::random_speed:
+      return "random_speed";
+  }
+  return "unknown";
+}
+
+CurrentField::CurrentField(const CurrentConfig& config, std::uint64_t seed, double duration_s)
+    : config_(config) {
+  if (config.model != CurrentModel::random_speed) return;
+  // Exact discretisation of the OU process: U_{k+1} = μ + φ (U_k − μ) + σ √(1 − φ²) ξ_k,
+  // φ = exp(−Δ/T_c). Its statistics do not depend on Δ; the path starts in the stationary law.
+  const double span = std::max(0.0, duration_s - config.start_s);
+  const auto count = static_cast<std::size_t>(std::ceil(span / config.sample_period_s)) + 2;
+  speed_samples_.resize(count);
+  NormalGenerator normal(seed);
+  const double phi = std::exp(-config.sample_period_s / config.correlation_time_s);
+  const double innovation = config.speed_std_mps * std::sqrt(1.0 - phi * phi);
+  double value = config.speed_mps + config.speed_std_mps * normal();
+  for (std::size_t k = 0; k < count; ++k) {
+    speed_samples_[k] = value;
+    value = config.speed_mps + phi * (value - config.speed_mps) + innovation * normal();
+  }
+}
+
+double CurrentField::speed_mps(double t_s) const {
+  if (config_.model == CurrentModel::none || t_s < config_.start_s) return 0.0;
+  if (config_.model != CurrentModel::random_speed) return config_.speed_mps;
+  const double position = (t_s - config_.start_s) / config_.sample_period_s;
+  auto index = static_cast<std::size_t>(position);
+  if (index + 1 >= speed_samples_.size()) index = speed_samples_.size() - 2;
+  const double fraction = std::min(1.0, position - static_cast<double>(index));
+  const double value =
+      speed_samples_[index] + fraction * (speed_samples_[index + 1] - speed_samples_[index]);
+  return std::max(0.0, value);
+}
+
+double CurrentField::heading_rad(double t_s) const {
+  if (config_.model == CurrentModel::varying_direction ||
+      config_.model == CurrentModel::random_speed) {
+    return config_.heading_rad +
+           config_.heading_amplitude_rad * std::sin(config_.angular_frequency_radps * t_s);
+  }
+  return config_.heading_rad;
+}
+
+double CurrentField::elevation_rad(double t_s) const {
+  if (config_.model == CurrentModel::varying_direction ||
+      config_.model == CurrentModel::random_speed) {
+    return config_.elevation_rad +
+           config_.elevation_amplitude_rad * std::sin(config_.angular_frequency_radps * t_s);
+  }
+  return config_.elevation_rad;
+}
+
+Vector3 CurrentField::velocity_I(double t_s) const {
+  const double speed = speed_mps(t_s);
+  if (speed == 0.0) return {};
+  const double heading = heading_rad(t_s), elevation = elevation_rad(t_s);
+  return {speed * std::cos(elevation) * std::cos(heading),
+          speed * std::cos(elevation) * std::sin(heading), speed * std::sin(elevation)};
+}
+
+const std::vector<std::string>& current_model_names() {
+  static const std::vector<std::string> names{"none", "constant", "varying_direction",
+                                              "random_speed"};
+  return names;
+}
+
+std::vector<std::string> CurrentConfig::keys_of(CurrentModel model) {
+  std::vector<std::string> keys{"model", "start_s"};
+  if (model == CurrentModel::none) return keys;
+  keys.insert(keys.end(), {"speed_mps", "heading_deg", "elevation_deg"});
+  if (model == CurrentModel::constant) return keys;
+  keys.insert(keys.end(),
+              {"heading_amplitude_deg", "elevation_amplitude_deg", "angular_frequency_radps"});
+  if (model == CurrentModel::varying_direction) return keys;
+  keys.insert(keys.end(), {"speed_std_mps", "correlation_time_s", "sample_period_s"});
+  return keys;
+}
+
+std::optional<ParameterError> CurrentConfig::validate() const {
+  const auto finite = [](double x) { return std::isfinite(x); };
+  if (!finite(start_s) || start_s < 0) return ParameterError{"start_s", "must be ≥ 0 s"};
+  if (model == CurrentModel::none) return std::nullopt;
+  if (!finite(speed_mps) || speed_mps < 0 || speed_mps > kMaxSpeed_mps) {
+    return ParameterError{"speed_mps",
+                          "must be in [0, 5] m/s (got " + number_text(speed_mps) + ")"};
+  }
+  if (!finite(heading_rad)) return ParameterError{"heading_deg", "must be a finite number"};
+  if (!finite(elevation_rad) || std::abs(elevation_rad) > kPi / 2) {
+    return ParameterError{"elevation_deg", "must be in [−90, 90]"};
+  }
+  if (model == CurrentModel::constant) return std::nullopt;
+  for (auto [value, key] : {std::pair{heading_amplitude_rad, "heading_amplitude_deg"},
+                            {elevation_amplitude_rad, "elevation_amplitude_deg"},
+                            {angular_frequency_radps, "angular_frequency_radps"}}) {
+    if (!finite(value)) return ParameterError{key, "must be a finite number"};
+  }
+  if (model == CurrentModel::varying_direction) return std::nullopt;
+  if (!finite(speed_std_mps) || speed_std_mps < 0) {
+    return ParameterError{"speed_std_mps", "must be ≥ 0 m/s"};
+  }
+  if (!finite(correlation_time_s) || !(correlation_time_s > 0)) {
+    return ParameterError{"correlation_time_s",
+                          "must be > 0, got " + number_text(correlation_time_s)};
+  }
+  if (!finite(sample_period_s) || !(sample_period_s > 0)) {
+    return ParameterError{"sample_period_s", "must be > 0, got " + number_text(sample_period_s)};
+  }
+  if (sample_period_s > correlation_time_s) {
+    return ParameterError{"sample_period_s", "must not exceed correlation_time_s"};
+  }
+  return std::nullopt;
+}
+
+}  // namespace auvsim

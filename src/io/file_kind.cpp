@@ -1,0 +1,52 @@
+#include "auvsim/io/file_kind.hpp"
+
+#include "auvsim/core/error.hpp"
+#include "auvsim/core/text.hpp"
+#include "toml_reader.hpp"
+
+namespace auvsim {
+
+const char* to_string(FileKind kind) {
+  switch (kind) {
+    case FileKind::vehicle:
+      return "vehicle";
+    case FileKind::scenario:
+      return "scenario";
+    case FileKind::profile:
+      return "profile";
+  }
+  return "unknown";
+}
+
+FileKind detect_file_kind(const std::string& path) {
+  const toml::table root = detail::parse_toml_file(path);
+  if (const toml::node* kind = root.get("kind")) {
+    const std::vector<std::string> kinds{"vehicle", "scenario", "profile"};
+    const auto name = kind->value_exact<std::string>();
+    for (std::size_t i = 0; name && i < kinds.size(); ++i) {
+      if (*name == kinds[i]) return static_cast<FileKind>(i);
+    }
+    throw InputError(path, static_cast<int>(kind->source().begin.line), "kind",
+                     "unknown file kind '" + name.value_or("") + "'; " +
+                         suggestion(name.value_or(""), kinds, true));
+  }
+  if (root.get_as<toml::table>("body") != nullptr) return FileKind::vehicle;
+  if (root.contains("vehicle")) {
+    for (const char* axis : {"heading", "depth"}) {
+      if (const toml::table* table = root.get_as<toml::table>(axis)) {
+        if (table->contains("controller") || table->contains("reference")) {
+          return FileKind::scenario;
+        }
+      }
+    }
+    for (const char* key : {"seed", "timing", "propulsion", "initial", "current", "metrics"}) {
+      if (root.contains(key)) return FileKind::scenario;
+    }
+    if (false) {
+      return FileKind::scenario;
+    }
+  }
+  return FileKind::profile;
+}
+
+}  // namespace auvsim

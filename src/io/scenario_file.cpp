@@ -1,0 +1,195 @@
+#include "auvsim/io/scenario_file.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "auvsim/core/error.hpp"
+#include "auvsim/core/numeric.hpp"
+#include "auvsim/core/text.hpp"
+#include "auvsim/io/vehicle_file.hpp"
+#include "gain_tables.hpp"
+#include "toml_reader.hpp"
+
+namespace auvsim {
+
+namespace {
+
+using detail::TableReader;
+
+/// Largest |initial pitch| a scenario may start from; the 5-DOF kinematics are singular at 90°.
+constexpr double kMaxInitialPitch_deg = 80;
+
+CurrentConfig read_current(TableReader& table) {
+  CurrentConfig c;
+  const std::string model = table.choice("model", current_model_names(), "none");
+  const auto& names = current_model_names();
+  c.model = static_cast<CurrentModel>(std::find(names.begin(), names.end(), model) - names.begin());
+  const std::vector<std::string> reads = CurrentConfig::keys_of(c.model);
+  // A key another model reads is a mistake here: say which model would use it.
+  const std::vector<std::string> all = CurrentConfig::keys_of(CurrentModel::random_speed);
+  for (const std::string& key : table.unread_keys()) {
+    const bool known = std::find(all.begin(), all.end(), key) != all.end();
+    const bool read = std::find(reads.begin(), reads.end(), key) != reads.end();
+    if (known && !read) {
+      std::vector<std::string> used(reads.begin() + 1, reads.end());  // without "model"
+      table.fail(key, "is not used by current model '" + model + "' (it reads " + join(used) +
+                          "); remove the key or choose a model that uses it");
+    }
+  }
+  table.expect(reads);
+  c.start_s = table.number_or("start_s", 0.0);
+  if (c.model != CurrentModel::none) {
+    c.speed_mps = table.number("speed_mps");
+    c.heading_rad = deg_to_rad(table.number("heading_deg"));
+    c.elevation_rad = deg_to_rad(table.number("elevation_deg"));
+  }
+  if (c.model == CurrentModel::varying_direction || c.model == CurrentModel::random_speed) {
+    c.heading_amplitude_rad = deg_to_rad(table.number("heading_amplitude_deg"));
+    c.elevation_amplitude_rad = deg_to_rad(table.number("elevation_amplitude_deg"));
+    c.angular_frequency_radps = table.number("angular_frequency_radps");
+  }
+  if (c.model == CurrentModel::random_speed) {
+    c.speed_std_mps = table.number("speed_std_mps");
+    c.correlation_time_s = table.number("correlation_time_s");
+    c.sample_period_s = table.number_or("sample_period_s", c.sample_period_s);
+  }
+  table.finish();
+  if (auto error = c.validate()) table.fail(*error);
+  return c;
+}
+
+ReferenceSchedule read_reference(TableReader& table, const char* values_key, double to_internal,
+                                 ReferencePrefilter& prefilter) {
+  const std::string kind = table.choice("kind", {"steps", "breakpoints"}, "steps");
+  const std::vector<double> times = table.number_array("times_s");
+  std::vector<double> values = table.number_array(values_key);
+  if (auto error = ReferenceSchedule::check(times, values)) {
+    table.fail(error->key == "values" ? values_key : error->key, error->message);
+  }
+  for (double& value : values) value *= to_internal;
+  prefilter.time_constant_s = table.number_or("prefilter_time_constant_s", 0.0);
+  if (prefilter.time_constant_s < 0) {
+    table.fail("prefilter_time_constant_s", "must be ≥ 0 (0 = off)");
+  }
+  table.finish();
+  return ReferenceSchedule(
+      kind == "steps" ? ReferenceSchedule::Kind::steps : ReferenceSchedule::Kind::breakpoints,
+      times, std::move(values));
+}
+
+template <class ControlConfig>
+void read_axis(TableReader& top, const char* axis_name, const char* values_key, double to_internal,
+               const Vehicle& vehicle, ReferenceSchedule& reference_out,
+               ReferencePrefilter& prefilter, ControlConfig& config) {
+  TableReader axis = top.table(axis_name);
+  const std::string type = axis.choice("controller", controller_type_names(), "none");
+  config.type = *parse_controller_type(type);
+  if (config.type == ControllerType::fixed) {
+    const double fixed_fin_deg = axis.number("fixed_fin_deg");
+    // A command beyond the servo limit would be saturated without a word: refuse it.
+    const double limit_deg = rad_to_deg(vehicle.servo.max_angle_rad);
+    if (std::abs(fixed_fin_deg) > limit_deg * (1 + kRelativeTolerance)) {
+      axis.fail("fixed_fin_deg", "must be within ±" + number_text(limit_deg) +
+                                     " (the vehicle's servo.max_angle_deg), got " +
+                                     number_text(fixed_fin_deg));
+    }
+    config.fixed_fin_rad = deg_to_rad(fixed_fin_deg);
+  } else if (axis.has("fixed_fin_deg")) {
+    axis.fail("fixed_fin_deg", "is only used with controller = \"fixed\"");
+  }
+  TableReader reference = axis.table("reference");
+  reference_out = read_reference(reference, values_key, to_internal, prefilter);
+  // Every gain table is checked now, so a typo in a family not selected still fails early.
+  apply_gain_tables(detail::read_gain_tables(axis, axis_name), config.gains);
+  axis.finish();
+}
+
+std::string vehicle_path(TableReader& top, const std::string& scenario_path) {
+  const std::string vehicle_file = top.string("vehicle");
+  namespace fs = std::filesystem;
+  const fs::path path = fs::path(scenario_path).parent_path() / vehicle_file;
+  std::error_code ec;
+  if (vehicle_file.empty() || fs::is_directory(path, ec)) {
+    top.fail("vehicle", "must name a vehicle file (a path relative to the scenario file), got '" +
+                            vehicle_file + "'");
+  }
+  if (!fs::exists(path, ec)) {
+    top.fail("vehicle", "vehicle file '" + path.string() +
+                            "' not found (paths are relative to the scenario file)");
+  }
+  return path.lexically_normal().string();
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::string& path) {
+  const toml::table root = detail::parse_toml_file(path);
+  TableReader top(root, path, "");
+  top.expect({"name", "description", "vehicle", "seed", "timing", "propulsion", "initial",
+              "current", "heading", "depth", "metrics", "kind"});
+  Scenario s;
+  s.file = path;
+  s.name = top.string("name");
+  s.description = top.string_or("description", "");
+  top.choice("kind", {"scenario"}, "scenario");
+  s.vehicle = load_vehicle(vehicle_path(top, path));
+  const std::int64_t seed = top.integer_or("seed", 1);
+  if (seed < 0) top.fail("seed", "must be ≥ 0");
+  s.seed = static_cast<std::uint64_t>(seed);
+
+  if (auto timing = top.optional_table("timing")) {
+    s.timing.plant_step_s = timing->positive_or("plant_step_s", s.timing.plant_step_s);
+    s.timing.control_period_s = timing->positive_or("control_period_s", s.timing.control_period_s);
+    s.timing.duration_s = timing->positive_or("duration_s", s.timing.duration_s);
+    s.timing.log_period_s = timing->positive_or("log_period_s", s.timing.control_period_s);
+    timing->finish();
+  }
+  if (auto propulsion = top.optional_table("propulsion")) {
+    s.propeller_rpm = propulsion->number_or("rpm", s.propeller_rpm);
+    propulsion->finish();
+  }
+  if (auto initial = top.optional_table("initial")) {
+    s.initial.u_r_mps = initial->number_or("u_r_mps", 0.0);
+    s.initial.z_m = initial->number_or("z_m", 0.0);
+    s.initial.psi_rad = deg_to_rad(initial->number_or("psi_deg", 0.0));
+    s.initial.theta_rad = deg_to_rad(initial->number_or("theta_deg", 0.0));
+    if (std::abs(s.initial.theta_rad) >= deg_to_rad(kMaxInitialPitch_deg)) {
+      initial->fail("theta_deg", "must be within ±80° (the 5-DOF kinematics are singular at 90°)");
+    }
+    initial->finish();
+  }
+  if (auto current = top.optional_table("current")) s.current = read_current(*current);
+  read_axis(top, "heading", "values_deg", deg_to_rad(1.0), s.vehicle, s.guidance.heading,
+            s.guidance.heading_prefilter, s.heading);
+  read_axis(top, "depth", "values_m", 1.0, s.vehicle, s.guidance.depth, s.guidance.depth_prefilter,
+            s.depth);
+  if (auto metrics = top.optional_table("metrics")) {
+    for (auto [key, start, end] :
+         {std::tuple{"heading_window_s", &s.metrics.heading_start_s, &s.metrics.heading_end_s},
+          std::tuple{"depth_window_s", &s.metrics.depth_start_s, &s.metrics.depth_end_s}}) {
+      if (!metrics->has(key)) {
+        metrics->allow(key);
+        continue;
+      }
+      const std::vector<double> window = metrics->number_array(key);
+      if (window.size() != 2 || !(window[1] > window[0]) || window[0] < 0) {
+        metrics->fail(key, "must be [start, end] with 0 ≤ start < end");
+      }
+      *start = window[0];
+      *end = window[1];
+    }
+    s.metrics.asse_tail_fraction = metrics->number_or("asse_tail_fraction", 0.5);
+    if (!(s.metrics.asse_tail_fraction > 0 && s.metrics.asse_tail_fraction <= 1)) {
+      metrics->fail("asse_tail_fraction", "must be in (0, 1]");
+    }
+    metrics->finish();
+  }
+  top.finish();
+  if (auto error = s.validate()) {
+    throw InputError(path, detail::line_of_path(root, error->key), error->key, error->message);
+  }
+  return s;
+}
+
+}  // namespace auvsim

@@ -1,0 +1,278 @@
+#include "toml_reader.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "auvsim/core/error.hpp"
+#include "auvsim/core/text.hpp"
+
+namespace auvsim::detail {
+
+namespace {
+std::string type_name(const toml::node& node) {
+  switch (node.type()) {
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a number";
+    case toml::node_type::boolean:
+      return "a boolean";
+    default:
+      return "a date or time";
+  }
+}
+int node_line(const toml::node& node) { return static_cast<int>(node.source().begin.line); }
+
+}  // namespace
+
+int line_of_path(const toml::table& root, std::string_view dotted) {
+  std::string path(dotted);
+  while (!path.empty()) {
+    if (const toml::node* node = toml::at_path(root, path).node()) return node_line(*node);
+    const std::size_t dot = path.rfind('.');
+    if (dot == std::string::npos) break;
+    path.resize(dot);
+  }
+  return 0;
+}
+
+void rethrow_with_line(const InputError& error, const toml::table& root) {
+  const int line = error.line() > 0 ? error.line() : line_of_path(root, error.key());
+  if (line == error.line()) throw error;
+  // The bare message is what follows the "file: key 'k': " prefix the constructor composes.
+  const std::string prefix = InputError(error.file(), 0, error.key(), "").what();
+  std::string message = error.what();
+  if (message.compare(0, prefix.size(), prefix) == 0) message.erase(0, prefix.size());
+  throw InputError(error.file(), line, error.key(), message);
+}
+
+toml::table parse_toml_file(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    throw InputError(path, 0, "", "file not found");
+  }
+  if (std::filesystem::is_directory(path, ec)) {
+    throw InputError(path, 0, "", "is a directory, expected a TOML file");
+  }
+  try {
+    return toml::parse_file(path);
+  } catch (const toml::parse_error& error) {
+    const auto& where = error.source().begin;
+    throw InputError(path, static_cast<int>(where.line), "",
+                     "TOML syntax error (column " + std::to_string(where.column) +
+                         "): " + std::string(error.description()));
+  }
+}
+
+TableReader::TableReader(const toml::table& table, std::string file, std::string prefix)
+    : table_(&table), file_(std::move(file)), prefix_(std::move(prefix)) {}
+
+std::string TableReader::dotted(std::string_view key) const {
+  return prefix_.empty() ? std::string(key) : prefix_ + "." + std::string(key);
+}
+
+int TableReader::line_of(std::string_view key) const {
+  const toml::node* node = table_->get(key);
+  return node ? node_line(*node) : line();
+}
+
+int TableReader::line() const { return node_line(*table_); }
+
+void TableReader::fail(std::string_view key, const std::string& message) const {
+  throw InputError(file_, line_of(key), dotted(key), message);
+}
+
+void TableReader::fail(const ParameterError& error) const {
+  const int line = line_of_path(*table_, error.key);
+  throw InputError(file_, line > 0 ? line : this->line(), dotted(error.key), error.message);
+}
+
+const toml::node& TableReader::required_node(std::string_view key, std::string_view expected) {
+  known_.emplace_back(key);
+  const toml::node* node = table_->get(key);
+  if (node) return *node;
+  std::string message =
+      "missing required key (" + std::string(expected) + ")" +
+      (prefix_.empty() ? std::string(" at the top level") : " in table [" + prefix_ + "]");
+  // A misspelt key is both unknown and the reason the right one is missing: say so at its line.
+  std::vector<std::string> unknown;
+  for (const std::string& name : unread_keys()) {
+    if (std::find(expected_.begin(), expected_.end(), name) == expected_.end()) {
+      unknown.push_back(name);
+    }
+  }
+  const std::string typo = closest_match(key, unknown);
+  if (!typo.empty()) {
+    throw InputError(
+        file_, line_of(typo), dotted(key),
+        message + "; found unknown key '" + typo + "': did you mean '" + std::string(key) + "'?");
+  }
+  // The root table has no line of its own worth naming.
+  throw InputError(file_, prefix_.empty() ? 0 : line(), dotted(key), message);
+}
+
+double TableReader::number(std::string_view key) {
+  const toml::node& node = required_node(key, "a number");
+  double value = 0;
+  if (auto integer = node.value_exact<std::int64_t>()) {
+    value = static_cast<double>(*integer);
+  } else if (auto floating = node.value_exact<double>()) {
+    value = *floating;
+  } else {
+    fail(key, "expected a number, got " + type_name(node));
+  }
+  if (!std::isfinite(value)) fail(key, "must be a finite number, got " + number_text(value));
+  return value;
+}
+
+double TableReader::number_or(std::string_view key, double fallback) {
+  if (!has(key)) {
+    known_.emplace_back(key);
+    return fallback;
+  }
+  return number(key);
+}
+
+double TableReader::positive(std::string_view key) {
+  const double value = number(key);
+  if (!(value > 0)) fail(key, "must be > 0, got " + number_text(value));
+  return value;
+}
+
+double TableReader::positive_or(std::string_view key, double fallback) {
+  if (!has(key)) {
+    known_.emplace_back(key);
+    return fallback;
+  }
+  return positive(key);
+}
+
+std::vector<double> TableReader::number_array(std::string_view key) {
+  const toml::node& node = required_node(key, "an array of numbers");
+  const toml::array* array = node.as_array();
+  if (!array) fail(key, "expected an array of numbers, got " + type_name(node));
+  std::vector<double> values;
+  values.reserve(array->size());
+  for (std::size_t i = 0; i < array->size(); ++i) {
+    const toml::node& element = *array->get(i);
+    double value = 0;
+    if (auto integer = element.value_exact<std::int64_t>()) {
+      value = static_cast<double>(*integer);
+    } else if (auto floating = element.value_exact<double>()) {
+      value = *floating;
+    } else {
+      throw InputError(file_, node_line(element), dotted(key) + "[" + std::to_string(i) + "]",
+                       "expected a number, got " + type_name(element));
+    }
+    if (!std::isfinite(value)) {
+      throw InputError(file_, node_line(element), dotted(key) + "[" + std::to_string(i) + "]",
+                       "must be a finite number, got " + number_text(value));
+    }
+    values.push_back(value);
+  }
+  return values;
+}
+
+std::string TableReader::string(std::string_view key) {
+  const toml::node& node = required_node(key, "a string");
+  auto value = node.value_exact<std::string>();
+  if (!value) fail(key, "expected a string, got " + type_name(node));
+  return *value;
+}
+
+std::string TableReader::string_or(std::string_view key, std::string fallback) {
+  if (!has(key)) {
+    known_.emplace_back(key);
+    return fallback;
+  }
+  return string(key);
+}
+
+std::string TableReader::choice(std::string_view key, const std::vector<std::string>& choices,
+                                std::string fallback) {
+  const std::string value = string_or(key, std::move(fallback));
+  if (std::find(choices.begin(), choices.end(), value) == choices.end()) {
+    fail(key, "unknown value '" + value + "'; " + suggestion(value, choices, true));
+  }
+  return value;
+}
+
+bool TableReader::boolean_or(std::string_view key, bool fallback) {
+  if (!has(key)) {
+    known_.emplace_back(key);
+    return fallback;
+  }
+  const toml::node& node = required_node(key, "true or false");
+  auto value = node.value_exact<bool>();
+  if (!value) fail(key, "expected true or false, got " + type_name(node));
+  return *value;
+}
+
+std::int64_t TableReader::integer_or(std::string_view key, std::int64_t fallback) {
+  if (!has(key)) {
+    known_.emplace_back(key);
+    return fallback;
+  }
+  const toml::node& node = required_node(key, "an integer");
+  auto value = node.value_exact<std::int64_t>();
+  if (!value) fail(key, "expected an integer, got " + type_name(node));
+  return *value;
+}
+
+TableReader TableReader::table(std::string_view key) {
+  const toml::node& node = required_node(key, "a table");
+  const toml::table* sub = node.as_table();
+  if (!sub) fail(key, "expected a table, got " + type_name(node));
+  return TableReader(*sub, file_, dotted(key));
+}
+
+std::optional<TableReader> TableReader::optional_table(std::string_view key) {
+  if (!has(key)) {
+    known_.emplace_back(key);
+    return std::nullopt;
+  }
+  return table(key);
+}
+
+std::vector<std::string> TableReader::unread_keys() const {
+  std::vector<std::pair<int, std::string>> unread;
+  for (const auto& [key, node] : *table_) {
+    std::string name(key.str());
+    if (std::find(known_.begin(), known_.end(), name) == known_.end()) {
+      unread.emplace_back(node_line(node), std::move(name));
+    }
+  }
+  // File order, so that the first complaint is about the first offending line.
+  std::stable_sort(unread.begin(), unread.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<std::string> names;
+  names.reserve(unread.size());
+  for (auto& entry : unread) names.push_back(std::move(entry.second));
+  return names;
+}
+
+void TableReader::finish() const {
+  const std::vector<std::string> unread = unread_keys();
+  if (unread.empty()) return;
+  const std::string& name = unread.front();
+  std::vector<std::string> valid = known_;
+  for (const std::string& key : expected_) {
+    if (std::find(valid.begin(), valid.end(), key) == valid.end()) valid.push_back(key);
+  }
+  throw InputError(
+      file_, line_of(name), dotted(name),
+      "unknown key" +
+          (prefix_.empty() ? std::string(" at the top level") : " in table [" + prefix_ + "]") +
+          "; " + suggestion(name, valid));
+}
+
+}  // namespace auvsim::detail

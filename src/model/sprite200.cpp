@@ -1,0 +1,182 @@
+#include "auvsim/model/sprite200.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "auvsim/actuators/fins.hpp"
+#include "auvsim/core/error.hpp"
+#include "auvsim/core/numeric.hpp"
+#include "auvsim/core/text.hpp"
+
+namespace auvsim {
+
+Vector3 absolute_body_velocity(const PlantState& s, const Vector3& current_I) {
+  const Vector3 c_B = inertial_to_body(s[kTheta], s[kPsi], current_I);
+  return {s[kUr] + c_B.x, s[kVr] + c_B.y, s[kWr] + c_B.z};
+}
+
+double speed_through_water(const PlantState& s) {
+  return std::sqrt(s[kUr] * s[kUr] + s[kVr] * s[kVr] + s[kWr] * s[kWr]);
+}
+
+double pitch_restoring_coefficient(const Vehicle& vehicle) {
+  const double magnitude = vehicle.body.z_B_m * vehicle.body.buoyancy_N;
+  return vehicle.model.pitch_restoring_sign == PitchRestoringSign::physical ? -magnitude
+                                                                            : magnitude;
+}
+
+double pitch_restoring_moment(const Vehicle& vehicle, double theta_rad) {
+  return pitch_restoring_coefficient(vehicle) * std::sin(theta_rad);
+}
+
+PlantState plant_derivative(const Vehicle& vehicle, const PlantState& s, const PlantInput& input,
+                            const Vector3& current_I) {
+  const HydroCoefficients& h = vehicle.hydro;
+  const double m = vehicle.body.mass_kg;
+  const double theta = s[kTheta], psi = s[kPsi];
+  const double u = s[kUr], v = s[kVr], w = s[kWr], q = s[kQ], r = s[kR];
+  const double ct = std::cos(theta), st = std::sin(theta);
+  const double cp = std::cos(psi), sp = std::sin(psi);
+
+  PlantState d{};
+  // Kinematics (eq. 6): inertial velocity = R ν_r + current.
+  d[kX] = u * cp * ct - v * sp + w * cp * st + current_I.x;
+  d[kY] = u * sp * ct + v * cp + w * sp * st + current_I.y;
+  d[kZ] = -u * st + w * ct + current_I.z;
+  d[kTheta] = q;
+  d[kPsi] = r / ct;
+
+  // Fin moments (eq. 2) at the speed through the water.
+  const double speed = std::sqrt(u * u + v * v + w * w);
+  const double rho = vehicle.body.water_density_kg_m3;
+  const double tau_r = fin_moment(vehicle.rudder, rho, speed, s[kRudder]);
+  const double tau_q = fin_moment(vehicle.elevator, rho, speed, s[kElevator]);
+
+  // Optional net buoyancy (W − B) along the body axes (ambiguity A2, off by default).
+  const double net_weight =
+      vehicle.model.include_net_buoyancy ? vehicle.body.weight_N - vehicle.body.buoyancy_N : 0.0;
+
+  // Dynamics (eq. 7) in the relative velocity.
+  const double surge = h.X_uu * u * std::abs(u) + h.X_wq * w * q + h.X_vr * v * r + h.X_qq * q * q +
+                       h.X_rr * r * r + m * (v * r - w * q) + input.thrust_N - net_weight * st;
+  const double sway = h.Y_rr * r * std::abs(r) + h.Y_vv * v * std::abs(v) + h.Y_uv * u * v +
+                      h.Y_ur * u * r - m * u * r;
+  const double heave = h.Z_uq * u * q + h.Z_ww * w * std::abs(w) + h.Z_qq * q * std::abs(q) +
+                       h.Z_uw * u * w + m * u * q + net_weight * ct;
+  const double yaw =
+      h.N_vv * v * std::abs(v) + h.N_uv * u * v + h.N_ur * u * r + h.N_rr * r * std::abs(r) + tau_r;
+  const double pitch = h.M_uw * u * w + h.M_qq * q * std::abs(q) + h.M_ww * w * std::abs(w) +
+                       h.M_uq * u * q + pitch_restoring_moment(vehicle, theta) + tau_q;
+
+  d[kUr] = surge / vehicle.surge_mass();
+  d[kVr] = sway / vehicle.sway_mass();
+  d[kWr] = heave / vehicle.heave_mass();
+  d[kQ] = pitch / vehicle.pitch_inertia();
+  d[kR] = yaw / vehicle.yaw_inertia();
+
+  // Fin servos (eq. 3).
+  d[kRudder] = servo_rate(vehicle.servo, input.rudder_command_rad, s[kRudder]);
+  d[kElevator] = servo_rate(vehicle.servo, input.elevator_command_rad, s[kElevator]);
+  return d;
+}
+
+std::span<const StateVariable> Sprite200Model::state_layout() {
+  static constexpr std::array<StateVariable, kStateSize> layout{{
+      {"x", "m", "north, {I}"},
+      {"y", "m", "east, {I}"},
+      {"z", "m", "down, {I}"},
+      {"theta", "rad", "pitch"},
+      {"psi", "rad", "yaw (continuous, not wrapped)"},
+      {"u_r", "m/s", "surge relative to the water, {B}"},
+      {"v_r", "m/s", "sway relative to the water, {B}"},
+      {"w_r", "m/s", "heave relative to the water, {B}"},
+      {"q", "rad/s", "pitch rate"},
+      {"r", "rad/s", "yaw rate"},
+      {"rudder", "rad", "vertical fin angle δ_r"},
+      {"elevator", "rad", "horizontal fin angle δ_q"},
+  }};
+  return layout;
+}
+
+PlantState Sprite200Model::initial_state(const InitialCondition& initial) const {
+  PlantState s{};
+  s[kUr] = initial.u_r_mps;
+  s[kZ] = initial.z_m;
+  s[kPsi] = initial.psi_rad;
+  s[kTheta] = initial.theta_rad;
+  return s;
+}
+
+PlantInput Sprite200Model::input(const ActuatorCommand& command) const {
+  return {command.rudder_rad, command.elevator_rad,
+          thrust_N(vehicle_.thruster, command.propeller_rpm)};
+}
+
+void Sprite200Model::project(PlantState& s) const {
+  const double limit = vehicle_.servo.max_angle_rad;
+  s[kRudder] = std::clamp(s[kRudder], -limit, limit);
+  s[kElevator] = std::clamp(s[kElevator], -limit, limit);
+}
+
+void Sprite200Model::check(const PlantState& s, double t) const {
+  for (int i = 0; i < kStateSize; ++i) {
+    if (!std::isfinite(s[i])) {
+      throw SimulationError(t, std::string(state_layout()[i].name), "became non-finite");
+    }
+  }
+  if (std::abs(s[kTheta]) >= deg_to_rad(kMaxPitch_deg)) {
+    throw SimulationError(t, "theta",
+                          "pitch reached " + std::to_string(rad_to_deg(s[kTheta])) +
+                              "°; the 5-DOF kinematics are singular at ±90°");
+  }
+  if (speed_through_water(s) > kMaxSpeedThroughWater_mps) {
+    throw SimulationError(
+        t, "u_r,v_r,w_r",
+        "speed through the water exceeded " + number_text(kMaxSpeedThroughWater_mps) + " m/s");
+  }
+  if (std::abs(s[kZ]) > kMaxDepthMagnitude_m) {
+    throw SimulationError(t, "z", "left ±" + number_text(kMaxDepthMagnitude_m) + " m");
+  }
+}
+
+Measurement Sprite200Model::measure(const PlantState& s, const Vector3& current_I,
+                                    double t_s) const {
+  const Vector3 velocity_B = absolute_body_velocity(s, current_I);
+  Measurement m;
+  m.time_s = t_s;
+  m.x_m = s[kX];
+  m.y_m = s[kY];
+  m.z_m = s[kZ];
+  m.theta_rad = s[kTheta];
+  m.psi_rad = wrap_angle(s[kPsi]);
+  m.u_mps = velocity_B.x;
+  m.v_mps = velocity_B.y;
+  m.w_mps = velocity_B.z;
+  m.q_radps = s[kQ];
+  m.r_radps = s[kR];
+  return m;
+}
+
+VehicleLog Sprite200Model::log(const PlantState& s, const Vector3& current_I) const {
+  const Vector3 velocity_B = absolute_body_velocity(s, current_I);
+  VehicleLog out;
+  out.x_m = s[kX];
+  out.y_m = s[kY];
+  out.z_m = s[kZ];
+  out.theta_rad = s[kTheta];
+  out.psi_rad = s[kPsi];
+  out.u_mps = velocity_B.x;
+  out.v_mps = velocity_B.y;
+  out.w_mps = velocity_B.z;
+  out.u_r_mps = s[kUr];
+  out.v_r_mps = s[kVr];
+  out.w_r_mps = s[kWr];
+  out.q_radps = s[kQ];
+  out.r_radps = s[kR];
+  out.rudder_rad = s[kRudder];
+  out.elevator_rad = s[kElevator];
+  return out;
+}
+
+}  // namespace auvsim

@@ -1,0 +1,152 @@
+#include "auvsim/sim/scenario.hpp"
+
+#include <cmath>
+
+#include "auvsim/core/error.hpp"
+#include "auvsim/core/numeric.hpp"
+#include "auvsim/core/text.hpp"
+
+namespace auvsim {
+
+int Timing::substeps() const {
+  return static_cast<int>(std::lround(control_period_s / plant_step_s));
+}
+
+std::size_t Timing::ticks() const {
+  return static_cast<std::size_t>(std::lround(duration_s / control_period_s));
+}
+
+std::size_t Timing::log_stride() const {
+  return std::max<std::size_t>(
+      1, static_cast<std::size_t>(std::lround(log_period_s / control_period_s)));
+}
+
+namespace {
+
+std::optional<ParameterError> check_timing(const Timing& t, const Vehicle& vehicle) {
+  const auto fail = [](const char* key, const std::string& message) {
+    return ParameterError{key, message};
+  };
+  for (auto [value, key] : {std::pair{t.plant_step_s, "timing.plant_step_s"},
+                            {t.control_period_s, "timing.control_period_s"},
+                            {t.duration_s, "timing.duration_s"},
+                            {t.log_period_s, "timing.log_period_s"}}) {
+    if (!(value > 0) || !std::isfinite(value)) {
+      return fail(key, "must be a finite number > 0, got " + number_text(value));
+    }
+  }
+  // RK4 resolves a first-order lag well when the step is at most a tenth of its time constant;
+  // the fastest time constant of the plant is the fin servo's.
+  const double fastest = vehicle.servo.time_constant_s;
+  if (t.plant_step_s > fastest / 10 * (1 + kRelativeTolerance)) {
+    return fail("timing.plant_step_s", "is too large for the vehicle's servo.time_constant_s (" +
+                                           number_text(fastest) + " s): must be ≤ " +
+                                           number_text(fastest / 10) + " s (a tenth of it), got " +
+                                           number_text(t.plant_step_s) + " s");
+  }
+  const auto is_multiple = [](double big, double small) {
+    const double ratio = big / small;
+    return ratio >= 1 - kRelativeTolerance && std::abs(ratio - std::round(ratio)) < 1e-6;
+  };
+  if (t.control_period_s < t.plant_step_s * (1 - kRelativeTolerance)) {
+    return fail("timing.control_period_s",
+                "must be ≥ plant_step_s (" + number_text(t.plant_step_s) + " s), got " +
+                    number_text(t.control_period_s) +
+                    " s; the plant may step faster than the controller, not slower");
+  }
+  if (!is_multiple(t.control_period_s, t.plant_step_s)) {
+    return fail("timing.control_period_s", "must be a whole multiple of plant_step_s (" +
+                                               number_text(t.plant_step_s) + " s), got " +
+                                               number_text(t.control_period_s) + " s");
+  }
+  if (!is_multiple(t.log_period_s, t.control_period_s)) {
+    return fail("timing.log_period_s", "must be a whole multiple of control_period_s (" +
+                                           number_text(t.control_period_s) + " s), got " +
+                                           number_text(t.log_period_s) + " s");
+  }
+  if (!(t.duration_s >= t.control_period_s) || t.duration_s > Timing::kMaxDuration_s) {
+    return fail("timing.duration_s",
+                "must be in [control_period_s, 1e6] s, got " + number_text(t.duration_s) + " s");
+  }
+  // The run lasts a whole number of control ticks; anything else would be rounded silently.
+  if (!is_multiple(t.duration_s, t.control_period_s)) {
+    return fail("timing.duration_s", "must be a whole multiple of control_period_s (" +
+                                         number_text(t.control_period_s) + " s), got " +
+                                         number_text(t.duration_s) + " s");
+  }
+  return std::nullopt;
+}
+
+std::optional<ParameterError> with_prefix(std::optional<ParameterError> error,
+                                          const std::string& prefix) {
+  if (error) error->key = prefix + error->key;
+  return error;
+}
+
+std::optional<ParameterError> check_fixed_fin(ControllerType type, double fixed_fin_rad,
+                                              const Vehicle& vehicle, const char* key) {
+  if (type != ControllerType::fixed) return std::nullopt;
+  // A command beyond the servo limit would be saturated without a word: refuse it.
+  const double limit_deg = rad_to_deg(vehicle.servo.max_angle_rad);
+  const double fixed_deg = rad_to_deg(fixed_fin_rad);
+  if (!(std::abs(fixed_deg) <= limit_deg * (1 + kRelativeTolerance))) {
+    return ParameterError{key, "must be within ±" + number_text(limit_deg) +
+                                   " (the vehicle's servo.max_angle_deg), got " +
+                                   number_text(fixed_deg)};
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<ParameterError> Scenario::validate() const {
+  if (auto e = with_prefix(vehicle.validate(), "vehicle: ")) return e;
+  if (auto e = check_timing(timing, vehicle)) return e;
+  if (auto e = with_prefix(current.validate(), "current.")) return e;
+  if (auto e = with_prefix(heading.gains.validate(), "heading.gains.")) return e;
+  if (auto e = with_prefix(depth.gains.validate(), "depth.gains.")) return e;
+  if (auto e =
+          check_fixed_fin(heading.type, heading.fixed_fin_rad, vehicle, "heading.fixed_fin_deg")) {
+    return e;
+  }
+  if (auto e = check_fixed_fin(depth.type, depth.fixed_fin_rad, vehicle, "depth.fixed_fin_deg")) {
+    return e;
+  }
+  for (auto [prefilter, key] :
+       {std::pair{guidance.heading_prefilter, "heading.reference.prefilter_time_constant_s"},
+        {guidance.depth_prefilter, "depth.reference.prefilter_time_constant_s"}}) {
+    if (!(prefilter.time_constant_s >= 0) || !std::isfinite(prefilter.time_constant_s)) {
+      return ParameterError{key, "must be ≥ 0 (0 = off)"};
+    }
+  }
+  if (!(std::abs(propeller_rpm) <= vehicle.thruster.max_rpm)) {
+    return ParameterError{"propulsion.rpm", "must be within ±" +
+                                                number_text(vehicle.thruster.max_rpm) +
+                                                " (the vehicle's thruster.max_rpm), got " +
+                                                number_text(propeller_rpm)};
+  }
+  return std::nullopt;
+}
+
+AutopilotConfig Scenario::autopilot_config() const {
+  AutopilotConfig config;
+  config.control_period_s = timing.control_period_s;
+  config.heading = heading;
+  config.depth = depth;
+  config.guidance = guidance;
+  config.propeller_rpm = propeller_rpm;
+  return config;
+}
+
+void validate_scenario(const Scenario& scenario) {
+  if (auto error = scenario.validate()) {
+    throw InputError(scenario.file, 0, error->key, error->message);
+  }
+}
+
+void select_controller_family(Scenario& scenario, ControllerType heading, ControllerType depth) {
+  scenario.heading.type = heading;
+  scenario.depth.type = depth;
+}
+
+}  // namespace auvsim

@@ -1,0 +1,37 @@
+#include "auvsim/sim/simulate.hpp"
+
+#include "auvsim/sim/simulator.hpp"
+#include "auvsim/sim/trace_recorder.hpp"
+
+namespace auvsim {
+
+MetricsSpec metrics_spec(const Scenario& s) {
+  MetricsSpec spec;
+  spec.heading_start_s = s.metrics.heading_start_s;
+  spec.heading_end_s = s.metrics.heading_end_s;
+  spec.depth_start_s = s.metrics.depth_start_s;
+  spec.depth_end_s = s.metrics.depth_end_s;
+  spec.asse_tail_fraction = s.metrics.asse_tail_fraction;
+  spec.heading_reference_times_s = s.guidance.heading.times_s();
+  spec.depth_reference_times_s = s.guidance.depth.times_s();
+  spec.heading_reference_steps = s.guidance.heading.kind() == ReferenceSchedule::Kind::steps;
+  spec.depth_reference_steps = s.guidance.depth.kind() == ReferenceSchedule::Kind::steps;
+  spec.fin_max_angle_rad = s.vehicle.servo.max_angle_rad;
+  return spec;
+}
+
+SimulationResult simulate(const Scenario& scenario, const SimulationOptions& options,
+                          const std::vector<TickSink*>& sinks) {
+  Simulator simulator = make_simulator(scenario);
+  const double run_end_s =
+      static_cast<double>(simulator.ticks()) * scenario.timing.control_period_s;
+  MetricsAccumulator metrics(metrics_spec(scenario), run_end_s);
+  TraceRecorder trace(scenario.timing.log_stride(), simulator.ticks() + 1);
+  simulator.add_sink(metrics);
+  if (options.keep_trace) simulator.add_sink(trace);
+  for (TickSink* sink : sinks) simulator.add_sink(*sink);
+  simulator.run();
+  return {trace.take(), metrics.result()};
+}
+
+}  // namespace auvsim

@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Installs the built project into a temporary prefix and builds examples/ against it with
+# find_package(auvsim), then runs both examples. Usage: check.sh BUILD_DIR SOURCE_DIR
+set -euo pipefail
+build=$1
+source=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cmake --install "$build" --prefix "$work/prefix" >/dev/null
+test -f "$work/prefix/lib/cmake/auvsim/auvsimConfig.cmake"
+test -f "$work/prefix/include/auvsim/control/autopilot.hpp"
+cmake -S "$source/examples" -B "$work/examples" -DCMAKE_PREFIX_PATH="$work/prefix" \
+  -DCMAKE_BUILD_TYPE=Release -DAUVSIM_EXAMPLE_DATA_DIR="$source/data" >/dev/null
+cmake --build "$work/examples" -j2 >/dev/null
+"$work/examples/example_embed_controller"
+"$work/examples/example_run_case" "$source/data/scenarios/case1.toml" bc
+echo "examples built against the installed auvsim in $work/prefix and ran"
