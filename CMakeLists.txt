@@ -70,6 +70,13 @@ target_include_directories(auvsim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(auvsim PUBLIC cxx_std_20)
+# Position-independent code (a Python module links this static library) must not cost speed:
+# without this, GCC may not inline a function into its callers in the same file, because with
+# -fPIC it could be interposed at load time (measured: the plant derivative took 1.7 times as
+# long, docs/performance.md).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(auvsim PRIVATE -fno-semantic-interposition)
+endif()
 target_link_libraries(auvsim
   PUBLIC nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE $<BUILD_INTERFACE:auvsim_warnings> tomlplusplus::tomlplusplus fmt::fmt)

@@ -47,7 +47,14 @@ void TrackingAccumulator::add(double t_s, double error) {
   if (has_previous_ && !empty_) {
     iae_.add(previous_t_, previous_magnitude_, t_s, magnitude);
     itae_.add(previous_t_, previous_weighted_, t_s, weighted);
-    for (Window& tail : tails_) tail.add(previous_t_, previous_magnitude_, t_s, magnitude);
+    // Tails are in time order: skip those that ended before this interval, stop at the first
+    // that starts after it (neither would add anything).
+    while (first_open_tail_ < tails_.size() && tails_[first_open_tail_].hi <= previous_t_) {
+      ++first_open_tail_;
+    }
+    for (std::size_t i = first_open_tail_; i < tails_.size() && tails_[i].lo < t_s; ++i) {
+      tails_[i].add(previous_t_, previous_magnitude_, t_s, magnitude);
+    }
   }
   has_previous_ = true;
   previous_t_ = t_s;

@@ -158,17 +158,16 @@ Measurement Sprite200Model::measure(const PlantState& s, const Vector3& current_
   return m;
 }
 
-VehicleLog Sprite200Model::log(const PlantState& s, const Vector3& current_I) const {
-  const Vector3 velocity_B = absolute_body_velocity(s, current_I);
+VehicleLog Sprite200Model::log(const PlantState& s, const Measurement& truth) const {
   VehicleLog out;
   out.x_m = s[kX];
   out.y_m = s[kY];
   out.z_m = s[kZ];
   out.theta_rad = s[kTheta];
   out.psi_rad = s[kPsi];
-  out.u_mps = velocity_B.x;
-  out.v_mps = velocity_B.y;
-  out.w_mps = velocity_B.z;
+  out.u_mps = truth.u_mps;
+  out.v_mps = truth.v_mps;
+  out.w_mps = truth.w_mps;
   out.u_r_mps = s[kUr];
   out.v_r_mps = s[kVr];
   out.w_r_mps = s[kWr];

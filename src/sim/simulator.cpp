@@ -9,15 +9,15 @@ template <VehicleModel Model>
 void BasicSimulator<Model>::step() {
   if (done_) throw std::logic_error("Simulator::step: the run is already finished");
   const double t = time_s();
-  const Vector3 current_I = current_.velocity_I(t);
+  const Vector3 current_I = current_at_(t);
   const Measurement m = model_.measure(state_, current_I, t);
   const AutopilotOutput decision = autopilot_.update(m);
   const typename Model::Input input = model_.input(decision.command);
 
-  LogRecord record;
+  LogRecord& record = record_;
   record.tick = tick_;
   record.time_s = t;
-  record.vehicle = model_.log(state_, current_I);
+  record.vehicle = model_.log(state_, m);
   record.psi_reference_rad = decision.heading_reference.value;
   record.z_reference_m = decision.depth_reference.value;
   record.theta_reference_rad = decision.theta_reference_rad;
@@ -25,7 +25,7 @@ void BasicSimulator<Model>::step() {
   record.elevator_command_rad = decision.command.elevator_rad;
   record.thrust_N = input.thrust_N;
   record.current_I = current_I;
-  record.current_speed_mps = current_.speed_mps(t);
+  record.current_speed_mps = current_at_.field().speed_mps(t);
   for (TickSink* sink : sinks_) sink->on_tick(record);
 
   if (tick_ == ticks_) {
@@ -34,7 +34,7 @@ void BasicSimulator<Model>::step() {
     return;
   }
   for (int k = 0; k < substeps_; ++k) {
-    state_ = rk4_step(model_, state_, input, current_, t + k * step_s_, step_s_);
+    state_ = rk4_step(model_, state_, input, current_at_, t + k * step_s_, step_s_);
   }
   model_.check(state_, t + timing_.control_period_s);
   ++tick_;

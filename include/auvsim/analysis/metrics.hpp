@@ -59,6 +59,7 @@ class TrackingAccumulator {
   double start_s_, end_s_;
   Window iae_, itae_;
   std::vector<Window> tails_;
+  std::size_t first_open_tail_ = 0;
   bool has_previous_ = false;
   double previous_t_ = 0, previous_magnitude_ = 0, previous_weighted_ = 0;
 };

@@ -2,7 +2,8 @@
 // constant parameters (like MuJoCo's mjModel) that offers
 //   * its state layout (names, units, meaning) and a fixed-size State (std::array),
 //   * its derivative, a pure function of (parameters, state, actuator input, current),
-//   * the Measurement it gives an autopilot, and the LogRecord fields it fills,
+//   * the Measurement of its true state (what perfect sensors would give the autopilot) and
+//     the log fields it fills from the state and that measurement,
 //   * a projection after each integration step (e.g. fin angles kept at their stops) and a
 //     check that the state is still physical (throws SimulationError).
 // The simulator is a template over this concept, so the derivative is called without virtual
@@ -82,7 +83,7 @@ concept VehicleModel = requires(const M& model, typename M::State& state,
   {model.project(state)};
   {model.check(cstate, t_s)};
   { model.measure(cstate, current_I, t_s) } -> std::same_as<Measurement>;
-  { model.log(cstate, current_I) } -> std::same_as<VehicleLog>;
+  { model.log(cstate, Measurement{}) } -> std::same_as<VehicleLog>;
 };
 
 }  // namespace auvsim

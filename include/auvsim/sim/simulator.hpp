@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 #include "auvsim/control/autopilot.hpp"
@@ -25,20 +26,21 @@
 namespace auvsim {
 
 /// One RK4 step of length h from time t with the input held and the current evaluated at t,
-/// t + h/2 and t + h; the model's projection is applied to the result.
-template <VehicleModel Model>
+/// t + h/2 and t + h (`current_at(t)` gives v_c in {I}); the model's projection is applied to
+/// the result.
+template <VehicleModel Model, class CurrentAt>
 typename Model::State rk4_step(const Model& model, const typename Model::State& s,
-                               const typename Model::Input& input, const CurrentField& current,
-                               double t, double h) {
+                               const typename Model::Input& input, CurrentAt&& current_at, double t,
+                               double h) {
   using State = typename Model::State;
   const auto add_scaled = [](const State& a, const State& b, double scale) {
     State out;
     for (std::size_t i = 0; i < a.size(); ++i) out[i] = a[i] + scale * b[i];
     return out;
   };
-  const Vector3 c0 = current.velocity_I(t);
-  const Vector3 c1 = current.velocity_I(t + 0.5 * h);
-  const Vector3 c2 = current.velocity_I(t + h);
+  const Vector3 c0 = current_at(t);
+  const Vector3 c1 = current_at(t + 0.5 * h);
+  const Vector3 c2 = current_at(t + h);
   const State k1 = model.derivative(s, input, c0);
   const State k2 = model.derivative(add_scaled(s, k1, 0.5 * h), input, c1);
   const State k3 = model.derivative(add_scaled(s, k2, 0.5 * h), input, c1);
@@ -51,6 +53,36 @@ typename Model::State rk4_step(const Model& model, const typename Model::State& 
   return out;
 }
 
+/// rk4_step with the current of a CurrentField.
+template <VehicleModel Model>
+typename Model::State rk4_step(const Model& model, const typename Model::State& s,
+                               const typename Model::Input& input, const CurrentField& current,
+                               double t, double h) {
+  return rk4_step(
+      model, s, input, [&](double at) { return current.velocity_I(at); }, t, h);
+}
+
+/// The current of a run, remembering its last evaluation: the end of one RK4 step is the start
+/// of the next, and the start of a tick is both the measurement's time and the first stage's.
+/// The current is a pure function of time, so the result is the same to the bit.
+class CurrentSampler {
+ public:
+  explicit CurrentSampler(CurrentField field) : field_(std::move(field)) {}
+  Vector3 operator()(double t_s) {
+    if (t_s != last_t_s_) {
+      last_t_s_ = t_s;
+      last_ = field_.velocity_I(t_s);
+    }
+    return last_;
+  }
+  const CurrentField& field() const { return field_; }
+
+ private:
+  CurrentField field_;
+  double last_t_s_ = std::numeric_limits<double>::quiet_NaN();
+  Vector3 last_{};
+};
+
 template <VehicleModel Model>
 class BasicSimulator {
  public:
@@ -61,7 +93,7 @@ class BasicSimulator {
                  const AutopilotConfig& autopilot, const Timing& timing,
                  const InitialCondition& initial)
       : model_(std::move(model)),
-        current_(current, seed, timing.duration_s),
+        current_at_(CurrentField(current, seed, timing.duration_s)),
         autopilot_(autopilot, model_.params()),
         timing_(timing),
         substeps_(timing.substeps()),
@@ -90,18 +122,19 @@ class BasicSimulator {
   const State& state() const { return state_; }
   const Model& model() const { return model_; }
   const Autopilot& autopilot() const { return autopilot_; }
-  const CurrentField& current() const { return current_; }
+  const CurrentField& current() const { return current_at_.field(); }
   const Timing& timing() const { return timing_; }
 
  private:
   Model model_;
-  CurrentField current_;
+  CurrentSampler current_at_;
   Autopilot autopilot_;
   Timing timing_;
   int substeps_;
   double step_s_;
   std::size_t ticks_;
   State state_;
+  LogRecord record_;  ///< reused every tick
   std::size_t tick_ = 0;
   bool done_ = false;
   std::vector<TickSink*> sinks_;
