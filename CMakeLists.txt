@@ -79,7 +79,7 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 target_link_libraries(auvsim
   PUBLIC nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE $<BUILD_INTERFACE:auvsim_warnings> tomlplusplus::tomlplusplus fmt::fmt)
+  PRIVATE $<BUILD_INTERFACE:auvsim_warnings> tomlplusplus::tomlplusplus)
 
 # The paper's reproduction: a user of the library's public API, in its own target.
 add_library(auvsim_paper STATIC
@@ -96,6 +96,7 @@ target_link_libraries(auvsim_paper PUBLIC auvsim::auvsim PRIVATE auvsim_warnings
 add_executable(auvsim_cli
   apps/auvsim/main.cpp
   apps/auvsim/command.cpp
+  apps/auvsim/command_line.cpp
   apps/auvsim/run.cpp
   apps/auvsim/turn.cpp
   apps/auvsim/validate.cpp

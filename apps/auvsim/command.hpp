@@ -1,12 +1,16 @@
-// What the commands of the auvsim program share: how each registers itself, exit codes,
-// where the shipped data lives, and holding off signals while outputs are written.
+// What the commands of the auvsim program share: each command's options and entry point (one
+// file per command), the command line that fills them (command_line.cpp, the only file that
+// sees CLI11), exit codes, where the shipped data lives, and holding off signals while
+// outputs are written.
 #pragma once
 
 #include <signal.h>
 
-#include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
+
+#include "auvsim/paper/calibration.hpp"
+#include "auvsim/paper/study.hpp"
 
 namespace auvsim::cli {
 
@@ -14,28 +18,57 @@ namespace auvsim::cli {
 inline constexpr int kExitInput = 2;
 inline constexpr int kExitSimulation = 3;
 
-/// A registered subcommand and what runs when the command line selects it.
-struct Command {
-  CLI::App* app = nullptr;
-  std::function<int()> run;
-};
-
-Command add_run_command(CLI::App& app);
-Command add_turn_command(CLI::App& app);
-Command add_validate_command(CLI::App& app);
-Command add_reproduce_command(CLI::App& app);
-Command add_calibrate_command(CLI::App& app);
-Command add_plot_command(CLI::App& app);
-
-/// The turning test at the given angles (also run by reproduce). Returns the exit status.
-int run_turning(const std::string& rudder_list, const std::string& vehicle_path,
-                const std::string& scenario_path, const std::string& out_dir);
-/// The figure tool on a results folder. Returns its exit status.
-int run_plot(const std::string& results_dir, const std::string& only);
-
 /// A shipped file: from the working directory (a checkout) if there, else from the source
 /// tree the binary was built from.
 std::string data_path(const std::string& relative);
+
+struct RunOptions {
+  std::string scenario_path;
+  std::string out_dir = "results/run";
+};
+int run_command(const RunOptions& options);  // run.cpp
+
+struct TurnOptions {
+  std::string rudder = "10,20,30";  ///< comma-separated angles [deg]
+  std::string vehicle_path;         ///< "" = the scenario's vehicle
+  std::string scenario_path = data_path("data/scenarios/turning.toml");
+  std::string out_dir = "results/turn";
+};
+int turn_command(const TurnOptions& options);  // turn.cpp
+
+struct ValidateOptions {
+  std::string path;
+};
+int validate_command(const ValidateOptions& options);  // validate.cpp
+
+struct ReproduceCommandOptions {
+  paper::ReproduceOptions study;
+  std::string profiles = "paper-literal,calibrated";
+  std::string report_path = "docs/reproduction.md";
+  bool no_plots = false;
+  bool no_turn = false;
+};
+int reproduce_command(const ReproduceCommandOptions& options);  // reproduce.cpp
+
+struct CalibrateOptions {
+  paper::ReproduceOptions study;
+  paper::CalibrationGrid grid;
+};
+int calibrate_command(CalibrateOptions options);  // calibrate.cpp
+
+struct PlotOptions {
+  std::string results_dir;
+  std::string only;  ///< comma-separated figure names, "" = all
+};
+int plot_command(const PlotOptions& options);  // plot.cpp
+
+/// The command line, parsed: the command to run, or the exit status to stop with (help,
+/// version, a parse error, already printed).
+struct CommandLine {
+  std::function<int()> run;
+  int exit_status = 0;
+};
+CommandLine parse_command_line(int argc, char** argv);  // command_line.cpp
 
 /// Prints a progress line and flushes, so long commands show their progress as it happens.
 void print_line(const std::string& line);

@@ -3,7 +3,6 @@
 #include <sys/wait.h>
 
 #include <cstdio>
-#include <memory>
 #include <vector>
 
 #include "command.hpp"
@@ -17,13 +16,11 @@ namespace {
 /// python3 may come first on PATH).
 constexpr const char* kPython = "/usr/bin/python3";
 
-struct PlotOptions {
-  std::string results_dir;
-  std::string only;
-};
 }  // namespace
 
-int run_plot(const std::string& results_dir, const std::string& only) {
+int plot_command(const PlotOptions& o) {
+  const std::string& results_dir = o.results_dir;
+  const std::string& only = o.only;
   const std::string script = data_path("tools/auvsim_plot.py");
   std::vector<std::string> args{kPython, script, results_dir};
   if (!only.empty()) {
@@ -42,14 +39,6 @@ int run_plot(const std::string& results_dir, const std::string& only) {
   int status = 0;
   if (waitpid(child, &status, 0) < 0) return 1;
   return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
-}
-
-Command add_plot_command(CLI::App& app) {
-  auto o = std::make_shared<PlotOptions>();
-  CLI::App* sub = app.add_subcommand("plot", "Regenerate the figures from a results folder");
-  sub->add_option("results", o->results_dir, "Results folder written by reproduce")->required();
-  sub->add_option("--only", o->only, "Comma-separated figure names");
-  return {sub, [o] { return run_plot(o->results_dir, o->only); }};
 }
 
 }  // namespace auvsim::cli

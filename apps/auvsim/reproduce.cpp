@@ -5,7 +5,6 @@
 #include <fmt/format.h>
 
 #include <filesystem>
-#include <memory>
 #include <sstream>
 
 #include "auvsim/core/error.hpp"
@@ -15,16 +14,7 @@
 
 namespace auvsim::cli {
 
-namespace {
-struct ReproduceCommandOptions {
-  paper::ReproduceOptions study;
-  std::string profiles = "paper-literal,calibrated";
-  std::string report_path = "docs/reproduction.md";
-  bool no_plots = false;
-  bool no_turn = false;
-};
-
-int reproduce(const ReproduceCommandOptions& o) {
+int reproduce_command(const ReproduceCommandOptions& o) {
   // The first profile is the main one (traces, turning test, figures in --out); the others are
   // reported beside it, their traces under --out/profiles/<name>.
   std::vector<std::string> profiles;
@@ -59,36 +49,13 @@ int reproduce(const ReproduceCommandOptions& o) {
     fmt::print("wrote {}\n", o.report_path);
   }
   if (!o.no_turn) {
-    const int status =
-        run_turning("10,20,30", "", data_path("data/scenarios/turning.toml"), main_out + "/turn");
+    TurnOptions turn;
+    turn.out_dir = main_out + "/turn";
+    const int status = turn_command(turn);
     if (status != 0) return status;
   }
-  if (!o.no_plots && !o.no_turn) return run_plot(main_out, "");
+  if (!o.no_plots && !o.no_turn) return plot_command({main_out, ""});
   return 0;
-}
-}  // namespace
-
-Command add_reproduce_command(CLI::App& app) {
-  auto o = std::make_shared<ReproduceCommandOptions>();
-  o->study.scenario_dir = data_path("data/scenarios");
-  o->study.paper_tables = data_path("data/paper/paper_tables.json");
-  o->study.out_dir = "results";
-  CLI::App* sub = app.add_subcommand(
-      "reproduce", "Run the paper's Cases 1-4 x {BC, SMC, BISMC}, the turning test and figures");
-  sub->add_option("--out", o->study.out_dir, "Results folder")->capture_default_str();
-  sub->add_option("--scenarios", o->study.scenario_dir, "Folder of case1..4.toml")
-      ->capture_default_str();
-  sub->add_option("--profile-dir", o->study.profile_dir,
-                  "Folder of profile files (default: data/profiles beside the scenarios)");
-  sub->add_option("--profile", o->profiles,
-                  "Comma-separated parameter profiles (data/profiles/); the first is the main one")
-      ->capture_default_str();
-  sub->add_option("--report", o->report_path,
-                  "Where to write the generated reproduction report ('' for none)")
-      ->capture_default_str();
-  sub->add_flag("--no-plots", o->no_plots, "Skip the figures");
-  sub->add_flag("--no-turn", o->no_turn, "Skip the turning test (and so Fig. 8)");
-  return {sub, [o] { return reproduce(*o); }};
 }
 
 }  // namespace auvsim::cli

@@ -2,7 +2,6 @@
 #include <fmt/format.h>
 
 #include <chrono>
-#include <memory>
 
 #include "auvsim/io/outputs.hpp"
 #include "auvsim/io/scenario_file.hpp"
@@ -11,13 +10,7 @@
 
 namespace auvsim::cli {
 
-namespace {
-struct RunOptions {
-  std::string scenario_path;
-  std::string out_dir = "results/run";
-};
-
-int run(const RunOptions& o) {
+int run_command(const RunOptions& o) {
   const Scenario scenario = load_scenario(o.scenario_path);
   const auto start = std::chrono::steady_clock::now();
   const SimulationResult result = simulate(scenario);
@@ -37,17 +30,6 @@ int run(const RunOptions& o) {
              m.depth_m.IAE, m.depth_m.AVE, m.depth_m.ITAE, m.depth_m.ASSE);
   fmt::print("  wrote {}/trace.csv and {}/summary.json\n", o.out_dir, o.out_dir);
   return 0;
-}
-}  // namespace
-
-Command add_run_command(CLI::App& app) {
-  auto o = std::make_shared<RunOptions>();
-  CLI::App* sub =
-      app.add_subcommand("run", "Run one scenario file; write trace.csv and summary.json");
-  sub->add_option("scenario", o->scenario_path, "Scenario TOML file (see data/scenarios/)")
-      ->required();
-  sub->add_option("--out", o->out_dir, "Output folder")->capture_default_str();
-  return {sub, [o] { return run(*o); }};
 }
 
 }  // namespace auvsim::cli

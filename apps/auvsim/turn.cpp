@@ -2,7 +2,6 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -63,21 +62,14 @@ nlohmann::json measures_json(const TurningMeasures& m, double length_m) {
           {"length_m", length_m}};
 }
 
-struct TurnOptions {
-  std::string rudder = "10,20,30";
-  std::string vehicle_path;
-  std::string scenario_path = data_path("data/scenarios/turning.toml");
-  std::string out_dir = "results/turn";
-};
-
 }  // namespace
 
-int run_turning(const std::string& rudder_list, const std::string& vehicle_path,
-                const std::string& scenario_path, const std::string& out_dir) {
-  const std::vector<double> angles = parse_angle_list(rudder_list);
-  Scenario scenario = load_scenario(scenario_path);
-  if (!vehicle_path.empty()) {
-    scenario.vehicle = load_vehicle(vehicle_path);
+int turn_command(const TurnOptions& o) {
+  const std::string& out_dir = o.out_dir;
+  const std::vector<double> angles = parse_angle_list(o.rudder);
+  Scenario scenario = load_scenario(o.scenario_path);
+  if (!o.vehicle_path.empty()) {
+    scenario.vehicle = load_vehicle(o.vehicle_path);
     validate_scenario(scenario);
   }
   const double max_deg = rad_to_deg(scenario.vehicle.servo.max_angle_rad);
@@ -122,18 +114,6 @@ int run_turning(const std::string& rudder_list, const std::string& vehicle_path,
   }
   fmt::print("wrote {} traces and {}/turn_summary.json\n", files.size(), out_dir);
   return 0;
-}
-
-Command add_turn_command(CLI::App& app) {
-  auto o = std::make_shared<TurnOptions>();
-  CLI::App* sub = app.add_subcommand("turn", "Turning test (paper Sec. 4.2, Fig. 8)");
-  sub->add_option("--rudder", o->rudder, "Comma-separated rudder angles [deg]")
-      ->capture_default_str();
-  sub->add_option("--vehicle", o->vehicle_path, "Vehicle TOML file (default: the scenario's)");
-  sub->add_option("--scenario", o->scenario_path, "Turning scenario file")->capture_default_str();
-  sub->add_option("--out", o->out_dir, "Output folder")->capture_default_str();
-  return {sub,
-          [o] { return run_turning(o->rudder, o->vehicle_path, o->scenario_path, o->out_dir); }};
 }
 
 }  // namespace auvsim::cli

@@ -1,8 +1,6 @@
 // auvsim validate FILE: check a vehicle, scenario or profile file, run nothing.
 #include <fmt/format.h>
 
-#include <memory>
-
 #include "auvsim/io/file_kind.hpp"
 #include "auvsim/io/profile_file.hpp"
 #include "auvsim/io/scenario_file.hpp"
@@ -11,8 +9,8 @@
 
 namespace auvsim::cli {
 
-namespace {
-int validate(const std::string& path) {
+int validate_command(const ValidateOptions& options) {
+  const std::string& path = options.path;
   switch (detect_file_kind(path)) {
     case FileKind::vehicle: {
       const Vehicle vehicle = load_vehicle(path);
@@ -34,15 +32,6 @@ int validate(const std::string& path) {
     }
   }
   return 0;
-}
-}  // namespace
-
-Command add_validate_command(CLI::App& app) {
-  auto path = std::make_shared<std::string>();
-  CLI::App* sub = app.add_subcommand(
-      "validate", "Check a vehicle, scenario or profile file (its kind is read from its tables)");
-  sub->add_option("file", *path, "TOML file")->required();
-  return {sub, [path] { return validate(*path); }};
 }
 
 }  // namespace auvsim::cli

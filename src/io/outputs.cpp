@@ -1,7 +1,5 @@
 #include "auvsim/io/outputs.hpp"
 
-#include <fmt/format.h>
-
 #include <charconv>
 #include <cmath>
 #include <filesystem>

@@ -1,0 +1,136 @@
+// The command line: every subcommand and its options, bound to the command's options struct
+// (command.hpp). The only file that includes CLI11, so the commands compile quickly.
+#include <CLI/CLI.hpp>
+#include <memory>
+
+#include "command.hpp"
+
+namespace auvsim::cli {
+
+namespace {
+
+/// The options of every command, filled by the parse; the selected command runs on its own.
+struct AllOptions {
+  RunOptions run;
+  TurnOptions turn;
+  ValidateOptions validate;
+  ReproduceCommandOptions reproduce;
+  CalibrateOptions calibrate;
+  PlotOptions plot;
+};
+
+CLI::App* add_run(CLI::App& app, RunOptions& o) {
+  CLI::App* sub =
+      app.add_subcommand("run", "Run one scenario file; write trace.csv and summary.json");
+  sub->add_option("scenario", o.scenario_path, "Scenario TOML file (see data/scenarios/)")
+      ->required();
+  sub->add_option("--out", o.out_dir, "Output folder")->capture_default_str();
+  return sub;
+}
+
+CLI::App* add_turn(CLI::App& app, TurnOptions& o) {
+  CLI::App* sub = app.add_subcommand("turn", "Turning test (paper Sec. 4.2, Fig. 8)");
+  sub->add_option("--rudder", o.rudder, "Comma-separated rudder angles [deg]")
+      ->capture_default_str();
+  sub->add_option("--vehicle", o.vehicle_path, "Vehicle TOML file (default: the scenario's)");
+  sub->add_option("--scenario", o.scenario_path, "Turning scenario file")->capture_default_str();
+  sub->add_option("--out", o.out_dir, "Output folder")->capture_default_str();
+  return sub;
+}
+
+CLI::App* add_validate(CLI::App& app, ValidateOptions& o) {
+  CLI::App* sub = app.add_subcommand(
+      "validate", "Check a vehicle, scenario or profile file (its kind is read from its tables)");
+  sub->add_option("file", o.path, "TOML file")->required();
+  return sub;
+}
+
+void add_study_options(CLI::App* sub, paper::ReproduceOptions& study) {
+  sub->add_option("--out", study.out_dir, "Results folder")->capture_default_str();
+  sub->add_option("--scenarios", study.scenario_dir, "Folder of case1..4.toml")
+      ->capture_default_str();
+  sub->add_option("--profile-dir", study.profile_dir,
+                  "Folder of profile files (default: data/profiles beside the scenarios)");
+}
+
+CLI::App* add_reproduce(CLI::App& app, ReproduceCommandOptions& o) {
+  o.study.scenario_dir = data_path("data/scenarios");
+  o.study.paper_tables = data_path("data/paper/paper_tables.json");
+  o.study.out_dir = "results";
+  CLI::App* sub = app.add_subcommand(
+      "reproduce", "Run the paper's Cases 1-4 x {BC, SMC, BISMC}, the turning test and figures");
+  add_study_options(sub, o.study);
+  sub->add_option("--profile", o.profiles,
+                  "Comma-separated parameter profiles (data/profiles/); the first is the main one")
+      ->capture_default_str();
+  sub->add_option("--report", o.report_path,
+                  "Where to write the generated reproduction report ('' for none)")
+      ->capture_default_str();
+  sub->add_flag("--no-plots", o.no_plots, "Skip the figures");
+  sub->add_flag("--no-turn", o.no_turn, "Skip the turning test (and so Fig. 8)");
+  return sub;
+}
+
+CLI::App* add_calibrate(CLI::App& app, CalibrateOptions& o) {
+  o.study.scenario_dir = data_path("data/scenarios");
+  o.study.paper_tables = data_path("data/paper/paper_tables.json");
+  o.study.out_dir = "results/calibration";
+  o.study.profile = "paper-literal";
+  CLI::App* sub = app.add_subcommand(
+      "calibrate", "Grid search over what the paper leaves out, scored against Tables 4-5");
+  sub->add_option("--out", o.study.out_dir, "Folder for calibration.csv")->capture_default_str();
+  sub->add_option("--base-profile", o.study.profile, "Profile the grid starts from")
+      ->capture_default_str();
+  sub->add_option("--prefilter", o.grid.heading_prefilter_s,
+                  "Heading reference prefilter time constants [s]")
+      ->delimiter(',');
+  sub->add_option("--rudder-scale", o.grid.rudder_area_scale, "Rudder area scales [-]")
+      ->delimiter(',');
+  sub->add_option("--elevator-scale", o.grid.elevator_area_scale, "Elevator area scales [-]")
+      ->delimiter(',');
+  sub->add_option("--theta-limit", o.grid.theta_limit_deg,
+                  "Pitch reference limits of the depth controllers [deg]")
+      ->delimiter(',');
+  return sub;
+}
+
+CLI::App* add_plot(CLI::App& app, PlotOptions& o) {
+  CLI::App* sub = app.add_subcommand("plot", "Regenerate the figures from a results folder");
+  sub->add_option("results", o.results_dir, "Results folder written by reproduce")->required();
+  sub->add_option("--only", o.only, "Comma-separated figure names");
+  return sub;
+}
+
+}  // namespace
+
+CommandLine parse_command_line(int argc, char** argv) {
+  auto options = std::make_shared<AllOptions>();
+  CLI::App app{
+      "auvsim: simulate and control underactuated AUVs in ocean currents.\n"
+      "Units: SI; angles in files and on the command line in degrees; NED frame (z down)."};
+  app.set_version_flag("--version", std::string("auvsim ") + AUVSIM_VERSION);
+  app.require_subcommand(1);
+  AllOptions& o = *options;
+  const std::pair<CLI::App*, std::function<int()>> commands[] = {
+      {add_run(app, o.run), [options] { return run_command(options->run); }},
+      {add_turn(app, o.turn), [options] { return turn_command(options->turn); }},
+      {add_validate(app, o.validate), [options] { return validate_command(options->validate); }},
+      {add_reproduce(app, o.reproduce),
+       [options] { return reproduce_command(options->reproduce); }},
+      {add_calibrate(app, o.calibrate),
+       [options] { return calibrate_command(options->calibrate); }},
+      {add_plot(app, o.plot), [options] { return plot_command(options->plot); }},
+  };
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    const int code = app.exit(error);
+    return {nullptr, code == 0 ? 0 : kExitInput};
+  }
+  for (const auto& [sub, run] : commands) {
+    if (*sub) return {run, 0};
+  }
+  return {nullptr, kExitInput};
+}
+
+}  // namespace auvsim::cli
