@@ -120,10 +120,24 @@ TEST(MetricsTest, StreamingAccumulatorEqualsTheBatchFunctions) {
   EXPECT_EQ(a.ITAE, b.ITAE);
   EXPECT_EQ(a.ASSE, b.ASSE);
   EXPECT_GT(a.IAE, 0);
-  // Against a direct trapezoid sum over the whole window [2, 45].
-  double direct = 0;
-  for (std::size_t k = 21; k <= 450; ++k) direct += 0.05 * (std::abs(e[k - 1]) + std::abs(e[k]));
-  EXPECT_NEAR(a.IAE, direct, 1e-12);
+  // Against an independent reference: trapezoid sums over the window [2, 45] (samples 20 …
+  // 450) and over the three segments' tails [6, 10], [20, 30], [37.5, 45], which all fall on
+  // sample times, so no interpolation is needed.
+  const auto trapezoid = [&](std::size_t from, std::size_t to, bool weighted) {
+    double sum = 0;
+    for (std::size_t k = from + 1; k <= to; ++k) {
+      const double f0 = std::abs(e[k - 1]) * (weighted ? t[k - 1] : 1.0);
+      const double f1 = std::abs(e[k]) * (weighted ? t[k] : 1.0);
+      sum += 0.5 * (f0 + f1) * (t[k] - t[k - 1]);
+    }
+    return sum;
+  };
+  EXPECT_NEAR(a.IAE, trapezoid(20, 450, false), 1e-12);
+  EXPECT_NEAR(a.AVE, trapezoid(20, 450, false) / 43.0, 1e-12);
+  EXPECT_NEAR(a.ITAE, trapezoid(20, 450, true), 1e-10);
+  const double tails =
+      trapezoid(60, 100, false) + trapezoid(200, 300, false) + trapezoid(375, 450, false);
+  EXPECT_NEAR(a.ASSE, tails / (4.0 + 10.0 + 7.5), 1e-12);
 }
 
 }  // namespace

@@ -38,6 +38,10 @@ TEST(ParametersTest, SetAndGetByNameRoundTripAndUnknownNamesSuggest) {
   EXPECT_EQ(get_parameter(g, "k1"), 3.5);
   set_parameter(g, "form", 1);  // choices by index
   EXPECT_EQ(g.form, control::BismcForm::lyapunov);
+  for (double bad : {2.0, 0.5, -1.0, std::nan("")}) {
+    EXPECT_THROW(set_parameter(g, "form", bad), InvalidParameterError) << bad;
+  }
+  EXPECT_EQ(g.form, control::BismcForm::lyapunov);
   try {
     set_parameter(g, "tua", 1.0);
     FAIL() << "unknown name accepted";
@@ -99,6 +103,7 @@ TEST(ParametersTest, FlatVectorRoundTripsTheRealFields) {
   EXPECT_EQ(h.theta_d_rate_tau, 2 * g.theta_d_rate_tau);
   EXPECT_EQ(h.theta_d_rate, g.theta_d_rate);  // choices untouched
   EXPECT_THROW(from_vector(h, std::vector<double>{1.0}), std::invalid_argument);
+  EXPECT_EQ(h.outer_c1, 2 * g.outer_c1);  // a refused vector changes nothing
 }
 
 TEST(ParametersTest, JsonWritesChoicesByNameAndDerivedValuesAsNull) {

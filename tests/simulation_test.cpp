@@ -194,6 +194,20 @@ TEST(SimulatorTest, TheTraceIsKeptAtTheLogPeriodOnly) {
   EXPECT_EQ(r.metrics.heading_deg.IAE, every_tick.metrics.heading_deg.IAE);  // metrics every tick
 }
 
+TEST(SimulatorTest, ScenariosBuiltInCodeAreValidatedBeforeTheRun) {
+  Scenario s = paper_case(1, "bc");
+  s.metrics.asse_tail_fraction = 1.5;
+  EXPECT_THROW(simulate(s), InputError);
+  s = paper_case(1, "bc");
+  s.metrics.heading_end_s = -1;
+  EXPECT_THROW(simulate(s), InputError);
+  s = paper_case(4, "bc");
+  s.current.sample_period_s = 0;
+  EXPECT_THROW(simulate(s), InputError);
+  // The current itself refuses a config its validate() refuses, for code that builds one.
+  EXPECT_THROW(CurrentField(s.current, 1, 10), InvalidParameterError);
+}
+
 TEST(SimulatorTest, UserCallbacksSeeEveryTickInOrder) {
   Scenario s = paper_case(1, "bismc");
   s.timing.duration_s = 2.0;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <mutex>
 
+#include "auvsim/core/error.hpp"
 #include "auvsim/core/job_pool.hpp"
 #include "auvsim/paper/paper_tables.hpp"
 
@@ -70,8 +71,15 @@ std::vector<CalibrationPoint> run_calibration(const ReproduceOptions& options, c
         const bool iae = std::string(metric) == "IAE";
         const double h = iae ? m.heading_deg.IAE : m.heading_deg.ITAE;
         const double d = iae ? m.depth_m.IAE : m.depth_m.ITAE;
-        const double lh = std::log(h / paper.value(c, family, "heading", metric));
-        const double ld = std::log(d / paper.value(c, family, "depth", metric));
+        const double paper_h = paper.value(c, family, "heading", metric);
+        const double paper_d = paper.value(c, family, "depth", metric);
+        if (!std::isfinite(paper_h) || !std::isfinite(paper_d)) {
+          throw InputError(options.paper_tables, 0, fmt::format("cases.case{}.{}", c, family),
+                           std::string("the paper tables give no ") + metric +
+                               " for this case and family; the calibration scores against it");
+        }
+        const double lh = std::log(h / paper_h);
+        const double ld = std::log(d / paper_d);
         heading += lh * lh;
         depth += ld * ld;
         ++n_heading;

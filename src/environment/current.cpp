@@ -23,6 +23,7 @@ const char* to_string(CurrentModel model) {
 
 CurrentField::CurrentField(const CurrentConfig& config, std::uint64_t seed, double duration_s)
     : config_(config) {
+  throw_if_invalid(config.validate());
   if (config.model != CurrentModel::random_speed) return;
   // Exact discretisation of the OU process: U_{k+1} = μ + φ (U_k − μ) + σ √(1 − φ²) ξ_k,
   // φ = exp(−Δ/T_c). Its statistics do not depend on Δ; the path starts in the stationary law.

@@ -42,9 +42,6 @@ FileKind detect_file_kind(const std::string& path) {
     for (const char* key : {"seed", "timing", "propulsion", "initial", "current", "metrics"}) {
       if (root.contains(key)) return FileKind::scenario;
     }
-    if (false) {
-      return FileKind::scenario;
-    }
   }
   return FileKind::profile;
 }

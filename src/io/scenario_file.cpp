@@ -17,9 +17,6 @@ namespace {
 
 using detail::TableReader;
 
-/// Largest |initial pitch| a scenario may start from; the 5-DOF kinematics are singular at 90°.
-constexpr double kMaxInitialPitch_deg = 80;
-
 CurrentConfig read_current(TableReader& table) {
   CurrentConfig c;
   const std::string model = table.choice("model", current_model_names(), "none");

@@ -8,17 +8,24 @@
 
 namespace auvsim {
 
+namespace {
+/// round(a / b) as a count, 0 where it is not a finite, non-negative number (invalid timing).
+std::size_t rounded_ratio(double a, double b) {
+  const double ratio = a / b;
+  if (!std::isfinite(ratio) || !(ratio >= 0) || ratio > 1e15) return 0;
+  return static_cast<std::size_t>(std::lround(ratio));
+}
+}  // namespace
+
 int Timing::substeps() const {
-  return static_cast<int>(std::lround(control_period_s / plant_step_s));
+  return static_cast<int>(
+      std::min<std::size_t>(rounded_ratio(control_period_s, plant_step_s), 1u << 20));
 }
 
-std::size_t Timing::ticks() const {
-  return static_cast<std::size_t>(std::lround(duration_s / control_period_s));
-}
+std::size_t Timing::ticks() const { return rounded_ratio(duration_s, control_period_s); }
 
 std::size_t Timing::log_stride() const {
-  return std::max<std::size_t>(
-      1, static_cast<std::size_t>(std::lround(log_period_s / control_period_s)));
+  return std::max<std::size_t>(1, rounded_ratio(log_period_s, control_period_s));
 }
 
 namespace {
@@ -118,6 +125,23 @@ std::optional<ParameterError> Scenario::validate() const {
     if (!(prefilter.time_constant_s >= 0) || !std::isfinite(prefilter.time_constant_s)) {
       return ParameterError{key, "must be ≥ 0 (0 = off)"};
     }
+  }
+  for (auto [start, end, key] :
+       {std::tuple{metrics.heading_start_s, metrics.heading_end_s, "metrics.heading_window_s"},
+        std::tuple{metrics.depth_start_s, metrics.depth_end_s, "metrics.depth_window_s"}}) {
+    if (!std::isfinite(start) || !std::isfinite(end) || start < 0 || !(end > start)) {
+      return ParameterError{key, "must be [start, end] with 0 ≤ start < end"};
+    }
+  }
+  if (!(metrics.asse_tail_fraction > 0 && metrics.asse_tail_fraction <= 1)) {
+    return ParameterError{"metrics.asse_tail_fraction", "must be in (0, 1]"};
+  }
+  if (!(std::abs(initial.theta_rad) < deg_to_rad(kMaxInitialPitch_deg)) ||
+      !std::isfinite(initial.u_r_mps) || !std::isfinite(initial.z_m) ||
+      !std::isfinite(initial.psi_rad)) {
+    return ParameterError{"initial.theta_deg",
+                          "the initial state must be finite, with |θ| < 80° (the 5-DOF "
+                          "kinematics are singular at 90°)"};
   }
   if (!(std::abs(propeller_rpm) <= vehicle.thruster.max_rpm)) {
     return ParameterError{"propulsion.rpm", "must be within ±" +

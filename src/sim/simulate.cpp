@@ -26,7 +26,7 @@ SimulationResult simulate(const Scenario& scenario, const SimulationOptions& opt
   const double run_end_s =
       static_cast<double>(simulator.ticks()) * scenario.timing.control_period_s;
   MetricsAccumulator metrics(metrics_spec(scenario), run_end_s);
-  TraceRecorder trace(scenario.timing.log_stride(), simulator.ticks() + 1);
+  TraceRecorder trace(scenario.timing.log_stride(), options.keep_trace ? simulator.ticks() + 1 : 0);
   simulator.add_sink(metrics);
   if (options.keep_trace) simulator.add_sink(trace);
   for (TickSink* sink : sinks) simulator.add_sink(*sink);

@@ -197,21 +197,32 @@ std::optional<ParameterError> check_ranges(const P& object, std::string_view pre
     }
     if (p.nan_means_derived && std::isnan(value)) continue;
     if (!std::isfinite(value) || !p.range.contains(value)) {
-      return ParameterError{key, "must be " + p.range.describe() + " " + std::string(p.unit) +
-                                     " (got " + number_text(value) + ")"};
+      // Built by append: GCC 12 warns falsely (-Wrestrict) on `" " + std::string(...)`.
+      std::string message = "must be ";
+      message.append(p.range.describe());
+      if (p.unit != "-") message.append(" ").append(p.unit);
+      message.append(" (got ").append(number_text(value)).append(")");
+      return ParameterError{key, message};
     }
   }
   return std::nullopt;
 }
 
 /// Sets a parameter by name (a choice by the index of its name). Throws InvalidParameterError
-/// for an unknown name, with a suggestion. The value is not range-checked: call validate().
+/// for an unknown name, with a suggestion, and for a choice index that names no value. A real
+/// value is not range-checked: call validate().
 template <class P>
 void set_parameter(P& object, std::string_view name, double value) {
   const Parameter<P>* p = find_parameter<P>(name);
   if (p == nullptr) {
     throw InvalidParameterError(
         {std::string(name), "unknown parameter; " + suggestion(name, parameter_names<P>())});
+  }
+  if (p->is_choice() && !(value >= 0 && value < static_cast<double>(p->choices.size()) &&
+                          value == std::floor(value))) {
+    throw InvalidParameterError(
+        {std::string(name),
+         "must be the index of one of " + join({p->choices.begin(), p->choices.end()})});
   }
   p->set(object, value);
 }
@@ -237,19 +248,18 @@ std::vector<double> to_vector(const P& object) {
   return out;
 }
 
-/// The inverse of to_vector. Throws std::invalid_argument for a vector of the wrong length.
+/// The inverse of to_vector. Throws std::invalid_argument for a vector of the wrong length
+/// (and then leaves the object as it was).
 template <class P>
 void from_vector(P& object, std::span<const double> values) {
+  const std::size_t expected = to_vector(object).size();
+  if (values.size() != expected) {  // checked first: a refused vector changes nothing
+    throw std::invalid_argument("from_vector: expected " + std::to_string(expected) +
+                                " values, got " + std::to_string(values.size()));
+  }
   std::size_t i = 0;
   for (const Parameter<P>& p : P::parameters()) {
-    if (p.is_choice()) continue;
-    if (i >= values.size()) break;
-    p.set(object, values[i++]);
-  }
-  if (i != values.size() || to_vector(object).size() != values.size()) {
-    throw std::invalid_argument("from_vector: expected " +
-                                std::to_string(to_vector(object).size()) + " values, got " +
-                                std::to_string(values.size()));
+    if (!p.is_choice()) p.set(object, values[i++]);
   }
 }
 

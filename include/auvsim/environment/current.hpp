@@ -55,6 +55,7 @@ struct CurrentConfig {
 
 /// A current ready to be evaluated. Random models draw their whole path at construction from
 /// the seed (a portable generator: the same seed gives the same path on every platform).
+/// The constructor throws InvalidParameterError for a config that validate() refuses.
 class CurrentField {
  public:
   CurrentField(const CurrentConfig& config, std::uint64_t seed, double duration_s);

@@ -8,6 +8,8 @@
 
 #include <string>
 
+#include "auvsim/core/error.hpp"  // InputError, thrown by the functions below
+
 namespace auvsim {
 
 enum class FileKind { vehicle, scenario, profile };

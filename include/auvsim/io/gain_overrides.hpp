@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "auvsim/control/factory.hpp"
+#include "auvsim/core/error.hpp"  // InputError, thrown by the functions below
 
 namespace auvsim {
 

@@ -22,7 +22,10 @@ nlohmann::json parameters_json(const P& object) {
   for (const Parameter<P>& p : P::parameters()) {
     const double value = p.get(object);
     if (p.is_choice()) {
-      out[std::string(p.name)] = std::string(p.choices[static_cast<std::size_t>(value)]);
+      const bool named = value >= 0 && value < static_cast<double>(p.choices.size());
+      out[std::string(p.name)] =
+          named ? nlohmann::json(std::string(p.choices[static_cast<std::size_t>(value)]))
+                : nlohmann::json();
     } else if (std::isfinite(value)) {
       out[std::string(p.name)] = value;
     } else {

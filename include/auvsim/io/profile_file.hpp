@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "auvsim/core/error.hpp"  // InputError, thrown by the functions below
 #include "auvsim/io/gain_overrides.hpp"
 #include "auvsim/sim/scenario.hpp"
 

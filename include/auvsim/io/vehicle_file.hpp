@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "auvsim/core/error.hpp"  // InputError, thrown by the functions below
 #include "auvsim/model/vehicle.hpp"
 
 namespace auvsim {

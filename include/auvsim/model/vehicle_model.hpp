@@ -6,9 +6,11 @@
 //     the log fields it fills from the state and that measurement,
 //   * a projection after each integration step (e.g. fin angles kept at their stops) and a
 //     check that the state is still physical (throws SimulationError).
-// The simulator is a template over this concept, so the derivative is called without virtual
-// dispatch. To add a model: a header and source under model/ that satisfy VehicleModel, and a
-// line in src/sim/simulator.cpp that instantiates the simulator for it.
+// The simulator is a template over this concept (sim/simulator.hpp, defined in the header, so a
+// model outside the library works too), and the derivative is called without virtual
+// dispatch. The Autopilot and the model-based controllers read their model terms (I_r, f_N,
+// f_M, fin coefficients) from a `Vehicle`, so `params()` must be one or convert to one; a model
+// whose controllers need other terms widens that interface first.
 #pragma once
 
 #include <array>
@@ -20,6 +22,8 @@
 #include "auvsim/core/frames.hpp"
 
 namespace auvsim {
+
+struct Vehicle;  // model/vehicle.hpp: the parameters the Autopilot and controllers read
 
 /// Sensor picture handed to the autopilot at each control tick: what a real vehicle measures
 /// (attitude, depth, and the absolute, over-ground body velocity a DVL with bottom lock
@@ -75,6 +79,7 @@ concept VehicleModel = requires(const M& model, typename M::State& state,
                                 const ActuatorCommand& command, const Vector3& current_I,
                                 const InitialCondition& initial, double t_s) {
   typename M::Params;
+  requires std::convertible_to<const typename M::Params&, const Vehicle&>;
   { M::state_layout() } -> std::convertible_to<std::span<const StateVariable>>;
   { model.params() } -> std::convertible_to<const typename M::Params&>;
   { model.initial_state(initial) } -> std::same_as<typename M::State>;
@@ -84,6 +89,7 @@ concept VehicleModel = requires(const M& model, typename M::State& state,
   {model.check(cstate, t_s)};
   { model.measure(cstate, current_I, t_s) } -> std::same_as<Measurement>;
   { model.log(cstate, Measurement{}) } -> std::same_as<VehicleLog>;
+  { input.thrust_N } -> std::convertible_to<double>;  // logged each tick
 };
 
 }  // namespace auvsim

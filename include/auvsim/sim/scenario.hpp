@@ -9,6 +9,7 @@
 
 #include "auvsim/control/autopilot.hpp"
 #include "auvsim/control/factory.hpp"
+#include "auvsim/core/error.hpp"
 #include "auvsim/core/parameters.hpp"
 #include "auvsim/environment/current.hpp"
 #include "auvsim/guidance/reference.hpp"
@@ -39,6 +40,9 @@ struct MetricWindows {
   /// ASSE: the steady part of each reference segment is its final `asse_tail_fraction`.
   double asse_tail_fraction = 0.5;
 };
+
+/// Largest |initial pitch| a scenario may start from [deg].
+inline constexpr double kMaxInitialPitch_deg = 80;
 
 struct Scenario {
   std::string name;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "auvsim/analysis/metrics.hpp"
+#include "auvsim/core/error.hpp"  // InputError, thrown by the functions below
 #include "auvsim/sim/record.hpp"
 #include "auvsim/sim/scenario.hpp"
 

@@ -12,8 +12,10 @@
 // allocate.
 #pragma once
 
+#include <concepts>
 #include <cstddef>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 #include "auvsim/control/autopilot.hpp"
@@ -29,6 +31,7 @@ namespace auvsim {
 /// t + h/2 and t + h (`current_at(t)` gives v_c in {I}); the model's projection is applied to
 /// the result.
 template <VehicleModel Model, class CurrentAt>
+requires std::invocable<CurrentAt&, double>
 typename Model::State rk4_step(const Model& model, const typename Model::State& s,
                                const typename Model::Input& input, CurrentAt&& current_at, double t,
                                double h) {
@@ -88,7 +91,7 @@ class BasicSimulator {
  public:
   using State = typename Model::State;
 
-  /// Throws InvalidParameterError for invalid gains (through the Autopilot).
+  /// Throws InvalidParameterError for an invalid current, timing or gains.
   BasicSimulator(Model model, const CurrentConfig& current, std::uint64_t seed,
                  const AutopilotConfig& autopilot, const Timing& timing,
                  const InitialCondition& initial)
@@ -99,7 +102,13 @@ class BasicSimulator {
         substeps_(timing.substeps()),
         step_s_(timing.control_period_s / substeps_),
         ticks_(timing.ticks()),
-        state_(model_.initial_state(initial)) {}
+        state_(model_.initial_state(initial)) {
+    if (!(timing.control_period_s > 0) || substeps_ < 1 || !(timing.duration_s > 0)) {
+      throw InvalidParameterError({"timing",
+                                   "control_period_s, plant_step_s and duration_s must "
+                                   "be > 0 with the step no longer than the period"});
+    }
+  }
 
   /// Adds an observer (not owned: it must outlive the run). Call before the first step.
   void add_sink(TickSink& sink) { sinks_.push_back(&sink); }
@@ -142,6 +151,47 @@ class BasicSimulator {
 
 /// The simulator of the paper's vehicle.
 using Simulator = BasicSimulator<Sprite200Model>;
+
+template <VehicleModel Model>
+void BasicSimulator<Model>::step() {
+  if (done_) throw std::logic_error("Simulator::step: the run is already finished");
+  const double t = time_s();
+  const Vector3 current_I = current_at_(t);
+  const Measurement m = model_.measure(state_, current_I, t);
+  const AutopilotOutput decision = autopilot_.update(m);
+  const typename Model::Input input = model_.input(decision.command);
+
+  LogRecord& record = record_;
+  record.tick = tick_;
+  record.time_s = t;
+  record.vehicle = model_.log(state_, m);
+  record.psi_reference_rad = decision.heading_reference.value;
+  record.z_reference_m = decision.depth_reference.value;
+  record.theta_reference_rad = decision.theta_reference_rad;
+  record.rudder_command_rad = decision.command.rudder_rad;
+  record.elevator_command_rad = decision.command.elevator_rad;
+  record.thrust_N = input.thrust_N;
+  record.current_I = current_I;
+  record.current_speed_mps = current_at_.field().speed_mps(t);
+  for (TickSink* sink : sinks_) sink->on_tick(record);
+
+  if (tick_ == ticks_) {
+    done_ = true;
+    for (TickSink* sink : sinks_) sink->on_finish();
+    return;
+  }
+  for (int k = 0; k < substeps_; ++k) {
+    state_ = rk4_step(model_, state_, input, current_at_, t + k * step_s_, step_s_);
+  }
+  model_.check(state_, t + timing_.control_period_s);
+  ++tick_;
+}
+
+template <VehicleModel Model>
+void BasicSimulator<Model>::advance_to(double t_s) {
+  // Half a tick of slack: advance_to(1.0) reaches the tick at 1.0 s even if 1.0 / dt rounds low.
+  while (!done_ && time_s() < t_s - 0.5 * timing_.control_period_s) step();
+}
 
 /// A simulator for a scenario (validated first: throws InputError naming the key).
 Simulator make_simulator(const Scenario& scenario);
