@@ -19,6 +19,10 @@ add_executable(auvsim_tests
 )
 target_link_libraries(auvsim_tests PRIVATE auvsim::auvsim auvsim_warnings GTest::gtest_main Threads::Threads)
 target_compile_definitions(auvsim_tests PRIVATE AUVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# GoogleTest and the library's headers parsed once, not in each of the 14 files (CI time).
+target_precompile_headers(auvsim_tests PRIVATE <gtest/gtest.h> <filesystem> <string> <vector>
+  "${CMAKE_SOURCE_DIR}/include/auvsim/io/scenario_file.hpp"
+  "${CMAKE_SOURCE_DIR}/include/auvsim/sim/simulate.hpp")
 gtest_discover_tests(auvsim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # The paper's claims on the 12-run reproduction: two processes (each runs the 12 runs once).
