@@ -26,25 +26,16 @@ std::string_view to_string(ControllerType type) {
   return controller_type_names().at(static_cast<std::size_t>(type));
 }
 
-namespace {
-template <class Gains>
-std::optional<ParameterError> prefixed(const Gains& gains, const char* family) {
-  auto error = gains.validate();
-  if (error) error->key = std::string(family) + "." + error->key;
-  return error;
-}
-}  // namespace
-
 std::optional<ParameterError> HeadingGainSet::validate() const {
-  if (auto e = prefixed(bc, "bc")) return e;
-  if (auto e = prefixed(smc, "smc")) return e;
-  return prefixed(bismc, "bismc");
+  if (auto e = with_key_prefix(bc.validate(), "bc.")) return e;
+  if (auto e = with_key_prefix(smc.validate(), "smc.")) return e;
+  return with_key_prefix(bismc.validate(), "bismc.");
 }
 
 std::optional<ParameterError> DepthGainSet::validate() const {
-  if (auto e = prefixed(bc, "bc")) return e;
-  if (auto e = prefixed(smc, "smc")) return e;
-  return prefixed(bismc, "bismc");
+  if (auto e = with_key_prefix(bc.validate(), "bc.")) return e;
+  if (auto e = with_key_prefix(smc.validate(), "smc.")) return e;
+  return with_key_prefix(bismc.validate(), "bismc.");
 }
 
 std::unique_ptr<HeadingController> make_heading_controller(const HeadingControlConfig& config,

@@ -79,11 +79,6 @@ constexpr std::array kThruster{
     real_parameter<&T::max_rpm>("max_rpm", "rpm", R::positive(), "|n| ≤ max_rpm"),
 };
 
-std::optional<ParameterError> prefixed(std::optional<ParameterError> error,
-                                       const std::string& prefix) {
-  if (error) error->key = prefix + error->key;
-  return error;
-}
 }  // namespace
 
 std::span<const Parameter<HydroCoefficients>> HydroCoefficients::parameters() { return kHydro; }
@@ -93,8 +88,8 @@ std::span<const Parameter<ServoParams>> ServoParams::parameters() { return kServ
 std::span<const Parameter<ThrusterParams>> ThrusterParams::parameters() { return kThruster; }
 
 std::optional<ParameterError> Vehicle::validate() const {
-  if (auto e = prefixed(hydro.validate(), "hydro.")) return e;
-  if (auto e = prefixed(body.validate(), "body.")) return e;
+  if (auto e = with_key_prefix(hydro.validate(), "hydro.")) return e;
+  if (auto e = with_key_prefix(body.validate(), "body.")) return e;
   // Added masses are negative by convention (X_udot < 0 adds mass): m − X_udot > 0 fails
   // only for a sign error or a coefficient too large for the body.
   struct Effective {
@@ -121,10 +116,10 @@ std::optional<ParameterError> Vehicle::validate() const {
                                        e.body_key + " (added masses are normally ≤ 0)"};
     }
   }
-  if (auto e = prefixed(rudder.validate(), "fins.rudder.")) return e;
-  if (auto e = prefixed(elevator.validate(), "fins.elevator.")) return e;
-  if (auto e = prefixed(servo.validate(), "servo.")) return e;
-  if (auto e = prefixed(thruster.validate(), "thruster.")) return e;
+  if (auto e = with_key_prefix(rudder.validate(), "fins.rudder.")) return e;
+  if (auto e = with_key_prefix(elevator.validate(), "fins.elevator.")) return e;
+  if (auto e = with_key_prefix(servo.validate(), "servo.")) return e;
+  if (auto e = with_key_prefix(thruster.validate(), "thruster.")) return e;
   return std::nullopt;
 }
 

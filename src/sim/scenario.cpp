@@ -84,12 +84,6 @@ std::optional<ParameterError> check_timing(const Timing& t, const Vehicle& vehic
   return std::nullopt;
 }
 
-std::optional<ParameterError> with_prefix(std::optional<ParameterError> error,
-                                          const std::string& prefix) {
-  if (error) error->key = prefix + error->key;
-  return error;
-}
-
 std::optional<ParameterError> check_fixed_fin(ControllerType type, double fixed_fin_rad,
                                               const Vehicle& vehicle, const char* key) {
   if (type != ControllerType::fixed) return std::nullopt;
@@ -107,11 +101,11 @@ std::optional<ParameterError> check_fixed_fin(ControllerType type, double fixed_
 }  // namespace
 
 std::optional<ParameterError> Scenario::validate() const {
-  if (auto e = with_prefix(vehicle.validate(), "vehicle: ")) return e;
+  if (auto e = with_key_prefix(vehicle.validate(), "vehicle: ")) return e;
   if (auto e = check_timing(timing, vehicle)) return e;
-  if (auto e = with_prefix(current.validate(), "current.")) return e;
-  if (auto e = with_prefix(heading.gains.validate(), "heading.gains.")) return e;
-  if (auto e = with_prefix(depth.gains.validate(), "depth.gains.")) return e;
+  if (auto e = with_key_prefix(current.validate(), "current.")) return e;
+  if (auto e = with_key_prefix(heading.gains.validate(), "heading.gains.")) return e;
+  if (auto e = with_key_prefix(depth.gains.validate(), "depth.gains.")) return e;
   if (auto e =
           check_fixed_fin(heading.type, heading.fixed_fin_rad, vehicle, "heading.fixed_fin_deg")) {
     return e;

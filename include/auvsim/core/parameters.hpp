@@ -45,6 +45,14 @@ class InvalidParameterError : public std::invalid_argument {
   ParameterError error_;
 };
 
+/// The error, if any, with `prefix` put before its key: how a parameter set nested in another
+/// reports the full key ("hydro." + "X_udot", "bismc." + "k1").
+inline std::optional<ParameterError> with_key_prefix(std::optional<ParameterError> error,
+                                                     std::string_view prefix) {
+  if (error) error->key.insert(0, prefix);
+  return error;
+}
+
 /// Throws InvalidParameterError if `error` holds one.
 inline void throw_if_invalid(const std::optional<ParameterError>& error) {
   if (error) throw InvalidParameterError(*error);
