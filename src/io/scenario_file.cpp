@@ -66,9 +66,6 @@ ReferenceSchedule read_reference(TableReader& table, const char* values_key, dou
   }
   for (double& value : values) value *= to_internal;
   prefilter.time_constant_s = table.number_or("prefilter_time_constant_s", 0.0);
-  if (prefilter.time_constant_s < 0) {
-    table.fail("prefilter_time_constant_s", "must be ≥ 0 (0 = off)");
-  }
   table.finish();
   return ReferenceSchedule(
       kind == "steps" ? ReferenceSchedule::Kind::steps : ReferenceSchedule::Kind::breakpoints,
@@ -77,21 +74,14 @@ ReferenceSchedule read_reference(TableReader& table, const char* values_key, dou
 
 template <class ControlConfig>
 void read_axis(TableReader& top, const char* axis_name, const char* values_key, double to_internal,
-               const Vehicle& vehicle, ReferenceSchedule& reference_out,
-               ReferencePrefilter& prefilter, ControlConfig& config) {
+               ReferenceSchedule& reference_out, ReferencePrefilter& prefilter,
+               ControlConfig& config) {
   TableReader axis = top.table(axis_name);
   const std::string type = axis.choice("controller", controller_type_names(), "none");
   config.type = *parse_controller_type(type);
   if (config.type == ControllerType::fixed) {
-    const double fixed_fin_deg = axis.number("fixed_fin_deg");
-    // A command beyond the servo limit would be saturated without a word: refuse it.
-    const double limit_deg = rad_to_deg(vehicle.servo.max_angle_rad);
-    if (std::abs(fixed_fin_deg) > limit_deg * (1 + kRelativeTolerance)) {
-      axis.fail("fixed_fin_deg", "must be within ±" + number_text(limit_deg) +
-                                     " (the vehicle's servo.max_angle_deg), got " +
-                                     number_text(fixed_fin_deg));
-    }
-    config.fixed_fin_rad = deg_to_rad(fixed_fin_deg);
+    // Its range (the servo limit) is checked with the rest by Scenario::validate.
+    config.fixed_fin_rad = deg_to_rad(axis.number("fixed_fin_deg"));
   } else if (axis.has("fixed_fin_deg")) {
     axis.fail("fixed_fin_deg", "is only used with controller = \"fixed\"");
   }
@@ -151,16 +141,12 @@ Scenario load_scenario(const std::string& path) {
     s.initial.z_m = initial->number_or("z_m", 0.0);
     s.initial.psi_rad = deg_to_rad(initial->number_or("psi_deg", 0.0));
     s.initial.theta_rad = deg_to_rad(initial->number_or("theta_deg", 0.0));
-    if (std::abs(s.initial.theta_rad) >= deg_to_rad(kMaxInitialPitch_deg)) {
-      initial->fail("theta_deg", "must be within ±80° (the 5-DOF kinematics are singular at 90°)");
-    }
     initial->finish();
   }
   if (auto current = top.optional_table("current")) s.current = read_current(*current);
-  read_axis(top, "heading", "values_deg", deg_to_rad(1.0), s.vehicle, s.guidance.heading,
+  read_axis(top, "heading", "values_deg", deg_to_rad(1.0), s.guidance.heading,
             s.guidance.heading_prefilter, s.heading);
-  read_axis(top, "depth", "values_m", 1.0, s.vehicle, s.guidance.depth, s.guidance.depth_prefilter,
-            s.depth);
+  read_axis(top, "depth", "values_m", 1.0, s.guidance.depth, s.guidance.depth_prefilter, s.depth);
   if (auto metrics = top.optional_table("metrics")) {
     for (auto [key, start, end] :
          {std::tuple{"heading_window_s", &s.metrics.heading_start_s, &s.metrics.heading_end_s},
@@ -170,16 +156,12 @@ Scenario load_scenario(const std::string& path) {
         continue;
       }
       const std::vector<double> window = metrics->number_array(key);
-      if (window.size() != 2 || !(window[1] > window[0]) || window[0] < 0) {
-        metrics->fail(key, "must be [start, end] with 0 ≤ start < end");
-      }
+      // The order of the two is checked with the rest by Scenario::validate.
+      if (window.size() != 2) metrics->fail(key, "must be [start, end] with 0 ≤ start < end");
       *start = window[0];
       *end = window[1];
     }
     s.metrics.asse_tail_fraction = metrics->number_or("asse_tail_fraction", 0.5);
-    if (!(s.metrics.asse_tail_fraction > 0 && s.metrics.asse_tail_fraction <= 1)) {
-      metrics->fail("asse_tail_fraction", "must be in (0, 1]");
-    }
     metrics->finish();
   }
   top.finish();

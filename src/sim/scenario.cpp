@@ -130,12 +130,14 @@ std::optional<ParameterError> Scenario::validate() const {
   if (!(metrics.asse_tail_fraction > 0 && metrics.asse_tail_fraction <= 1)) {
     return ParameterError{"metrics.asse_tail_fraction", "must be in (0, 1]"};
   }
-  if (!(std::abs(initial.theta_rad) < deg_to_rad(kMaxInitialPitch_deg)) ||
-      !std::isfinite(initial.u_r_mps) || !std::isfinite(initial.z_m) ||
-      !std::isfinite(initial.psi_rad)) {
+  if (!(std::abs(initial.theta_rad) < deg_to_rad(kMaxInitialPitch_deg))) {
     return ParameterError{"initial.theta_deg",
-                          "the initial state must be finite, with |θ| < 80° (the 5-DOF "
-                          "kinematics are singular at 90°)"};
+                          "must be within ±80° (the 5-DOF kinematics are singular at 90°)"};
+  }
+  for (auto [value, key] : {std::pair{initial.u_r_mps, "initial.u_r_mps"},
+                            {initial.z_m, "initial.z_m"},
+                            {initial.psi_rad, "initial.psi_deg"}}) {
+    if (!std::isfinite(value)) return ParameterError{key, "must be a finite number"};
   }
   if (!(std::abs(propeller_rpm) <= vehicle.thruster.max_rpm)) {
     return ParameterError{"propulsion.rpm", "must be within ±" +
