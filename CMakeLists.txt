@@ -62,6 +62,7 @@ add_library(auvsim
   src/io/profile_file.cpp
   src/io/file_kind.cpp
   src/io/json.cpp
+  src/io/decimal_text.cpp
   src/io/outputs.cpp
 )
 add_library(auvsim::auvsim ALIAS auvsim)

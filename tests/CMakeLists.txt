@@ -3,6 +3,7 @@ include(GoogleTest)
 
 add_executable(auvsim_tests
   util_test.cpp
+  decimal_text_test.cpp
   parameters_test.cpp
   plant_test.cpp
   vehicle_test.cpp

@@ -1,6 +1,5 @@
 #include "auvsim/io/outputs.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -8,6 +7,7 @@
 #include <stdexcept>
 
 #include "auvsim/core/numeric.hpp"
+#include "auvsim/io/decimal_text.hpp"
 #include "auvsim/io/json.hpp"
 
 namespace auvsim {
@@ -43,20 +43,15 @@ void write_file_atomically(const std::string& path, const std::string& content) 
 
 namespace {
 
-/// Appends numbers to a row with std::to_chars (the shortest exact code path of the standard
-/// library; several times faster than stream or fmt formatting at a fixed precision).
+/// Appends numbers to a row at fixed precisions (decimal_text.hpp: printf's text, exactly).
 class RowWriter {
  public:
   explicit RowWriter(std::string& out) : out_(out) {}
   void general(double value, bool comma = true) {  // like printf("%.6g")
-    char* end =
-        std::to_chars(buffer_, buffer_ + sizeof buffer_, value, std::chars_format::general, 6).ptr;
-    put(end, comma);
+    put(write_general(buffer_, buffer_ + sizeof buffer_, value, 6), comma);
   }
   void fixed4(double value, bool comma = true) {  // like printf("%.4f")
-    char* end =
-        std::to_chars(buffer_, buffer_ + sizeof buffer_, value, std::chars_format::fixed, 4).ptr;
-    put(end, comma);
+    put(write_fixed(buffer_, buffer_ + sizeof buffer_, value, 4), comma);
   }
   void empty(bool comma = true) {
     if (comma) out_.push_back(',');
