@@ -39,7 +39,6 @@ add_library(auvsim
   src/model/vehicle.cpp
   src/model/sprite200.cpp
   src/environment/current.cpp
-  src/actuators/fins.cpp
   src/actuators/fin_allocation.cpp
   src/guidance/reference.cpp
   src/control/common.cpp

@@ -1,6 +1,7 @@
 #include "auvsim/io/decimal_text.hpp"
 
 #include <array>
+#include <bit>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -28,10 +29,10 @@ double scale_by_power_of_ten(double a, int k) {
 /// round(m) when m is not within kTieMargin of a tie (m ≥ 0): then the rounding of the computed
 /// m is that of the exact value.
 bool round_clear_of_tie(double m, std::uint64_t& rounded) {
-  const double floor_m = std::floor(m);
-  const double fraction = m - floor_m;
+  const auto whole = static_cast<std::uint64_t>(m);  // floor, m ≥ 0 (no libm call)
+  const double fraction = m - static_cast<double>(whole);
   if (std::abs(fraction - 0.5) < kTieMargin) return false;
-  rounded = static_cast<std::uint64_t>(floor_m) + (fraction > 0.5 ? 1 : 0);
+  rounded = whole + (fraction > 0.5 ? 1 : 0);
   return true;
 }
 
@@ -59,10 +60,11 @@ char* write_general(char* first, char* last, double value, int significant_digit
     return out;
   }
   const double a = std::abs(value);
-  // Decimal exponent X of a (a = d.ddd… · 10^X), estimated from the binary one, then corrected.
-  int binary_exponent = 0;
-  std::frexp(a, &binary_exponent);  // a = f · 2^binary_exponent, f in [0.5, 1)
-  int x = static_cast<int>(std::floor((binary_exponent - 1) * 0.30102999566398120));
+  // Decimal exponent X of a (a = d.ddd… · 10^X), estimated from the binary exponent E
+  // (a in [2^E, 2^(E+1))) as floor(E · log10 2), with log10 2 ≈ 78913 / 2^18, then corrected.
+  const auto biased_exponent = static_cast<int>((std::bit_cast<std::uint64_t>(a) >> 52) & 0x7ff);
+  if (biased_exponent == 0) return fallback();  // subnormal
+  int x = ((biased_exponent - 1023) * 78913) >> 18;
   const double lowest = kExactPowersOfTen[static_cast<std::size_t>(p - 1)];
   const double highest = kExactPowersOfTen[static_cast<std::size_t>(p)];
   double m = 0;

@@ -30,14 +30,27 @@ double pitch_restoring_moment(const Vehicle& vehicle, double theta_rad) {
   return pitch_restoring_coefficient(vehicle) * std::sin(theta_rad);
 }
 
+AttitudeTrig attitude_trig(const PlantState& s) {
+  return {s[kTheta], s[kPsi], sin_cos(s[kTheta]), sin_cos(s[kPsi])};
+}
+
+AttitudeTrig attitude_trig_near(const PlantState& s, const AttitudeTrig& base) {
+  return {s[kTheta], s[kPsi], sin_cos_near(s[kTheta], base.theta_rad, base.theta),
+          sin_cos_near(s[kPsi], base.psi_rad, base.psi)};
+}
+
 PlantState plant_derivative(const Vehicle& vehicle, const PlantState& s, const PlantInput& input,
                             const Vector3& current_I) {
+  return plant_derivative(vehicle, s, input, current_I, attitude_trig(s));
+}
+
+PlantState plant_derivative(const Vehicle& vehicle, const PlantState& s, const PlantInput& input,
+                            const Vector3& current_I, const AttitudeTrig& trig) {
   const HydroCoefficients& h = vehicle.hydro;
   const double m = vehicle.body.mass_kg;
-  const double theta = s[kTheta], psi = s[kPsi];
   const double u = s[kUr], v = s[kVr], w = s[kWr], q = s[kQ], r = s[kR];
-  const double ct = std::cos(theta), st = std::sin(theta);
-  const double cp = std::cos(psi), sp = std::sin(psi);
+  const double ct = trig.theta.cos, st = trig.theta.sin;
+  const double cp = trig.psi.cos, sp = trig.psi.sin;
 
   PlantState d{};
   // Kinematics (eq. 6): inertial velocity = R ν_r + current.
@@ -67,7 +80,7 @@ PlantState plant_derivative(const Vehicle& vehicle, const PlantState& s, const P
   const double yaw =
       h.N_vv * v * std::abs(v) + h.N_uv * u * v + h.N_ur * u * r + h.N_rr * r * std::abs(r) + tau_r;
   const double pitch = h.M_uw * u * w + h.M_qq * q * std::abs(q) + h.M_ww * w * std::abs(w) +
-                       h.M_uq * u * q + pitch_restoring_moment(vehicle, theta) + tau_q;
+                       h.M_uq * u * q + pitch_restoring_coefficient(vehicle) * st + tau_q;
 
   d[kUr] = surge / vehicle.surge_mass();
   d[kVr] = sway / vehicle.sway_mass();

@@ -1,25 +1,47 @@
-// Fin lift (paper eq. 2) and its inverse, the fin servo (eq. 3) and the thruster.
+// Fin lift (paper eq. 2) and its inverse, the fin servo (eq. 3) and the thruster. Inline: the
+// plant derivative calls them four times per RK4 step.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+
+#include "auvsim/core/numeric.hpp"
 #include "auvsim/model/vehicle.hpp"
 
 namespace auvsim {
 
 /// Fin moment τ = ½ ρ A V² C_L x δ [N·m] for fin angle δ [rad] at speed V through the water.
-double fin_moment(const FinParams& fin, double rho, double speed_mps, double angle_rad);
+inline double fin_moment(const FinParams& fin, double rho, double speed_mps, double angle_rad) {
+  return fin.moment_coefficient(rho) * speed_mps * speed_mps * angle_rad;
+}
 
 /// Inverse of fin_moment: the fin angle [rad] that gives the demanded moment at speed V,
 /// with |V| floored at kSpeedFloor_mps (core/numeric.hpp). Not saturated.
-double fin_angle_for_moment(const FinParams& fin, double rho, double speed_mps, double moment_Nm);
+inline double fin_angle_for_moment(const FinParams& fin, double rho, double speed_mps,
+                                   double moment_Nm) {
+  const double speed = std::max(std::abs(speed_mps), kSpeedFloor_mps);
+  return moment_Nm / (fin.moment_coefficient(rho) * speed * speed);
+}
 
 /// Saturates a commanded fin angle so that the servo's steady state K·δ_d stays in ±δ_max.
-double saturate_fin_command(const ServoParams& servo, double command_rad);
+inline double saturate_fin_command(const ServoParams& servo, double command_rad) {
+  const double limit = servo.max_angle_rad / servo.gain;
+  return std::clamp(command_rad, -limit, limit);
+}
 
 /// Servo rate δ̇ = (K δ_d − δ)/T [rad/s]; held at zero where δ is at a limit and the command
 /// pushes it further out.
-double servo_rate(const ServoParams& servo, double command_rad, double angle_rad);
+inline double servo_rate(const ServoParams& servo, double command_rad, double angle_rad) {
+  const double rate = (servo.gain * command_rad - angle_rad) / servo.time_constant_s;
+  if (angle_rad >= servo.max_angle_rad && rate > 0) return 0.0;
+  if (angle_rad <= -servo.max_angle_rad && rate < 0) return 0.0;
+  return rate;
+}
 
 /// Thrust τ_x = c_T n|n| [N] at propeller speed n [rpm], n clamped to ±max_rpm.
-double thrust_N(const ThrusterParams& thruster, double rpm);
+inline double thrust_N(const ThrusterParams& thruster, double rpm) {
+  const double n = std::clamp(rpm, -thruster.max_rpm, thruster.max_rpm);
+  return thruster.thrust_coefficient_N_per_rpm2 * n * std::abs(n);
+}
 
 }  // namespace auvsim

@@ -12,6 +12,9 @@ inline constexpr double rad_to_deg(double rad) { return rad * 180.0 / kPi; }
 
 /// Wraps an angle to (−π, π].
 inline double wrap_angle(double rad) {
+  // Already in (−π, π]: std::remainder would return it unchanged (it is exact), so skip the
+  // library call that otherwise costs more than the rest of a controller update.
+  if (rad > -kPi && rad <= kPi) return rad;
   double wrapped = std::remainder(rad, 2.0 * kPi);
   if (wrapped <= -kPi) wrapped += 2.0 * kPi;
   return wrapped;

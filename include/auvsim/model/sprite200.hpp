@@ -11,6 +11,7 @@
 #include <span>
 
 #include "auvsim/core/frames.hpp"
+#include "auvsim/core/trig.hpp"
 #include "auvsim/model/vehicle.hpp"
 #include "auvsim/model/vehicle_model.hpp"
 
@@ -59,6 +60,24 @@ double pitch_restoring_moment(const Vehicle& vehicle, double theta_rad);
 PlantState plant_derivative(const Vehicle& vehicle, const PlantState& state,
                             const PlantInput& input, const Vector3& current_I);
 
+/// Pitch and yaw of a state with their sines and cosines: the trigonometry of the derivative.
+struct AttitudeTrig {
+  double theta_rad = 0;
+  double psi_rad = 0;
+  SinCos theta;
+  SinCos psi;
+};
+AttitudeTrig attitude_trig(const PlantState& state);
+/// The same for a state near `base`'s angles (an RK4 stage near its step's start), from base's
+/// sines and cosines (core/trig.hpp: equal to attitude_trig(state) to round-off, and to base
+/// bit for bit when the angles are base's).
+AttitudeTrig attitude_trig_near(const PlantState& state, const AttitudeTrig& base);
+
+/// plant_derivative with the trigonometry of `state` given.
+PlantState plant_derivative(const Vehicle& vehicle, const PlantState& state,
+                            const PlantInput& input, const Vector3& current_I,
+                            const AttitudeTrig& trig);
+
 /// The Sprite 200 plant as a VehicleModel (model/vehicle_model.hpp).
 class Sprite200Model {
  public:
@@ -81,6 +100,14 @@ class Sprite200Model {
   Input input(const ActuatorCommand& command) const;
   State derivative(const State& state, const Input& input, const Vector3& current_I) const {
     return plant_derivative(vehicle_, state, input, current_I);
+  }
+  /// The RK4 stage hook (StagedVehicleModel, model/vehicle_model.hpp): the attitude's sines
+  /// and cosines at a step's start, and the derivative at each stage from them.
+  using StageBase = AttitudeTrig;
+  StageBase stage_base(const State& step_start) const { return attitude_trig(step_start); }
+  State derivative(const State& stage, const Input& input, const Vector3& current_I,
+                   const StageBase& base) const {
+    return plant_derivative(vehicle_, stage, input, current_I, attitude_trig_near(stage, base));
   }
   /// The servo rate is cut at the limits; integration stages can still overshoot by a hair.
   void project(State& state) const;

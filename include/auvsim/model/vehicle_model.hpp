@@ -92,4 +92,19 @@ concept VehicleModel = requires(const M& model, typename M::State& state,
   { input.thrust_N } -> std::convertible_to<double>;  // logged each tick
 };
 
+/// Optional for a VehicleModel: work shared by the four stages of an RK4 step (the Sprite 200
+/// model shares the attitude's sines and cosines). `stage_base(s)` is computed once at the
+/// step's start s; `derivative(stage, input, current_I, base)` must equal
+/// `derivative(stage, input, current_I)` to round-off. rk4_step uses it where a model has it.
+template <class M>
+concept StagedVehicleModel = VehicleModel<M> &&
+    requires(const M& model, const typename M::State& cstate, const typename M::Input& input,
+             const Vector3& current_I) {
+  typename M::StageBase;
+  { model.stage_base(cstate) } -> std::same_as<typename M::StageBase>;
+  {
+    model.derivative(cstate, input, current_I, model.stage_base(cstate))
+    } -> std::same_as<typename M::State>;
+};
+
 }  // namespace auvsim

@@ -29,7 +29,7 @@ namespace auvsim {
 
 /// One RK4 step of length h from time t with the input held and the current evaluated at t,
 /// t + h/2 and t + h (`current_at(t)` gives v_c in {I}); the model's projection is applied to
-/// the result.
+/// the result. A StagedVehicleModel shares its stage base between the four stages.
 template <VehicleModel Model, class CurrentAt>
 requires std::invocable<CurrentAt&, double>
 typename Model::State rk4_step(const Model& model, const typename Model::State& s,
@@ -44,10 +44,19 @@ typename Model::State rk4_step(const Model& model, const typename Model::State& 
   const Vector3 c0 = current_at(t);
   const Vector3 c1 = current_at(t + 0.5 * h);
   const Vector3 c2 = current_at(t + h);
-  const State k1 = model.derivative(s, input, c0);
-  const State k2 = model.derivative(add_scaled(s, k1, 0.5 * h), input, c1);
-  const State k3 = model.derivative(add_scaled(s, k2, 0.5 * h), input, c1);
-  const State k4 = model.derivative(add_scaled(s, k3, h), input, c2);
+  State k1, k2, k3, k4;
+  if constexpr (StagedVehicleModel<Model>) {
+    const typename Model::StageBase base = model.stage_base(s);
+    k1 = model.derivative(s, input, c0, base);
+    k2 = model.derivative(add_scaled(s, k1, 0.5 * h), input, c1, base);
+    k3 = model.derivative(add_scaled(s, k2, 0.5 * h), input, c1, base);
+    k4 = model.derivative(add_scaled(s, k3, h), input, c2, base);
+  } else {
+    k1 = model.derivative(s, input, c0);
+    k2 = model.derivative(add_scaled(s, k1, 0.5 * h), input, c1);
+    k3 = model.derivative(add_scaled(s, k2, 0.5 * h), input, c1);
+    k4 = model.derivative(add_scaled(s, k3, h), input, c2);
+  }
   State out;
   for (std::size_t i = 0; i < s.size(); ++i) {
     out[i] = s[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
