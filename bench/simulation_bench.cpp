@@ -2,10 +2,13 @@
 // Run: build/release/bench/auvsim_bench  (figures recorded in docs/performance.md)
 #include <benchmark/benchmark.h>
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "auvsim/control/autopilot.hpp"
 #include "auvsim/control/factory.hpp"
+#include "auvsim/core/job_pool.hpp"
 #include "auvsim/environment/current.hpp"
 #include "auvsim/io/scenario_file.hpp"
 #include "auvsim/io/vehicle_file.hpp"
@@ -135,5 +138,26 @@ void BM_Case4MetricsOnly(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Case4MetricsOnly)->Unit(benchmark::kMillisecond);
+
+// Throughput: a batch of Case 4 runs (each its own seed), metrics only, spread over threads by
+// parallel_for as a campaign would. Items are runs: the report's items_per_second is runs/s.
+void BM_Case4Batch(benchmark::State& state) {
+  const Scenario base = paper_case("data/scenarios/case4.toml", "bismc");
+  const auto threads = static_cast<unsigned>(state.range(0));
+  constexpr std::size_t kRuns = 100;
+  SimulationOptions metrics_only;
+  metrics_only.keep_trace = false;
+  std::vector<RunMetrics> results(kRuns);
+  for (auto _ : state) {
+    parallel_for(kRuns, threads, [&](std::size_t i) {
+      Scenario scenario = base;
+      scenario.seed = base.seed + i;
+      results[i] = simulate(scenario, metrics_only).metrics;
+    });
+    benchmark::DoNotOptimize(results.data());
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kRuns));
+}
+BENCHMARK(BM_Case4Batch)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

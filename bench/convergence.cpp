@@ -1,0 +1,79 @@
+// The step-convergence table of docs/performance.md: every metric of the four paper cases and
+// three controllers at plant steps of 10 and 5 ms against 2.5 ms (control period 10 ms), and,
+// for comparison, the effect of running the autopilot at 20 ms instead of 10 ms (a change of
+// the controller, not of the integration). Run: build/release/bench/auvsim_convergence
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "auvsim/control/factory.hpp"
+#include "auvsim/io/scenario_file.hpp"
+#include "auvsim/sim/simulate.hpp"
+
+namespace {
+
+using namespace auvsim;
+
+std::vector<double> metric_values(const RunMetrics& m) {
+  std::vector<double> out;
+  for (const TrackingMetrics& t : {m.heading_deg, m.depth_m}) {
+    out.insert(out.end(), {t.IAE, t.AVE, t.ITAE, t.ASSE});
+  }
+  for (const FinMetrics& f : {m.rudder, m.elevator}) {
+    out.insert(out.end(), {f.total_variation_degps, f.saturated_fraction});
+  }
+  return out;
+}
+
+/// The largest change of any metric, relative to the reference with the convergence test's
+/// floor (a metric below 0.1 of its unit is compared with 0.1).
+double worst_change(const RunMetrics& reference, const RunMetrics& other) {
+  const std::vector<double> a = metric_values(reference), b = metric_values(other);
+  double worst = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    worst = std::max(worst, std::abs(b[i] - a[i]) / std::max(std::abs(a[i]), 0.1));
+  }
+  return worst;
+}
+
+RunMetrics metrics_at(Scenario scenario, double plant_step_s, double control_period_s) {
+  scenario.timing.plant_step_s = plant_step_s;
+  scenario.timing.control_period_s = control_period_s;
+  scenario.timing.log_period_s = control_period_s;
+  SimulationOptions metrics_only;
+  metrics_only.keep_trace = false;
+  return simulate(scenario, metrics_only).metrics;
+}
+
+}  // namespace
+
+int main() {
+  std::printf(
+      "| case | controller | step 10 ms vs 2.5 ms | step 5 ms vs 2.5 ms | autopilot at 20 ms "
+      "vs 10 ms |\n|---|---|---|---|---|\n");
+  double worst10 = 0, worst5 = 0;
+  for (int number = 1; number <= 4; ++number) {
+    const std::string file =
+        std::string(AUVSIM_SOURCE_DIR) + "/data/scenarios/case" + std::to_string(number) + ".toml";
+    for (const char* family : {"bc", "smc", "bismc"}) {
+      Scenario scenario = load_scenario(file);
+      const ControllerType type = *parse_controller_type(family);
+      select_controller_family(scenario, type, type);
+      const RunMetrics reference = metrics_at(scenario, 0.0025, 0.01);
+      const double at10 = worst_change(reference, metrics_at(scenario, 0.01, 0.01));
+      const double at5 = worst_change(reference, metrics_at(scenario, 0.005, 0.01));
+      const double slow_autopilot =
+          worst_change(metrics_at(scenario, 0.01, 0.01), metrics_at(scenario, 0.01, 0.02));
+      worst10 = std::max(worst10, at10);
+      worst5 = std::max(worst5, at5);
+      std::printf("| %d | %s | %.2e | %.2e | %.2e |\n", number, family, at10, at5, slow_autopilot);
+    }
+  }
+  std::printf(
+      "\nLargest change of any metric: %.2e at 10 ms, %.2e at 5 ms (relative, floor "
+      "0.1 of the metric's unit).\n",
+      worst10, worst5);
+  return 0;
+}
