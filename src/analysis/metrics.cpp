@@ -86,7 +86,11 @@ void FinAccumulator::add(double t_s, double angle_rad) {
   const double lowpass_tau = 1.0 / (2.0 * kPi * FinMetrics::kHighFrequencyCutoff_Hz);
   const double dt = t_s - previous_t_;
   total_ += std::abs(angle_rad - previous_angle_);
-  lowpass_ += (1.0 - std::exp(-dt / lowpass_tau)) * (angle_rad - lowpass_);
+  if (dt != lowpass_dt_) {  // the tick's length repeats: one exp per distinct length
+    lowpass_dt_ = dt;
+    lowpass_alpha_ = 1.0 - std::exp(-dt / lowpass_tau);
+  }
+  lowpass_ += lowpass_alpha_ * (angle_rad - lowpass_);
   const double high_part = angle_rad - lowpass_;
   high_ += std::abs(high_part - previous_high_);
   previous_high_ = high_part;

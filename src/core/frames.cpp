@@ -5,11 +5,7 @@
 namespace auvsim {
 
 Vector3 inertial_to_body(double theta_rad, double psi_rad, const Vector3& v_I) {
-  const double ct = std::cos(theta_rad), st = std::sin(theta_rad);
-  const double cp = std::cos(psi_rad), sp = std::sin(psi_rad);
-  return {v_I.x * cp * ct + v_I.y * sp * ct - v_I.z * st,  //
-          -v_I.x * sp + v_I.y * cp,                        //
-          v_I.x * cp * st + v_I.y * sp * st + v_I.z * ct};
+  return inertial_to_body(sin_cos(theta_rad), sin_cos(psi_rad), v_I);
 }
 
 Vector3 body_to_inertial(double theta_rad, double psi_rad, const Vector3& v_B) {

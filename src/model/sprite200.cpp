@@ -155,7 +155,13 @@ void Sprite200Model::check(const PlantState& s, double t) const {
 
 Measurement Sprite200Model::measure(const PlantState& s, const Vector3& current_I,
                                     double t_s) const {
-  const Vector3 velocity_B = absolute_body_velocity(s, current_I);
+  return measure(s, current_I, t_s, attitude_trig(s));
+}
+
+Measurement Sprite200Model::measure(const PlantState& s, const Vector3& current_I, double t_s,
+                                    const AttitudeTrig& trig) const {
+  const Vector3 c_B = inertial_to_body(trig.theta, trig.psi, current_I);
+  const Vector3 velocity_B{s[kUr] + c_B.x, s[kVr] + c_B.y, s[kWr] + c_B.z};
   Measurement m;
   m.time_s = t_s;
   m.x_m = s[kX];

@@ -77,6 +77,7 @@ class FinAccumulator {
   double first_t_ = 0, previous_t_ = 0, previous_angle_ = 0;
   double total_ = 0, high_ = 0, saturated_time_ = 0;
   double lowpass_ = 0, previous_high_ = 0;
+  double lowpass_dt_ = -1, lowpass_alpha_ = 0;  ///< the low-pass factor of the last tick length
 };
 
 /// What the metrics of a run need to know before it starts.

@@ -114,6 +114,9 @@ class Sprite200Model {
   /// Throws SimulationError for a non-finite state, |θ| ≥ 85°, a runaway speed or depth.
   void check(const State& state, double t_s) const;
   Measurement measure(const State& state, const Vector3& current_I, double t_s) const;
+  /// measure() with the state's stage_base (the tick's one trigonometry, shared with RK4).
+  Measurement measure(const State& state, const Vector3& current_I, double t_s,
+                      const StageBase& base) const;
   /// The log of a state; the absolute velocities come from `truth`, its measure() (so the
   /// frame rotation is computed once per tick).
   VehicleLog log(const State& state, const Measurement& truth) const;

@@ -92,19 +92,18 @@ concept VehicleModel = requires(const M& model, typename M::State& state,
   { input.thrust_N } -> std::convertible_to<double>;  // logged each tick
 };
 
-/// Optional for a VehicleModel: work shared by the four stages of an RK4 step (the Sprite 200
-/// model shares the attitude's sines and cosines). `stage_base(s)` is computed once at the
-/// step's start s; `derivative(stage, input, current_I, base)` must equal
-/// `derivative(stage, input, current_I)` to round-off. rk4_step uses it where a model has it.
+/// Optional for a VehicleModel: work shared by the measurement and the four stages of an RK4
+/// step (the Sprite 200 model shares the attitude's sines and cosines). `stage_base(s)` is
+/// computed once at the step's start s; `derivative(stage, input, current_I, base)` must equal
+/// `derivative(stage, input, current_I)` to round-off, and `measure(s, current_I, t, base)`
+/// must equal `measure(s, current_I, t)` bit for bit. The Simulator uses it where a model has it.
 template <class M>
 concept StagedVehicleModel = VehicleModel<M> &&
     requires(const M& model, const typename M::State& cstate, const typename M::Input& input,
-             const Vector3& current_I) {
-  typename M::StageBase;
+             const Vector3& current_I, const typename M::StageBase& base, double t_s) {
   { model.stage_base(cstate) } -> std::same_as<typename M::StageBase>;
-  {
-    model.derivative(cstate, input, current_I, model.stage_base(cstate))
-    } -> std::same_as<typename M::State>;
+  { model.derivative(cstate, input, current_I, base) } -> std::same_as<typename M::State>;
+  { model.measure(cstate, current_I, t_s, base) } -> std::same_as<Measurement>;
 };
 
 }  // namespace auvsim

@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <limits>
 #include <stdexcept>
+#include <variant>
 #include <vector>
 
 #include "auvsim/control/autopilot.hpp"
@@ -27,12 +28,21 @@
 
 namespace auvsim {
 
-/// One RK4 step of length h from time t with the input held and the current evaluated at t,
-/// t + h/2 and t + h (`current_at(t)` gives v_c in {I}); the model's projection is applied to
-/// the result. A StagedVehicleModel shares its stage base between the four stages.
-template <VehicleModel Model, class CurrentAt>
+/// The stage base of a StagedVehicleModel; std::monostate for other models.
+template <class Model>
+struct StageBaseOf {
+  using type = std::monostate;
+};
+template <StagedVehicleModel Model>
+struct StageBaseOf<Model> {
+  using type = typename Model::StageBase;
+};
+
+/// rk4_step of a StagedVehicleModel with the stage base of s given (model.stage_base(s)).
+template <StagedVehicleModel Model, class CurrentAt>
 requires std::invocable<CurrentAt&, double>
 typename Model::State rk4_step(const Model& model, const typename Model::State& s,
+                               const typename Model::StageBase& base,
                                const typename Model::Input& input, CurrentAt&& current_at, double t,
                                double h) {
   using State = typename Model::State;
@@ -44,25 +54,49 @@ typename Model::State rk4_step(const Model& model, const typename Model::State& 
   const Vector3 c0 = current_at(t);
   const Vector3 c1 = current_at(t + 0.5 * h);
   const Vector3 c2 = current_at(t + h);
-  State k1, k2, k3, k4;
-  if constexpr (StagedVehicleModel<Model>) {
-    const typename Model::StageBase base = model.stage_base(s);
-    k1 = model.derivative(s, input, c0, base);
-    k2 = model.derivative(add_scaled(s, k1, 0.5 * h), input, c1, base);
-    k3 = model.derivative(add_scaled(s, k2, 0.5 * h), input, c1, base);
-    k4 = model.derivative(add_scaled(s, k3, h), input, c2, base);
-  } else {
-    k1 = model.derivative(s, input, c0);
-    k2 = model.derivative(add_scaled(s, k1, 0.5 * h), input, c1);
-    k3 = model.derivative(add_scaled(s, k2, 0.5 * h), input, c1);
-    k4 = model.derivative(add_scaled(s, k3, h), input, c2);
-  }
+  const State k1 = model.derivative(s, input, c0, base);
+  const State k2 = model.derivative(add_scaled(s, k1, 0.5 * h), input, c1, base);
+  const State k3 = model.derivative(add_scaled(s, k2, 0.5 * h), input, c1, base);
+  const State k4 = model.derivative(add_scaled(s, k3, h), input, c2, base);
   State out;
   for (std::size_t i = 0; i < s.size(); ++i) {
     out[i] = s[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
   }
   model.project(out);
   return out;
+}
+
+/// One RK4 step of length h from time t with the input held and the current evaluated at t,
+/// t + h/2 and t + h (`current_at(t)` gives v_c in {I}); the model's projection is applied to
+/// the result. A StagedVehicleModel shares its stage base between the four stages.
+template <VehicleModel Model, class CurrentAt>
+requires std::invocable<CurrentAt&, double>
+typename Model::State rk4_step(const Model& model, const typename Model::State& s,
+                               const typename Model::Input& input, CurrentAt&& current_at, double t,
+                               double h) {
+  if constexpr (StagedVehicleModel<Model>) {
+    return rk4_step(model, s, model.stage_base(s), input, current_at, t, h);
+  } else {
+    using State = typename Model::State;
+    const auto add_scaled = [](const State& a, const State& b, double scale) {
+      State out;
+      for (std::size_t i = 0; i < a.size(); ++i) out[i] = a[i] + scale * b[i];
+      return out;
+    };
+    const Vector3 c0 = current_at(t);
+    const Vector3 c1 = current_at(t + 0.5 * h);
+    const Vector3 c2 = current_at(t + h);
+    const State k1 = model.derivative(s, input, c0);
+    const State k2 = model.derivative(add_scaled(s, k1, 0.5 * h), input, c1);
+    const State k3 = model.derivative(add_scaled(s, k2, 0.5 * h), input, c1);
+    const State k4 = model.derivative(add_scaled(s, k3, h), input, c2);
+    State out;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      out[i] = s[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    }
+    model.project(out);
+    return out;
+  }
 }
 
 /// rk4_step with the current of a CurrentField.
@@ -166,7 +200,16 @@ void BasicSimulator<Model>::step() {
   if (done_) throw std::logic_error("Simulator::step: the run is already finished");
   const double t = time_s();
   const Vector3 current_I = current_at_(t);
-  const Measurement m = model_.measure(state_, current_I, t);
+  // A staged model computes the state's shared work (the Sprite 200's attitude sin/cos) once
+  // per tick, for the measurement and the first RK4 step.
+  typename StageBaseOf<Model>::type base{};
+  Measurement m;
+  if constexpr (StagedVehicleModel<Model>) {
+    base = model_.stage_base(state_);
+    m = model_.measure(state_, current_I, t, base);
+  } else {
+    m = model_.measure(state_, current_I, t);
+  }
   const AutopilotOutput decision = autopilot_.update(m);
   const typename Model::Input input = model_.input(decision.command);
 
@@ -190,7 +233,12 @@ void BasicSimulator<Model>::step() {
     return;
   }
   for (int k = 0; k < substeps_; ++k) {
-    state_ = rk4_step(model_, state_, input, current_at_, t + k * step_s_, step_s_);
+    if constexpr (StagedVehicleModel<Model>) {
+      const typename Model::StageBase step_base = k == 0 ? base : model_.stage_base(state_);
+      state_ = rk4_step(model_, state_, step_base, input, current_at_, t + k * step_s_, step_s_);
+    } else {
+      state_ = rk4_step(model_, state_, input, current_at_, t + k * step_s_, step_s_);
+    }
   }
   model_.check(state_, t + timing_.control_period_s);
   ++tick_;

@@ -1,0 +1,102 @@
+#!/usr/bin/env bash
+# The speed targets of docs/performance.md, measured and printed as its table.
+#   scripts/bench.sh [--compare OLD_BUILD_DIR] [--quick]
+# Uses the Release build in build/release (scripts/test.sh or `cmake --preset release &&
+# cmake --build --preset release`). With --compare, every figure is measured for the old build
+# too, the two in alternation (timings on a shared VM drift; alternating keeps the comparison
+# fair). --quick takes fewer repetitions.
+#   1. one 200 s Case 4 run, BISMC, metrics only: BM_Case4MetricsOnly, median of repetitions
+#   2. `auvsim run data/scenarios/case2.toml --out DIR`, whole process: median of N runs
+#   3. `auvsim reproduce --no-plots --no-turn` (24 runs and their files): median of N runs
+#   4. 10 000 Case 4 runs on 2 threads: BM_Case4Batch/2 (100 runs per iteration) × 100
+set -euo pipefail
+cd "$(dirname "$0")/.."
+new=build/release
+old=""
+repetitions=5
+process_runs=21
+reproduce_runs=5
+while [ $# -gt 0 ]; do
+  case $1 in
+    --compare) old=$2; shift 2 ;;
+    --quick) repetitions=3; process_runs=7; reproduce_runs=3; shift ;;
+    *) echo "usage: scripts/bench.sh [--compare OLD_BUILD_DIR] [--quick]" >&2; exit 2 ;;
+  esac
+done
+for build in $new $old; do
+  for binary in "$build/auvsim" "$build/bench/auvsim_bench"; do
+    [ -x "$binary" ] || { echo "bench.sh: $binary is missing (build Release first)" >&2; exit 1; }
+  done
+done
+python=/usr/bin/python3
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+# Median of a Google Benchmark's repetitions [ms], real time.
+benchmark_ms() {  # build filter
+  "$1/bench/auvsim_bench" --benchmark_filter="$2" --benchmark_repetitions="$repetitions" \
+    --benchmark_min_time=0.2 --benchmark_format=json 2>/dev/null |
+    $python -c '
+import json, statistics, sys
+runs = [b for b in json.load(sys.stdin)["benchmarks"] if b.get("run_type") == "iteration"]
+scale = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}
+median = statistics.median(b["real_time"] * scale[b["time_unit"]] for b in runs)
+print(f"{median:.3f}")'
+}
+
+# Median wall time of a whole command [ms] over N runs.
+process_ms() {  # N command...
+  local n=$1
+  shift
+  local times=()
+  for _ in $(seq "$n"); do
+    local start end
+    start=$(date +%s%N)
+    "$@" >/dev/null 2>&1
+    end=$(date +%s%N)
+    times+=($(((end - start) / 1000)))
+  done
+  printf '%s\n' "${times[@]}" | $python -c '
+import statistics, sys
+print(f"{statistics.median(int(x) for x in sys.stdin) / 1000:.1f}")'
+}
+
+measure() {  # build → four figures on one line
+  local build=$1
+  local t1 t2 t3 t4
+  t1=$(benchmark_ms "$build" '^BM_Case4MetricsOnly$')
+  t2=$(process_ms "$process_runs" "$build/auvsim" run data/scenarios/case2.toml --out "$work/run")
+  t3=$(process_ms "$reproduce_runs" "$build/auvsim" reproduce --out "$work/reproduce" \
+    --no-plots --no-turn --report "")
+  t4=$(benchmark_ms "$build" '^BM_Case4Batch/2/')
+  echo "$t1 $t2 $t3 $(${python} -c "print(f'{$t4 * 100 / 1000:.2f}')")"
+}
+
+declare -a now before
+if [ -n "$old" ]; then
+  read -r -a before <<<"$(measure "$old")"
+  read -r -a now <<<"$(measure "$new")"
+  read -r -a before2 <<<"$(measure "$old")"
+  read -r -a now2 <<<"$(measure "$new")"
+  # The better of two alternating rounds of each: the figure least disturbed by the machine.
+  for i in 0 1 2 3; do
+    before[$i]=$($python -c "print(min(${before[$i]}, ${before2[$i]}))")
+    now[$i]=$($python -c "print(min(${now[$i]}, ${now2[$i]}))")
+  done
+else
+  read -r -a now <<<"$(measure "$new")"
+fi
+
+row() {  # name goal unit index
+  local b="—"
+  [ -n "$old" ] && b="${before[$4]} $3"
+  printf '| %s | %s | %s | %s %s |\n' "$1" "$2" "$b" "${now[$4]}" "$3"
+}
+echo "$(uname -m), $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'), $(nproc) cores"
+echo
+echo "| target | goal | before | now |"
+echo "|---|---|---|---|"
+row "one 200 s Case 4 run, BISMC, metrics only (BM_Case4MetricsOnly)" "< 1 ms" ms 0
+row "\`auvsim run case2.toml\`, whole process, 20 001-row CSV" "< 20 ms" ms 1
+row "\`auvsim reproduce --no-plots --no-turn\`, 24 runs and files" "< 150 ms" ms 2
+row "10 000 Case 4 runs on 2 threads (BM_Case4Batch/2 × 100)" "< 5 s" s 3
