@@ -16,6 +16,10 @@ namespace {
 
 using namespace auvsim;
 
+const char* const kMetricNames[] = {"heading IAE", "heading AVE", "heading ITAE", "heading ASSE",
+                                    "depth IAE",   "depth AVE",   "depth ITAE",   "depth ASSE",
+                                    "rudder TV",   "rudder sat.", "elevator TV",  "elevator sat."};
+
 std::vector<double> metric_values(const RunMetrics& m) {
   std::vector<double> out;
   for (const TrackingMetrics& t : {m.heading_deg, m.depth_m}) {
@@ -29,11 +33,16 @@ std::vector<double> metric_values(const RunMetrics& m) {
 
 /// The largest change of any metric, relative to the reference with the convergence test's
 /// floor (a metric below 0.1 of its unit is compared with 0.1).
-double worst_change(const RunMetrics& reference, const RunMetrics& other) {
+struct Change {
+  double relative = 0;
+  const char* metric = "";
+};
+Change worst_change(const RunMetrics& reference, const RunMetrics& other) {
   const std::vector<double> a = metric_values(reference), b = metric_values(other);
-  double worst = 0;
+  Change worst;
   for (std::size_t i = 0; i < a.size(); ++i) {
-    worst = std::max(worst, std::abs(b[i] - a[i]) / std::max(std::abs(a[i]), 0.1));
+    const double change = std::abs(b[i] - a[i]) / std::max(std::abs(a[i]), 0.1);
+    if (change > worst.relative) worst = {change, kMetricNames[i]};
   }
   return worst;
 }
@@ -62,13 +71,15 @@ int main() {
       const ControllerType type = *parse_controller_type(family);
       select_controller_family(scenario, type, type);
       const RunMetrics reference = metrics_at(scenario, 0.0025, 0.01);
-      const double at10 = worst_change(reference, metrics_at(scenario, 0.01, 0.01));
-      const double at5 = worst_change(reference, metrics_at(scenario, 0.005, 0.01));
-      const double slow_autopilot =
+      const Change at10 = worst_change(reference, metrics_at(scenario, 0.01, 0.01));
+      const Change at5 = worst_change(reference, metrics_at(scenario, 0.005, 0.01));
+      const Change slow_autopilot =
           worst_change(metrics_at(scenario, 0.01, 0.01), metrics_at(scenario, 0.01, 0.02));
-      worst10 = std::max(worst10, at10);
-      worst5 = std::max(worst5, at5);
-      std::printf("| %d | %s | %.2e | %.2e | %.2e |\n", number, family, at10, at5, slow_autopilot);
+      worst10 = std::max(worst10, at10.relative);
+      worst5 = std::max(worst5, at5.relative);
+      std::printf("| %d | %s | %.2e (%s) | %.2e (%s) | %.2e (%s) |\n", number, family,
+                  at10.relative, at10.metric, at5.relative, at5.metric, slow_autopilot.relative,
+                  slow_autopilot.metric);
     }
   }
   std::printf(

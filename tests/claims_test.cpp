@@ -48,15 +48,17 @@ class ClaimsCharacterisationTest : public ClaimsTest {};
 
 // Claim: BISMC converges fastest in Case 1. In our model it does not: with Table 2's gains BC
 // (k1 = 2, k2 = 10) is the fastest heading loop and SMC (c1 = 1) the slowest; the three depth
-// loops are all limited by the same 30° pitch limit and end within 1 % of each other.
+// loops are all limited by the same 30° pitch limit and end within 3 % of each other, BC (which
+// settles exactly at the limit while climbing) the fastest.
 TEST_F(ClaimsCharacterisationTest, Case1ConvergenceOrder) {
   EXPECT_FALSE(claim("case1_bismc_fastest_heading").holds);
   EXPECT_LT(m(1, "bc").heading_deg.IAE, m(1, "bismc").heading_deg.IAE);
   EXPECT_LT(m(1, "bismc").heading_deg.IAE, m(1, "smc").heading_deg.IAE);
   EXPECT_FALSE(claim("case1_bismc_fastest_depth").holds);
   const double bismc = m(1, "bismc").depth_m.IAE;
-  EXPECT_NEAR(m(1, "bc").depth_m.IAE / bismc, 1.0, 0.02);
-  EXPECT_NEAR(m(1, "smc").depth_m.IAE / bismc, 1.0, 0.02);
+  EXPECT_NEAR(m(1, "bc").depth_m.IAE / bismc, 1.0, 0.03);
+  EXPECT_NEAR(m(1, "smc").depth_m.IAE / bismc, 1.0, 0.03);
+  EXPECT_LT(m(1, "bc").depth_m.IAE, m(1, "smc").depth_m.IAE);
 }
 
 // Claim: under the constant current BC and SMC keep a steady error, BISMC removes it. Holds.

@@ -62,7 +62,9 @@ double BcDepthController::update(const Measurement& m, const ReferenceSample& z_
   const double z_e = m.z_m - z_ref.value;
 
   // Bounded depth error: inside the bound the law is the textbook three-step backstepping.
-  const double z_lim = theta_limit_rad_ / (g_.k1 / u + u / g_.k2);
+  // While limited, the inner loops settle at θ = ẑ_e (k1/u + k3 u/(1 + k2 k3)) (q = q̇_d = 0,
+  // so q_e = −θ_e/k3): the bound makes that the pitch limit.
+  const double z_lim = theta_limit_rad_ / (g_.k1 / u + g_.k3 * u / (1.0 + g_.k2 * g_.k3));
   const bool error_limited = std::abs(z_e) >= z_lim;
   const double zh = std::clamp(z_e, -z_lim, z_lim);
   const double zh_dot = error_limited ? 0.0 : measured_depth_rate(m) - z_ref.rate;

@@ -227,6 +227,27 @@ TEST(DepthControllers, BcAndSmcRespectTheSharedPitchLimit) {
   }
 }
 
+TEST(DepthControllers, BcSteadyClimbPitchIsThePitchLimit) {
+  // While BC's depth error is limited (ẑ_e = ±z_lim) its inner loops settle where q = 0 and
+  // q̇_d = 0, so q_e = −θ_e/k3 and θ = ẑ_e (k1/u + k3 u/(1 + k2 k3)): z_lim must make that
+  // θ_lim. A 40 m climb keeps the error limited for about 25 s; 10 s in, the pitch has
+  // settled. (A bound derived with q_d = 0 instead gave 29.05° for 30°.)
+  const Vehicle v = table1_vehicle();
+  for (double limit_deg : {30.0, 20.0}) {
+    for (double k3 : {2.0, 0.5}) {
+      SCOPED_TRACE(std::to_string(limit_deg) + "° k3 = " + std::to_string(k3));
+      BcDepthGains gains;
+      gains.theta_limit_deg = limit_deg;
+      gains.k3 = k3;
+      BcDepthController bc(v, gains);
+      const DepthRun run = simulate(bc, -40.0, 12.0);
+      const auto at_10s = static_cast<std::size_t>(std::lround(10.0 / kControlDt));
+      ASSERT_GT(std::abs(run.z[at_10s] + 40.0), 10.0) << "the error must still be limited";
+      EXPECT_NEAR(rad_to_deg(std::abs(run.theta[at_10s])), limit_deg, 0.05);
+    }
+  }
+}
+
 TEST(DepthControllers, IntegralRemovesSteadyErrorUnderVerticalCurrent) {
   // A 0.2 m/s downward current the controllers do not know. BC and SMC design their laws on
   // ż ≈ −u θ and keep a steady depth error; the integral sliding surface of BISMC removes it.

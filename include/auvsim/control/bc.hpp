@@ -52,7 +52,7 @@ struct BcDepthGains {
 
 /// Three-step depth backstepping z → θ → q on the paper's depth model (21), ż ≈ −u θ,
 /// θ̇ = q, I_q q̇ = f_M + τ_q, with u_f = max(u, 0.5 m/s):
-///   z_e = z − z_d;  ẑ_e = clamp(z_e, ±z_lim),  z_lim = θ_lim / (k1/u_f + u_f/k2)
+///   z_e = z − z_d;  ẑ_e = clamp(z_e, ±z_lim),  z_lim = θ_lim / (k1/u_f + k3 u_f/(1 + k2 k3))
 ///   step 1: θ_d = clamp((k1 ẑ_e − ż_d) / u_f, ±θ_lim)
 ///   step 2: θ_e = θ − θ_d;  q_d = θ̇_d − k2 θ_e + u_f ẑ_e
 ///   step 3: q_e = q − q_d;  τ_q = I_q (q̇_d − θ_e − k3 q_e) − f_M(u, w, q, θ)
@@ -62,7 +62,10 @@ struct BcDepthGains {
 /// both zero while the depth error is limited, θ̇_d = θ̈_d = 0 while θ_d is clamped.
 /// V = ½z_e² + ½θ_e² + ½q_e² gives V̇ = −k1 z_e² − k2 θ_e² − k3 q_e² on the model inside the
 /// limits. The bound z_lim is chosen so that, while the error is limited, the pitch the law
-/// settles at (θ_d + u_f ẑ_e / k2) equals θ_lim: BC asks for no more pitch than BISMC.
+/// settles at equals θ_lim: with ẑ_e constant the inner loops settle at q = 0, q̇_d = 0, so
+/// step 3 gives q_e = −θ_e/k3, step 2 gives q_e = k2 θ_e − u_f ẑ_e, hence
+/// θ_e = k3 u_f ẑ_e/(1 + k2 k3) and θ = θ_d + θ_e = ẑ_e (k1/u_f + k3 u_f/(1 + k2 k3)).
+/// BC asks for no more pitch than BISMC.
 class BcDepthController final : public DepthController {
  public:
   BcDepthController(const Vehicle& vehicle, const BcDepthGains& gains = {});
