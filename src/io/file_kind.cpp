@@ -18,8 +18,9 @@ const char* to_string(FileKind kind) {
   return "unknown";
 }
 
-FileKind detect_file_kind(const std::string& path) {
-  const toml::table root = detail::parse_toml_file(path);
+namespace {
+
+FileKind kind_of(const toml::table& root, const std::string& path) {
   if (const toml::node* kind = root.get("kind")) {
     const std::vector<std::string> kinds{"vehicle", "scenario", "profile"};
     const auto name = kind->value_exact<std::string>();
@@ -44,6 +45,16 @@ FileKind detect_file_kind(const std::string& path) {
     }
   }
   return FileKind::profile;
+}
+
+}  // namespace
+
+FileKind detect_file_kind(const std::string& path) {
+  return kind_of(detail::parse_toml_file(path), path);
+}
+
+FileKind detect_file_kind_from_text(std::string_view text, const std::string& path) {
+  return kind_of(detail::parse_toml_text(text, path), path);
 }
 
 }  // namespace auvsim

@@ -17,11 +17,9 @@ std::vector<GainTable> read_profile_gains(detail::TableReader& top, const char* 
   axis_table->finish();
   return tables;
 }
-}  // namespace
 
-Profile load_profile(const std::string& path) {
+Profile read_profile(const toml::table& root, const std::string& path) {
   namespace fs = std::filesystem;
-  const toml::table root = detail::parse_toml_file(path);
   detail::TableReader top(root, path, "");
   Profile p;
   p.file = path;
@@ -53,6 +51,16 @@ Profile load_profile(const std::string& path) {
   apply_gain_tables(p.heading_gains, heading);
   apply_gain_tables(p.depth_gains, depth);
   return p;
+}
+
+}  // namespace
+
+Profile load_profile(const std::string& path) {
+  return read_profile(detail::parse_toml_file(path), path);
+}
+
+Profile load_profile_from_text(std::string_view text, const std::string& path) {
+  return read_profile(detail::parse_toml_text(text, path), path);
 }
 
 void apply_profile(Scenario& s, const Profile& p) {

@@ -108,10 +108,7 @@ std::string vehicle_path(TableReader& top, const std::string& scenario_path) {
   return path.lexically_normal().string();
 }
 
-}  // namespace
-
-Scenario load_scenario(const std::string& path) {
-  const toml::table root = detail::parse_toml_file(path);
+Scenario read_scenario(const toml::table& root, const std::string& path) {
   TableReader top(root, path, "");
   top.expect({"name", "description", "vehicle", "seed", "timing", "propulsion", "initial",
               "current", "heading", "depth", "metrics", "kind"});
@@ -169,6 +166,16 @@ Scenario load_scenario(const std::string& path) {
     throw InputError(path, detail::line_of_path(root, error->key), error->key, error->message);
   }
   return s;
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::string& path) {
+  return read_scenario(detail::parse_toml_file(path), path);
+}
+
+Scenario load_scenario_from_text(std::string_view text, const std::string& path) {
+  return read_scenario(detail::parse_toml_text(text, path), path);
 }
 
 }  // namespace auvsim

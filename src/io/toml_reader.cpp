@@ -32,6 +32,13 @@ std::string type_name(const toml::node& node) {
 }
 int node_line(const toml::node& node) { return static_cast<int>(node.source().begin.line); }
 
+[[noreturn]] void throw_syntax_error(const std::string& path, const toml::parse_error& error) {
+  const auto& where = error.source().begin;
+  throw InputError(path, static_cast<int>(where.line), "",
+                   "TOML syntax error (column " + std::to_string(where.column) +
+                       "): " + std::string(error.description()));
+}
+
 }  // namespace
 
 int line_of_path(const toml::table& root, std::string_view dotted) {
@@ -66,10 +73,15 @@ toml::table parse_toml_file(const std::string& path) {
   try {
     return toml::parse_file(path);
   } catch (const toml::parse_error& error) {
-    const auto& where = error.source().begin;
-    throw InputError(path, static_cast<int>(where.line), "",
-                     "TOML syntax error (column " + std::to_string(where.column) +
-                         "): " + std::string(error.description()));
+    throw_syntax_error(path, error);
+  }
+}
+
+toml::table parse_toml_text(std::string_view text, const std::string& path) {
+  try {
+    return toml::parse(text, std::string_view(path));
+  } catch (const toml::parse_error& error) {
+    throw_syntax_error(path, error);
   }
 }
 

@@ -20,6 +20,9 @@ namespace auvsim::detail {
 
 /// Parses a TOML file; throws InputError for a missing file or a syntax error (with line).
 toml::table parse_toml_file(const std::string& path);
+/// Parses TOML text as if it were the content of the file `path`, which only names it in
+/// messages (nothing is read from it); throws InputError for a syntax error (with line).
+toml::table parse_toml_text(std::string_view text, const std::string& path);
 
 /// Line of the node at a dotted path ("timing.plant_step_s"); where that key is absent, the line
 /// of the nearest table above it that is present; 0 when none is.

@@ -57,4 +57,10 @@ Vehicle load_vehicle(const std::string& path) {
   return read_vehicle(top, root, path);
 }
 
+Vehicle load_vehicle_from_text(std::string_view text, const std::string& path) {
+  const toml::table root = detail::parse_toml_text(text, path);
+  detail::TableReader top(root, path, "");
+  return read_vehicle(top, root, path);
+}
+
 }  // namespace auvsim

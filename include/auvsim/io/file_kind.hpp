@@ -7,6 +7,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "auvsim/core/error.hpp"  // InputError, thrown by the functions below
 
@@ -19,5 +20,9 @@ const char* to_string(FileKind kind);
 /// Parses the file and tells its kind. Throws InputError for a file that cannot be read or
 /// parsed, or a declared kind that is not one of the three.
 FileKind detect_file_kind(const std::string& path);
+
+/// The same from TOML text: reads `text` as the content of the file `path`, which only names it
+/// in messages (nothing is read from it).
+FileKind detect_file_kind_from_text(std::string_view text, const std::string& path);
 
 }  // namespace auvsim

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "auvsim/core/error.hpp"  // InputError, thrown by the functions below
@@ -29,6 +30,11 @@ struct Profile {
 /// Reads a profile and checks it on its own: every gain override is applied to the paper's
 /// default gains and validated, so a bad value is reported at its line before any run.
 Profile load_profile(const std::string& path);
+
+/// The same from TOML text: reads `text` as the content of the file `path`, which names it in
+/// messages and whose folder the vehicle path is relative to (the vehicle file is read from
+/// disk; `path` itself is not read).
+Profile load_profile_from_text(std::string_view text, const std::string& path);
 
 /// Applies a profile to a loaded scenario (vehicle, fin scales, prefilters, gain overrides)
 /// and validates the result. Throws InputError.
