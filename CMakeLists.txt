@@ -11,6 +11,7 @@ option(AUVSIM_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(AUVSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(AUVSIM_BUILD_EXAMPLES "Build the examples" ON)
 option(AUVSIM_WERROR "Treat warnings as errors" ON)
+option(AUVSIM_FUZZ "Build the libFuzzer harness for the file loaders (Clang; the fuzz preset)" OFF)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -137,3 +138,5 @@ endif()
 if(AUVSIM_BUILD_BENCHMARKS AND NOT AUVSIM_SANITIZE)
   add_subdirectory(bench)
 endif()
+# The fuzz harness (AUVSIM_FUZZ) and, with the tests, the check of its regression inputs.
+add_subdirectory(fuzz)
