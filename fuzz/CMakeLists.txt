@@ -1,4 +1,12 @@
-# The libFuzzer harness for the file loaders (the `fuzz` preset; docs/dependencies.md).
+# The libFuzzer harness for the file loaders (the `fuzz` preset; docs/dependencies.md) and the
+# check that every build rejects the inputs in regressions/ as bad input.
+
+if(AUVSIM_BUILD_TESTS)
+  add_test(NAME fuzz.regressions
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_regressions.sh $<TARGET_FILE:auvsim_cli>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/regressions)
+  set_tests_properties(fuzz.regressions PROPERTIES TIMEOUT 60)
+endif()
 
 if(AUVSIM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
