@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Every test: install, build Release and the ASan+UBSan preset, run CTest on both.
-# Exits non-zero on any failure.
+# Every test: install, build Release and the ASan+UBSan preset, run CTest on both, then fuzz the
+# file loaders for 60 s (scripts/fuzz.sh). Exits non-zero on any failure.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
@@ -10,3 +10,4 @@ ctest --preset release
 cmake --preset asan >/dev/null
 cmake --build --preset asan
 ctest --preset asan
+scripts/fuzz.sh 60
