@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # The speed targets of docs/performance.md, measured and printed as its table.
-#   scripts/bench.sh [--compare OLD_BUILD_DIR] [--quick]
+#   scripts/bench.sh [--compare OLD_BUILD_DIR] [--quick] [--instructions]
 # Uses the Release build in build/release (scripts/test.sh or `cmake --preset release &&
 # cmake --build --preset release`). With --compare, every figure is measured for the old build
 # too, the two in alternation (timings on a shared VM drift; alternating keeps the comparison
-# fair). --quick takes fewer repetitions.
+# fair). --quick takes fewer repetitions. --instructions adds two rows counted by callgrind
+# (valgrind), which unlike timings do not move with the machine's load or the code's layout.
 #   1. one 200 s Case 4 run, BISMC, metrics only: BM_Case4MetricsOnly, median of repetitions
 #   2. `auvsim run data/scenarios/case2.toml --out DIR`, whole process: median of N runs
 #   3. `auvsim reproduce --no-plots --no-turn` (24 runs and their files): median of N runs
@@ -16,11 +17,13 @@ old=""
 repetitions=5
 process_runs=21
 reproduce_runs=5
+instructions=0
 while [ $# -gt 0 ]; do
   case $1 in
     --compare) old=$2; shift 2 ;;
     --quick) repetitions=3; process_runs=7; reproduce_runs=3; shift ;;
-    *) echo "usage: scripts/bench.sh [--compare OLD_BUILD_DIR] [--quick]" >&2; exit 2 ;;
+    --instructions) instructions=1; shift ;;
+    *) echo "usage: scripts/bench.sh [--compare OLD_BUILD_DIR] [--quick] [--instructions]" >&2; exit 2 ;;
   esac
 done
 for build in $new $old; do
@@ -100,3 +103,25 @@ row "one 200 s Case 4 run, BISMC, metrics only (BM_Case4MetricsOnly)" "< 1 ms" m
 row "\`auvsim run case2.toml\`, whole process, 20 001-row CSV" "< 20 ms" ms 1
 row "\`auvsim reproduce --no-plots --no-turn\`, 24 runs and files" "< 150 ms" ms 2
 row "10 000 Case 4 runs on 2 threads (BM_Case4Batch/2 × 100)" "< 5 s" s 3
+
+if [ "$instructions" = 1 ]; then
+  run_instructions() {  # build → instructions of a whole `auvsim run case2.toml`, millions
+    valgrind --tool=callgrind --callgrind-out-file=/dev/null "$1/auvsim" run \
+      data/scenarios/case2.toml --out "$work/callgrind" 2>&1 |
+      sed -n 's/.*Collected : //p' | $python -c 'import sys; print(f"{int(sys.stdin.read()) / 1e6:.1f}")'
+  }
+  case4_instructions() {  # build → instructions of one Case 4 run, millions
+    scripts/count-instructions.sh "$1/bench/auvsim_bench" '^BM_Case4MetricsOnly$' |
+      sed 's/.*: \([0-9]*\) instructions.*/\1/' | $python -c 'import sys; print(f"{int(sys.stdin.read()) / 1e6:.1f}")'
+  }
+  b1="—"
+  b2="—"
+  if [ -n "$old" ]; then
+    b1="$(case4_instructions "$old") M"
+    b2="$(run_instructions "$old") M"
+  fi
+  printf '| %s | %s | %s | %s |\n' "instructions of one Case 4 run (callgrind)" "—" "$b1" \
+    "$(case4_instructions "$new") M"
+  printf '| %s | %s | %s | %s |\n' "instructions of a whole \`auvsim run case2.toml\`" "—" "$b2" \
+    "$(run_instructions "$new") M"
+fi
