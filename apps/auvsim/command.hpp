@@ -62,11 +62,12 @@ struct PlotOptions {
 };
 int plot_command(const PlotOptions& options);  // plot.cpp
 
-/// The command line, parsed: the command to run, or the exit status to stop with (help,
-/// version, a parse error, already printed).
+/// The command line, parsed: the command to run, or the exit status to stop with (help or
+/// version, already printed; or a bad command line, with `error` to print).
 struct CommandLine {
   std::function<int()> run;
   int exit_status = 0;
+  std::string error;  ///< "command line: ...; did you mean ...", as file errors are written
 };
 CommandLine parse_command_line(int argc, char** argv);  // command_line.cpp
 

@@ -2,7 +2,11 @@
 // (command.hpp). The only file that includes CLI11, so the commands compile quickly.
 #include <CLI/CLI.hpp>
 #include <memory>
+#include <string>
+#include <vector>
 
+#include "auvsim/core/error.hpp"
+#include "auvsim/core/text.hpp"
 #include "command.hpp"
 
 namespace auvsim::cli {
@@ -101,6 +105,57 @@ CLI::App* add_plot(CLI::App& app, PlotOptions& o) {
   return sub;
 }
 
+/// The long option names of a command, for "did you mean" ("--out", "--help", ...).
+std::vector<std::string> option_names(const CLI::App& command) {
+  std::vector<std::string> names;
+  for (const CLI::Option* option : command.get_options()) {
+    for (const std::string& name : option->get_lnames()) names.push_back("--" + name);
+  }
+  return names;
+}
+
+/// What was wrong with the command line, in the format of the file errors: "command line:
+/// [key 'OPTION': ]what was wrong; what would be valid". `error` is CLI11's verdict; the
+/// words it could not place (an unknown command or option) are read back from the parse.
+std::string command_line_problem(const CLI::App& app, const CLI::ParseError& error) {
+  std::vector<std::string> commands;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+    commands.push_back(sub->get_name());
+  }
+  const std::vector<CLI::App*> parsed = app.get_subcommands();
+  const CLI::App* command = parsed.empty() ? nullptr : parsed.back();
+  const std::vector<std::string> left_over = app.remaining(true);
+  const auto problem = [](const std::string& key, const std::string& what) {
+    return InputError("command line", 0, key, what).what();
+  };
+  if (command == nullptr) {
+    // No command was recognised: the first word that is not an option is the misspelt one.
+    for (const std::string& word : left_over) {
+      if (word.empty() || word[0] == '-') continue;
+      return problem("", "unknown command '" + word + "'; " + suggestion(word, commands, true));
+    }
+    if (!left_over.empty()) {
+      return problem(
+          left_over.front(),
+          "unknown option before the command; give a command first (" + join(commands) + ")");
+    }
+    return problem("",
+                   "give a command: " + join(commands) + " ('auvsim --help' says what each does)");
+  }
+  const std::string usage = "'auvsim " + command->get_name() + " --help' lists its arguments";
+  for (const std::string& word : left_over) {
+    if (word.size() < 2 || word[0] != '-') continue;
+    const std::string name = word.substr(0, word.find('='));
+    return problem(name, "unknown option of 'auvsim " + command->get_name() + "'; " +
+                             suggestion(name, option_names(*command), true));
+  }
+  if (!left_over.empty()) {
+    return problem("", "unexpected argument '" + left_over.front() + "' for 'auvsim " +
+                           command->get_name() + "'; " + usage);
+  }
+  return problem("", std::string(error.what()) + "; " + usage);
+}
+
 }  // namespace
 
 CommandLine parse_command_line(int argc, char** argv) {
@@ -124,13 +179,16 @@ CommandLine parse_command_line(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
-    const int code = app.exit(error);
-    return {nullptr, code == 0 ? 0 : kExitInput};
+    // --help and --version are "errors" that CLI11 answers itself, with status 0.
+    if (error.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) {
+      return {nullptr, app.exit(error), ""};
+    }
+    return {nullptr, kExitInput, command_line_problem(app, error)};
   }
   for (const auto& [sub, run] : commands) {
-    if (*sub) return {run, 0};
+    if (*sub) return {run, 0, ""};
   }
-  return {nullptr, kExitInput};
+  return {nullptr, kExitInput, "command line: give a command"};
 }
 
 }  // namespace auvsim::cli

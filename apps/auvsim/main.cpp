@@ -10,7 +10,10 @@
 int main(int argc, char** argv) {
   using namespace auvsim;
   const cli::CommandLine command_line = cli::parse_command_line(argc, argv);
-  if (!command_line.run) return command_line.exit_status;
+  if (!command_line.run) {
+    if (!command_line.error.empty()) fmt::print(stderr, "error: {}\n", command_line.error);
+    return command_line.exit_status;
+  }
   try {
     return command_line.run();
   } catch (const InputError& error) {
