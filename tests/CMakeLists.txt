@@ -17,10 +17,11 @@ add_executable(auvsim_tests
   control/depth_test.cpp
   control/factory_test.cpp
   control/autopilot_test.cpp
+  messages_test.cpp
 )
 target_link_libraries(auvsim_tests PRIVATE auvsim::auvsim auvsim_warnings GTest::gtest_main Threads::Threads)
 target_compile_definitions(auvsim_tests PRIVATE AUVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-# GoogleTest and the library's headers parsed once, not in each of the 14 files (CI time).
+# GoogleTest and the library's headers parsed once, not in each of the 16 files (CI time).
 target_precompile_headers(auvsim_tests PRIVATE <gtest/gtest.h> <filesystem> <string> <vector>
   "${CMAKE_SOURCE_DIR}/include/auvsim/io/scenario_file.hpp"
   "${CMAKE_SOURCE_DIR}/include/auvsim/sim/simulate.hpp")

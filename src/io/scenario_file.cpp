@@ -101,7 +101,9 @@ std::string vehicle_path(TableReader& top, const std::string& scenario_path) {
     top.fail("vehicle", "must name a vehicle file (a path relative to the scenario file), got '" +
                             vehicle_file + "'");
   }
-  if (!fs::exists(path, ec)) {
+  // Only a path that is not there is "not found"; one that cannot be looked at (no permission
+  // on a folder) goes on to the reader, which says why it cannot be read.
+  if (!fs::exists(path, ec) && !ec) {
     top.fail("vehicle", "vehicle file '" + path.string() +
                             "' not found (paths are relative to the scenario file)");
   }

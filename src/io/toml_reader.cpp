@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 
 #include "auvsim/core/error.hpp"
@@ -55,16 +57,36 @@ void rethrow_with_line(const InputError& error, const toml::table& root) {
   throw InputError(error.file(), line, error.key(), message);
 }
 
-toml::table parse_toml_file(const std::string& path) {
+namespace {
+/// The whole file as text. A file that is there but cannot be read says why (the system's
+/// words: "Permission denied", "Input/output error", ...), never that its TOML is bad.
+std::string read_text_file(const std::string& path) {
+  const auto cannot_read = [&](int error) -> InputError {
+    if (error == ENOENT) return InputError(path, 0, "", "file not found");
+    return InputError(path, 0, "", std::string("could not be read: ") + std::strerror(error));
+  };
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) {
-    throw InputError(path, 0, "", "file not found");
-  }
   if (std::filesystem::is_directory(path, ec)) {
     throw InputError(path, 0, "", "is a directory, expected a TOML file");
   }
+  errno = 0;
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (file == nullptr) throw cannot_read(errno != 0 ? errno : EIO);
+  std::string text;
+  char buffer[1 << 14];
+  std::size_t count = 0;
+  while ((count = std::fread(buffer, 1, sizeof buffer, file)) > 0) text.append(buffer, count);
+  const int error = std::ferror(file) ? (errno != 0 ? errno : EIO) : 0;
+  std::fclose(file);
+  if (error != 0) throw cannot_read(error);
+  return text;
+}
+}  // namespace
+
+toml::table parse_toml_file(const std::string& path) {
+  const std::string text = read_text_file(path);
   try {
-    return toml::parse_file(path);
+    return toml::parse(text, path);
   } catch (const toml::parse_error& error) {
     const auto& where = error.source().begin;
     throw InputError(path, static_cast<int>(where.line), "",

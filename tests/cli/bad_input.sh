@@ -91,6 +91,22 @@ mkdir "$tmp/folder.toml"
 rc=0; err=$("$bin" validate "$tmp/folder.toml" 2>&1 >/dev/null) || rc=$?
 [[ $rc -eq 2 ]] || fail "folder: exit $rc, expected 2: $err"
 
+# Files that are there but cannot be read say so and why, never "TOML syntax error". These
+# fail for root too: a path through a file, and a file whose every read fails.
+echo "a file" >"$tmp/plain"
+expect_unreadable() {  # path reason
+  local rc=0 err
+  err=$("$bin" validate "$1" 2>&1 >/dev/null) || rc=$?
+  [[ $rc -eq 2 ]] || fail "unreadable $1: exit $rc, expected 2: $err"
+  [[ "$err" == "error: $1: could not be read: $2" ]] || fail "unreadable $1: $err"
+}
+expect_unreadable "$tmp/plain/case.toml" "Not a directory"
+expect_unreadable /proc/self/mem "Input/output error"
+if [[ $(id -u) -ne 0 ]]; then  # root reads files whatever their mode
+  cp "$tmp/unknown.toml" "$tmp/locked.toml"; chmod 000 "$tmp/locked.toml"
+  expect_unreadable "$tmp/locked.toml" "Permission denied"
+fi
+
 # A bad file must not touch the outputs of an earlier good run either.
 mkdir "$tmp/out_keep"; echo "old" >"$tmp/out_keep/trace.csv"
 rc=0; "$bin" run "$tmp/unknown.toml" --out "$tmp/out_keep" >/dev/null 2>&1 || rc=$?
