@@ -18,10 +18,11 @@ add_executable(auvsim_tests
   control/factory_test.cpp
   control/autopilot_test.cpp
   messages_test.cpp
+  outputs_test.cpp
 )
 target_link_libraries(auvsim_tests PRIVATE auvsim::auvsim auvsim_warnings GTest::gtest_main Threads::Threads)
 target_compile_definitions(auvsim_tests PRIVATE AUVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-# GoogleTest and the library's headers parsed once, not in each of the 16 files (CI time).
+# GoogleTest and the library's headers parsed once, not in each of the 17 files (CI time).
 target_precompile_headers(auvsim_tests PRIVATE <gtest/gtest.h> <filesystem> <string> <vector>
   "${CMAKE_SOURCE_DIR}/include/auvsim/io/scenario_file.hpp"
   "${CMAKE_SOURCE_DIR}/include/auvsim/sim/simulate.hpp")
@@ -39,7 +40,8 @@ set_tests_properties(paper.claims_characterisation PROPERTIES LABELS "paper;char
                      TIMEOUT 300)
 
 # Command-line and tool tests run the built binary.
-foreach(name bad_input determinism help_version no_partial run_outputs turn validate_shipped)
+foreach(name bad_input determinism help_version no_partial output_destination run_outputs turn
+             validate_shipped)
   add_test(NAME cli.${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${name}.sh
            $<TARGET_FILE:auvsim_cli> ${CMAKE_SOURCE_DIR})
   set_tests_properties(cli.${name} PROPERTIES TIMEOUT 300)

@@ -1,13 +1,14 @@
 // What the commands of the auvsim program share: each command's options and entry point (one
 // file per command), the command line that fills them (command_line.cpp, the only file that
-// sees CLI11), exit codes, where the shipped data lives, and holding off signals while
-// outputs are written.
+// sees CLI11), exit codes, where the shipped data lives, checks of output destinations, and
+// holding off signals while outputs are written.
 #pragma once
 
 #include <signal.h>
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "auvsim/paper/calibration.hpp"
 #include "auvsim/paper/study.hpp"
@@ -73,6 +74,13 @@ CommandLine parse_command_line(int argc, char** argv);  // command_line.cpp
 
 /// Prints a progress line and flushes, so long commands show their progress as it happens.
 void print_line(const std::string& line);
+
+/// Refuses, before anything runs, an output folder given by `option` that cannot receive the
+/// files `names` (output_folder_problem): throws InputError("command line", option, ...).
+void check_output_folder(const std::string& option, const std::string& directory,
+                         const std::vector<std::string>& names = {});
+/// The same for an output file.
+void check_output_file(const std::string& option, const std::string& path);
 
 /// Holds off SIGINT, SIGTERM, SIGHUP and SIGQUIT while outputs are written, so an interrupted
 /// command leaves neither a `.partial` file nor a trace without its summary; a signal that

@@ -22,7 +22,11 @@ int reproduce_command(const ReproduceCommandOptions& o) {
   for (std::string name; std::getline(list, name, ',');) {
     if (!name.empty()) profiles.push_back(name);
   }
-  if (profiles.empty()) throw InputError("", 0, "--profile", "give at least one profile name");
+  if (profiles.empty()) {
+    throw InputError("command line", 0, "--profile", "give at least one profile name");
+  }
+  check_output_folder("--out", o.study.out_dir, {"metrics.json"});
+  if (!o.report_path.empty()) check_output_file("--report", o.report_path);
   // Every profile is found and read before the first run, so a typo fails at once.
   for (const std::string& name : profiles) {
     paper::ReproduceOptions options = o.study;
@@ -34,7 +38,8 @@ int reproduce_command(const ReproduceCommandOptions& o) {
   for (std::size_t i = 0; i < profiles.size(); ++i) {
     paper::ReproduceOptions options = o.study;
     options.profile = profiles[i];
-    if (i > 0) options.out_dir = main_out + "/profiles/" + profiles[i];
+    if (i > 0)
+      options.out_dir = (std::filesystem::path(main_out) / "profiles" / profiles[i]).string();
     options.progress = print_line;
     print_line(fmt::format("profile '{}' -> {}", profiles[i], options.out_dir));
     const paper::ReproduceReport report = paper::run_reproduction(options);
@@ -50,7 +55,7 @@ int reproduce_command(const ReproduceCommandOptions& o) {
   }
   if (!o.no_turn) {
     TurnOptions turn;
-    turn.out_dir = main_out + "/turn";
+    turn.out_dir = (std::filesystem::path(main_out) / "turn").string();
     const int status = turn_command(turn);
     if (status != 0) return status;
   }

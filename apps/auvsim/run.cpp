@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <filesystem>
 
 #include "auvsim/io/outputs.hpp"
 #include "auvsim/io/scenario_file.hpp"
@@ -11,6 +12,7 @@
 namespace auvsim::cli {
 
 int run_command(const RunOptions& o) {
+  check_output_folder("--out", o.out_dir, {"trace.csv", "summary.json"});
   const Scenario scenario = load_scenario(o.scenario_path);
   const auto start = std::chrono::steady_clock::now();
   const SimulationResult result = simulate(scenario);
@@ -28,7 +30,8 @@ int run_command(const RunOptions& o) {
              m.heading_deg.IAE, m.heading_deg.AVE, m.heading_deg.ITAE, m.heading_deg.ASSE);
   fmt::print("  depth    IAE {:.2f} m·s    AVE {:.3f} m    ITAE {:.4g} m·s²    ASSE {:.3f} m\n",
              m.depth_m.IAE, m.depth_m.AVE, m.depth_m.ITAE, m.depth_m.ASSE);
-  fmt::print("  wrote {}/trace.csv and {}/summary.json\n", o.out_dir, o.out_dir);
+  const std::filesystem::path out(o.out_dir);
+  fmt::print("  wrote {} and {}\n", (out / "trace.csv").string(), (out / "summary.json").string());
   return 0;
 }
 

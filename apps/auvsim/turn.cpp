@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -65,7 +66,8 @@ nlohmann::json measures_json(const TurningMeasures& m, double length_m) {
 }  // namespace
 
 int turn_command(const TurnOptions& o) {
-  const std::string& out_dir = o.out_dir;
+  const std::filesystem::path out_dir(o.out_dir);
+  check_output_folder("--out", o.out_dir, {"turn_summary.json"});
   const std::vector<double> angles = parse_angle_list(o.rudder);
   Scenario scenario = load_scenario(o.scenario_path);
   if (!o.vehicle_path.empty()) {
@@ -93,7 +95,7 @@ int turn_command(const TurnOptions& o) {
              "radius/L", "tactical", "advance", "transfer");
   fmt::print("{:>8} {:>12} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "[deg]", "[deg/s]", "[m]", "[-]",
              "diam [m]", "[m]", "[m]");
-  std::vector<std::pair<std::string, std::string>> files;
+  std::vector<OutputFile> files;
   for (double angle : angles) {
     const TurningRun run = run_turning_test(scenario, angle);
     const TurningMeasures& m = run.measures;
@@ -102,17 +104,18 @@ int turn_command(const TurnOptions& o) {
                format_number(m.turning_radius_m / length), format_number(m.tactical_diameter_m),
                format_number(m.advance_m), format_number(m.transfer_m));
     const std::string name = fmt::format("turn_{:g}deg.csv", angle);
-    files.emplace_back(name, trace_to_csv(run.result.trace, kTurnTraceStride));
+    files.push_back({(out_dir / name).string(), trace_to_csv(run.result.trace, kTurnTraceStride)});
     nlohmann::json entry = measures_json(m, length);
     entry["trace"] = name;
     summary["runs"].push_back(entry);
   }
+  const std::size_t traces = files.size();
+  files.push_back({(out_dir / "turn_summary.json").string(), summary.dump(2) + "\n"});
   {
     const DeferSignals defer;
-    for (const auto& [name, content] : files) write_file_atomically(out_dir + "/" + name, content);
-    write_file_atomically(out_dir + "/turn_summary.json", summary.dump(2) + "\n");
+    write_files_together(files);  // the traces and their summary, or none
   }
-  fmt::print("wrote {} traces and {}/turn_summary.json\n", files.size(), out_dir);
+  fmt::print("wrote {} traces and {}\n", traces, files.back().path);
   return 0;
 }
 

@@ -1,44 +1,180 @@
 #include "auvsim/io/outputs.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "auvsim/core/error.hpp"
 #include "auvsim/core/numeric.hpp"
 #include "auvsim/io/decimal_text.hpp"
 #include "auvsim/io/json.hpp"
 
 namespace auvsim {
 
-void write_file_atomically(const std::string& path, const std::string& content) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  std::error_code ec;
-  if (target.has_parent_path()) {
-    fs::create_directories(target.parent_path(), ec);
-    if (ec)
-      throw std::runtime_error("cannot create folder " + target.parent_path().string() + ": " +
-                               ec.message());
+namespace fs = std::filesystem;
+
+namespace {
+
+std::error_code last_error() { return {errno != 0 ? errno : EIO, std::system_category()}; }
+
+OutputError output_error(const std::string& doing, const std::string& path,
+                         std::error_code reason) {
+  return OutputError(path, reason, doing + " " + path + ": " + reason.message());
+}
+
+/// Every byte of [data, data + size) to `fd`; false with errno set on failure.
+bool write_all(int fd, const char* data, std::size_t size) {
+  while (size > 0) {
+    const ssize_t written = ::write(fd, data, size);
+    if (written < 0) {
+      if (errno == EINTR) continue;
+      return false;
+    }
+    data += written;
+    size -= static_cast<std::size_t>(written);
   }
-  const fs::path temporary = target.string() + ".partial";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot open " + temporary.string() + " for writing");
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.flush();
-    if (!out) {
-      out.close();
-      fs::remove(temporary, ec);
-      throw std::runtime_error("failed writing " + temporary.string());
+  return true;
+}
+
+/// Creates the folder a file goes into; throws OutputError naming it.
+void create_parent(const fs::path& target) {
+  if (!target.has_parent_path()) return;
+  std::error_code ec;
+  fs::create_directories(target.parent_path(), ec);
+  if (ec) throw output_error("cannot create folder", target.parent_path().string(), ec);
+}
+
+/// `path` holding `content`, created or truncated; on failure removes it and throws
+/// OutputError (`shown` is the name the message gives: the destination, not the temporary).
+void write_whole_file(const std::string& path, const std::string& content,
+                      const std::string& shown) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) {
+    const std::error_code reason = last_error();
+    throw output_error("cannot create", shown, reason);
+  }
+  const bool written = write_all(fd, content.data(), content.size());
+  std::error_code reason = written ? std::error_code() : last_error();
+  // A full disk or a quota may only show when the data leave the cache.
+  if (::close(fd) != 0 && !reason) reason = last_error();
+  if (reason) {
+    ::unlink(path.c_str());
+    throw output_error("cannot write", shown, reason);
+  }
+}
+
+std::string names_of(const std::vector<OutputFile>& files) {
+  std::string out;
+  for (const OutputFile& file : files) out.append(out.empty() ? "" : ", ").append(file.path);
+  return out;
+}
+
+}  // namespace
+
+void write_files_together(const std::vector<OutputFile>& files) {
+  if (files.empty()) return;
+  std::vector<std::string> temporaries;  // created so far, in the order of `files`
+  std::size_t renamed = 0;               // the first `renamed` files are in place
+  const auto undo = [&] {
+    std::error_code ignored;
+    for (std::size_t k = 0; k < renamed; ++k) fs::remove(files[k].path, ignored);
+    for (std::size_t k = renamed; k < temporaries.size(); ++k) fs::remove(temporaries[k], ignored);
+  };
+  const auto fail = [&](const OutputError& error) -> OutputError {
+    undo();
+    if (files.size() == 1) return error;
+    return OutputError(error.path(), error.reason(),
+                       std::string(error.what()) + "; none of " + names_of(files) + " was written");
+  };
+  for (const OutputFile& file : files) {
+    if (file.path.empty()) {
+      throw fail(OutputError("", std::make_error_code(std::errc::invalid_argument),
+                             "cannot write a file with an empty name"));
+    }
+    std::error_code ec;
+    // A folder in the way would make the rename fail after the others were in place.
+    if (fs::is_directory(file.path, ec)) {
+      throw fail(output_error("cannot replace", file.path,
+                              std::make_error_code(std::errc::is_a_directory)));
+    }
+    try {
+      create_parent(file.path);
+      const std::string temporary = file.path + ".partial";
+      write_whole_file(temporary, file.content, file.path);
+      temporaries.push_back(temporary);
+    } catch (const OutputError& error) {
+      throw fail(error);
     }
   }
-  fs::rename(temporary, target, ec);
-  if (ec) {
-    fs::remove(temporary, ec);
-    throw std::runtime_error("cannot rename " + temporary.string() + " to " + path);
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    if (::rename(temporaries[i].c_str(), files[i].path.c_str()) != 0) {
+      const std::error_code reason = last_error();
+      throw fail(output_error("cannot rename " + temporaries[i] + " to", files[i].path, reason));
+    }
+    ++renamed;
   }
+}
+
+void write_file_atomically(const std::string& path, const std::string& content) {
+  write_files_together({{path, content}});
+}
+
+std::string output_folder_problem(const std::string& directory,
+                                  const std::vector<std::string>& names) {
+  if (directory.empty()) return "the folder name is empty; give a folder ('.' for the current one)";
+  // Built by append: GCC 12 warns falsely (-Wrestrict) on `"'" + path.string() + "'"`.
+  const auto quoted = [](const fs::path& path) {
+    return std::string("'").append(path.string()).append("'");
+  };
+  const auto writable = [&](const fs::path& folder, const std::string& what) -> std::string {
+    if (::access(folder.c_str(), W_OK | X_OK) == 0) return "";
+    const std::error_code reason = last_error();
+    return "cannot " + what + " in " + quoted(folder) + ": " + reason.message();
+  };
+  std::error_code ec;
+  const fs::path dir(directory);
+  const fs::file_status status = fs::status(dir, ec);
+  if (ec && status.type() != fs::file_type::not_found) {
+    return "cannot use " + quoted(dir) + ": " + ec.message();
+  }
+  if (fs::exists(status)) {
+    if (!fs::is_directory(status)) return quoted(dir) + " exists and is not a folder";
+    for (const std::string& name : names) {
+      if (fs::is_directory(dir / name, ec)) {
+        return quoted(dir / name) + " is a folder, where a file of that name is to be written";
+      }
+    }
+    return writable(dir, "write");
+  }
+  // The folder will be made: the nearest existing path above it must be a writable folder.
+  for (fs::path above = dir.parent_path();; above = above.parent_path()) {
+    const fs::path probe = above.empty() ? fs::path(".") : above;
+    const fs::file_status above_status = fs::status(probe, ec);
+    if (fs::exists(above_status)) {
+      if (!fs::is_directory(above_status)) {
+        return quoted(probe) + " is a file, so the folder " + quoted(dir) + " cannot be made";
+      }
+      return writable(probe, "create " + quoted(dir));
+    }
+    if (ec && above_status.type() != fs::file_type::not_found) {
+      return "cannot use " + quoted(probe) + ": " + ec.message();
+    }
+    if (above.empty() || above == above.root_path()) return "";
+  }
+}
+
+std::string output_file_problem(const std::string& path) {
+  if (path.empty()) return "the file name is empty";
+  const fs::path file(path);
+  std::error_code ec;
+  if (fs::is_directory(file, ec)) return "'" + path + "' is a folder, expected a file name";
+  const fs::path folder = file.parent_path();
+  return output_folder_problem(folder.empty() ? "." : folder.string(), {file.filename().string()});
 }
 
 namespace {
@@ -137,34 +273,42 @@ std::string summary_to_json(const Scenario& s, const RunMetrics& metrics) {
 
 void write_run_outputs(const std::string& directory, const Scenario& scenario,
                        const SimulationResult& result) {
-  write_file_atomically(directory + "/trace.csv", trace_to_csv(result.trace));
-  write_file_atomically(directory + "/summary.json", summary_to_json(scenario, result.metrics));
+  if (directory.empty()) {
+    throw std::invalid_argument(
+        "write_run_outputs: the folder name is empty ('.' is the current folder)");
+  }
+  const fs::path dir(directory);
+  write_files_together(
+      {{(dir / "trace.csv").string(), trace_to_csv(result.trace)},
+       {(dir / "summary.json").string(), summary_to_json(scenario, result.metrics)}});
 }
 
 CsvTraceSink::CsvTraceSink(std::string path, std::size_t stride)
     : path_(std::move(path)),
       partial_path_(path_ + ".partial"),
       stride_(std::max<std::size_t>(stride, 1)) {
-  namespace fs = std::filesystem;
-  const fs::path target(path_);
-  std::error_code ec;
-  if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
-  out_.open(partial_path_, std::ios::binary | std::ios::trunc);
-  if (!out_) throw std::runtime_error("cannot open " + partial_path_ + " for writing");
+  create_parent(path_);
+  fd_ = ::open(partial_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd_ < 0) {
+    const std::error_code reason = last_error();
+    throw output_error("cannot create", partial_path_, reason);
+  }
   buffer_ = trace_csv_header();
 }
 
 CsvTraceSink::~CsvTraceSink() {
+  if (fd_ >= 0) ::close(fd_);
   if (finished_) return;
-  out_.close();
   std::error_code ec;
-  std::filesystem::remove(partial_path_, ec);
+  fs::remove(partial_path_, ec);
 }
 
 void CsvTraceSink::flush_buffer() {
-  out_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
+  if (!write_all(fd_, buffer_.data(), buffer_.size())) {
+    const std::error_code reason = last_error();
+    throw output_error("cannot write", partial_path_, reason);
+  }
   buffer_.clear();
-  if (!out_) throw std::runtime_error("failed writing " + partial_path_);
 }
 
 void CsvTraceSink::on_tick(const LogRecord& record) {
@@ -181,10 +325,16 @@ void CsvTraceSink::on_tick(const LogRecord& record) {
 void CsvTraceSink::on_finish() {
   if (last_pending_) append_trace_csv_row(buffer_, last_);
   flush_buffer();
-  out_.close();
-  std::error_code ec;
-  std::filesystem::rename(partial_path_, path_, ec);
-  if (ec) throw std::runtime_error("cannot rename " + partial_path_ + " to " + path_);
+  const int fd = fd_;
+  fd_ = -1;
+  if (::close(fd) != 0) {
+    const std::error_code reason = last_error();
+    throw output_error("cannot write", partial_path_, reason);
+  }
+  if (::rename(partial_path_.c_str(), path_.c_str()) != 0) {
+    const std::error_code reason = last_error();
+    throw output_error("cannot rename " + partial_path_ + " to", path_, reason);
+  }
   finished_ = true;
 }
 

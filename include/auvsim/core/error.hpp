@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <system_error>
 
 namespace auvsim {
 
@@ -55,6 +56,20 @@ class SimulationError : public std::runtime_error {
  private:
   double time_s_;
   std::string variable_;
+};
+
+/// An output file that could not be written (a full disk, a folder that cannot be made, a
+/// rename that failed): names the file and says why in the system's words.
+class OutputError : public std::runtime_error {
+ public:
+  OutputError(std::string path, std::error_code reason, const std::string& what)
+      : std::runtime_error(what), path_(std::move(path)), reason_(reason) {}
+  const std::string& path() const { return path_; }
+  std::error_code reason() const { return reason_; }
+
+ private:
+  std::string path_;
+  std::error_code reason_;
 };
 
 }  // namespace auvsim

@@ -1,10 +1,10 @@
 // Writers for traces (CSV) and summaries (JSON, with nlohmann-json). Files are written to a
 // temporary name in the same folder and renamed into place, so a failed or interrupted run
-// never leaves a truncated file behind. Formats: docs/output-format.md.
+// never leaves a truncated file behind; files that belong together (a run's trace and
+// summary) appear together or not at all. Formats: docs/output-format.md.
 #pragma once
 
 #include <cstddef>
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -14,9 +14,31 @@
 
 namespace auvsim {
 
-/// Writes `content` to `path` atomically (temporary file + rename). Creates parent folders.
-/// Throws std::runtime_error naming the path on failure.
+/// One output file: where it goes and what it holds.
+struct OutputFile {
+  std::string path;
+  std::string content;
+};
+
+/// Writes every file of `files` or none of them. Each is written to PATH.partial (parent
+/// folders are created); only when all are written are they renamed into place. On any
+/// failure the temporary files are removed, and so are the files of the group already
+/// renamed, so a failed group leaves none of its new files (an older file of the same name is
+/// replaced only when the whole group succeeds). Throws OutputError naming the file and the
+/// system's reason ("No space left on device").
+void write_files_together(const std::vector<OutputFile>& files);
+
+/// Writes `content` to `path` atomically (temporary file + rename); write_files_together of one.
 void write_file_atomically(const std::string& path, const std::string& content);
+
+/// Why `directory` cannot receive the files `names` (e.g. "trace.csv"), or "" when it can,
+/// as far as can be told before writing: the name is empty, it or a folder above it is a
+/// file, a folder it needs cannot be made there (no write permission), or one of the names
+/// is a folder in it. Creates nothing: for checking a destination before a long run.
+std::string output_folder_problem(const std::string& directory,
+                                  const std::vector<std::string>& names = {});
+/// The same for one file `path` (its folder, and the file is not a folder).
+std::string output_file_problem(const std::string& path);
 
 /// The CSV header row (names with units).
 const std::string& trace_csv_header();
@@ -29,13 +51,15 @@ std::string trace_to_csv(const std::vector<LogRecord>& trace, std::size_t stride
 /// A JSON object (as text) with the scenario's identity, timing, gains and the run's metrics.
 std::string summary_to_json(const Scenario& scenario, const RunMetrics& metrics);
 
-/// Writes DIR/trace.csv (the trace as recorded) and DIR/summary.json.
+/// Writes DIR/trace.csv (the trace as recorded) and DIR/summary.json, together or not at
+/// all (write_files_together). `directory` must not be empty ("." is the current folder).
 void write_run_outputs(const std::string& directory, const Scenario& scenario,
                        const SimulationResult& result);
 
 /// A sink that streams the trace to a CSV file as the run goes (every `stride`-th tick and
 /// the last), for runs too long to keep in memory. It writes PATH.partial and renames it to
 /// PATH in on_finish; if the run stops first, the destructor removes the partial file.
+/// Throws OutputError when a write fails.
 class CsvTraceSink final : public TickSink {
  public:
   CsvTraceSink(std::string path, std::size_t stride = 1);
@@ -50,7 +74,7 @@ class CsvTraceSink final : public TickSink {
   std::string path_;
   std::string partial_path_;
   std::size_t stride_;
-  std::ofstream out_;
+  int fd_ = -1;
   std::string buffer_;
   LogRecord last_{};
   bool last_pending_ = false;
