@@ -1,11 +1,13 @@
 // The output writers: groups of files that appear together or not at all, the system's reason
-// when a write fails, and the destination checks made before a run.
+// when a write fails, the destination checks made before a run, and stopping the writes when a
+// program is interrupted.
 #include "auvsim/io/outputs.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
@@ -120,6 +122,31 @@ TEST(OutputsTest, DestinationProblemsAreFoundBeforeWriting) {
               std::string::npos);
     fs::permissions(dir / "out", fs::perms::owner_write, fs::perm_options::add);
   }
+}
+
+TEST(OutputsDeathTest, StoppedWritesLeaveNoTemporaryFileAndRefuseMore) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  const fs::path dir = fresh_folder("stopped");
+  // In a child process: stopping is for good.
+  EXPECT_EXIT(
+      {
+        CsvTraceSink sink((dir / "streamed.csv").string());
+        if (!fs::exists(dir / "streamed.csv.partial")) std::_Exit(10);
+        stop_output_writes();
+        if (fs::exists(dir / "streamed.csv.partial")) std::_Exit(11);
+        try {
+          write_file_atomically((dir / "late.csv").string(), "late\n");
+          std::_Exit(12);
+        } catch (const OutputError&) {
+        }
+        try {
+          sink.on_finish();
+          std::_Exit(13);
+        } catch (const OutputError&) {
+        }
+        std::_Exit(fs::is_empty(dir) ? 0 : 14);
+      },
+      ::testing::ExitedWithCode(0), "");
 }
 
 }  // namespace

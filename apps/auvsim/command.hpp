@@ -1,10 +1,10 @@
 // What the commands of the auvsim program share: each command's options and entry point (one
 // file per command), the command line that fills them (command_line.cpp, the only file that
 // sees CLI11), exit codes, where the shipped data lives, checks of output destinations, and
-// holding off signals while outputs are written.
+// ending cleanly on a signal.
 #pragma once
 
-#include <signal.h>
+#include <sys/types.h>
 
 #include <functional>
 #include <string>
@@ -75,25 +75,22 @@ CommandLine parse_command_line(int argc, char** argv);  // command_line.cpp
 /// Prints a progress line and flushes, so long commands show their progress as it happens.
 void print_line(const std::string& line);
 
+/// Makes SIGINT, SIGTERM, SIGHUP and SIGQUIT end the program cleanly: they are blocked here,
+/// and so in every thread started after (call it first in main), and one thread waits for
+/// them. On a signal it waits for the files being written to be in place, removes every
+/// temporary file (stop_output_writes), stops the child process if one runs, prints
+/// "interrupted by SIGTERM" and exits with 128 + the signal number (130 for SIGINT, 143 for
+/// SIGTERM). A signal the program was started with ignored (nohup) stays ignored.
+void handle_interruptions();
+
+/// The child process an interruption is passed on to (the figure tool); 0 for none.
+void set_child_process(pid_t child);
+
 /// Refuses, before anything runs, an output folder given by `option` that cannot receive the
 /// files `names` (output_folder_problem): throws InputError("command line", option, ...).
 void check_output_folder(const std::string& option, const std::string& directory,
                          const std::vector<std::string>& names = {});
 /// The same for an output file.
 void check_output_file(const std::string& option, const std::string& path);
-
-/// Holds off SIGINT, SIGTERM, SIGHUP and SIGQUIT while outputs are written, so an interrupted
-/// command leaves neither a `.partial` file nor a trace without its summary; a signal that
-/// arrives meanwhile takes effect as soon as the files are in place.
-class DeferSignals {
- public:
-  DeferSignals();
-  ~DeferSignals();
-  DeferSignals(const DeferSignals&) = delete;
-  DeferSignals& operator=(const DeferSignals&) = delete;
-
- private:
-  sigset_t previous_;
-};
 
 }  // namespace auvsim::cli

@@ -9,6 +9,7 @@
 
 int main(int argc, char** argv) {
   using namespace auvsim;
+  cli::handle_interruptions();  // before any other thread starts
   const cli::CommandLine command_line = cli::parse_command_line(argc, argv);
   if (!command_line.run) {
     if (!command_line.error.empty()) fmt::print(stderr, "error: {}\n", command_line.error);

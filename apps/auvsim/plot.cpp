@@ -2,7 +2,9 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <vector>
 
 #include "command.hpp"
@@ -31,13 +33,27 @@ int plot_command(const PlotOptions& o) {
   for (std::string& arg : args) argv.push_back(arg.data());
   argv.push_back(nullptr);
   std::fflush(stdout);  // keep our lines ahead of the child's
+  // The child starts with no signal blocked (ours are, for handle_interruptions), and an
+  // interruption of this program is passed on to it.
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  sigset_t none;
+  sigemptyset(&none);
+  posix_spawnattr_setsigmask(&attributes, &none);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK);
   pid_t child = 0;
-  if (posix_spawn(&child, kPython, nullptr, nullptr, argv.data(), environ) != 0) {
-    std::fprintf(stderr, "error: cannot start %s (install python3-matplotlib)\n", kPython);
+  const int spawned = posix_spawn(&child, kPython, nullptr, &attributes, argv.data(), environ);
+  posix_spawnattr_destroy(&attributes);
+  if (spawned != 0) {
+    std::fprintf(stderr, "error: cannot start %s: %s (install python3-matplotlib)\n", kPython,
+                 std::strerror(spawned));
     return 1;
   }
+  set_child_process(child);
   int status = 0;
-  if (waitpid(child, &status, 0) < 0) return 1;
+  const pid_t waited = waitpid(child, &status, 0);
+  set_child_process(0);
+  if (waited < 0) return 1;
   return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
 }
 

@@ -18,10 +18,7 @@ int run_command(const RunOptions& o) {
   const SimulationResult result = simulate(scenario);
   const double elapsed_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  {
-    const DeferSignals defer;
-    write_run_outputs(o.out_dir, scenario, result);
-  }
+  write_run_outputs(o.out_dir, scenario, result);
   const RunMetrics& m = result.metrics;
   fmt::print("{}: {} s simulated in {:.1f} ms ({} samples), heading {} / depth {}\n", scenario.name,
              scenario.timing.duration_s, elapsed_ms, result.trace.size(),

@@ -111,10 +111,7 @@ int turn_command(const TurnOptions& o) {
   }
   const std::size_t traces = files.size();
   files.push_back({(out_dir / "turn_summary.json").string(), summary.dump(2) + "\n"});
-  {
-    const DeferSignals defer;
-    write_files_together(files);  // the traces and their summary, or none
-  }
+  write_files_together(files);  // the traces and their summary, or none
   fmt::print("wrote {} traces and {}\n", traces, files.back().path);
   return 0;
 }

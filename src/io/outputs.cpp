@@ -6,7 +6,10 @@
 #include <cerrno>
 #include <cmath>
 #include <filesystem>
+#include <mutex>
 #include <nlohmann/json.hpp>
+#include <set>
+#include <shared_mutex>
 #include <stdexcept>
 
 #include "auvsim/core/error.hpp"
@@ -20,11 +23,33 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// What the writers of this process share, so that stop_output_writes can find a moment when
+/// no file is half written: each write of a group holds `writing` shared while its temporary
+/// files exist; stop_output_writes takes it exclusively and keeps the `stopped` mark.
+struct OutputState {
+  std::shared_mutex writing;
+  bool stopped = false;  ///< guarded by `writing`
+  std::mutex sinks_mutex;
+  std::set<std::string> sink_files;  ///< the .partial files of open CsvTraceSinks
+};
+
+OutputState& output_state() {
+  // Never destroyed: a signal-handling thread may stop the writes while the program exits.
+  static OutputState* const state = new OutputState;
+  return *state;
+}
+
 std::error_code last_error() { return {errno != 0 ? errno : EIO, std::system_category()}; }
 
 OutputError output_error(const std::string& doing, const std::string& path,
                          std::error_code reason) {
   return OutputError(path, reason, doing + " " + path + ": " + reason.message());
+}
+
+OutputError stopped_error(const std::string& path) {
+  return OutputError(
+      path, std::make_error_code(std::errc::operation_canceled),
+      "not writing " + path + ": output writes were stopped (the program is ending)");
 }
 
 /// Every byte of [data, data + size) to `fd`; false with errno set on failure.
@@ -78,6 +103,8 @@ std::string names_of(const std::vector<OutputFile>& files) {
 
 void write_files_together(const std::vector<OutputFile>& files) {
   if (files.empty()) return;
+  std::shared_lock lock(output_state().writing);
+  if (output_state().stopped) throw stopped_error(files.front().path);
   std::vector<std::string> temporaries;  // created so far, in the order of `files`
   std::size_t renamed = 0;               // the first `renamed` files are in place
   const auto undo = [&] {
@@ -175,6 +202,16 @@ std::string output_file_problem(const std::string& path) {
   if (fs::is_directory(file, ec)) return "'" + path + "' is a folder, expected a file name";
   const fs::path folder = file.parent_path();
   return output_folder_problem(folder.empty() ? "." : folder.string(), {file.filename().string()});
+}
+
+void stop_output_writes() {
+  OutputState& state = output_state();
+  std::unique_lock lock(state.writing);  // waits for every group in flight
+  state.stopped = true;
+  const std::lock_guard sinks(state.sinks_mutex);
+  std::error_code ignored;
+  for (const std::string& path : state.sink_files) fs::remove(path, ignored);
+  state.sink_files.clear();
 }
 
 namespace {
@@ -287,20 +324,28 @@ CsvTraceSink::CsvTraceSink(std::string path, std::size_t stride)
     : path_(std::move(path)),
       partial_path_(path_ + ".partial"),
       stride_(std::max<std::size_t>(stride, 1)) {
+  OutputState& state = output_state();
+  std::shared_lock lock(state.writing);
+  if (state.stopped) throw stopped_error(path_);
   create_parent(path_);
+  const std::lock_guard sinks(state.sinks_mutex);
   fd_ = ::open(partial_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
   if (fd_ < 0) {
     const std::error_code reason = last_error();
     throw output_error("cannot create", partial_path_, reason);
   }
+  state.sink_files.insert(partial_path_);
   buffer_ = trace_csv_header();
 }
 
 CsvTraceSink::~CsvTraceSink() {
   if (fd_ >= 0) ::close(fd_);
   if (finished_) return;
+  OutputState& state = output_state();
+  const std::lock_guard sinks(state.sinks_mutex);
   std::error_code ec;
   fs::remove(partial_path_, ec);
+  state.sink_files.erase(partial_path_);
 }
 
 void CsvTraceSink::flush_buffer() {
@@ -331,10 +376,15 @@ void CsvTraceSink::on_finish() {
     const std::error_code reason = last_error();
     throw output_error("cannot write", partial_path_, reason);
   }
+  OutputState& state = output_state();
+  std::shared_lock lock(state.writing);
+  if (state.stopped) throw stopped_error(path_);
+  const std::lock_guard sinks(state.sinks_mutex);
   if (::rename(partial_path_.c_str(), path_.c_str()) != 0) {
     const std::error_code reason = last_error();
     throw output_error("cannot rename " + partial_path_ + " to", path_, reason);
   }
+  state.sink_files.erase(partial_path_);
   finished_ = true;
 }
 

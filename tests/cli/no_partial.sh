@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # A run that fails or is interrupted never leaves a `.partial` file or a truncated output: a
 # diverging run (exit 3) writes nothing, a failed write cleans up after itself, and SIGTERM or
-# SIGHUP at any moment leaves either nothing or complete files.
+# SIGHUP at any moment leaves either nothing or complete files and exits with 128 + the
+# signal's number.
 set -euo pipefail
 bin="$1"; src="$2"
 fail() { echo "FAIL: $*" >&2; exit 1; }
@@ -41,6 +42,12 @@ full_ms=$((($(date +%s%N) - start) / 1000000))
 rows=$(wc -l <"$tmp/out_full/trace.csv")
 [[ $rows -eq 20002 ]] || fail "full run: $rows lines"
 killed=0
+expect_status() {  # rc signal what: 0 (the run had finished) or 128 + the signal's number
+  local expected=$((128 + $(kill -l "$2")))
+  [[ $1 -eq 0 || $1 -eq $expected ]] || fail "$3: exit $1, expected $expected (or 0)"
+  [[ $1 -ne 0 ]] && killed=$((killed + 1))
+  return 0
+}
 check_outputs() {  # out what: whatever is there is whole (both files, all rows, valid JSON)
   no_partial "$2"
   [[ -e "$1" ]] || return 0
@@ -57,7 +64,7 @@ for probe in TERM:10 TERM:85 HUP:95; do
   sleep "$(awk -v ms="$full_ms" -v p="$percent" 'BEGIN { printf "%.3f", ms * p / 100000 }')"
   kill -"$signal" "$pid" 2>/dev/null || true
   rc=0; wait "$pid" || rc=$?
-  [[ $rc -ne 0 ]] && killed=$((killed + 1))
+  expect_status "$rc" "$signal" "SIG$signal at $percent %"
   check_outputs "$out" "SIG$signal at $percent %"
 done
 # ...and while a file is being written: the signal goes out the moment a temporary file shows.
@@ -69,7 +76,7 @@ for signal in TERM HUP; do
     if compgen -G "$out/*.partial" >/dev/null; then kill -"$signal" "$pid"; break; fi
   done
   rc=0; wait "$pid" || rc=$?
-  [[ $rc -ne 0 ]] && killed=$((killed + 1))
+  expect_status "$rc" "$signal" "SIG$signal while writing"
   check_outputs "$out" "SIG$signal while writing"
 done
 [[ $killed -gt 0 ]] || fail "no run was interrupted (full run took $full_ms ms)"

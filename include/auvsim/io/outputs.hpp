@@ -40,6 +40,13 @@ std::string output_folder_problem(const std::string& directory,
 /// The same for one file `path` (its folder, and the file is not a folder).
 std::string output_file_problem(const std::string& path);
 
+/// For a program that ends on a signal, called from the thread that handles it before the
+/// program exits: waits until the files being written are renamed into place or removed,
+/// removes the temporary files of every CsvTraceSink still open, and makes every later
+/// write throw OutputError. When it returns no `.partial` file of this process remains and no
+/// group of files is half written.
+void stop_output_writes();
+
 /// The CSV header row (names with units).
 const std::string& trace_csv_header();
 /// Appends one record as a CSV row (with its newline).
@@ -58,8 +65,8 @@ void write_run_outputs(const std::string& directory, const Scenario& scenario,
 
 /// A sink that streams the trace to a CSV file as the run goes (every `stride`-th tick and
 /// the last), for runs too long to keep in memory. It writes PATH.partial and renames it to
-/// PATH in on_finish; if the run stops first, the destructor removes the partial file.
-/// Throws OutputError when a write fails.
+/// PATH in on_finish; if the run stops first, the destructor removes the partial file, and
+/// stop_output_writes removes it at once. Throws OutputError when a write fails.
 class CsvTraceSink final : public TickSink {
  public:
   CsvTraceSink(std::string path, std::size_t stride = 1);

@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# An interrupted command ends cleanly: `auvsim reproduce` (runs on worker threads, each writing
+# its own outputs) stopped by SIGTERM at a random moment leaves no `.partial` file, no trace
+# without its summary and no truncated file, exits with 143 and says it was interrupted;
+# SIGINT gives 130. The same for `auvsim turn`, which writes its files as one group.
+set -euo pipefail
+bin="$1"; src="$2"
+fail() { echo "FAIL: $*" >&2; exit 1; }
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+
+check_outputs() {  # out what: whatever is there is whole
+  [[ -z "$(find "$tmp" -name '*.partial')" ]] || fail "$2: left $(find "$tmp" -name '*.partial')"
+  [[ -e "$1" ]] || return 0
+  python3 - "$1" <<'PY' || fail "$2: outputs not whole"
+import json, pathlib, sys
+out = pathlib.Path(sys.argv[1])
+for name, other in (("trace.csv", "summary.json"), ("summary.json", "trace.csv")):
+    for path in out.rglob(name):
+        assert (path.parent / other).is_file(), f"{path} without its {other}"
+for path in out.rglob("*.json"):
+    json.load(open(path))
+for path in out.rglob("*.csv"):
+    text = path.read_text()
+    assert text.endswith("\n") and len({line.count(",") for line in text.splitlines()}) == 1, path
+PY
+}
+
+# interrupt SIGNAL STATUS DELAY_S OUT ARGS...: starts `auvsim ARGS` in the background, sends
+# SIGNAL after DELAY_S and expects STATUS and the message, or a run that had already finished.
+interrupt() {
+  local signal="$1" status="$2" delay="$3" out="$4"; shift 4
+  local pid rc=0
+  set -m  # job control: a background job does not start with SIGINT ignored
+  "$bin" "$@" >/dev/null 2>"$tmp/stderr" &
+  pid=$!
+  set +m
+  sleep "$delay"
+  kill -"$signal" "$pid" 2>/dev/null || true
+  wait "$pid" || rc=$?
+  check_outputs "$out" "SIG$signal after $delay s"
+  if [[ $rc -eq 0 ]]; then
+    finished=$((finished + 1))
+    return 0
+  fi
+  [[ $rc -eq $status ]] || fail "SIG$signal after $delay s: exit $rc, expected $status: $(cat "$tmp/stderr")"
+  grep -qF "interrupted by SIG$signal" "$tmp/stderr" ||
+    fail "SIG$signal after $delay s: no message: $(cat "$tmp/stderr")"
+  interrupted=$((interrupted + 1))
+}
+
+finished=0 interrupted=0
+reproduce() {  # out: the arguments of a reproduction into `out` that touches nothing else
+  echo reproduce --no-plots --out "$1" --report "$1/reproduction.md" --scenarios "$src/data/scenarios"
+}
+for k in 1 2 3 4 5; do
+  delay=$(awk -v r="$RANDOM" 'BEGIN { printf "%.2f", 0.05 + 0.6 * r / 32767 }')
+  # shellcheck disable=SC2046  # the words of the reproduce arguments (no spaces in $tmp)
+  interrupt TERM 143 "$delay" "$tmp/term_$k" $(reproduce "$tmp/term_$k")
+done
+# shellcheck disable=SC2046
+interrupt INT 130 0.4 "$tmp/int" $(reproduce "$tmp/int")
+interrupt TERM 143 0.1 "$tmp/turn" turn --out "$tmp/turn"
+if [[ -d "$tmp/turn" ]]; then  # the turning traces and their summary come together
+  [[ $(find "$tmp/turn" -name 'turn_*deg.csv' | wc -l) -eq 3 && -f "$tmp/turn/turn_summary.json" ]] ||
+    fail "turn: incomplete outputs: $(ls -A "$tmp/turn")"
+fi
+[[ $interrupted -ge 5 ]] || fail "only $interrupted of 7 commands were interrupted ($finished had finished)"
+echo "ok ($interrupted interrupted, $finished finished first)"
