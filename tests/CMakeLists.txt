@@ -17,8 +17,8 @@ add_executable(auvsim_tests
   control/depth_test.cpp
   control/factory_test.cpp
   control/autopilot_test.cpp
-  messages_test.cpp
   outputs_test.cpp
+  messages_test.cpp
 )
 target_link_libraries(auvsim_tests PRIVATE auvsim::auvsim auvsim_warnings GTest::gtest_main Threads::Threads)
 target_compile_definitions(auvsim_tests PRIVATE AUVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -46,6 +46,13 @@ foreach(name bad_input determinism help_version interrupt no_partial output_dest
            $<TARGET_FILE:auvsim_cli> ${CMAKE_SOURCE_DIR})
   set_tests_properties(cli.${name} PROPERTIES TIMEOUT 300)
 endforeach()
+
+# A run of 1e6 s with a sparse log under a memory cap (address-space limits and the sanitizers'
+# shadow memory do not mix: skipped there).
+add_test(NAME cli.long_sparse_log
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/long_sparse_log.sh $<TARGET_FILE:auvsim_cli>
+                 ${CMAKE_SOURCE_DIR} $<BOOL:${AUVSIM_SANITIZE}>)
+set_tests_properties(cli.long_sparse_log PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 
 # The figure tool (Python, Debian's numpy/matplotlib): once on a synthetic fixture, once on a
 # real results folder made by the binary (the fixture test below produces it first).
