@@ -24,7 +24,8 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "error: {}\n", error.what());
     return cli::kExitInput;
   } catch (const SimulationError& error) {
-    fmt::print(stderr, "error: simulation stopped {}\n", error.what());
+    fmt::print(stderr, "error: {}simulation stopped {}\n",
+               error.file().empty() ? "" : error.file() + ": ", error.situation());
     return cli::kExitSimulation;
   } catch (const std::exception& error) {
     fmt::print(stderr, "error: {}\n", error.what());

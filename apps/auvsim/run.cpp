@@ -4,6 +4,7 @@
 #include <chrono>
 #include <filesystem>
 
+#include "auvsim/core/error.hpp"
 #include "auvsim/io/outputs.hpp"
 #include "auvsim/io/scenario_file.hpp"
 #include "auvsim/sim/simulate.hpp"
@@ -15,7 +16,12 @@ int run_command(const RunOptions& o) {
   check_output_folder("--out", o.out_dir, {"trace.csv", "summary.json"});
   const Scenario scenario = load_scenario(o.scenario_path);
   const auto start = std::chrono::steady_clock::now();
-  const SimulationResult result = simulate(scenario);
+  SimulationResult result;
+  try {
+    result = simulate(scenario);
+  } catch (const SimulationError& error) {
+    throw error.in_file(scenario.file);
+  }
   const double elapsed_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   write_run_outputs(o.out_dir, scenario, result);

@@ -38,7 +38,8 @@ std::vector<double> parse_angle_list(const std::string& text) {
                        "'" + item + "' is not a number; expected a list like 10,20,30 (degrees)");
     }
     if (std::abs(value) >= 90 || value == 0) {
-      throw InputError("command line", 0, "--rudder", "angles must be non-zero and within ±90°");
+      throw InputError("command line", 0, "--rudder",
+                       fmt::format("angles must be non-zero and within ±90°, got {:g}", value));
     }
     angles.push_back(value);
   }
@@ -97,7 +98,12 @@ int turn_command(const TurnOptions& o) {
              "diam [m]", "[m]", "[m]");
   std::vector<OutputFile> files;
   for (double angle : angles) {
-    const TurningRun run = run_turning_test(scenario, angle);
+    TurningRun run;
+    try {
+      run = run_turning_test(scenario, angle);
+    } catch (const SimulationError& error) {
+      throw error.in_file(scenario.file);
+    }
     const TurningMeasures& m = run.measures;
     fmt::print("{:>8.1f} {:>12} {:>10} {:>10} {:>10} {:>10} {:>10}\n", angle,
                format_number(m.steady_turn_rate_degps), format_number(m.turning_radius_m),

@@ -98,25 +98,31 @@ std::vector<std::string> CurrentConfig::keys_of(CurrentModel model) {
 
 std::optional<ParameterError> CurrentConfig::validate() const {
   const auto finite = [](double x) { return std::isfinite(x); };
-  if (!finite(start_s) || start_s < 0) return ParameterError{"start_s", "must be ≥ 0 s"};
+  if (!finite(start_s) || start_s < 0) {
+    return ParameterError{"start_s", "must be ≥ 0 s, got " + number_text(start_s)};
+  }
   if (model == CurrentModel::none) return std::nullopt;
   if (!finite(speed_mps) || speed_mps < 0 || speed_mps > kMaxSpeed_mps) {
-    return ParameterError{"speed_mps",
-                          "must be in [0, 5] m/s (got " + number_text(speed_mps) + ")"};
+    return ParameterError{"speed_mps", "must be in [0, 5] m/s, got " + number_text(speed_mps)};
   }
-  if (!finite(heading_rad)) return ParameterError{"heading_deg", "must be a finite number"};
+  if (!finite(heading_rad)) {
+    return ParameterError{"heading_deg",
+                          "must be a finite number, got " + number_text(rad_to_deg(heading_rad))};
+  }
   if (!finite(elevation_rad) || std::abs(elevation_rad) > kPi / 2) {
-    return ParameterError{"elevation_deg", "must be in [−90, 90]"};
+    return ParameterError{"elevation_deg",
+                          "must be in [−90, 90], got " + number_text(rad_to_deg(elevation_rad))};
   }
   if (model == CurrentModel::constant) return std::nullopt;
-  for (auto [value, key] : {std::pair{heading_amplitude_rad, "heading_amplitude_deg"},
-                            {elevation_amplitude_rad, "elevation_amplitude_deg"},
+  for (auto [value, key] : {std::pair{rad_to_deg(heading_amplitude_rad), "heading_amplitude_deg"},
+                            {rad_to_deg(elevation_amplitude_rad), "elevation_amplitude_deg"},
                             {angular_frequency_radps, "angular_frequency_radps"}}) {
-    if (!finite(value)) return ParameterError{key, "must be a finite number"};
+    if (!finite(value))
+      return ParameterError{key, "must be a finite number, got " + number_text(value)};
   }
   if (model == CurrentModel::varying_direction) return std::nullopt;
   if (!finite(speed_std_mps) || speed_std_mps < 0) {
-    return ParameterError{"speed_std_mps", "must be ≥ 0 m/s"};
+    return ParameterError{"speed_std_mps", "must be ≥ 0 m/s, got " + number_text(speed_std_mps)};
   }
   if (!finite(correlation_time_s) || !(correlation_time_s > 0)) {
     return ParameterError{"correlation_time_s",
@@ -126,7 +132,9 @@ std::optional<ParameterError> CurrentConfig::validate() const {
     return ParameterError{"sample_period_s", "must be > 0, got " + number_text(sample_period_s)};
   }
   if (sample_period_s > correlation_time_s) {
-    return ParameterError{"sample_period_s", "must not exceed correlation_time_s"};
+    return ParameterError{"sample_period_s", "must not exceed correlation_time_s (" +
+                                                 number_text(correlation_time_s) + " s), got " +
+                                                 number_text(sample_period_s) + " s"};
   }
   return std::nullopt;
 }

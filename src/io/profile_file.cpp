@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "auvsim/core/error.hpp"
+#include "auvsim/core/text.hpp"
 #include "auvsim/io/vehicle_file.hpp"
 #include "gain_tables.hpp"
 #include "toml_reader.hpp"
@@ -40,8 +41,10 @@ Profile load_profile(const std::string& path) {
   }
   p.heading_prefilter_s = top.number_or("heading_prefilter_time_constant_s", 0.0);
   p.depth_prefilter_s = top.number_or("depth_prefilter_time_constant_s", 0.0);
-  if (p.heading_prefilter_s < 0) top.fail("heading_prefilter_time_constant_s", "must be ≥ 0");
-  if (p.depth_prefilter_s < 0) top.fail("depth_prefilter_time_constant_s", "must be ≥ 0");
+  for (auto [value, key] : {std::pair{p.heading_prefilter_s, "heading_prefilter_time_constant_s"},
+                            {p.depth_prefilter_s, "depth_prefilter_time_constant_s"}}) {
+    if (value < 0) top.fail(key, "must be ≥ 0 s (0 = off), got " + number_text(value));
+  }
   p.rudder_area_scale = top.positive_or("rudder_area_scale", 1.0);
   p.elevator_area_scale = top.positive_or("elevator_area_scale", 1.0);
   p.heading_gains = read_profile_gains(top, "heading");

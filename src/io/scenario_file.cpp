@@ -124,7 +124,7 @@ Scenario load_scenario(const std::string& path) {
   top.choice("kind", {"scenario"}, "scenario");
   s.vehicle = load_vehicle(vehicle_path(top, path));
   const std::int64_t seed = top.integer_or("seed", 1);
-  if (seed < 0) top.fail("seed", "must be ≥ 0");
+  if (seed < 0) top.fail("seed", "must be an integer ≥ 0, got " + std::to_string(seed));
   s.seed = static_cast<std::uint64_t>(seed);
 
   if (auto timing = top.optional_table("timing")) {
@@ -159,7 +159,10 @@ Scenario load_scenario(const std::string& path) {
       }
       const std::vector<double> window = metrics->number_array(key);
       // The order of the two is checked with the rest by Scenario::validate.
-      if (window.size() != 2) metrics->fail(key, "must be [start, end] with 0 ≤ start < end");
+      if (window.size() != 2) {
+        metrics->fail(key, "must be [start, end] with 0 ≤ start < end, got " +
+                               std::to_string(window.size()) + " numbers");
+      }
       *start = window[0];
       *end = window[1];
     }

@@ -117,27 +117,34 @@ std::optional<ParameterError> Scenario::validate() const {
        {std::pair{guidance.heading_prefilter, "heading.reference.prefilter_time_constant_s"},
         {guidance.depth_prefilter, "depth.reference.prefilter_time_constant_s"}}) {
     if (!(prefilter.time_constant_s >= 0) || !std::isfinite(prefilter.time_constant_s)) {
-      return ParameterError{key, "must be ≥ 0 (0 = off)"};
+      return ParameterError{key,
+                            "must be ≥ 0 (0 = off), got " + number_text(prefilter.time_constant_s)};
     }
   }
   for (auto [start, end, key] :
        {std::tuple{metrics.heading_start_s, metrics.heading_end_s, "metrics.heading_window_s"},
         std::tuple{metrics.depth_start_s, metrics.depth_end_s, "metrics.depth_window_s"}}) {
     if (!std::isfinite(start) || !std::isfinite(end) || start < 0 || !(end > start)) {
-      return ParameterError{key, "must be [start, end] with 0 ≤ start < end"};
+      return ParameterError{key, "must be [start, end] with 0 ≤ start < end, got [" +
+                                     number_text(start) + ", " + number_text(end) + "]"};
     }
   }
   if (!(metrics.asse_tail_fraction > 0 && metrics.asse_tail_fraction <= 1)) {
-    return ParameterError{"metrics.asse_tail_fraction", "must be in (0, 1]"};
+    return ParameterError{"metrics.asse_tail_fraction",
+                          "must be in (0, 1], got " + number_text(metrics.asse_tail_fraction)};
   }
   if (!(std::abs(initial.theta_rad) < deg_to_rad(kMaxInitialPitch_deg))) {
     return ParameterError{"initial.theta_deg",
-                          "must be within ±80° (the 5-DOF kinematics are singular at 90°)"};
+                          "must be within ±" + number_text(kMaxInitialPitch_deg) +
+                              "° (the 5-DOF kinematics are singular at 90°), got " +
+                              number_text(rad_to_deg(initial.theta_rad)) + "°"};
   }
   for (auto [value, key] : {std::pair{initial.u_r_mps, "initial.u_r_mps"},
                             {initial.z_m, "initial.z_m"},
                             {initial.psi_rad, "initial.psi_deg"}}) {
-    if (!std::isfinite(value)) return ParameterError{key, "must be a finite number"};
+    if (!std::isfinite(value)) {
+      return ParameterError{key, "must be a finite number, got " + number_text(value)};
+    }
   }
   if (!(std::abs(propeller_rpm) <= vehicle.thruster.max_rpm)) {
     return ParameterError{"propulsion.rpm", "must be within ±" +

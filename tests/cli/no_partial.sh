@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # A run that fails or is interrupted never leaves a `.partial` file or a truncated output: a
-# diverging run (exit 3) writes nothing, a failed write cleans up after itself, and SIGTERM or
-# SIGHUP at any moment leaves either nothing or complete files and exits with 128 + the
-# signal's number.
+# diverging run (exit 3) writes nothing and names its scenario file, a failed write cleans up
+# after itself, and SIGTERM or SIGHUP at any moment leaves either nothing or complete files
+# and exits with 128 + the signal's number.
 set -euo pipefail
 bin="$1"; src="$2"
 fail() { echo "FAIL: $*" >&2; exit 1; }
@@ -18,6 +18,8 @@ sed -E -e "s#^vehicle *=.*#vehicle = \"$vehicle\"#" -e 's/^duration_s *=.*/durat
 rc=0; err=$("$bin" run "$tmp/diverge.toml" --out "$tmp/out_diverge" 2>&1 >/dev/null) || rc=$?
 [[ $rc -eq 3 ]] || fail "diverging run: exit $rc, expected 3: $err"
 grep -q "theta" <<<"$err" && grep -q "t = " <<<"$err" || fail "diverging run: message $err"
+grep -qF "error: $tmp/diverge.toml: simulation stopped at t = " <<<"$err" ||
+  fail "diverging run: the message does not name the scenario file: $err"
 [[ ! -e "$tmp/out_diverge" ]] || fail "diverging run wrote $(ls -A "$tmp/out_diverge")"
 no_partial "diverging run"
 

@@ -6,6 +6,8 @@
 #include <string>
 #include <system_error>
 
+#include "auvsim/core/text.hpp"
+
 namespace auvsim {
 
 /// Bad user input: a file that cannot be read or parsed, an unknown or missing key, a value of
@@ -38,24 +40,43 @@ class InputError : public std::runtime_error {
 };
 
 /// A run that left the physically meaningful region (non-finite state, runaway speed, pitch
-/// near ±90° where the 5-DOF kinematics are singular). Names the time and the variable.
+/// near ±90° where the 5-DOF kinematics are singular). Names the time and the variable, and
+/// the scenario file once the caller that knows it has added it (`in_file`).
 class SimulationError : public std::runtime_error {
  public:
-  SimulationError(double time_s, std::string variable, const std::string& what)
-      : std::runtime_error(std::string("at t = ")
-                               .append(std::to_string(time_s))
-                               .append(" s, ")
-                               .append(variable)
-                               .append(": ")
-                               .append(what)),
+  SimulationError(double time_s, std::string variable, const std::string& what,
+                  std::string file = "")
+      : std::runtime_error(compose(file, time_s, variable, what)),
         time_s_(time_s),
-        variable_(std::move(variable)) {}
+        variable_(std::move(variable)),
+        detail_(what),
+        file_(std::move(file)) {}
   double time_s() const { return time_s_; }
   const std::string& variable() const { return variable_; }
+  /// The scenario file of the run; "" where the thrower did not know it.
+  const std::string& file() const { return file_; }
+  /// The message without the file: "at t = 12.3 s, theta: pitch reached ...".
+  std::string situation() const { return compose("", time_s_, variable_, detail_); }
+  /// The same error, naming the scenario file the run came from.
+  SimulationError in_file(std::string file) const {
+    return SimulationError(time_s_, variable_, detail_, std::move(file));
+  }
 
  private:
+  static std::string compose(const std::string& file, double time_s, const std::string& variable,
+                             const std::string& what) {
+    std::string out = file.empty() ? std::string() : file + ": ";
+    return out.append("at t = ")
+        .append(number_text(time_s))
+        .append(" s, ")
+        .append(variable)
+        .append(": ")
+        .append(what);
+  }
   double time_s_;
   std::string variable_;
+  std::string detail_;
+  std::string file_;
 };
 
 /// An output file that could not be written (a full disk, a folder that cannot be made, a
