@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 #include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -29,6 +31,7 @@ void print_line(const std::string& line) {
 namespace {
 
 std::atomic<pid_t> child_process{0};
+std::atomic<bool> interruption_started{false};
 
 const char* signal_name(int signal) {
   switch (signal) {
@@ -44,10 +47,14 @@ const char* signal_name(int signal) {
 }
 
 [[noreturn]] void end_on(int signal) {
+  interruption_started = true;  // from now on main leaves the ending to this thread
   stop_output_writes();
   if (const pid_t child = child_process.load(); child > 0) {
-    kill(child, signal);
-    waitpid(child, nullptr, 0);
+    // SIGINT whatever the signal: the figure tool (Python) turns it into KeyboardInterrupt
+    // and removes its temporary files; killed outright it would leave them. It gets 10 s.
+    kill(child, SIGINT);
+    for (int k = 0; k < 1000 && waitpid(child, nullptr, WNOHANG) == 0; ++k) usleep(10'000);
+    if (waitpid(child, nullptr, WNOHANG) == 0) kill(child, SIGKILL);
   }
   std::fflush(stdout);
   std::fprintf(stderr,
@@ -78,6 +85,12 @@ void handle_interruptions() {
 }
 
 void set_child_process(pid_t child) { child_process.store(child); }
+
+void wait_if_interrupted() {
+  // The signal thread exits the process; this thread must neither exit first (with the
+  // status of a command cut short) nor print what the interruption caused.
+  while (interruption_started) std::this_thread::sleep_for(std::chrono::hours(1));
+}
 
 void check_output_folder(const std::string& option, const std::string& directory,
                          const std::vector<std::string>& names) {

@@ -78,13 +78,18 @@ void print_line(const std::string& line);
 /// Makes SIGINT, SIGTERM, SIGHUP and SIGQUIT end the program cleanly: they are blocked here,
 /// and so in every thread started after (call it first in main), and one thread waits for
 /// them. On a signal it waits for the files being written to be in place, removes every
-/// temporary file (stop_output_writes), stops the child process if one runs, prints
+/// temporary file (stop_output_writes), stops the child process if one runs (with SIGINT), prints
 /// "interrupted by SIGTERM" and exits with 128 + the signal number (130 for SIGINT, 143 for
 /// SIGTERM). A signal the program was started with ignored (nohup) stays ignored.
 void handle_interruptions();
 
 /// The child process an interruption is passed on to (the figure tool); 0 for none.
 void set_child_process(pid_t child);
+
+/// Returns at once unless an interruption is being handled, and then never: main calls it
+/// before it prints an error or exits, so a command cut short by a signal (its child killed,
+/// its writes refused) ends with the interruption's message and status, not its own.
+void wait_if_interrupted();
 
 /// Refuses, before anything runs, an output folder given by `option` that cannot receive the
 /// files `names` (output_folder_problem): throws InputError("command line", option, ...).

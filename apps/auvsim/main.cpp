@@ -1,7 +1,10 @@
 // auvsim: the command line. main only parses (command_line.cpp), runs the selected command
 // (one file each) and maps errors to exit codes: 0 success, 1 other failure, 2 bad input
-// (file, key, value), 3 a run that diverged or left the physical bounds.
+// (file, key, value), 3 a run that diverged or left the physical bounds; 128 + N when signal N
+// interrupted it (command.cpp).
 #include <fmt/format.h>
+
+#include <string>
 
 #include "auvsim/core/error.hpp"
 #include "auvsim/core/parameters.hpp"
@@ -15,20 +18,25 @@ int main(int argc, char** argv) {
     if (!command_line.error.empty()) fmt::print(stderr, "error: {}\n", command_line.error);
     return command_line.exit_status;
   }
+  int status = 0;
+  std::string message;
   try {
-    return command_line.run();
+    status = command_line.run();
   } catch (const InputError& error) {
-    fmt::print(stderr, "error: {}\n", error.what());
-    return cli::kExitInput;
+    message = error.what();
+    status = cli::kExitInput;
   } catch (const InvalidParameterError& error) {
-    fmt::print(stderr, "error: {}\n", error.what());
-    return cli::kExitInput;
+    message = error.what();
+    status = cli::kExitInput;
   } catch (const SimulationError& error) {
-    fmt::print(stderr, "error: {}simulation stopped {}\n",
-               error.file().empty() ? "" : error.file() + ": ", error.situation());
-    return cli::kExitSimulation;
+    message = (error.file().empty() ? "" : error.file() + ": ") + "simulation stopped " +
+              error.situation();
+    status = cli::kExitSimulation;
   } catch (const std::exception& error) {
-    fmt::print(stderr, "error: {}\n", error.what());
-    return 1;
+    message = error.what();
+    status = 1;
   }
+  cli::wait_if_interrupted();
+  if (!message.empty()) fmt::print(stderr, "error: {}\n", message);
+  return status;
 }

@@ -33,14 +33,20 @@ int plot_command(const PlotOptions& o) {
   for (std::string& arg : args) argv.push_back(arg.data());
   argv.push_back(nullptr);
   std::fflush(stdout);  // keep our lines ahead of the child's
-  // The child starts with no signal blocked (ours are, for handle_interruptions), and an
-  // interruption of this program is passed on to it.
+  // The child starts with no signal blocked (ours are, for handle_interruptions) and with
+  // SIGINT at its default even where we were started with it ignored (a background job), so
+  // that Python turns the SIGINT an interruption of this program passes on into
+  // KeyboardInterrupt and removes its temporary files.
   posix_spawnattr_t attributes;
   posix_spawnattr_init(&attributes);
   sigset_t none;
   sigemptyset(&none);
   posix_spawnattr_setsigmask(&attributes, &none);
-  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK);
+  sigset_t interrupt;
+  sigemptyset(&interrupt);
+  sigaddset(&interrupt, SIGINT);
+  posix_spawnattr_setsigdefault(&attributes, &interrupt);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
   pid_t child = 0;
   const int spawned = posix_spawn(&child, kPython, nullptr, &attributes, argv.data(), environ);
   posix_spawnattr_destroy(&attributes);

@@ -2,7 +2,8 @@
 # An interrupted command ends cleanly: `auvsim reproduce` (runs on worker threads, each writing
 # its own outputs) stopped by SIGTERM at a random moment leaves no `.partial` file, no trace
 # without its summary and no truncated file, exits with 143 and says it was interrupted;
-# SIGINT gives 130. The same for `auvsim turn`, which writes its files as one group.
+# SIGINT gives 130. The same for `auvsim turn`, which writes its files as one group, and for
+# `auvsim plot`, whose figure tool (a child process) is stopped with its temporary files removed.
 set -euo pipefail
 bin="$1"; src="$2"
 fail() { echo "FAIL: $*" >&2; exit 1; }
@@ -63,6 +64,21 @@ interrupt TERM 143 0.1 "$tmp/turn" turn --out "$tmp/turn"
 if [[ -d "$tmp/turn" ]]; then  # the turning traces and their summary come together
   [[ $(find "$tmp/turn" -name 'turn_*deg.csv' | wc -l) -eq 3 && -f "$tmp/turn/turn_summary.json" ]] ||
     fail "turn: incomplete outputs: $(ls -A "$tmp/turn")"
+fi
+# The figure tool, a child process: SIGTERM while it writes a figure leaves no temporary file.
+if /usr/bin/python3 -c 'import matplotlib' 2>/dev/null; then
+  /usr/bin/python3 "$src/tests/python/make_fixture.py" "$tmp/fixture" --duration 40 --dt 0.5 >/dev/null
+  "$bin" plot "$tmp/fixture" >/dev/null 2>"$tmp/stderr" &
+  pid=$!
+  for ((k = 0; k < 3000; ++k)); do  # until it writes its first figure (at most 30 s)
+    compgen -G "$tmp/fixture/figures/.*.tmp" >/dev/null && break
+    sleep 0.01
+  done
+  kill -TERM "$pid"
+  rc=0; wait "$pid" || rc=$?
+  [[ $rc -eq 143 ]] || fail "plot: exit $rc, expected 143: $(cat "$tmp/stderr")"
+  grep -qF "interrupted by SIGTERM" "$tmp/stderr" || fail "plot: no message: $(cat "$tmp/stderr")"
+  [[ -z "$(find "$tmp/fixture" -name '*.tmp')" ]] || fail "plot: left $(find "$tmp/fixture" -name '*.tmp')"
 fi
 [[ $interrupted -ge 5 ]] || fail "only $interrupted of 7 commands were interrupted ($finished had finished)"
 echo "ok ($interrupted interrupted, $finished finished first)"
