@@ -125,8 +125,8 @@ std::string command_line_problem(const CLI::App& app, const CLI::ParseError& err
   const std::vector<CLI::App*> parsed = app.get_subcommands();
   const CLI::App* command = parsed.empty() ? nullptr : parsed.back();
   const std::vector<std::string> left_over = app.remaining(true);
-  const auto problem = [](const std::string& key, const std::string& what) {
-    return InputError("command line", 0, key, what).what();
+  const auto problem = [](const std::string& key, const std::string& what) -> std::string {
+    return InputError("command line", 0, key, what).what();  // copied before the error goes
   };
   if (command == nullptr) {
     // No command was recognised: the first word that is not an option is the misspelt one.
