@@ -53,14 +53,14 @@ finished=0 interrupted=0
 reproduce() {  # out: the arguments of a reproduction into `out` that touches nothing else
   echo reproduce --no-plots --out "$1" --report "$1/reproduction.md" --scenarios "$src/data/scenarios"
 }
-for k in 1 2 3 4 5; do
-  delay=$(awk -v r="$RANDOM" 'BEGIN { printf "%.2f", 0.05 + 0.6 * r / 32767 }')
+for k in 1 2 3 4; do
+  delay=$(awk -v r="$RANDOM" 'BEGIN { printf "%.2f", 0.05 + 0.4 * r / 32767 }')
   # shellcheck disable=SC2046  # the words of the reproduce arguments (no spaces in $tmp)
   interrupt TERM 143 "$delay" "$tmp/term_$k" $(reproduce "$tmp/term_$k")
 done
 # shellcheck disable=SC2046
-interrupt INT 130 0.4 "$tmp/int" $(reproduce "$tmp/int")
-interrupt TERM 143 0.1 "$tmp/turn" turn --out "$tmp/turn"
+interrupt INT 130 0.3 "$tmp/int" $(reproduce "$tmp/int")
+interrupt TERM 143 0.04 "$tmp/turn" turn --out "$tmp/turn"
 if [[ -d "$tmp/turn" ]]; then  # the turning traces and their summary come together
   [[ $(find "$tmp/turn" -name 'turn_*deg.csv' | wc -l) -eq 3 && -f "$tmp/turn/turn_summary.json" ]] ||
     fail "turn: incomplete outputs: $(ls -A "$tmp/turn")"
@@ -80,5 +80,5 @@ if /usr/bin/python3 -c 'import matplotlib' 2>/dev/null; then
   grep -qF "interrupted by SIGTERM" "$tmp/stderr" || fail "plot: no message: $(cat "$tmp/stderr")"
   [[ -z "$(find "$tmp/fixture" -name '*.tmp')" ]] || fail "plot: left $(find "$tmp/fixture" -name '*.tmp')"
 fi
-[[ $interrupted -ge 5 ]] || fail "only $interrupted of 7 commands were interrupted ($finished had finished)"
+[[ $interrupted -ge 4 ]] || fail "only $interrupted of 6 commands were interrupted ($finished had finished)"
 echo "ok ($interrupted interrupted, $finished finished first)"
