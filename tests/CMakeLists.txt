@@ -17,10 +17,12 @@ add_executable(auvsim_tests
   control/depth_test.cpp
   control/factory_test.cpp
   control/autopilot_test.cpp
+  outputs_test.cpp
+  messages_test.cpp
 )
 target_link_libraries(auvsim_tests PRIVATE auvsim::auvsim auvsim_warnings GTest::gtest_main Threads::Threads)
 target_compile_definitions(auvsim_tests PRIVATE AUVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-# GoogleTest and the library's headers parsed once, not in each of the 14 files (CI time).
+# GoogleTest and the library's headers parsed once, not in each of the 17 files (CI time).
 target_precompile_headers(auvsim_tests PRIVATE <gtest/gtest.h> <filesystem> <string> <vector>
   "${CMAKE_SOURCE_DIR}/include/auvsim/io/scenario_file.hpp"
   "${CMAKE_SOURCE_DIR}/include/auvsim/sim/simulate.hpp")
@@ -38,11 +40,19 @@ set_tests_properties(paper.claims_characterisation PROPERTIES LABELS "paper;char
                      TIMEOUT 300)
 
 # Command-line and tool tests run the built binary.
-foreach(name bad_input determinism help_version no_partial run_outputs turn validate_shipped)
+foreach(name bad_input determinism help_version interrupt no_partial output_destination run_outputs
+             turn validate_shipped)
   add_test(NAME cli.${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${name}.sh
            $<TARGET_FILE:auvsim_cli> ${CMAKE_SOURCE_DIR})
   set_tests_properties(cli.${name} PROPERTIES TIMEOUT 300)
 endforeach()
+
+# A run of 1e6 s with a sparse log under a memory cap (address-space limits and the sanitizers'
+# shadow memory do not mix: skipped there).
+add_test(NAME cli.long_sparse_log
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/long_sparse_log.sh $<TARGET_FILE:auvsim_cli>
+                 ${CMAKE_SOURCE_DIR} $<BOOL:${AUVSIM_SANITIZE}>)
+set_tests_properties(cli.long_sparse_log PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 
 # The figure tool (Python, Debian's numpy/matplotlib): once on a synthetic fixture, once on a
 # real results folder made by the binary (the fixture test below produces it first).

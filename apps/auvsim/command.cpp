@@ -1,9 +1,19 @@
 #include "command.hpp"
 
 #include <fmt/format.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <atomic>
+#include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <thread>
+
+#include "auvsim/core/error.hpp"
+#include "auvsim/io/outputs.hpp"
 
 namespace auvsim::cli {
 
@@ -18,13 +28,79 @@ void print_line(const std::string& line) {
   std::fflush(stdout);
 }
 
-DeferSignals::DeferSignals() {
-  sigset_t set;
-  sigemptyset(&set);
-  for (int signal : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) sigaddset(&set, signal);
-  pthread_sigmask(SIG_BLOCK, &set, &previous_);
+namespace {
+
+std::atomic<pid_t> child_process{0};
+std::atomic<bool> interruption_started{false};
+
+const char* signal_name(int signal) {
+  switch (signal) {
+    case SIGINT:
+      return "SIGINT";
+    case SIGTERM:
+      return "SIGTERM";
+    case SIGHUP:
+      return "SIGHUP";
+    default:
+      return "SIGQUIT";
+  }
 }
 
-DeferSignals::~DeferSignals() { pthread_sigmask(SIG_SETMASK, &previous_, nullptr); }
+[[noreturn]] void end_on(int signal) {
+  interruption_started = true;  // from now on main leaves the ending to this thread
+  stop_output_writes();
+  if (const pid_t child = child_process.load(); child > 0) {
+    // SIGINT whatever the signal: the figure tool (Python) turns it into KeyboardInterrupt
+    // and removes its temporary files; killed outright it would leave them. It gets 10 s.
+    kill(child, SIGINT);
+    for (int k = 0; k < 1000 && waitpid(child, nullptr, WNOHANG) == 0; ++k) usleep(10'000);
+    if (waitpid(child, nullptr, WNOHANG) == 0) kill(child, SIGKILL);
+  }
+  std::fflush(stdout);
+  std::fprintf(stderr,
+               "error: interrupted by %s; every output file written is complete, the rest were "
+               "not written\n",
+               signal_name(signal));
+  std::fflush(stderr);
+  std::_Exit(128 + signal);
+}
+
+}  // namespace
+
+void handle_interruptions() {
+  sigset_t set;
+  sigemptyset(&set);
+  for (int signal : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) {
+    struct sigaction current {};
+    if (sigaction(signal, nullptr, &current) == 0 && current.sa_handler == SIG_IGN) continue;
+    sigaddset(&set, signal);
+  }
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+  std::thread([set] {
+    int signal = 0;
+    while (sigwait(&set, &signal) != 0) {
+    }
+    end_on(signal);
+  }).detach();
+}
+
+void set_child_process(pid_t child) { child_process.store(child); }
+
+void wait_if_interrupted() {
+  // The signal thread exits the process; this thread must neither exit first (with the
+  // status of a command cut short) nor print what the interruption caused.
+  while (interruption_started) std::this_thread::sleep_for(std::chrono::hours(1));
+}
+
+void check_output_folder(const std::string& option, const std::string& directory,
+                         const std::vector<std::string>& names) {
+  const std::string problem = output_folder_problem(directory, names);
+  if (!problem.empty()) throw InputError("command line", 0, option, problem);
+}
+
+void check_output_file(const std::string& option, const std::string& path) {
+  const std::string problem = output_file_problem(path);
+  if (!problem.empty()) throw InputError("command line", 0, option, problem);
+}
 
 }  // namespace auvsim::cli

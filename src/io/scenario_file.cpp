@@ -101,7 +101,9 @@ std::string vehicle_path(TableReader& top, const std::string& scenario_path) {
     top.fail("vehicle", "must name a vehicle file (a path relative to the scenario file), got '" +
                             vehicle_file + "'");
   }
-  if (!fs::exists(path, ec)) {
+  // Only a path that is not there is "not found"; one that cannot be looked at (no permission
+  // on a folder) goes on to the reader, which says why it cannot be read.
+  if (!fs::exists(path, ec) && !ec) {
     top.fail("vehicle", "vehicle file '" + path.string() +
                             "' not found (paths are relative to the scenario file)");
   }
@@ -119,7 +121,7 @@ Scenario read_scenario(const toml::table& root, const std::string& path) {
   top.choice("kind", {"scenario"}, "scenario");
   s.vehicle = load_vehicle(vehicle_path(top, path));
   const std::int64_t seed = top.integer_or("seed", 1);
-  if (seed < 0) top.fail("seed", "must be ≥ 0");
+  if (seed < 0) top.fail("seed", "must be an integer ≥ 0, got " + std::to_string(seed));
   s.seed = static_cast<std::uint64_t>(seed);
 
   if (auto timing = top.optional_table("timing")) {
@@ -154,7 +156,10 @@ Scenario read_scenario(const toml::table& root, const std::string& path) {
       }
       const std::vector<double> window = metrics->number_array(key);
       // The order of the two is checked with the rest by Scenario::validate.
-      if (window.size() != 2) metrics->fail(key, "must be [start, end] with 0 ≤ start < end");
+      if (window.size() != 2) {
+        metrics->fail(key, "must be [start, end] with 0 ≤ start < end, got " +
+                               std::to_string(window.size()) + " numbers");
+      }
       *start = window[0];
       *end = window[1];
     }
