@@ -134,6 +134,19 @@ TEST(SimulationTest, RunawayStateStopsWithTheTimeAndTheVariable) {
   }
 }
 
+TEST(SimulationTest, DivergenceNamesTheScenarioFile) {
+  Scenario s = test::open_loop_scenario(60.0, 0.0, 30.0);
+  s.vehicle.elevator.area_m2 *= 20;
+  s.file = "dives.toml";
+  try {
+    simulate(s);
+    FAIL() << "expected a SimulationError";
+  } catch (const SimulationError& error) {
+    EXPECT_EQ(error.file(), "dives.toml");
+    EXPECT_EQ(std::string(error.what()).rfind("dives.toml: at t = ", 0), 0u) << error.what();
+  }
+}
+
 TEST(SimulationTest, PitchBeyondEightyFiveDegreesStops) {
   Scenario s = test::open_loop_scenario(60.0, 0.0, 30.0);  // full elevator, no controller
   s.vehicle.elevator.area_m2 *= 20;                        // absurd authority

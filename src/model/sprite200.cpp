@@ -140,7 +140,7 @@ void Sprite200Model::check(const PlantState& s, double t) const {
   }
   if (std::abs(s[kTheta]) >= deg_to_rad(kMaxPitch_deg)) {
     throw SimulationError(t, "theta",
-                          "pitch reached " + std::to_string(rad_to_deg(s[kTheta])) +
+                          "pitch reached " + number_text(rad_to_deg(s[kTheta])) +
                               "°; the 5-DOF kinematics are singular at ±90°");
   }
   if (speed_through_water(s) > kMaxSpeedThroughWater_mps) {

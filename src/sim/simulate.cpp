@@ -1,5 +1,6 @@
 #include "auvsim/sim/simulate.hpp"
 
+#include "auvsim/core/error.hpp"
 #include "auvsim/sim/simulator.hpp"
 #include "auvsim/sim/trace_recorder.hpp"
 
@@ -30,7 +31,13 @@ SimulationResult simulate(const Scenario& scenario, const SimulationOptions& opt
   simulator.add_sink(metrics);
   if (options.keep_trace) simulator.add_sink(trace);
   for (TickSink* sink : sinks) simulator.add_sink(*sink);
-  simulator.run();
+  try {
+    simulator.run();
+  } catch (const SimulationError& error) {
+    // Every caller (run, turn, reproduce, calibrate) then names the scenario file.
+    if (error.file().empty() && !scenario.file.empty()) throw error.in_file(scenario.file);
+    throw;
+  }
   return {trace.take(), metrics.result()};
 }
 
