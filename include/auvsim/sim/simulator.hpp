@@ -38,13 +38,12 @@ struct StageBaseOf<Model> {
   using type = typename Model::StageBase;
 };
 
-/// rk4_step of a StagedVehicleModel with the stage base of s given (model.stage_base(s)).
-template <StagedVehicleModel Model, class CurrentAt>
-requires std::invocable<CurrentAt&, double>
-typename Model::State rk4_step(const Model& model, const typename Model::State& s,
-                               const typename Model::StageBase& base,
-                               const typename Model::Input& input, CurrentAt&& current_at, double t,
-                               double h) {
+namespace detail {
+/// The classical RK4 combination of four stages of `derive(state, current_I)`, with the current
+/// at t, t + h/2 and t + h and the model's projection applied to the result.
+template <VehicleModel Model, class CurrentAt, class Derive>
+typename Model::State rk4_stages(const Model& model, const typename Model::State& s,
+                                 CurrentAt& current_at, double t, double h, const Derive& derive) {
   using State = typename Model::State;
   const auto add_scaled = [](const State& a, const State& b, double scale) {
     State out;
@@ -54,16 +53,30 @@ typename Model::State rk4_step(const Model& model, const typename Model::State& 
   const Vector3 c0 = current_at(t);
   const Vector3 c1 = current_at(t + 0.5 * h);
   const Vector3 c2 = current_at(t + h);
-  const State k1 = model.derivative(s, input, c0, base);
-  const State k2 = model.derivative(add_scaled(s, k1, 0.5 * h), input, c1, base);
-  const State k3 = model.derivative(add_scaled(s, k2, 0.5 * h), input, c1, base);
-  const State k4 = model.derivative(add_scaled(s, k3, h), input, c2, base);
+  const State k1 = derive(s, c0);
+  const State k2 = derive(add_scaled(s, k1, 0.5 * h), c1);
+  const State k3 = derive(add_scaled(s, k2, 0.5 * h), c1);
+  const State k4 = derive(add_scaled(s, k3, h), c2);
   State out;
   for (std::size_t i = 0; i < s.size(); ++i) {
     out[i] = s[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
   }
   model.project(out);
   return out;
+}
+}  // namespace detail
+
+/// rk4_step of a StagedVehicleModel with the stage base of s given (model.stage_base(s)).
+template <StagedVehicleModel Model, class CurrentAt>
+requires std::invocable<CurrentAt&, double>
+typename Model::State rk4_step(const Model& model, const typename Model::State& s,
+                               const typename Model::StageBase& base,
+                               const typename Model::Input& input, CurrentAt&& current_at, double t,
+                               double h) {
+  return detail::rk4_stages(model, s, current_at, t, h,
+                            [&](const typename Model::State& x, const Vector3& current_I) {
+                              return model.derivative(x, input, current_I, base);
+                            });
 }
 
 /// One RK4 step of length h from time t with the input held and the current evaluated at t,
@@ -77,25 +90,10 @@ typename Model::State rk4_step(const Model& model, const typename Model::State& 
   if constexpr (StagedVehicleModel<Model>) {
     return rk4_step(model, s, model.stage_base(s), input, current_at, t, h);
   } else {
-    using State = typename Model::State;
-    const auto add_scaled = [](const State& a, const State& b, double scale) {
-      State out;
-      for (std::size_t i = 0; i < a.size(); ++i) out[i] = a[i] + scale * b[i];
-      return out;
-    };
-    const Vector3 c0 = current_at(t);
-    const Vector3 c1 = current_at(t + 0.5 * h);
-    const Vector3 c2 = current_at(t + h);
-    const State k1 = model.derivative(s, input, c0);
-    const State k2 = model.derivative(add_scaled(s, k1, 0.5 * h), input, c1);
-    const State k3 = model.derivative(add_scaled(s, k2, 0.5 * h), input, c1);
-    const State k4 = model.derivative(add_scaled(s, k3, h), input, c2);
-    State out;
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      out[i] = s[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-    }
-    model.project(out);
-    return out;
+    return detail::rk4_stages(model, s, current_at, t, h,
+                              [&](const typename Model::State& x, const Vector3& current_I) {
+                                return model.derivative(x, input, current_I);
+                              });
   }
 }
 
