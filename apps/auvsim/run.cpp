@@ -4,7 +4,6 @@
 #include <chrono>
 #include <filesystem>
 
-#include "auvsim/core/error.hpp"
 #include "auvsim/io/outputs.hpp"
 #include "auvsim/io/scenario_file.hpp"
 #include "auvsim/sim/simulate.hpp"
@@ -16,12 +15,7 @@ int run_command(const RunOptions& o) {
   check_output_folder("--out", o.out_dir, {"trace.csv", "summary.json"});
   const Scenario scenario = load_scenario(o.scenario_path);
   const auto start = std::chrono::steady_clock::now();
-  SimulationResult result;
-  try {
-    result = simulate(scenario);
-  } catch (const SimulationError& error) {
-    throw error.in_file(scenario.file);
-  }
+  const SimulationResult result = simulate(scenario);  // a divergence names the file
   const double elapsed_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   write_run_outputs(o.out_dir, scenario, result);

@@ -98,12 +98,7 @@ int turn_command(const TurnOptions& o) {
              "diam [m]", "[m]", "[m]");
   std::vector<OutputFile> files;
   for (double angle : angles) {
-    TurningRun run;
-    try {
-      run = run_turning_test(scenario, angle);
-    } catch (const SimulationError& error) {
-      throw error.in_file(scenario.file);
-    }
+    const TurningRun run = run_turning_test(scenario, angle);  // a divergence names the file
     const TurningMeasures& m = run.measures;
     fmt::print("{:>8.1f} {:>12} {:>10} {:>10} {:>10} {:>10} {:>10}\n", angle,
                format_number(m.steady_turn_rate_degps), format_number(m.turning_radius_m),
