@@ -27,7 +27,11 @@ double pitch_restoring_coefficient(const Vehicle& vehicle) {
 }
 
 double pitch_restoring_moment(const Vehicle& vehicle, double theta_rad) {
-  return pitch_restoring_coefficient(vehicle) * std::sin(theta_rad);
+  return pitch_restoring_moment(vehicle, sin_cos(theta_rad));
+}
+
+double pitch_restoring_moment(const Vehicle& vehicle, const SinCos& theta) {
+  return pitch_restoring_coefficient(vehicle) * theta.sin;
 }
 
 AttitudeTrig attitude_trig(const PlantState& s) {
@@ -80,7 +84,7 @@ PlantState plant_derivative(const Vehicle& vehicle, const PlantState& s, const P
   const double yaw =
       h.N_vv * v * std::abs(v) + h.N_uv * u * v + h.N_ur * u * r + h.N_rr * r * std::abs(r) + tau_r;
   const double pitch = h.M_uw * u * w + h.M_qq * q * std::abs(q) + h.M_ww * w * std::abs(w) +
-                       h.M_uq * u * q + pitch_restoring_coefficient(vehicle) * st + tau_q;
+                       h.M_uq * u * q + pitch_restoring_moment(vehicle, trig.theta) + tau_q;
 
   d[kUr] = surge / vehicle.surge_mass();
   d[kVr] = sway / vehicle.sway_mass();

@@ -55,6 +55,8 @@ double pitch_restoring_coefficient(const Vehicle& vehicle);
 
 /// Pitch restoring moment g_θ = pitch_restoring_coefficient · sin θ [N·m].
 double pitch_restoring_moment(const Vehicle& vehicle, double theta_rad);
+/// The same from θ's sine and cosine (the plant derivative has them).
+double pitch_restoring_moment(const Vehicle& vehicle, const SinCos& theta);
 
 /// The state derivative (eqs. 2, 3, 6, 7). current_I is the current velocity in {I}.
 PlantState plant_derivative(const Vehicle& vehicle, const PlantState& state,
