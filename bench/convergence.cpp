@@ -1,7 +1,10 @@
 // The step-convergence table of docs/performance.md: every metric of the four paper cases and
 // three controllers at plant steps of 10 and 5 ms against 2.5 ms (control period 10 ms), and,
 // for comparison, the effect of running the autopilot at 20 ms instead of 10 ms (a change of
-// the controller, not of the integration). Run: build/release/bench/auvsim_convergence
+// the controller, not of the integration); then the sensitivity table: over nine runs whose
+// initial heading differs by −4 … +4 µrad, how far each metric spreads at the 10 ms step and how
+// far halving the step moves it (the median and the largest member), which is what
+// ConvergenceTest checks. Run: build/release/bench/auvsim_convergence
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -56,6 +59,55 @@ RunMetrics metrics_at(Scenario scenario, double plant_step_s, double control_per
   return simulate(scenario, metrics_only).metrics;
 }
 
+Scenario paper_case(int number, const char* family) {
+  Scenario scenario = load_scenario(std::string(AUVSIM_SOURCE_DIR) + "/data/scenarios/case" +
+                                    std::to_string(number) + ".toml");
+  const ControllerType type = *parse_controller_type(family);
+  select_controller_family(scenario, type, type);
+  return scenario;
+}
+
+/// The sensitivity table: a 1 µrad ensemble of initial headings, step 10 ms and 5 ms.
+void print_sensitivity_table() {
+  constexpr int kMembers = 9;
+  std::printf(
+      "\n| case | controller | spread over the ensemble at 10 ms | step change, median member "
+      "| step change, largest member |\n|---|---|---|---|---|\n");
+  for (int number = 1; number <= 4; ++number) {
+    for (const char* family : {"bc", "smc", "bismc"}) {
+      std::vector<std::vector<double>> coarse_values, changes(std::size(kMetricNames));
+      for (int member = 0; member < kMembers; ++member) {
+        Scenario scenario = paper_case(number, family);
+        scenario.initial.psi_rad += (member - kMembers / 2) * 1e-6;
+        const RunMetrics coarse = metrics_at(scenario, 0.01, 0.01);
+        const std::vector<double> a = metric_values(coarse),
+                                  b = metric_values(metrics_at(scenario, 0.005, 0.01));
+        for (std::size_t i = 0; i < a.size(); ++i) {
+          changes[i].push_back(std::abs(b[i] - a[i]) / std::max(std::abs(b[i]), 0.1));
+        }
+        coarse_values.push_back(a);
+      }
+      Change spread, median, largest;
+      for (std::size_t i = 0; i < std::size(kMetricNames); ++i) {
+        double lo = coarse_values[0][i], hi = lo;
+        for (const std::vector<double>& v : coarse_values) {
+          lo = std::min(lo, v[i]);
+          hi = std::max(hi, v[i]);
+        }
+        const double relative_spread = (hi - lo) / std::max(std::abs(hi), 0.1);
+        std::vector<double>& c = changes[i];
+        std::sort(c.begin(), c.end());
+        if (relative_spread > spread.relative) spread = {relative_spread, kMetricNames[i]};
+        if (c[kMembers / 2] > median.relative) median = {c[kMembers / 2], kMetricNames[i]};
+        if (c.back() > largest.relative) largest = {c.back(), kMetricNames[i]};
+      }
+      std::printf("| %d | %s | %.2e (%s) | %.2e (%s) | %.2e (%s) |\n", number, family,
+                  spread.relative, spread.metric, median.relative, median.metric, largest.relative,
+                  largest.metric);
+    }
+  }
+}
+
 }  // namespace
 
 int main() {
@@ -64,12 +116,8 @@ int main() {
       "vs 10 ms |\n|---|---|---|---|---|\n");
   double worst10 = 0, worst5 = 0;
   for (int number = 1; number <= 4; ++number) {
-    const std::string file =
-        std::string(AUVSIM_SOURCE_DIR) + "/data/scenarios/case" + std::to_string(number) + ".toml";
     for (const char* family : {"bc", "smc", "bismc"}) {
-      Scenario scenario = load_scenario(file);
-      const ControllerType type = *parse_controller_type(family);
-      select_controller_family(scenario, type, type);
+      const Scenario scenario = paper_case(number, family);
       const RunMetrics reference = metrics_at(scenario, 0.0025, 0.01);
       const Change at10 = worst_change(reference, metrics_at(scenario, 0.01, 0.01));
       const Change at5 = worst_change(reference, metrics_at(scenario, 0.005, 0.01));
@@ -86,5 +134,6 @@ int main() {
       "\nLargest change of any metric: %.2e at 10 ms, %.2e at 5 ms (relative, floor "
       "0.1 of the metric's unit).\n",
       worst10, worst5);
+  print_sensitivity_table();
   return 0;
 }
