@@ -6,5 +6,5 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 ./build/release/auvsim reproduce --out results/experiments --no-plots --no-turn \
   --profile-dir data/profiles/experiments \
-  --profile weak-rudder-0.25,weak-rudder-0.1,weak-rudder-0.05,theta-d-rate-zero,theta-d-rate-filtered,bismc-lyapunov,corrected-coefficients \
+  --profile weak-rudder-0.25,weak-rudder-0.1,weak-rudder-0.05,theta-d-rate-zero,theta-d-rate-filtered,bismc-lyapunov,corrected-coefficients,heading-rate-kinematic \
   --report results/experiments/report.md "$@" | grep -E "^profile|^Table|IAE"

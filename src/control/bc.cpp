@@ -14,6 +14,8 @@ constexpr std::array kHeadingParameters{
     real_parameter<&BcHeadingGains::k1>("k1", "1/s", R::positive(),
                                         "heading-error gain of the virtual rate a1"),
     real_parameter<&BcHeadingGains::k2>("k2", "1/s", R::positive(), "rate-error gain"),
+    choice_parameter<&BcHeadingGains::heading_rate>(
+        "heading_rate", kHeadingRateRuleNames, "yaw-angle rate: r (eqs. 8-9) or r / cos(theta)"),
 };
 constexpr std::array kDepthParameters{
     real_parameter<&BcDepthGains::k1>("k1", "1/s", R::positive(),
@@ -44,7 +46,7 @@ double BcHeadingController::update(const Measurement& m, const ReferenceSample& 
   const double psi_e = wrap_angle(m.psi_rad - psi_ref.value);
   const double a1 = -g_.k1 * psi_e + psi_ref.rate;
   const double r_e = m.r_radps - a1;
-  const double psi_e_dot = yaw_angle_rate(m.r_radps, m.theta_rad) - psi_ref.rate;
+  const double psi_e_dot = heading_rate(g_.heading_rate, m.r_radps, m.theta_rad) - psi_ref.rate;
   const double a1_dot = -g_.k1 * psi_e_dot + psi_ref.accel;
   return model_.inertia * (a1_dot - psi_e - g_.k2 * r_e) -
          model_.moment(m.u_mps, m.v_mps, m.r_radps);

@@ -17,6 +17,8 @@ constexpr std::array kHeadingParameters{
                                         "switching gain of the reaching law"),
     real_parameter<&SmcHeadingGains::P>("P", "1/s", R::positive(),
                                         "proportional gain of the reaching law"),
+    choice_parameter<&SmcHeadingGains::heading_rate>(
+        "heading_rate", kHeadingRateRuleNames, "yaw-angle rate: r (eqs. 8-9) or r / cos(theta)"),
 };
 constexpr std::array kDepthParameters{
     real_parameter<&SmcDepthGains::c1>("c1", "1/s²", R::positive(),
@@ -47,7 +49,7 @@ SmcHeadingController::SmcHeadingController(const Vehicle& vehicle, const SmcHead
 double SmcHeadingController::update(const Measurement& m, const ReferenceSample& psi_ref,
                                     double /*dt_s*/) {
   const double psi_e = wrap_angle(m.psi_rad - psi_ref.value);
-  const double psi_e_dot = yaw_angle_rate(m.r_radps, m.theta_rad) - psi_ref.rate;
+  const double psi_e_dot = heading_rate(g_.heading_rate, m.r_radps, m.theta_rad) - psi_ref.rate;
   s_ = psi_e_dot + g_.c1 * psi_e;
   return model_.inertia * (psi_ref.accel - g_.c1 * psi_e_dot - g_.E * sign(s_) - g_.P * s_) -
          model_.moment(m.u_mps, m.v_mps, m.r_radps);

@@ -273,3 +273,47 @@ TEST(HeadingBismc, LambdaDefaultsToTwiceTheBound) {
 }
 
 }  // namespace
+
+namespace auvsim::control {
+namespace {
+
+// BC and SMC take ψ̇ = r by default, as the paper's design model (8–9) and BISMC do: the pitch
+// then does not enter the law at all. The named option uses the kinematic r / cos θ.
+TEST(HeadingControllers, BcAndSmcUseTheYawRateUnlessToldToUseTheKinematicRate) {
+  const Vehicle v = auvsim::test::sprite200();
+  Measurement level;
+  level.u_mps = 2.5;
+  level.v_mps = 0.05;
+  level.psi_rad = 0.3;
+  level.r_radps = 0.1;
+  Measurement pitched = level;
+  pitched.theta_rad = deg_to_rad(60);
+  const ReferenceSample reference{0.5, 0.02, 0.0};
+  for (HeadingRateRule rule : {HeadingRateRule::yaw_rate, HeadingRateRule::r_over_cos_theta}) {
+    SCOPED_TRACE(kHeadingRateRuleNames[static_cast<int>(rule)]);
+    BcHeadingGains bc_gains;
+    bc_gains.heading_rate = rule;
+    SmcHeadingGains smc_gains;
+    smc_gains.heading_rate = rule;
+    BcHeadingController bc(v, bc_gains);
+    SmcHeadingController smc(v, smc_gains);
+    const double bc_level = bc.update(level, reference, 0.01);
+    const double bc_pitched = bc.update(pitched, reference, 0.01);
+    const double smc_level = smc.update(level, reference, 0.01);
+    const double smc_pitched = smc.update(pitched, reference, 0.01);
+    if (rule == HeadingRateRule::yaw_rate) {
+      EXPECT_EQ(bc_level, bc_pitched);
+      EXPECT_EQ(smc_level, smc_pitched);
+    } else {
+      // r / cos 60° = 2r: the rate terms double (BC: −k1 ψ̇ in ȧ1; SMC: ψ̇_e in s and −c1 ψ̇_e).
+      const YawModel model = YawModel::from(v);
+      EXPECT_NEAR(bc_pitched - bc_level, model.inertia * (-bc_gains.k1 * level.r_radps), 1e-9);
+      EXPECT_NE(smc_level, smc_pitched);
+    }
+  }
+  EXPECT_EQ(BcHeadingGains{}.heading_rate, HeadingRateRule::yaw_rate);
+  EXPECT_EQ(SmcHeadingGains{}.heading_rate, HeadingRateRule::yaw_rate);
+}
+
+}  // namespace
+}  // namespace auvsim::control

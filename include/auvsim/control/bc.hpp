@@ -13,17 +13,20 @@
 
 namespace auvsim::control {
 
-/// Gains of BcHeadingController (Table 2, "BC"). Keys: "k1", "k2".
+/// Gains of BcHeadingController (Table 2, "BC"). Keys: "k1", "k2", "heading_rate".
 struct BcHeadingGains {
   double k1 = 2;   ///< heading-error gain of the virtual rate a1
   double k2 = 10;  ///< rate-error gain
+  /// ψ̇ in the law: r as eqs. (8–9) (default) or the kinematic r / cos θ (key "heading_rate").
+  HeadingRateRule heading_rate = HeadingRateRule::yaw_rate;
   static std::span<const Parameter<BcHeadingGains>> parameters();
   std::optional<ParameterError> validate() const;
 };
 
 /// Heading backstepping on the paper's model (8), ψ̇ = r, I_r ṙ = f_N + τ_r:
 ///   ψ_e = wrap(ψ − ψ_d);  a1 = −k1 ψ_e + ψ̇_d;  r_e = r − a1
-///   ȧ1 = −k1 (ψ̇ − ψ̇_d) + ψ̈_d   with ψ̇ = r / cos θ measured (analytic, no filter)
+///   ȧ1 = −k1 (ψ̇ − ψ̇_d) + ψ̈_d   with ψ̇ = r as (8) (analytic, no filter), or the kinematic
+///   r / cos θ of (6) with heading_rate = "r_over_cos_theta"
 ///   τ_r = I_r (ȧ1 − ψ_e − k2 r_e) − f_N(v, u, r)
 /// V = ½ψ_e² + ½r_e² gives V̇ = −k1 ψ_e² − k2 r_e² on the model. No integral: an unmodelled
 /// constant moment d leaves ψ_e = d / (I_r (1 + k1 k2)).

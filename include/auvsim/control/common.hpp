@@ -39,6 +39,21 @@ inline double yaw_angle_rate(double r_radps, double theta_rad) {
   return r_radps / c;
 }
 
+/// Which yaw-angle rate ψ̇ the BC and SMC heading laws use (gain "heading_rate";
+/// docs/controllers.md, C9). The paper's design model (8–9), like BISMC, takes ψ̇ = r; the
+/// kinematics (6) give ψ̇ = r / cos θ, which differs by 1 − cos θ (13 % at 30° of pitch).
+enum class HeadingRateRule {
+  yaw_rate = 0,          ///< ψ̇ = r, as eqs. (8–9) (the default)
+  r_over_cos_theta = 1,  ///< ψ̇ = r / cos θ, the kinematic rate of eq. (6)
+};
+/// The names of HeadingRateRule's values as files write them.
+inline constexpr std::array<std::string_view, 2> kHeadingRateRuleNames{"r", "r_over_cos_theta"};
+
+/// ψ̇ by the rule: r, or r / cos θ (yaw_angle_rate).
+inline double heading_rate(HeadingRateRule rule, double r_radps, double theta_rad) {
+  return rule == HeadingRateRule::yaw_rate ? r_radps : yaw_angle_rate(r_radps, theta_rad);
+}
+
 /// Measured over-ground vertical rate ż = −u sin θ + w cos θ (eq. 6 with the absolute body
 /// velocity a DVL measures; the current needs no separate term then).
 inline double measured_depth_rate(const Measurement& m) {

@@ -14,17 +14,20 @@
 
 namespace auvsim::control {
 
-/// Gains of SmcHeadingController (Table 2, "SMC"). Keys: "c1", "E", "P".
+/// Gains of SmcHeadingController (Table 2, "SMC"). Keys: "c1", "E", "P", "heading_rate".
 struct SmcHeadingGains {
   double c1 = 1;  ///< slope of the sliding surface
   double E = 6;   ///< switching gain of the reaching law
   double P = 2;   ///< proportional gain of the reaching law
+  /// ψ̇ in the law: r as eqs. (8–9) (default) or the kinematic r / cos θ (key "heading_rate").
+  HeadingRateRule heading_rate = HeadingRateRule::yaw_rate;
   static std::span<const Parameter<SmcHeadingGains>> parameters();
   std::optional<ParameterError> validate() const;
 };
 
 /// Heading SMC on the model (8), I_r ψ̈ ≈ I_r ṙ = f_N + τ_r:
-///   ψ_e = wrap(ψ − ψ_d);  ψ̇_e = r / cos θ − ψ̇_d;  s = ψ̇_e + c1 ψ_e
+///   ψ_e = wrap(ψ − ψ_d);  ψ̇_e = ψ̇ − ψ̇_d;  s = ψ̇_e + c1 ψ_e,  ψ̇ = r as (8) (or the
+///   kinematic r / cos θ of (6) with heading_rate = "r_over_cos_theta")
 ///   τ_r = I_r (ψ̈_d − c1 ψ̇_e − E sign(s) − P s) − f_N(v, u, r)
 /// so that ṡ = −E sign(s) − P s on the model (reaching law, true sign).
 class SmcHeadingController final : public HeadingController {
