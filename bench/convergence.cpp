@@ -1,10 +1,10 @@
 // The step-convergence table of docs/performance.md: every metric of the four paper cases and
 // three controllers at plant steps of 10 and 5 ms against 2.5 ms (control period 10 ms), and,
 // for comparison, the effect of running the autopilot at 20 ms instead of 10 ms (a change of
-// the controller, not of the integration); then the sensitivity table: over nine runs whose
-// initial heading differs by −4 … +4 µrad, how far each metric spreads at the 10 ms step and how
-// far halving the step moves it (the median and the largest member), which is what
-// ConvergenceTest checks. Run: build/release/bench/auvsim_convergence
+// the controller, not of the integration); then the sensitivity table: over runs whose initial
+// heading differs by whole µrad, how far each metric spreads at the 10 ms step, how far halving
+// the step moves one member and the ensemble mean, and the bound ConvergenceTest puts on the
+// mean (the metric nearest its bound is shown). Run: build/release/bench/auvsim_convergence
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -67,43 +67,55 @@ Scenario paper_case(int number, const char* family) {
   return scenario;
 }
 
-/// The sensitivity table: a 1 µrad ensemble of initial headings, step 10 ms and 5 ms.
+/// The sensitivity table, as ConvergenceTest: an ensemble of initial headings 1 µrad apart
+/// (9 members, 25 for SMC), steps 10 ms and 5 ms.
 void print_sensitivity_table() {
-  constexpr int kMembers = 9;
   std::printf(
-      "\n| case | controller | spread over the ensemble at 10 ms | step change, median member "
-      "| step change, largest member |\n|---|---|---|---|---|\n");
+      "\n| case | controller | members | spread (sd) at 10 ms | largest change of a member | "
+      "largest change of the ensemble mean | its bound, 0.1 %% + 3 standard errors |\n"
+      "|---|---|---|---|---|---|---|\n");
   for (int number = 1; number <= 4; ++number) {
     for (const char* family : {"bc", "smc", "bismc"}) {
-      std::vector<std::vector<double>> coarse_values, changes(std::size(kMetricNames));
-      for (int member = 0; member < kMembers; ++member) {
+      const int members = std::string(family) == "smc" ? 25 : 9;
+      std::vector<std::vector<double>> coarse_values, fine_values;
+      for (int member = 0; member < members; ++member) {
         Scenario scenario = paper_case(number, family);
-        scenario.initial.psi_rad += (member - kMembers / 2) * 1e-6;
-        const RunMetrics coarse = metrics_at(scenario, 0.01, 0.01);
-        const std::vector<double> a = metric_values(coarse),
-                                  b = metric_values(metrics_at(scenario, 0.005, 0.01));
-        for (std::size_t i = 0; i < a.size(); ++i) {
-          changes[i].push_back(std::abs(b[i] - a[i]) / std::max(std::abs(b[i]), 0.1));
-        }
-        coarse_values.push_back(a);
+        scenario.initial.psi_rad += (member - members / 2) * 1e-6;
+        coarse_values.push_back(metric_values(metrics_at(scenario, 0.01, 0.01)));
+        fine_values.push_back(metric_values(metrics_at(scenario, 0.005, 0.01)));
       }
-      Change spread, median, largest;
+      Change spread, member_change, mean_change;
+      double mean_bound = 0, worst_ratio = -1;
       for (std::size_t i = 0; i < std::size(kMetricNames); ++i) {
-        double lo = coarse_values[0][i], hi = lo;
-        for (const std::vector<double>& v : coarse_values) {
-          lo = std::min(lo, v[i]);
-          hi = std::max(hi, v[i]);
+        double mean_coarse = 0, mean_fine = 0;
+        for (int k = 0; k < members; ++k) {
+          mean_coarse += coarse_values[k][i] / members;
+          mean_fine += fine_values[k][i] / members;
         }
-        const double relative_spread = (hi - lo) / std::max(std::abs(hi), 0.1);
-        std::vector<double>& c = changes[i];
-        std::sort(c.begin(), c.end());
-        if (relative_spread > spread.relative) spread = {relative_spread, kMetricNames[i]};
-        if (c[kMembers / 2] > median.relative) median = {c[kMembers / 2], kMetricNames[i]};
-        if (c.back() > largest.relative) largest = {c.back(), kMetricNames[i]};
+        const double scale = std::max(std::abs(mean_fine), 0.1);
+        double coarse_variance = 0, change_variance = 0;
+        for (int k = 0; k < members; ++k) {
+          const double c = coarse_values[k][i] - mean_coarse;
+          const double d = coarse_values[k][i] - fine_values[k][i] - (mean_coarse - mean_fine);
+          coarse_variance += c * c / (members - 1);
+          change_variance += d * d / (members - 1);
+          const double change = std::abs(coarse_values[k][i] - fine_values[k][i]) / scale;
+          if (change > member_change.relative) member_change = {change, kMetricNames[i]};
+        }
+        const double sd = std::sqrt(coarse_variance) / scale;
+        if (sd > spread.relative) spread = {sd, kMetricNames[i]};
+        const double change = std::abs(mean_coarse - mean_fine) / scale;
+        const double bound =
+            (1e-3 * scale + 1e-4 + 3 * std::sqrt(change_variance / members)) / scale;
+        if (change / bound > worst_ratio) {
+          worst_ratio = change / bound;
+          mean_change = {change, kMetricNames[i]};
+          mean_bound = bound;
+        }
       }
-      std::printf("| %d | %s | %.2e (%s) | %.2e (%s) | %.2e (%s) |\n", number, family,
-                  spread.relative, spread.metric, median.relative, median.metric, largest.relative,
-                  largest.metric);
+      std::printf("| %d | %s | %d | %.2e (%s) | %.2e (%s) | %.2e (%s) | %.2e |\n", number, family,
+                  members, spread.relative, spread.metric, member_change.relative,
+                  member_change.metric, mean_change.relative, mean_change.metric, mean_bound);
     }
   }
 }

@@ -91,6 +91,33 @@ TEST(PlantTest, ZeroThrustVehicleDriftsWithTheCurrent) {
   EXPECT_LT(std::hypot(b.vehicle.u_r_mps, b.vehicle.v_r_mps, b.vehicle.w_r_mps), 0.01);
 }
 
+// A vehicle at rest in the water moves with it: with velocity synthesis its over-ground
+// position is ∫ v_c dt, so x(t) = U · max(0, t − t_on) exactly (RK4 integrates a piecewise
+// constant current without error once the switch-on is a step boundary). The switch-on is put
+// on a tick, inside a step and inside a substep.
+TEST(PlantTest, CurrentStartsExactlyAtItsStartTime) {
+  for (auto [start_s, plant_step_s] : {std::pair{1.0, 0.01}, std::pair{1.005, 0.01},
+                                       std::pair{1.0025, 0.005}, std::pair{1.005, 0.005}}) {
+    SCOPED_TRACE(::testing::Message() << "start " << start_s << " s, step " << plant_step_s);
+    Scenario s = test::open_loop_scenario(2.0, 0, 0, 0.0);
+    s.timing.plant_step_s = plant_step_s;
+    s.current.model = CurrentModel::constant;
+    s.current.start_s = start_s;
+    s.current.speed_mps = 0.3;
+    const SimulationResult r = simulate(s);
+    for (const LogRecord& record : r.trace) {
+      const double expected = 0.3 * std::max(0.0, record.time_s - start_s);
+      if (record.time_s <= start_s) {
+        ASSERT_EQ(record.vehicle.x_m, 0.0) << "at " << record.time_s << " s";
+      } else {
+        ASSERT_NEAR(record.vehicle.x_m, expected, 1e-12) << "at " << record.time_s << " s";
+      }
+      ASSERT_EQ(record.vehicle.y_m, 0.0);
+      ASSERT_EQ(record.vehicle.z_m, 0.0);
+    }
+  }
+}
+
 TEST(PlantTest, MirroredRudderGivesMirroredPath) {
   const SimulationResult left = simulate(test::open_loop_scenario(60.0, -15.0));
   const SimulationResult right = simulate(test::open_loop_scenario(60.0, 15.0));

@@ -80,13 +80,15 @@ TEST(SimulationTest, TwoRunsOnTwoThreadsMatchSerialRuns) {
 // of 1e-4 of their unit, below which a relative change means nothing.
 //
 // The comparison runs over an ensemble: the paper case with its initial heading offset by
-// −4 … +4 µrad (member 4 is the case itself). A continuous law (BC, BISMC) must meet the
-// bound in every member. SMC's true sign() decides each tick's switching direction from the
-// sign of s, and where a sample of s falls within the integration error of zero (1e-8 or so),
-// halving the step flips that one decision and moves the metrics by up to 1 % for the rest of
-// the run: a 1 µrad change of the initial heading does the same (docs/performance.md,
-// "Convergence of a switching law"). Such a flip is not integration error, so for SMC the bound
-// holds for the median member of every metric, i.e. for most trajectories of the ensemble.
+// whole µrad about its own (the middle member is the case itself). A continuous law (BC,
+// BISMC) must meet the bound in every member. SMC's true sign() decides each tick's switching
+// direction from the sign of s; where a sample of s falls within the integration error of zero,
+// halving the step flips that decision and the run goes on along a neighbouring trajectory
+// whose metrics differ by up to about 1 %, as a 1 µrad offset of the initial heading does
+// (docs/performance.md, "Convergence of a switching law"). A single SMC run's metrics are
+// therefore draws from a distribution, and the bound holds for its mean: halving the step moves
+// the ensemble mean of every metric by less than 0.1 % plus three standard errors of the paired
+// change (25 members).
 std::vector<double> metric_values(const RunMetrics& m) {
   std::vector<double> out;
   for (const TrackingMetrics& t : {m.heading_deg, m.depth_m}) {
@@ -111,29 +113,44 @@ class ConvergenceTest : public ::testing::TestWithParam<std::tuple<int, std::str
 TEST_P(ConvergenceTest, HalvingThePlantStepChangesEveryMetricByLessThanPointOnePercent) {
   const auto [number, family] = GetParam();
   const bool switching_law = family == "smc";
-  constexpr int kMembers = 9;
-  std::vector<std::vector<double>> changes(std::size(kMetricNames));  // [metric][member]
-  for (int member = 0; member < kMembers; ++member) {
+  const int members = switching_law ? 25 : 9;
+  // [metric][member]: the metric at the step (coarse) and at half of it (fine).
+  std::vector<std::vector<double>> coarse_values(std::size(kMetricNames)),
+      fine_values(std::size(kMetricNames));
+  for (int member = 0; member < members; ++member) {
     Scenario coarse = paper_case(number, family);
-    coarse.initial.psi_rad += (member - kMembers / 2) * 1e-6;
+    coarse.initial.psi_rad += (member - members / 2) * 1e-6;
     Scenario fine = coarse;
     fine.timing.plant_step_s = coarse.timing.plant_step_s / 2;
     const std::vector<double> a = metric_values(simulate(coarse).metrics),
                               b = metric_values(simulate(fine).metrics);
     for (std::size_t i = 0; i < a.size(); ++i) {
-      const double change = change_in_tolerances(b[i], a[i]);
-      changes[i].push_back(change);
+      coarse_values[i].push_back(a[i]);
+      fine_values[i].push_back(b[i]);
       if (!switching_law) {
-        EXPECT_LT(change, 1.0) << kMetricNames[i] << ", member " << member << ": " << a[i]
-                               << " at the step, " << b[i] << " at half the step";
+        EXPECT_LT(change_in_tolerances(b[i], a[i]), 1.0)
+            << kMetricNames[i] << ", member " << member << ": " << a[i] << " at the step, " << b[i]
+            << " at half the step";
       }
     }
   }
-  for (std::size_t i = 0; i < changes.size(); ++i) {
-    std::vector<double>& c = changes[i];
-    std::nth_element(c.begin(), c.begin() + kMembers / 2, c.end());
-    EXPECT_LT(c[kMembers / 2], 1.0)
-        << kMetricNames[i] << ": median change " << c[kMembers / 2] << " tolerances";
+  if (!switching_law) return;
+  for (std::size_t i = 0; i < std::size(kMetricNames); ++i) {
+    double mean_coarse = 0, mean_fine = 0;
+    for (int k = 0; k < members; ++k) {
+      mean_coarse += coarse_values[i][k] / members;
+      mean_fine += fine_values[i][k] / members;
+    }
+    double variance = 0;  // of the paired change coarse − fine
+    for (int k = 0; k < members; ++k) {
+      const double d = coarse_values[i][k] - fine_values[i][k] - (mean_coarse - mean_fine);
+      variance += d * d / (members - 1);
+    }
+    const double three_standard_errors = 3 * std::sqrt(variance / members);
+    const double tolerance = 1e-3 * std::max(std::abs(mean_fine), 1e-1) + 1e-4;
+    EXPECT_LT(std::abs(mean_coarse - mean_fine), tolerance + three_standard_errors)
+        << kMetricNames[i] << ": ensemble mean " << mean_coarse << " at the step, " << mean_fine
+        << " at half the step (3 standard errors " << three_standard_errors << ")";
   }
 }
 

@@ -1,6 +1,7 @@
 #include "auvsim/environment/current.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "auvsim/core/numeric.hpp"
 #include "auvsim/core/random.hpp"
@@ -68,6 +69,11 @@ double CurrentField::elevation_rad(double t_s) const {
            config_.elevation_amplitude_rad * std::sin(config_.angular_frequency_radps * t_s);
   }
   return config_.elevation_rad;
+}
+
+double CurrentField::switch_on_s() const {
+  return config_.model == CurrentModel::none ? std::numeric_limits<double>::infinity()
+                                             : config_.start_s;
 }
 
 Vector3 CurrentField::velocity_I(double t_s) const {

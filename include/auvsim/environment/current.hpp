@@ -2,7 +2,9 @@
 // uniform in space, that depends on time only:
 //   u_c = U_C cos θ_c cos ψ_c,  v_c = U_C cos θ_c sin ψ_c,  w_c = U_C sin θ_c.
 // Before start_s the current is zero (the paper switches it on "after the first expected
-// value"). The controllers never see it.
+// value"); from start_s on it is the model's. The switch-on is a discontinuity in time, so the
+// simulator ends an RK4 step there and the step that ends at start_s sees the left limit
+// (velocity_I_in_step). The controllers never see the current.
 #pragma once
 
 #include <cstdint>
@@ -60,8 +62,16 @@ class CurrentField {
  public:
   CurrentField(const CurrentConfig& config, std::uint64_t seed, double duration_s);
 
-  /// Current velocity in {I} at time t [m/s].
+  /// Current velocity in {I} at time t [m/s] (the right limit at the switch-on: on from start_s).
   Vector3 velocity_I(double t_s) const;
+  /// The current as seen by an integration step that starts at step_start_s ≤ t_s: zero for a
+  /// step that starts before the switch-on (the caller ends such a step at switch_on_s(), so
+  /// its last stage sees the left limit), velocity_I(t_s) otherwise.
+  Vector3 velocity_I_in_step(double t_s, double step_start_s) const {
+    return step_start_s < switch_on_s() ? Vector3{} : velocity_I(t_s);
+  }
+  /// When the current switches on [s]: start_s, or +∞ for the model `none`.
+  double switch_on_s() const;
   /// U_C at time t [m/s] (0 before start).
   double speed_mps(double t_s) const;
   /// ψ_c and θ_c at time t [rad].

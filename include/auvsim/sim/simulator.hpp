@@ -2,8 +2,10 @@
 // steps it with fixed-step RK4 and hands every control tick to its sinks. One control tick k
 // at t_k = k · control_period_s:
 //   current v_c(t_k) → model.measure → Autopilot.update → LogRecord → every sink's on_tick
-//   → RK4 substeps of the model derivative with the command held (current at each stage time)
-//   → model.project (fin stops) → model.check (throws SimulationError) → tick k + 1.
+//   → RK4 substeps of the model derivative with the command held (current at each stage time;
+//     a substep that contains the current's switch-on is split there, so the current starts
+//     exactly at its start time) → model.project (fin stops) → model.check (throws SimulationError)
+//     → tick k + 1.
 // The last tick (t = duration) is measured, decided and logged but not integrated; then the
 // sinks' on_finish is called.
 //
@@ -97,33 +99,50 @@ typename Model::State rk4_step(const Model& model, const typename Model::State& 
   }
 }
 
-/// rk4_step with the current of a CurrentField.
+/// rk4_step with the current of a CurrentField, as the simulator steps it: a step that contains
+/// the current's switch-on strictly inside is taken as two, the first ending at the switch-on,
+/// and a step that ends at the switch-on sees no current (CurrentField::velocity_I_in_step).
 template <VehicleModel Model>
 typename Model::State rk4_step(const Model& model, const typename Model::State& s,
                                const typename Model::Input& input, const CurrentField& current,
                                double t, double h) {
-  return rk4_step(
-      model, s, input, [&](double at) { return current.velocity_I(at); }, t, h);
+  const auto piece = [&](const typename Model::State& x, double start, double length) {
+    return rk4_step(
+        model, x, input, [&](double at) { return current.velocity_I_in_step(at, start); }, start,
+        length);
+  };
+  const double on = current.switch_on_s();
+  if (t < on && on < t + h) return piece(piece(s, t, on - t), on, (t + h) - on);
+  return piece(s, t, h);
 }
 
 /// The current of a run, remembering its last evaluation: the end of one RK4 step is the start
 /// of the next, and the start of a tick is both the measurement's time and the first stage's.
-/// The current is a pure function of time, so the result is the same to the bit.
+/// The current is a pure function of time (and of which side of the switch-on a step lies),
+/// so the result is the same to the bit.
 class CurrentSampler {
  public:
-  explicit CurrentSampler(CurrentField field) : field_(std::move(field)) {}
-  Vector3 operator()(double t_s) {
-    if (t_s != last_t_s_) {
-      last_t_s_ = t_s;
-      last_ = field_.velocity_I(t_s);
-    }
-    return last_;
-  }
+  explicit CurrentSampler(CurrentField field)
+      : field_(std::move(field)), switch_on_s_(field_.switch_on_s()) {}
+  /// v_c at t as the measurement sees it (on from the switch-on).
+  Vector3 operator()(double t_s) { return sample(t_s, !(t_s < switch_on_s_)); }
+  /// v_c at t within an integration step that lies after the switch-on (`on`) or before it.
+  Vector3 in_step(double t_s, bool on) { return sample(t_s, on); }
   const CurrentField& field() const { return field_; }
 
  private:
+  Vector3 sample(double t_s, bool on) {
+    if (t_s != last_t_s_ || on != last_on_) {
+      last_t_s_ = t_s;
+      last_on_ = on;
+      last_ = on ? field_.velocity_I(t_s) : Vector3{};
+    }
+    return last_;
+  }
   CurrentField field_;
+  double switch_on_s_;
   double last_t_s_ = std::numeric_limits<double>::quiet_NaN();
+  bool last_on_ = false;
   Vector3 last_{};
 };
 
@@ -176,6 +195,17 @@ class BasicSimulator {
   const Timing& timing() const { return timing_; }
 
  private:
+  using StageBase = typename StageBaseOf<Model>::type;
+  /// One substep [start, start + h], split at the current's switch-on if it lies inside.
+  /// `end_s` is where the substep ends in exact time (the next tick for the last substep, so a
+  /// switch-on on a tick is never inside a step by a rounding of start + h). `base`: the stage
+  /// base of the state (the tick's, for the first substep) or null.
+  void integrate(double start_s, double h_s, double end_s, const typename Model::Input& input,
+                 const StageBase* base);
+  /// One RK4 step [start, start + h] with the current on or off throughout.
+  void integrate_piece(double start_s, double h_s, bool current_on,
+                       const typename Model::Input& input, const StageBase* base);
+
   Model model_;
   CurrentSampler current_at_;
   Autopilot autopilot_;
@@ -200,7 +230,7 @@ void BasicSimulator<Model>::step() {
   const Vector3 current_I = current_at_(t);
   // A staged model computes the state's shared work (the Sprite 200's attitude sin/cos) once
   // per tick, for the measurement and the first RK4 step.
-  typename StageBaseOf<Model>::type base{};
+  StageBase base{};
   Measurement m;
   if constexpr (StagedVehicleModel<Model>) {
     base = model_.stage_base(state_);
@@ -230,16 +260,44 @@ void BasicSimulator<Model>::step() {
     for (TickSink* sink : sinks_) sink->on_finish();
     return;
   }
+  const double next_tick_s = static_cast<double>(tick_ + 1) * timing_.control_period_s;
   for (int k = 0; k < substeps_; ++k) {
-    if constexpr (StagedVehicleModel<Model>) {
-      const typename Model::StageBase step_base = k == 0 ? base : model_.stage_base(state_);
-      state_ = rk4_step(model_, state_, step_base, input, current_at_, t + k * step_s_, step_s_);
-    } else {
-      state_ = rk4_step(model_, state_, input, current_at_, t + k * step_s_, step_s_);
-    }
+    const double start_s = t + k * step_s_;
+    const double end_s = k + 1 == substeps_ ? next_tick_s : start_s + step_s_;
+    integrate(start_s, step_s_, end_s, input, k == 0 ? &base : nullptr);
   }
   model_.check(state_, t + timing_.control_period_s);
   ++tick_;
+}
+
+template <VehicleModel Model>
+void BasicSimulator<Model>::integrate(double start_s, double h_s, double end_s,
+                                      const typename Model::Input& input, const StageBase* base) {
+  const double on = current_at_.field().switch_on_s();
+  // A switch-on within 1e-9 of the step of either end counts as that end: no sliver steps.
+  const double snap_s = 1e-9 * h_s;
+  if (!(start_s < on && on < end_s) || end_s - on <= snap_s) {
+    integrate_piece(start_s, h_s, !(start_s < on), input, base);
+  } else if (on - start_s <= snap_s) {
+    integrate_piece(start_s, h_s, true, input, base);
+  } else {
+    integrate_piece(start_s, on - start_s, false, input, base);
+    integrate_piece(on, (start_s + h_s) - on, true, input, nullptr);
+  }
+}
+
+template <VehicleModel Model>
+void BasicSimulator<Model>::integrate_piece(double start_s, double h_s, bool current_on,
+                                            const typename Model::Input& input,
+                                            const StageBase* base) {
+  const auto current = [&](double at) { return current_at_.in_step(at, current_on); };
+  if constexpr (StagedVehicleModel<Model>) {
+    state_ = rk4_step(model_, state_, base ? *base : model_.stage_base(state_), input, current,
+                      start_s, h_s);
+  } else {
+    (void)base;
+    state_ = rk4_step(model_, state_, input, current, start_s, h_s);
+  }
 }
 
 template <VehicleModel Model>
