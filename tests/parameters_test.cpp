@@ -20,7 +20,7 @@ using control::BismcHeadingGains;
 
 TEST(ParametersTest, TablesNameEveryFieldOnceWithAUnit) {
   EXPECT_EQ(parameter_names<HydroCoefficients>().size(), 26u);
-  EXPECT_EQ(parameter_names<BismcDepthGains>().size(), 15u);
+  EXPECT_EQ(parameter_names<BismcDepthGains>().size(), 16u);
   for (const auto& p : BismcHeadingGains::parameters()) {
     EXPECT_FALSE(p.unit.empty()) << p.name;
     EXPECT_FALSE(p.description.empty()) << p.name;

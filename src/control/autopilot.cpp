@@ -28,8 +28,7 @@ AutopilotOutput Autopilot::update(const Measurement& m) {
   const double t = m.time_s;
   const double dt = config_.control_period_s;
   // The autopilot only knows its over-ground speed; it uses it in the inverse fin relation.
-  const double measured_speed =
-      std::sqrt(m.u_mps * m.u_mps + m.v_mps * m.v_mps + m.w_mps * m.w_mps);
+  const double measured_speed = control::measured_speed_mps(m);
 
   AutopilotOutput out;
   out.heading_reference = config_.guidance.heading.sample(t);

@@ -42,6 +42,9 @@ constexpr std::array kDepthParameters{
                                       "law of eq. (28), or with −λ∫q_e"),
     derivable_parameter<&DG::inner_lambda>(
         "inner_lambda", "1/s²", R::any(), "λ of the lyapunov form, > c2/(4 k1); absent: c2/(2 k1)"),
+    choice_parameter<&DG::inner_anti_windup>(
+        "inner_anti_windup", kAntiWindupNames,
+        "freeze ∫q_e while the elevator saturates against it (\"conditional\") or not"),
     real_parameter<&DG::theta_limit_deg>("theta_limit_deg", "deg", R::open(0, 90),
                                          "|θ_d| limit shared by all depth controllers"),
     choice_parameter<&DG::theta_d_rate>("theta_d_rate", kPitchRateMethodNames,
@@ -71,8 +74,10 @@ BismcLoopGains heading_loop(const BismcHeadingGains& g) {
 
 BismcLoopGains pitch_loop(const BismcDepthGains& g) {
   throw_if_invalid(g.validate());
-  return loop_gains(g.inner_k1, g.inner_tau, g.inner_c2, g.inner_E, g.inner_P, g.inner_M,
-                    g.inner_form, g.inner_lambda);
+  BismcLoopGains loop = loop_gains(g.inner_k1, g.inner_tau, g.inner_c2, g.inner_E, g.inner_P,
+                                   g.inner_M, g.inner_form, g.inner_lambda);
+  loop.anti_windup = g.inner_anti_windup;
+  return loop;
 }
 
 }  // namespace
@@ -108,6 +113,7 @@ double BismcHeadingController::update(const Measurement& m, const ReferenceSampl
 BismcDepthController::BismcDepthController(const Vehicle& vehicle, const BismcDepthGains& gains)
     : g_(gains),
       model_(PitchModel::from(vehicle)),
+      allocation_(vehicle),
       inner_(pitch_loop(g_)),
       theta_limit_rad_(deg_to_rad(g_.theta_limit_deg)),
       theta_d_filter_(g_.theta_d_rate_tau) {
@@ -166,8 +172,14 @@ double BismcDepthController::update(const Measurement& m, const ReferenceSample&
 
   // Inner loop: BISMC on pitch, eqs. (27)–(29).
   const double theta_e = m.theta_rad - theta_d_;
-  const double q_dot_cmd = inner_.update(theta_e, theta_d_rate_, m.q_radps, dt_s);
-  return model_.inertia * q_dot_cmd - model_.moment(m.u_mps, m.w_mps, m.q_radps, m.theta_rad);
+  const double f_M = model_.moment(m.u_mps, m.w_mps, m.q_radps, m.theta_rad);
+  AchievableAcceleration achievable;
+  if (g_.inner_anti_windup != AntiWindup::none) {
+    const double max_moment = allocation_.max_elevator_moment(measured_speed_mps(m));
+    achievable = {(-max_moment + f_M) / model_.inertia, (max_moment + f_M) / model_.inertia};
+  }
+  const double q_dot_cmd = inner_.update(theta_e, theta_d_rate_, m.q_radps, dt_s, achievable);
+  return model_.inertia * q_dot_cmd - f_M;
 }
 
 }  // namespace auvsim::control

@@ -22,6 +22,8 @@
 #include "auvsim/control/smc.hpp"
 #include "auvsim/core/numeric.hpp"
 #include "auvsim/core/text.hpp"
+#include "auvsim/io/scenario_file.hpp"
+#include "auvsim/sim/simulate.hpp"
 
 namespace {
 
@@ -327,6 +329,57 @@ TEST(DepthSmc, OutputChattersWhileBismcIsSmooth) {
   }
   EXPECT_GT(tv_smc, 1000.0);
   EXPECT_LT(tv_bismc, 1.0);
+}
+
+}  // namespace
+
+namespace {
+
+using namespace auvsim;
+using namespace auvsim::control;
+
+// Conditional anti-windup freezes ∫ε only on a tick where the command lies beyond what the
+// actuator delivers and ε would push it further out (∫ε enters the command negatively).
+TEST(BismcLoopAntiWindup, FreezesTheIntegralOnlyWhenItWouldDeepenTheSaturation) {
+  BismcLoopGains g;
+  g.k1 = 1.5;
+  g.tau = 0.025;
+  g.c = 0.5;
+  g.E = 10;
+  g.P = 3;
+  g.M = 5;
+  const auto integral_after = [&](AntiWindup mode, double rate, AchievableAcceleration range) {
+    BismcLoopGains gains = g;
+    gains.anti_windup = mode;
+    BismcLoop loop(gains);
+    loop.update(0.0, 0.0, rate, 0.01, range);  // ω_d = 0, so ε = rate
+    return loop.integral();
+  };
+  const double rate = -0.2;  // ε < 0: s < 0, so the command is positive and ∫ε lowers s
+  const AchievableAcceleration below_command{-1e-3, 1e-3};  // the command exceeds the max
+  EXPECT_EQ(integral_after(AntiWindup::conditional, rate, below_command), 0.0);
+  EXPECT_DOUBLE_EQ(integral_after(AntiWindup::none, rate, below_command), rate * 0.01);
+  EXPECT_DOUBLE_EQ(integral_after(AntiWindup::conditional, rate, {}), rate * 0.01);
+  // Saturated below (the command is under the min) with ε < 0: integrating raises the command
+  // back towards the range, so it goes on.
+  EXPECT_DOUBLE_EQ(integral_after(AntiWindup::conditional, rate, {1e3, 2e3}), rate * 0.01);
+  EXPECT_EQ(integral_after(AntiWindup::conditional, -rate, {1e3, 2e3}), 0.0);
+}
+
+// In the paper's Case 4 the BISMC elevator sits at its stop for seconds after the large depth
+// steps because ∫q_e winds up against it (Fig. 15). The conditional anti-windup, which knows
+// the moment the saturated elevator delivers at the measured speed, must cut that time by more
+// than half without a larger depth error.
+TEST(BismcLoopAntiWindup, CutsCase4ElevatorSaturationWithoutWorseDepthTracking) {
+  Scenario s = load_scenario(auvsim::test::source_path("data/scenarios/case4.toml"));
+  SimulationOptions metrics_only;
+  metrics_only.keep_trace = false;
+  const RunMetrics paper = simulate(s, metrics_only).metrics;
+  s.depth.gains.bismc.inner_anti_windup = AntiWindup::conditional;
+  const RunMetrics guarded = simulate(s, metrics_only).metrics;
+  EXPECT_LT(guarded.elevator.saturated_fraction, 0.5 * paper.elevator.saturated_fraction);
+  EXPECT_LE(guarded.depth_m.IAE, paper.depth_m.IAE);
+  EXPECT_LT(guarded.elevator.total_variation_degps, paper.elevator.total_variation_degps);
 }
 
 }  // namespace

@@ -27,6 +27,9 @@ class FinAllocation {
   /// before saturation. Non-finite for a non-finite moment.
   double rudder_for_moment(double yaw_moment_Nm, double measured_speed_mps) const;
   double elevator_for_moment(double pitch_moment_Nm, double measured_speed_mps) const;
+  /// The largest pitch moment [N·m] the saturated elevator command delivers at the measured
+  /// speed, by the same fin relation: ½ρ A C_L x V_m² δ_max (the servo settles at K·δ_d).
+  double max_elevator_moment(double measured_speed_mps) const;
   /// Saturates a fin command so that K·δ_d stays within ±δ_max.
   double saturate(double command_rad) const;
 

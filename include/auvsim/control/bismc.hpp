@@ -9,6 +9,7 @@
 #include <span>
 #include <string_view>
 
+#include "auvsim/actuators/fin_allocation.hpp"
 #include "auvsim/control/common.hpp"
 #include "auvsim/control/controller.hpp"
 #include "auvsim/model/vehicle.hpp"
@@ -82,6 +83,8 @@ struct BismcDepthGains {
   double inner_M = 5;        ///< M2
   BismcForm inner_form = BismcForm::paper;
   double inner_lambda = std::numeric_limits<double>::quiet_NaN();  ///< > c2/(4 k1); NaN: c2/(2 k1)
+  /// Anti-windup of the inner ∫q_e against elevator saturation ("none": the paper's law).
+  AntiWindup inner_anti_windup = AntiWindup::none;
   // Coupling.
   double theta_limit_deg = 30;  ///< |θ_d| ≤ theta_limit (shared by all depth controllers)
   PitchRateMethod theta_d_rate = PitchRateMethod::analytic;
@@ -97,6 +100,9 @@ struct BismcDepthGains {
 ///   inner (BISMC): θ_e = θ − θ_d;  a2 = −k1 θ_e + θ̇_d;  τ q̇_d + q_d = a2, q_d(0) = a2(0)
 ///                  q_e = q − q_d;  s_θ = q_e + c2 ∫ q_e dt;  T2 = sat(s_θ / M2)         (29)
 ///                  τ_q = I_q [−E2 T2 − P2 s_θ − c2 q_e + q̇_d − θ_e (− λ∫q_e)] − f_M     (28)
+///                  (inner_anti_windup = "conditional": ∫q_e frozen while τ_q is beyond the
+///                  moment ±τ_max = ½ρ A C_L x V_m² δ_max of the saturated elevator and q_e
+///                  pushes it further out; BismcLoop)
 /// Sign (NED, z down): ż ≈ −u θ, so a vehicle too deep (z_e > 0) needs nose-up θ_d > 0, which
 /// the outer law gives: ṡ_z = ż_e + c1 z_e = −u θ − ż_d + c1 z_e = −E1 T1 − P1 s_z at θ = θ_d.
 class BismcDepthController final : public DepthController {
@@ -117,6 +123,7 @@ class BismcDepthController final : public DepthController {
  private:
   BismcDepthGains g_;
   PitchModel model_;
+  FinAllocation allocation_;  ///< for the elevator's achievable moment (anti-windup)
   BismcLoop inner_;
   double theta_limit_rad_;
   Integrator depth_integral_;

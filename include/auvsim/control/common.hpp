@@ -11,6 +11,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -52,6 +53,11 @@ inline constexpr std::array<std::string_view, 2> kHeadingRateRuleNames{"r", "r_o
 /// ψ̇ by the rule: r, or r / cos θ (yaw_angle_rate).
 inline double heading_rate(HeadingRateRule rule, double r_radps, double theta_rad) {
   return rule == HeadingRateRule::yaw_rate ? r_radps : yaw_angle_rate(r_radps, theta_rad);
+}
+
+/// Measured over-ground speed |ν_m| [m/s], the speed the fin allocation divides by.
+inline double measured_speed_mps(const Measurement& m) {
+  return std::sqrt(m.u_mps * m.u_mps + m.v_mps * m.v_mps + m.w_mps * m.w_mps);
 }
 
 /// Measured over-ground vertical rate ż = −u sin θ + w cos θ (eq. 6 with the absolute body
@@ -98,6 +104,23 @@ enum class BismcForm {
 inline constexpr std::array<std::string_view, 2> kBismcFormNames{"paper", "lyapunov"};
 
 /// Gains of one BISMC loop (heading, or the inner pitch loop of the depth double loop).
+/// Anti-windup of a BISMC loop's integral ∫ε against fin saturation (gain "inner_anti_windup"
+/// of the BISMC depth loop; docs/controllers.md, "Inner-loop anti-windup").
+enum class AntiWindup {
+  none = 0,         ///< the paper's law: ∫ε integrates whatever the fin does
+  conditional = 1,  ///< ∫ε is frozen while the demand exceeds what the saturated fin delivers
+                    ///< and ε would push it further out
+};
+/// The names of AntiWindup's values as files write them.
+inline constexpr std::array<std::string_view, 2> kAntiWindupNames{"none", "conditional"};
+
+/// The angular accelerations [rad/s²] a loop's actuator can deliver at this tick: the saturated
+/// fin's moment range mapped through τ = I ω̇_cmd − f. Unbounded by default.
+struct AchievableAcceleration {
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+};
+
 struct BismcLoopGains {
   double k1 = 0;   ///< angle-error gain of the virtual rate a = −k1 e + ẏ_d
   double tau = 0;  ///< dynamic-surface filter time constant [s]
@@ -107,6 +130,7 @@ struct BismcLoopGains {
   double M = 0;    ///< boundary-layer width of sat(s/M)
   BismcForm form = BismcForm::paper;
   double lambda = 0;  ///< integral gain of the lyapunov form (> c/(4 k1))
+  AntiWindup anti_windup = AntiWindup::none;
 };
 
 /// The BISMC construction of eqs. (14)–(20), written for a generic angle y with rate ω:
@@ -114,6 +138,9 @@ struct BismcLoopGains {
 ///   s = ε + c ∫ε dt;  T = sat(s/M)
 ///   ω̇_cmd = −E T − P s − c ε + ω̇_d − e  [− λ ∫ε dt in the lyapunov form]
 /// The caller turns the commanded angular acceleration into a moment, τ = I ω̇_cmd − f.
+/// ∫ε enters ω̇_cmd with a negative sign (through s, and −λ∫ε). With conditional anti-windup,
+/// ∫ε is not advanced on a tick where ω̇_cmd lies above the achievable range and ε < 0 (which
+/// would raise it further), or below it and ε > 0.
 class BismcLoop {
  public:
   explicit BismcLoop(const BismcLoopGains& gains) : g_(gains), filter_(gains.tau) {}
@@ -126,7 +153,8 @@ class BismcLoop {
   }
   /// One tick: `error` = y − y_d (already wrapped for heading), `ref_rate` = ẏ_d, `rate` = ω
   /// measured. Returns the commanded angular acceleration ω̇_cmd [rad/s²].
-  double update(double error, double ref_rate, double rate, double dt_s) {
+  double update(double error, double ref_rate, double rate, double dt_s,
+                const AchievableAcceleration& achievable = {}) {
     const double a = -g_.k1 * error + ref_rate;
     rate_ref_ = filter_.sample(a);
     const double rate_ref_dot = filter_.rate();
@@ -136,7 +164,13 @@ class BismcLoop {
     double cmd = -g_.E * sat(s_ / g_.M) - g_.P * s_ - g_.c * eps + rate_ref_dot - error;
     if (g_.form == BismcForm::lyapunov) cmd -= g_.lambda * integral;
     filter_.advance(dt_s);
-    integral_.advance(eps, dt_s);
+    // Integrator::advance skips x > 0 for direction +1 and x < 0 for direction −1.
+    int saturated_direction = 0;
+    if (g_.anti_windup == AntiWindup::conditional) {
+      if (cmd > achievable.max) saturated_direction = -1;
+      if (cmd < achievable.min) saturated_direction = 1;
+    }
+    integral_.advance(eps, dt_s, saturated_direction);
     return cmd;
   }
   double sliding_surface() const { return s_; }
