@@ -94,8 +94,20 @@ add_library(auvsim_paper STATIC
 target_include_directories(auvsim_paper PUBLIC paper/include)
 target_link_libraries(auvsim_paper PUBLIC auvsim::auvsim PRIVATE auvsim_warnings fmt::fmt)
 
+# Robustness campaigns (campaign/): many paired runs of a base scenario, stored in SQLite.
+find_package(SQLite3 REQUIRED)
+add_library(auvsim_campaign STATIC
+  campaign/src/campaign.cpp
+  campaign/src/campaign_file.cpp
+  campaign/src/store.cpp
+)
+target_include_directories(auvsim_campaign PUBLIC campaign/include PRIVATE src/io)
+target_link_libraries(auvsim_campaign PUBLIC auvsim::auvsim
+  PRIVATE auvsim_warnings SQLite::SQLite3 tomlplusplus::tomlplusplus)
+
 add_executable(auvsim_cli
   apps/auvsim/main.cpp
+  apps/auvsim/campaign.cpp
   apps/auvsim/command.cpp
   apps/auvsim/command_line.cpp
   apps/auvsim/run.cpp
@@ -106,7 +118,8 @@ add_executable(auvsim_cli
   apps/auvsim/plot.cpp
 )
 set_target_properties(auvsim_cli PROPERTIES OUTPUT_NAME auvsim)
-target_link_libraries(auvsim_cli PRIVATE auvsim_paper auvsim_warnings CLI11::CLI11 fmt::fmt)
+target_link_libraries(auvsim_cli PRIVATE auvsim_paper auvsim_campaign auvsim_warnings CLI11::CLI11
+  fmt::fmt)
 target_compile_definitions(auvsim_cli PRIVATE AUVSIM_VERSION="${PROJECT_VERSION}"
   AUVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 

@@ -4,7 +4,8 @@
 # Safe to rerun: it installs only what is missing.
 set -euo pipefail
 packages=(build-essential cmake g++ libgtest-dev libgmock-dev googletest libbenchmark-dev
-  libtomlplusplus-dev libcli11-dev libfmt-dev nlohmann-json3-dev python3-numpy python3-matplotlib
+  libtomlplusplus-dev libcli11-dev libfmt-dev nlohmann-json3-dev libsqlite3-dev python3-numpy
+  python3-matplotlib
   clang-format clang libclang-rt-dev)
 missing=()
 for p in "${packages[@]}"; do

@@ -28,6 +28,13 @@ target_precompile_headers(auvsim_tests PRIVATE <gtest/gtest.h> <filesystem> <str
   "${CMAKE_SOURCE_DIR}/include/auvsim/sim/simulate.hpp")
 gtest_discover_tests(auvsim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
+# Campaigns (campaign/): draws, distributions, campaign files, the SQLite store.
+add_executable(auvsim_campaign_tests campaign/campaign_test.cpp)
+target_link_libraries(auvsim_campaign_tests PRIVATE auvsim_campaign SQLite::SQLite3 auvsim_warnings
+  GTest::gtest_main)
+target_compile_definitions(auvsim_campaign_tests PRIVATE AUVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(auvsim_campaign_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
 # The paper's claims on the 12-run reproduction: two processes (each runs the 12 runs once).
 add_executable(auvsim_paper_tests claims_test.cpp)
 target_link_libraries(auvsim_paper_tests PRIVATE auvsim_paper auvsim_warnings GTest::gtest_main)
@@ -40,7 +47,8 @@ set_tests_properties(paper.claims_characterisation PROPERTIES LABELS "paper;char
                      TIMEOUT 300)
 
 # Command-line and tool tests run the built binary.
-foreach(name bad_input determinism help_version interrupt no_partial output_destination run_outputs
+foreach(name bad_input campaign determinism help_version interrupt no_partial output_destination
+             run_outputs
              turn validate_shipped)
   add_test(NAME cli.${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${name}.sh
            $<TARGET_FILE:auvsim_cli> ${CMAKE_SOURCE_DIR})

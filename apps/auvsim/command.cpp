@@ -32,6 +32,8 @@ namespace {
 
 std::atomic<pid_t> child_process{0};
 std::atomic<bool> interruption_started{false};
+std::atomic<bool> graceful_stop_enabled{false};
+std::atomic<int> graceful_stop_signal{0};
 
 const char* signal_name(int signal) {
   switch (signal) {
@@ -77,14 +79,28 @@ void handle_interruptions() {
   }
   pthread_sigmask(SIG_BLOCK, &set, nullptr);
   std::thread([set] {
-    int signal = 0;
-    while (sigwait(&set, &signal) != 0) {
+    for (;;) {
+      int signal = 0;
+      while (sigwait(&set, &signal) != 0) {
+      }
+      // A command that stops gracefully gets the first signal as a request; a second one ends
+      // the program at once.
+      if (graceful_stop_enabled && graceful_stop_signal == 0) {
+        graceful_stop_signal = signal;
+        continue;
+      }
+      end_on(signal);
     }
-    end_on(signal);
   }).detach();
 }
 
 void set_child_process(pid_t child) { child_process.store(child); }
+
+void enable_graceful_stop() { graceful_stop_enabled = true; }
+
+int graceful_stop_requested() { return graceful_stop_signal.load(); }
+
+std::string signal_text(int signal) { return signal_name(signal); }
 
 void wait_if_interrupted() {
   // The signal thread exits the process; this thread must neither exit first (with the

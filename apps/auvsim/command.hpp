@@ -57,6 +57,21 @@ struct CalibrateOptions {
 };
 int calibrate_command(CalibrateOptions options);  // calibrate.cpp
 
+struct CampaignRunOptions {
+  std::string campaign_path;
+  std::string store_path;
+  unsigned threads = 0;  ///< 0: every core
+  bool start_new = false;
+  bool quiet = false;
+};
+int campaign_run_command(const CampaignRunOptions& options);  // campaign.cpp
+
+struct CampaignExportOptions {
+  std::string store_path;
+  std::string out_path;  ///< CSV file; "" or "-": standard output
+};
+int campaign_export_command(const CampaignExportOptions& options);  // campaign.cpp
+
 struct PlotOptions {
   std::string results_dir;
   std::string only;  ///< comma-separated figure names, "" = all
@@ -82,6 +97,15 @@ void print_line(const std::string& line);
 /// "interrupted by SIGTERM" and exits with 128 + the signal number (130 for SIGINT, 143 for
 /// SIGTERM). A signal the program was started with ignored (nohup) stays ignored.
 void handle_interruptions();
+
+/// For a command that can stop cleanly on its own (a campaign: the runs in flight finish and
+/// are stored): the first SIGINT/SIGTERM/SIGHUP/SIGQUIT only sets graceful_stop_requested(),
+/// which the command polls; a second signal ends the program as handle_interruptions says.
+void enable_graceful_stop();
+/// The signal number of a graceful stop request, 0 if none came.
+int graceful_stop_requested();
+/// "SIGINT", "SIGTERM", ... for messages.
+std::string signal_text(int signal);
 
 /// The child process an interruption is passed on to (the figure tool); 0 for none.
 void set_child_process(pid_t child);

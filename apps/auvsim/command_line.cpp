@@ -21,7 +21,31 @@ struct AllOptions {
   ReproduceCommandOptions reproduce;
   CalibrateOptions calibrate;
   PlotOptions plot;
+  CampaignRunOptions campaign_run;
+  CampaignExportOptions campaign_export;
 };
+
+/// `auvsim campaign run|export`: returns the two nested commands.
+std::pair<CLI::App*, CLI::App*> add_campaign(CLI::App& app, CampaignRunOptions& run,
+                                             CampaignExportOptions& out) {
+  CLI::App* campaign = app.add_subcommand(
+      "campaign", "Robustness campaigns: many paired runs over currents and model errors");
+  campaign->require_subcommand(1);
+  CLI::App* sub = campaign->add_subcommand(
+      "run", "Run (or resume) a campaign file into an SQLite store (docs/campaign-format.md)");
+  sub->add_option("campaign_file", run.campaign_path, "Campaign TOML file (see data/campaigns/)")
+      ->required();
+  sub->add_option("--store", run.store_path, "SQLite store to write (resumed if it exists)")
+      ->required();
+  sub->add_option("--threads", run.threads, "Worker threads (default: every core)");
+  sub->add_flag("--new", run.start_new, "Empty an existing store of another campaign first");
+  sub->add_flag("--quiet", run.quiet, "No progress output");
+  CLI::App* exporter =
+      campaign->add_subcommand("export", "Write a store's runs as CSV (sorted by sample, arm)");
+  exporter->add_option("store", out.store_path, "SQLite store")->required();
+  exporter->add_option("--out", out.out_path, "CSV file (default: standard output)");
+  return {sub, exporter};
+}
 
 CLI::App* add_run(CLI::App& app, RunOptions& o) {
   CLI::App* sub =
@@ -142,16 +166,35 @@ std::string command_line_problem(const CLI::App& app, const CLI::ParseError& err
     return problem("",
                    "give a command: " + join(commands) + " ('auvsim --help' says what each does)");
   }
-  const std::string usage = "'auvsim " + command->get_name() + " --help' lists its arguments";
+  // A command with commands of its own (campaign run|export): descend to the one given.
+  std::string command_name = command->get_name();
+  while (!command->get_subcommands().empty()) {
+    command = command->get_subcommands().back();
+    command_name += " " + command->get_name();
+  }
+  const std::vector<const CLI::App*> children =
+      command->get_subcommands([](const CLI::App*) { return true; });
+  if (!children.empty()) {
+    std::vector<std::string> names;
+    for (const CLI::App* child : children) names.push_back(child->get_name());
+    for (const std::string& word : left_over) {
+      if (word.empty() || word[0] == '-') continue;
+      return problem("", "unknown command '" + word + "' of 'auvsim " + command_name + "'; " +
+                             suggestion(word, names, true));
+    }
+    return problem("", "give a command of 'auvsim " + command_name + "': " + join(names) +
+                           " ('auvsim " + command_name + " --help' says what each does)");
+  }
+  const std::string usage = "'auvsim " + command_name + " --help' lists its arguments";
   for (const std::string& word : left_over) {
     if (word.size() < 2 || word[0] != '-') continue;
     const std::string name = word.substr(0, word.find('='));
-    return problem(name, "unknown option of 'auvsim " + command->get_name() + "'; " +
+    return problem(name, "unknown option of 'auvsim " + command_name + "'; " +
                              suggestion(name, option_names(*command), true));
   }
   if (!left_over.empty()) {
     return problem("", "unexpected argument '" + left_over.front() + "' for 'auvsim " +
-                           command->get_name() + "'; " + usage);
+                           command_name + "'; " + usage);
   }
   return problem("", std::string(error.what()) + "; " + usage);
 }
@@ -166,7 +209,7 @@ CommandLine parse_command_line(int argc, char** argv) {
   app.set_version_flag("--version", std::string("auvsim ") + AUVSIM_VERSION);
   app.require_subcommand(1);
   AllOptions& o = *options;
-  const std::pair<CLI::App*, std::function<int()>> commands[] = {
+  std::vector<std::pair<CLI::App*, std::function<int()>>> commands = {
       {add_run(app, o.run), [options] { return run_command(options->run); }},
       {add_turn(app, o.turn), [options] { return turn_command(options->turn); }},
       {add_validate(app, o.validate), [options] { return validate_command(options->validate); }},
@@ -176,6 +219,11 @@ CommandLine parse_command_line(int argc, char** argv) {
        [options] { return calibrate_command(options->calibrate); }},
       {add_plot(app, o.plot), [options] { return plot_command(options->plot); }},
   };
+  const auto [campaign_run, campaign_export] = add_campaign(app, o.campaign_run, o.campaign_export);
+  commands.emplace_back(campaign_run,
+                        [options] { return campaign_run_command(options->campaign_run); });
+  commands.emplace_back(campaign_export,
+                        [options] { return campaign_export_command(options->campaign_export); });
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

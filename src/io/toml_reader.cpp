@@ -64,9 +64,6 @@ void rethrow_with_line(const InputError& error, const toml::table& root) {
   throw InputError(error.file(), line, error.key(), message);
 }
 
-namespace {
-/// The whole file as text. A file that is there but cannot be read says why (the system's
-/// words: "Permission denied", "Input/output error", ...), never that its TOML is bad.
 std::string read_text_file(const std::string& path) {
   const auto cannot_read = [&](int error) -> InputError {
     if (error == ENOENT) return InputError(path, 0, "", "file not found");
@@ -88,7 +85,6 @@ std::string read_text_file(const std::string& path) {
   if (error != 0) throw cannot_read(error);
   return text;
 }
-}  // namespace
 
 toml::table parse_toml_file(const std::string& path) {
   const std::string text = read_text_file(path);

@@ -18,6 +18,9 @@ class InputError;
 
 namespace auvsim::detail {
 
+/// The whole file as text. A file that is there but cannot be read says why (the system's
+/// words: "Permission denied", "Input/output error", ...), never that its TOML is bad.
+std::string read_text_file(const std::string& path);
 /// Parses a TOML file; throws InputError for a missing file or a syntax error (with line).
 toml::table parse_toml_file(const std::string& path);
 /// Parses TOML text as if it were the content of the file `path`, which only names it in

@@ -102,6 +102,9 @@ std::optional<ParameterError> check_fixed_fin(ControllerType type, double fixed_
 
 std::optional<ParameterError> Scenario::validate() const {
   if (auto e = with_key_prefix(vehicle.validate(), "vehicle: ")) return e;
+  if (autopilot_vehicle) {
+    if (auto e = with_key_prefix(autopilot_vehicle->validate(), "autopilot vehicle: ")) return e;
+  }
   if (auto e = check_timing(timing, vehicle)) return e;
   if (auto e = with_key_prefix(current.validate(), "current.")) return e;
   if (auto e = with_key_prefix(heading.gains.validate(), "heading.gains.")) return e;

@@ -9,7 +9,8 @@ template class BasicSimulator<Sprite200Model>;
 Simulator make_simulator(const Scenario& scenario) {
   validate_scenario(scenario);
   return Simulator(Sprite200Model(scenario.vehicle), scenario.current, scenario.seed,
-                   scenario.autopilot_config(), scenario.timing, scenario.initial);
+                   scenario.autopilot_config(), scenario.timing, scenario.initial,
+                   scenario.autopilot_vehicle ? &*scenario.autopilot_vehicle : nullptr);
 }
 
 }  // namespace auvsim

@@ -49,7 +49,10 @@ struct Scenario {
   std::string description;
   std::string file;  ///< where it was loaded from ("" when built in code)
 
-  Vehicle vehicle;
+  Vehicle vehicle;  ///< the plant
+  /// The vehicle the autopilot assumes (its model-based laws and fin allocation); unset: the
+  /// plant's. Campaigns set it to the nominal vehicle when they vary the plant (model error).
+  std::optional<Vehicle> autopilot_vehicle;
   CurrentConfig current;
   ReferenceGuidance guidance;  ///< heading (rad) and depth (m, NED) references, prefilters
   HeadingControlConfig heading;

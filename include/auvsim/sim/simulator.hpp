@@ -151,13 +151,15 @@ class BasicSimulator {
  public:
   using State = typename Model::State;
 
-  /// Throws InvalidParameterError for an invalid current, timing or gains.
+  /// Throws InvalidParameterError for an invalid current, timing or gains. The autopilot's
+  /// model-based laws and fin allocation assume `autopilot_vehicle`, or the plant's vehicle
+  /// where it is null (a model error is a plant that differs from it).
   BasicSimulator(Model model, const CurrentConfig& current, std::uint64_t seed,
                  const AutopilotConfig& autopilot, const Timing& timing,
-                 const InitialCondition& initial)
+                 const InitialCondition& initial, const Vehicle* autopilot_vehicle = nullptr)
       : model_(std::move(model)),
         current_at_(CurrentField(current, seed, timing.duration_s)),
-        autopilot_(autopilot, model_.params()),
+        autopilot_(autopilot, autopilot_vehicle ? *autopilot_vehicle : model_.params()),
         timing_(timing),
         substeps_(timing.substeps()),
         step_s_(timing.control_period_s / substeps_),

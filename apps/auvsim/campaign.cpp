@@ -1,0 +1,144 @@
+// auvsim campaign run | export: robustness campaigns into an SQLite store (campaign/).
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <thread>
+
+#include "auvsim/campaign/campaign_file.hpp"
+#include "auvsim/campaign/store.hpp"
+#include "auvsim/io/outputs.hpp"
+#include "command.hpp"
+
+namespace auvsim::cli {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// Forwards results to the store and shows progress: a bar redrawn in place on a terminal,
+/// one line every few seconds otherwise, nothing with --quiet.
+class ProgressSink final : public campaign::CampaignSink {
+ public:
+  ProgressSink(campaign::CampaignStore& store, std::size_t total, bool quiet)
+      : store_(store), total_(total), quiet_(quiet), terminal_(isatty(STDERR_FILENO) == 1) {}
+
+  void on_result(const campaign::SampleDraw& draw, const campaign::RunRecord& record) override {
+    store_.on_result(draw, record);
+    ++done_;
+    if (record.status != campaign::RunStatus::ok) ++not_ok_;
+    show(false);
+  }
+  void show(bool last) {
+    if (quiet_) return;
+    const auto now = Clock::now();
+    const double since = std::chrono::duration<double>(now - last_shown_).count();
+    if (!last && since < (terminal_ ? 0.2 : 5.0)) return;
+    last_shown_ = now;
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    const double rate = elapsed > 0 ? static_cast<double>(done_) / elapsed : 0;
+    const double eta = rate > 0 ? static_cast<double>(total_ - done_) / rate : 0;
+    const double share = total_ ? static_cast<double>(done_) / static_cast<double>(total_) : 1;
+    if (terminal_) {
+      constexpr int kWidth = 30;
+      const int filled = static_cast<int>(share * kWidth);
+      fmt::print(stderr, "\r[{}{}] {}/{} runs, {:.0f} runs/s, ETA {:.0f} s, {} not ok   ",
+                 std::string(static_cast<std::size_t>(filled), '#'),
+                 std::string(static_cast<std::size_t>(kWidth - filled), '.'), done_, total_, rate,
+                 eta, not_ok_);
+      if (last) fmt::print(stderr, "\n");
+    } else {
+      fmt::print(stderr, "{}/{} runs ({:.0f} %), {:.0f} runs/s, ETA {:.0f} s, {} not ok\n", done_,
+                 total_, 100 * share, rate, eta, not_ok_);
+    }
+    std::fflush(stderr);
+  }
+  std::size_t done() const { return done_; }
+  std::size_t not_ok() const { return not_ok_; }
+
+ private:
+  campaign::CampaignStore& store_;
+  std::size_t total_;
+  bool quiet_;
+  bool terminal_;
+  std::size_t done_ = 0;
+  std::size_t not_ok_ = 0;
+  Clock::time_point start_ = Clock::now();
+  Clock::time_point last_shown_ = Clock::now();
+};
+
+}  // namespace
+
+int campaign_run_command(const CampaignRunOptions& o) {
+  const campaign::CampaignSpec spec = campaign::load_campaign(o.campaign_path);
+  campaign::CampaignStore store(o.store_path, spec, o.start_new, AUVSIM_VERSION);
+  const std::vector<campaign::RunKey> todo = store.missing_runs();
+  const std::size_t total = spec.samples * spec.arms.size();
+  const unsigned threads =
+      o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+  if (!o.quiet) {
+    print_line(
+        fmt::format("campaign '{}': {} samples x {} arms = {} runs; {} stored, {} to run "
+                    "on {} threads",
+                    spec.name, spec.samples, spec.arms.size(), total, total - todo.size(),
+                    todo.size(), threads));
+  }
+  enable_graceful_stop();
+  ProgressSink progress(store, todo.size(), o.quiet);
+  campaign::CampaignRunOptions run;
+  run.threads = threads;
+  run.stop_requested = [] { return graceful_stop_requested() != 0; };
+  const auto start = Clock::now();
+  campaign::run_campaign(spec, todo, run, progress);
+  store.finish();
+  progress.show(true);
+  const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+  if (const int signal = graceful_stop_requested(); signal != 0) {
+    fmt::print(stderr,
+               "error: interrupted by {}: {} runs stored in this call, {} left; the same command "
+               "resumes the campaign\n",
+               signal_text(signal), progress.done(), todo.size() - progress.done());
+    return 128 + signal;
+  }
+  if (!o.quiet) {
+    print_line(fmt::format(
+        "{} runs in {:.1f} s ({:.0f} runs/s), {} diverged or failed; "
+        "store {}",
+        progress.done(), wall, wall > 0 ? static_cast<double>(progress.done()) / wall : 0.0,
+        progress.not_ok(), o.store_path));
+  }
+  return 0;
+}
+
+int campaign_export_command(const CampaignExportOptions& o) {
+  std::vector<std::string> metrics;
+  const std::vector<campaign::StoredRun> runs =
+      campaign::CampaignStore::read_runs(o.store_path, &metrics);
+  std::string csv = "sample,arm,status,error_variable,error_time_s";
+  for (const std::string& m : metrics) {
+    csv += ',';
+    csv += m;
+  }
+  csv += '\n';
+  const auto number = [](double x) { return std::isnan(x) ? std::string() : fmt::format("{}", x); };
+  for (const campaign::StoredRun& r : runs) {
+    csv += fmt::format("{},{},{},{},{}", r.sample, r.arm, r.status, r.error_variable,
+                       number(r.error_time_s));
+    for (double x : r.metrics) {
+      csv += ',';
+      csv += number(x);
+    }
+    csv += '\n';
+  }
+  if (o.out_path.empty() || o.out_path == "-") {
+    std::fwrite(csv.data(), 1, csv.size(), stdout);
+  } else {
+    check_output_file("--out", o.out_path);
+    write_file_atomically(o.out_path, csv);
+  }
+  return 0;
+}
+
+}  // namespace auvsim::cli

@@ -1,0 +1,162 @@
+// Robustness campaigns: many paired runs of one base scenario, each sample drawing its own
+// currents, model errors and initial state, every arm (controller family and gains) run on the
+// same draw. The spec is plain data (built in code or loaded by load_campaign); a sample's draw
+// comes from counter-based random numbers keyed by (campaign seed, sample, variation), so it
+// does not depend on threads, processes, order or resuming (counter_random.hpp).
+//
+// Data flow: CampaignSpec ─▶ draw_sample(i) ─▶ sample_scenario(draw, arm) ─▶ simulate (metrics
+// only) ─▶ RunRecord ─▶ a CampaignSink (the SQLite store of store.hpp, or the caller's own).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "auvsim/analysis/metrics.hpp"
+#include "auvsim/campaign/counter_random.hpp"
+#include "auvsim/control/factory.hpp"
+#include "auvsim/core/parameters.hpp"
+#include "auvsim/sim/scenario.hpp"
+
+namespace auvsim::campaign {
+
+enum class DistributionKind {
+  uniform,      ///< min, max
+  normal,       ///< mean, std; optional min, max truncate it (by rejection)
+  log_uniform,  ///< min > 0, max: log of the value uniform
+  choice,       ///< one of values, with optional weights
+  list,         ///< values[sample mod n]: every value in turn, no randomness
+  sequence,     ///< start + step · sample: e.g. one current seed per sample
+};
+const std::vector<std::string>& distribution_kind_names();
+
+struct Distribution {
+  DistributionKind kind = DistributionKind::uniform;
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  double mean = 0;
+  double std = 0;
+  std::vector<double> values;
+  std::vector<double> weights;  ///< choice: empty means equal weights
+  double start = 0;
+  double step = 1;
+
+  /// Impossible parameters (negative std, min ≥ max, a log-uniform bound ≤ 0, weights that do
+  /// not match the values, a truncation that leaves almost nothing), keys as in the file.
+  std::optional<ParameterError> validate() const;
+  /// The value of sample `sample`, from its own stream.
+  double draw(CounterRandom& random, std::uint64_t sample) const;
+};
+
+/// A parameter a campaign can vary: its name (as campaign files write it), unit, meaning, and
+/// how a value is applied to a sample's scenario. Parameters of the vehicle change the plant
+/// only: the autopilot keeps the nominal vehicle (Scenario::autopilot_vehicle), which is what
+/// a model error is.
+struct CampaignParameter {
+  std::string name;
+  std::string unit;
+  std::string meaning;
+  std::function<void(Scenario&, double)> apply;
+};
+/// Every parameter a campaign can vary, in a fixed order.
+const std::vector<CampaignParameter>& campaign_parameters();
+const CampaignParameter* find_campaign_parameter(std::string_view name);
+
+struct Variation {
+  std::string parameter;  ///< a name of campaign_parameters()
+  Distribution distribution;
+};
+
+/// One arm: the controller families of both axes and their gains (the base scenario's gains
+/// with the arm's own overrides applied).
+struct Arm {
+  std::string name;
+  ControllerType heading = ControllerType::bismc;
+  ControllerType depth = ControllerType::bismc;
+  HeadingGainSet heading_gains;
+  DepthGainSet depth_gains;
+};
+
+/// The metrics a run reports, by the names stores and reports use.
+const std::vector<std::string>& metric_names();
+/// The metrics of a run in the order of metric_names().
+std::vector<double> metric_values(const RunMetrics& metrics);
+
+struct CampaignSpec {
+  std::string name;
+  std::string description;
+  std::string file;  ///< where it was loaded from ("" when built in code)
+  /// What identifies the campaign for resuming: the campaign file's text and the texts of the
+  /// files it loads (see load_campaign); a store refuses a spec with another fingerprint.
+  std::string fingerprint_text;
+  Scenario base;
+  std::vector<Arm> arms;
+  std::vector<Variation> variations;
+  std::uint64_t samples = 0;
+  std::uint64_t seed = 1;
+  std::vector<std::string> metrics;  ///< kept metrics, a subset of metric_names()
+
+  /// Arms (at least one, unique names), variations (known parameters, each at most once, valid
+  /// distributions), samples ≥ 1 and kept metrics; keys as in the campaign file.
+  std::optional<ParameterError> validate() const;
+};
+
+/// The values sample `index` draws, one per variation in spec order.
+struct SampleDraw {
+  std::uint64_t index = 0;
+  std::vector<double> values;
+};
+SampleDraw draw_sample(const CampaignSpec& spec, std::uint64_t index);
+
+/// The scenario of one run: the base with the draw applied and the arm's controllers.
+Scenario sample_scenario(const CampaignSpec& spec, const SampleDraw& draw, std::size_t arm);
+
+enum class RunStatus { ok, diverged, failed };
+const char* to_string(RunStatus status);
+
+/// What one run (sample × arm) gave.
+struct RunRecord {
+  std::uint64_t sample = 0;
+  std::size_t arm = 0;
+  RunStatus status = RunStatus::ok;
+  RunMetrics metrics;  ///< meaningful for status ok
+  double wall_s = 0;
+  double error_time_s = std::numeric_limits<double>::quiet_NaN();  ///< diverged: when
+  std::string error_variable;                                      ///< diverged: what
+  std::string message;                                             ///< diverged or failed
+};
+
+/// Runs one sample × arm, metrics only. A diverged or failed run is recorded, not thrown.
+RunRecord run_one(const CampaignSpec& spec, const SampleDraw& draw, std::size_t arm);
+
+/// Receives results on the thread that called run_campaign, in completion order.
+class CampaignSink {
+ public:
+  virtual ~CampaignSink() = default;
+  virtual void on_result(const SampleDraw& draw, const RunRecord& record) = 0;
+};
+
+struct RunKey {
+  std::uint64_t sample = 0;
+  std::size_t arm = 0;
+};
+
+struct CampaignRunOptions {
+  unsigned threads = 1;
+  /// Polled between runs; true stops handing out new runs (those in flight finish).
+  std::function<bool()> stop_requested;
+};
+
+/// Runs `todo` on `threads` worker threads and hands every result to `sink` on this thread.
+/// Returns the number of runs completed (fewer than todo.size() if stopped).
+std::size_t run_campaign(const CampaignSpec& spec, const std::vector<RunKey>& todo,
+                         const CampaignRunOptions& options, CampaignSink& sink);
+
+/// Every (sample, arm) of the spec, sample-major.
+std::vector<RunKey> all_runs(const CampaignSpec& spec);
+
+}  // namespace auvsim::campaign

@@ -1,0 +1,428 @@
+#include "auvsim/campaign/campaign.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <numbers>
+#include <set>
+#include <thread>
+
+#include "auvsim/core/error.hpp"
+#include "auvsim/core/numeric.hpp"
+#include "auvsim/core/text.hpp"
+#include "auvsim/sim/simulate.hpp"
+
+namespace auvsim::campaign {
+
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+/// The nominal vehicle for the autopilot, kept before the first change to the plant.
+Vehicle& plant(Scenario& s) {
+  if (!s.autopilot_vehicle) s.autopilot_vehicle = s.vehicle;
+  return s.vehicle;
+}
+
+/// The hydrodynamic coefficient groups a campaign can scale.
+struct CoefficientGroup {
+  const char* name;
+  const char* meaning;
+  std::vector<const char*> coefficients;
+};
+const std::vector<CoefficientGroup>& coefficient_groups() {
+  static const std::vector<CoefficientGroup> groups{
+      {"added_mass",
+       "added masses and inertias",
+       {"X_udot", "Y_vdot", "Z_wdot", "M_qdot", "N_rdot"}},
+      {"damping",
+       "quadratic damping",
+       {"X_uu", "Y_vv", "Y_rr", "Z_ww", "Z_qq", "M_qq", "M_ww", "N_rr", "N_vv"}},
+      {"lift",
+       "body lift and Munk moment (terms linear in u)",
+       {"Y_uv", "Y_ur", "Z_uw", "Z_uq", "M_uw", "M_uq", "N_uv", "N_ur"}},
+      {"coupling", "surge cross-coupling", {"X_wq", "X_qq", "X_vr", "X_rr"}},
+  };
+  return groups;
+}
+
+std::vector<CampaignParameter> make_parameters() {
+  std::vector<CampaignParameter> out;
+  const auto add = [&](std::string name, std::string unit, std::string meaning,
+                       std::function<void(Scenario&, double)> apply) {
+    out.push_back({std::move(name), std::move(unit), std::move(meaning), std::move(apply)});
+  };
+  add("current.speed_mps", "m/s", "U_C, the current's (mean) speed",
+      [](Scenario& s, double v) { s.current.speed_mps = v; });
+  add("current.heading_deg", "deg", "ψ_c, the current's (mean) direction from north",
+      [](Scenario& s, double v) { s.current.heading_rad = v * kDegToRad; });
+  add("current.elevation_deg", "deg", "θ_c, the current's (mean) elevation, positive down",
+      [](Scenario& s, double v) { s.current.elevation_rad = v * kDegToRad; });
+  add("current.speed_std_mps", "m/s", "σ of the random current speed",
+      [](Scenario& s, double v) { s.current.speed_std_mps = v; });
+  add("current.correlation_time_s", "s", "T_c of the random current speed",
+      [](Scenario& s, double v) { s.current.correlation_time_s = v; });
+  add("current.start_s", "s", "when the current switches on",
+      [](Scenario& s, double v) { s.current.start_s = v; });
+  add("seed", "—", "the scenario's seed of the random current (an integer ≥ 0)",
+      [](Scenario& s, double v) { s.seed = static_cast<std::uint64_t>(v); });
+  add("initial.psi_deg", "deg", "initial heading",
+      [](Scenario& s, double v) { s.initial.psi_rad = v * kDegToRad; });
+  add("initial.theta_deg", "deg", "initial pitch",
+      [](Scenario& s, double v) { s.initial.theta_rad = v * kDegToRad; });
+  add("initial.z_m", "m", "initial depth (NED, down)",
+      [](Scenario& s, double v) { s.initial.z_m = v; });
+  add("initial.u_r_mps", "m/s", "initial surge through the water",
+      [](Scenario& s, double v) { s.initial.u_r_mps = v; });
+  add("vehicle.mass_scale", "—", "plant mass and weight × value (the autopilot keeps nominal)",
+      [](Scenario& s, double v) {
+        Vehicle& p = plant(s);
+        p.body.mass_kg *= v;
+        p.body.weight_N *= v;
+      });
+  add("vehicle.buoyancy_scale", "—", "plant buoyancy × value",
+      [](Scenario& s, double v) { plant(s).body.buoyancy_N *= v; });
+  for (const CoefficientGroup& group : coefficient_groups()) {
+    const std::vector<const char*> members = group.coefficients;
+    add(std::string("vehicle.hydro.") + group.name + "_scale", "—",
+        std::string("plant ") + group.meaning + " × value", [members](Scenario& s, double v) {
+          HydroCoefficients& h = plant(s).hydro;
+          for (const char* c : members) set_parameter(h, c, get_parameter(h, c) * v);
+        });
+  }
+  for (const std::string& c : parameter_names<HydroCoefficients>()) {
+    add("vehicle.hydro." + c + "_scale", "—", "plant " + c + " × value",
+        [c](Scenario& s, double v) {
+          HydroCoefficients& h = plant(s).hydro;
+          set_parameter(h, c, get_parameter(h, c) * v);
+        });
+  }
+  return out;
+}
+
+}  // namespace
+
+const std::vector<std::string>& distribution_kind_names() {
+  static const std::vector<std::string> names{"uniform", "normal", "log_uniform",
+                                              "choice",  "list",   "sequence"};
+  return names;
+}
+
+std::optional<ParameterError> Distribution::validate() const {
+  const auto bad = [](const char* key, const std::string& message) {
+    return ParameterError{key, message};
+  };
+  switch (kind) {
+    case DistributionKind::uniform:
+    case DistributionKind::log_uniform:
+      if (!std::isfinite(min)) return bad("min", "must be a finite number");
+      if (!std::isfinite(max)) return bad("max", "must be a finite number");
+      if (!(min < max)) {
+        return bad("max", "must be > min (" + number_text(min) + "), got " + number_text(max));
+      }
+      if (kind == DistributionKind::log_uniform && !(min > 0)) {
+        return bad("min", "must be > 0 for log_uniform, got " + number_text(min));
+      }
+      return std::nullopt;
+    case DistributionKind::normal: {
+      if (!std::isfinite(mean)) return bad("mean", "must be a finite number");
+      if (!std::isfinite(std) || std < 0) {
+        return bad("std", "must be ≥ 0, got " + number_text(std));
+      }
+      if (!(min < max)) {
+        return bad("max", "must be > min (" + number_text(min) + "), got " + number_text(max));
+      }
+      // Rejection sampling needs the interval to hold a fair share of the law: at least one
+      // of its points within 4 σ of the mean.
+      const double nearest = std::clamp(mean, min, max);
+      if (std == 0 ? (mean < min || mean > max) : std::abs(nearest - mean) > 4 * std) {
+        return bad("min", "the truncation [" + number_text(min) + ", " + number_text(max) +
+                              "] lies more than 4 std from the mean " + number_text(mean));
+      }
+      return std::nullopt;
+    }
+    case DistributionKind::choice:
+    case DistributionKind::list:
+      if (values.empty()) return bad("values", "must list at least one value");
+      for (double v : values) {
+        if (!std::isfinite(v)) return bad("values", "must be finite numbers");
+      }
+      if (kind == DistributionKind::choice && !weights.empty()) {
+        if (weights.size() != values.size()) {
+          return bad("weights", "must have one weight per value (" + std::to_string(values.size()) +
+                                    "), got " + std::to_string(weights.size()));
+        }
+        double total = 0;
+        for (double w : weights) {
+          if (!std::isfinite(w) || w < 0) {
+            return bad("weights", "must be ≥ 0, got " + number_text(w));
+          }
+          total += w;
+        }
+        if (!(total > 0)) return bad("weights", "must not all be 0");
+      }
+      if (kind == DistributionKind::list && !weights.empty()) {
+        return bad("weights", "only a choice has weights");
+      }
+      return std::nullopt;
+    case DistributionKind::sequence:
+      if (!std::isfinite(start)) return bad("start", "must be a finite number");
+      if (!std::isfinite(step)) return bad("step", "must be a finite number");
+      return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+double Distribution::draw(CounterRandom& random, std::uint64_t sample) const {
+  switch (kind) {
+    case DistributionKind::uniform:
+      return min + (max - min) * random.uniform();
+    case DistributionKind::log_uniform:
+      return std::exp(std::log(min) + (std::log(max) - std::log(min)) * random.uniform());
+    case DistributionKind::normal:
+      if (std == 0) return mean;
+      for (int attempt = 0; attempt < 1'000'000; ++attempt) {
+        const double x = mean + std * random.normal();
+        if (x >= min && x <= max) return x;
+      }
+      throw InvalidParameterError({"min", "truncated normal: no draw fell inside the bounds"});
+    case DistributionKind::choice: {
+      if (weights.empty()) {
+        const auto i = static_cast<std::size_t>(random.uniform() * values.size());
+        return values[std::min(i, values.size() - 1)];
+      }
+      double total = 0;
+      for (double w : weights) total += w;
+      double u = random.uniform() * total;
+      for (std::size_t i = 0; i < values.size(); ++i) {
+        if (u < weights[i]) return values[i];
+        u -= weights[i];
+      }
+      return values.back();
+    }
+    case DistributionKind::list:
+      return values[sample % values.size()];
+    case DistributionKind::sequence:
+      return start + step * static_cast<double>(sample);
+  }
+  return 0;
+}
+
+const std::vector<CampaignParameter>& campaign_parameters() {
+  static const std::vector<CampaignParameter> parameters = make_parameters();
+  return parameters;
+}
+
+const CampaignParameter* find_campaign_parameter(std::string_view name) {
+  for (const CampaignParameter& p : campaign_parameters()) {
+    if (p.name == name) return &p;
+  }
+  return nullptr;
+}
+
+const std::vector<std::string>& metric_names() {
+  static const std::vector<std::string> names{
+      "heading_IAE",        "heading_AVE",      "heading_ITAE",    "heading_ASSE",
+      "depth_IAE",          "depth_AVE",        "depth_ITAE",      "depth_ASSE",
+      "rudder_TV",          "rudder_saturated", "rudder_hf_share", "elevator_TV",
+      "elevator_saturated", "elevator_hf_share"};
+  return names;
+}
+
+std::vector<double> metric_values(const RunMetrics& m) {
+  return {m.heading_deg.IAE,
+          m.heading_deg.AVE,
+          m.heading_deg.ITAE,
+          m.heading_deg.ASSE,
+          m.depth_m.IAE,
+          m.depth_m.AVE,
+          m.depth_m.ITAE,
+          m.depth_m.ASSE,
+          m.rudder.total_variation_degps,
+          m.rudder.saturated_fraction,
+          m.rudder.high_frequency_share,
+          m.elevator.total_variation_degps,
+          m.elevator.saturated_fraction,
+          m.elevator.high_frequency_share};
+}
+
+std::optional<ParameterError> CampaignSpec::validate() const {
+  if (samples < 1) return ParameterError{"samples", "must be ≥ 1, got 0"};
+  if (arms.empty()) return ParameterError{"arms", "must list at least one arm"};
+  std::set<std::string> arm_names;
+  for (std::size_t i = 0; i < arms.size(); ++i) {
+    const std::string key = "arms[" + std::to_string(i) + "]";
+    if (arms[i].name.empty()) return ParameterError{key + ".name", "must not be empty"};
+    if (!arm_names.insert(arms[i].name).second) {
+      return ParameterError{key + ".name", "'" + arms[i].name + "' names two arms"};
+    }
+    if (auto e = with_key_prefix(arms[i].heading_gains.validate(), key + ".heading.gains.")) {
+      return e;
+    }
+    if (auto e = with_key_prefix(arms[i].depth_gains.validate(), key + ".depth.gains.")) return e;
+  }
+  std::set<std::string> varied;
+  for (std::size_t i = 0; i < variations.size(); ++i) {
+    const Variation& v = variations[i];
+    const std::string key = "vary[" + std::to_string(i) + "]";
+    if (find_campaign_parameter(v.parameter) == nullptr) {
+      std::vector<std::string> names;
+      for (const CampaignParameter& p : campaign_parameters()) names.push_back(p.name);
+      return ParameterError{key + ".parameter", "unknown parameter '" + v.parameter + "'; " +
+                                                    suggestion(v.parameter, names)};
+    }
+    if (!varied.insert(v.parameter).second) {
+      return ParameterError{key + ".parameter", "'" + v.parameter + "' is varied twice"};
+    }
+    if (auto e = with_key_prefix(v.distribution.validate(), key + ".")) return e;
+  }
+  for (const std::string& m : metrics) {
+    const auto& names = metric_names();
+    if (std::find(names.begin(), names.end(), m) == names.end()) {
+      return ParameterError{"metrics", "unknown metric '" + m + "'; " + suggestion(m, names)};
+    }
+  }
+  return std::nullopt;
+}
+
+SampleDraw draw_sample(const CampaignSpec& spec, std::uint64_t index) {
+  SampleDraw draw;
+  draw.index = index;
+  for (std::size_t k = 0; k < spec.variations.size(); ++k) {
+    CounterRandom random(spec.seed, index, k);
+    draw.values.push_back(spec.variations[k].distribution.draw(random, index));
+  }
+  return draw;
+}
+
+Scenario sample_scenario(const CampaignSpec& spec, const SampleDraw& draw, std::size_t arm) {
+  Scenario s = spec.base;
+  for (std::size_t k = 0; k < spec.variations.size(); ++k) {
+    find_campaign_parameter(spec.variations[k].parameter)->apply(s, draw.values[k]);
+  }
+  const Arm& a = spec.arms.at(arm);
+  s.heading.gains = a.heading_gains;
+  s.depth.gains = a.depth_gains;
+  select_controller_family(s, a.heading, a.depth);
+  return s;
+}
+
+const char* to_string(RunStatus status) {
+  switch (status) {
+    case RunStatus::ok:
+      return "ok";
+    case RunStatus::diverged:
+      return "diverged";
+    case RunStatus::failed:
+      return "failed";
+  }
+  return "failed";
+}
+
+RunRecord run_one(const CampaignSpec& spec, const SampleDraw& draw, std::size_t arm) {
+  RunRecord record;
+  record.sample = draw.index;
+  record.arm = arm;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    SimulationOptions metrics_only;
+    metrics_only.keep_trace = false;
+    record.metrics = simulate(sample_scenario(spec, draw, arm), metrics_only).metrics;
+  } catch (const SimulationError& e) {
+    record.status = RunStatus::diverged;
+    record.error_time_s = e.time_s();
+    record.error_variable = e.variable();
+    record.message = e.situation();
+  } catch (const std::exception& e) {
+    record.status = RunStatus::failed;
+    record.message = e.what();
+  }
+  record.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return record;
+}
+
+std::vector<RunKey> all_runs(const CampaignSpec& spec) {
+  std::vector<RunKey> out;
+  out.reserve(spec.samples * spec.arms.size());
+  for (std::uint64_t i = 0; i < spec.samples; ++i) {
+    for (std::size_t a = 0; a < spec.arms.size(); ++a) out.push_back({i, a});
+  }
+  return out;
+}
+
+std::size_t run_campaign(const CampaignSpec& spec, const std::vector<RunKey>& todo,
+                         const CampaignRunOptions& options, CampaignSink& sink) {
+  struct Done {
+    SampleDraw draw;
+    RunRecord record;
+  };
+  std::mutex mutex;
+  std::condition_variable ready;
+  std::deque<Done> queue;
+  std::size_t next = 0, finished_workers = 0;
+  bool stop = false;
+  const unsigned workers = std::max(1u, options.threads);
+
+  const auto worker = [&] {
+    for (;;) {
+      std::size_t i = 0;
+      {
+        std::lock_guard lock(mutex);
+        if (stop || next >= todo.size()) break;
+        i = next++;
+      }
+      SampleDraw draw = draw_sample(spec, todo[i].sample);
+      RunRecord record = run_one(spec, draw, todo[i].arm);
+      {
+        std::lock_guard lock(mutex);
+        queue.push_back({std::move(draw), std::move(record)});
+      }
+      ready.notify_one();
+    }
+    {
+      std::lock_guard lock(mutex);
+      ++finished_workers;
+    }
+    ready.notify_one();
+  };
+
+  std::size_t completed = 0;
+  std::exception_ptr failure;
+  {
+    std::vector<std::jthread> pool;
+    for (unsigned k = 0; k < workers; ++k) pool.emplace_back(worker);
+    std::unique_lock lock(mutex);
+    for (;;) {
+      ready.wait_for(lock, std::chrono::milliseconds(200),
+                     [&] { return !queue.empty() || finished_workers == workers; });
+      while (!queue.empty()) {
+        Done done = std::move(queue.front());
+        queue.pop_front();
+        lock.unlock();
+        try {
+          if (!failure) sink.on_result(done.draw, done.record);
+          ++completed;
+        } catch (...) {
+          failure = std::current_exception();
+        }
+        const bool stop_now = failure || (options.stop_requested && options.stop_requested());
+        lock.lock();
+        if (stop_now) stop = true;
+      }
+      if (!stop && options.stop_requested) {
+        lock.unlock();
+        const bool stop_now = options.stop_requested();
+        lock.lock();
+        if (stop_now) stop = true;
+      }
+      if (finished_workers == workers && queue.empty()) break;
+    }
+  }
+  if (failure) std::rethrow_exception(failure);
+  return completed;
+}
+
+}  // namespace auvsim::campaign

@@ -1,0 +1,348 @@
+#include "auvsim/campaign/store.hpp"
+
+#include <sqlite3.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <set>
+#include <utility>
+
+namespace auvsim::campaign {
+
+namespace {
+
+/// PRAGMA application_id of an auvsim campaign store ("AUVC").
+constexpr int kApplicationId = 0x41555643;
+
+std::string quoted(const std::string& identifier) {
+  std::string out = "\"";
+  for (char c : identifier) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return text;
+}
+
+/// A prepared statement, finalised on scope exit.
+class Statement {
+ public:
+  Statement(sqlite3* db, const std::string& sql, const std::string& path) : db_(db) {
+    if (sqlite3_prepare_v2(db, sql.c_str(), -1, &statement_, nullptr) != SQLITE_OK) {
+      throw StoreError(path + ": " + sqlite3_errmsg(db) + " (in: " + sql + ")");
+    }
+  }
+  ~Statement() { sqlite3_finalize(statement_); }
+  Statement(const Statement&) = delete;
+  Statement& operator=(const Statement&) = delete;
+  sqlite3_stmt* get() const { return statement_; }
+  void bind(int index, double value) {
+    if (std::isfinite(value)) {
+      sqlite3_bind_double(statement_, index, value);
+    } else {
+      sqlite3_bind_null(statement_, index);
+    }
+  }
+  void bind(int index, std::int64_t value) { sqlite3_bind_int64(statement_, index, value); }
+  void bind(int index, const std::string& text) {
+    sqlite3_bind_text(statement_, index, text.c_str(), static_cast<int>(text.size()),
+                      SQLITE_TRANSIENT);
+  }
+  /// Runs to completion (no rows expected) and resets for the next use.
+  int run() {
+    const int rc = sqlite3_step(statement_);
+    sqlite3_reset(statement_);
+    sqlite3_clear_bindings(statement_);
+    return rc;
+  }
+
+ private:
+  sqlite3* db_;
+  sqlite3_stmt* statement_ = nullptr;
+};
+
+std::string column_text(sqlite3_stmt* s, int column) {
+  const unsigned char* text = sqlite3_column_text(s, column);
+  return text ? reinterpret_cast<const char*>(text) : "";
+}
+
+std::vector<std::string> sample_columns(const CampaignSpec& spec) {
+  std::vector<std::string> out;
+  for (const Variation& v : spec.variations) out.push_back(v.parameter);
+  return out;
+}
+
+}  // namespace
+
+std::string text_hash(std::string_view text) {
+  std::uint64_t hash = 0xcbf29ce484222325ULL;
+  for (unsigned char c : text) {
+    hash ^= c;
+    hash *= 0x100000001b3ULL;
+  }
+  char out[17];
+  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(hash));
+  return out;
+}
+
+void CampaignStore::execute(const std::string& sql) const {
+  char* message = nullptr;
+  if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &message) != SQLITE_OK) {
+    std::string text = message ? message : sqlite3_errmsg(db_);
+    sqlite3_free(message);
+    throw StoreError(path_ + ": " + text);
+  }
+}
+
+CampaignStore::CampaignStore(const std::string& path, const CampaignSpec& spec, bool start_new,
+                             std::string version)
+    : path_(path), spec_(&spec) {
+  if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) !=
+      SQLITE_OK) {
+    const std::string message = db_ ? sqlite3_errmsg(db_) : "out of memory";
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw StoreError(path + ": could not be opened as a store: " + message);
+  }
+  try {
+    sqlite3_busy_timeout(db_, 5000);
+    // Is it empty, an auvsim store, or something else?
+    int tables = 0, application = 0;
+    {
+      Statement count(db_, "SELECT count(*) FROM sqlite_master", path);
+      if (sqlite3_step(count.get()) != SQLITE_ROW) {
+        throw StoreError(path + ": is not an auvsim campaign store (not an SQLite database: " +
+                         sqlite3_errmsg(db_) + ")");
+      }
+      tables = sqlite3_column_int(count.get(), 0);
+      Statement id(db_, "PRAGMA application_id", path);
+      if (sqlite3_step(id.get()) == SQLITE_ROW) application = sqlite3_column_int(id.get(), 0);
+    }
+    if (tables > 0 && application != kApplicationId) {
+      throw StoreError(path +
+                       ": is not an auvsim campaign store (an SQLite database with other "
+                       "tables); name a new file for the store");
+    }
+    execute("PRAGMA journal_mode=WAL");
+    execute("PRAGMA synchronous=NORMAL");
+    const std::string hash = text_hash(spec.fingerprint_text);
+    if (tables > 0 && start_new) {
+      execute(
+          "DROP TABLE IF EXISTS runs; DROP TABLE IF EXISTS samples; "
+          "DROP TABLE IF EXISTS campaign;");
+      tables = 0;
+    }
+    if (tables > 0) {
+      Statement read(db_, "SELECT value FROM campaign WHERE key = 'fingerprint_hash'", path);
+      std::string stored;
+      if (sqlite3_step(read.get()) == SQLITE_ROW) stored = column_text(read.get(), 0);
+      if (stored != hash) {
+        throw StoreError(path + ": holds another campaign (fingerprint " + stored + ", this one " +
+                         hash +
+                         "): the campaign file, its base scenario or vehicle changed. Rerun "
+                         "with --new to start the store anew, or name another store");
+      }
+      return;
+    }
+    execute("PRAGMA application_id = " + std::to_string(kApplicationId));
+    execute("BEGIN IMMEDIATE");
+    execute("CREATE TABLE campaign (key TEXT PRIMARY KEY, value TEXT)");
+    std::string samples = "CREATE TABLE samples (sample INTEGER PRIMARY KEY";
+    for (const std::string& c : sample_columns(spec)) samples += ", " + quoted(c) + " REAL";
+    execute(samples + ")");
+    std::string runs =
+        "CREATE TABLE runs (sample INTEGER NOT NULL, arm TEXT NOT NULL, "
+        "status TEXT NOT NULL";
+    for (const std::string& m : spec.metrics) runs += ", " + quoted(m) + " REAL";
+    execute(runs +
+            ", wall_s REAL, error_time_s REAL, error_variable TEXT, message TEXT, "
+            "PRIMARY KEY (sample, arm))");
+    Statement put(db_, "INSERT INTO campaign (key, value) VALUES (?1, ?2)", path);
+    std::string arms;
+    for (const Arm& a : spec.arms) arms += (arms.empty() ? "" : ",") + a.name;
+    std::string metrics;
+    for (const std::string& m : spec.metrics) metrics += (metrics.empty() ? "" : ",") + m;
+    const std::vector<std::pair<std::string, std::string>> rows{
+        {"name", spec.name},
+        {"file", spec.file},
+        {"fingerprint_hash", hash},
+        {"fingerprint_text", spec.fingerprint_text},
+        {"auvsim_version", std::move(version)},
+        {"started_utc", utc_now()},
+        {"samples", std::to_string(spec.samples)},
+        {"seed", std::to_string(spec.seed)},
+        {"arms", arms},
+        {"metrics", metrics}};
+    for (const auto& [key, value] : rows) {
+      put.bind(1, key);
+      put.bind(2, value);
+      if (put.run() != SQLITE_DONE) throw StoreError(path + ": " + sqlite3_errmsg(db_));
+    }
+    execute("COMMIT");
+  } catch (...) {
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw;
+  }
+}
+
+CampaignStore::~CampaignStore() {
+  if (db_ != nullptr) sqlite3_close(db_);
+}
+
+std::vector<RunKey> CampaignStore::missing_runs() const {
+  std::set<std::pair<std::uint64_t, std::string>> done;
+  Statement read(db_, "SELECT sample, arm FROM runs", path_);
+  while (sqlite3_step(read.get()) == SQLITE_ROW) {
+    done.insert({static_cast<std::uint64_t>(sqlite3_column_int64(read.get(), 0)),
+                 column_text(read.get(), 1)});
+  }
+  std::vector<RunKey> out;
+  for (const RunKey& key : all_runs(*spec_)) {
+    if (!done.contains({key.sample, spec_->arms[key.arm].name})) out.push_back(key);
+  }
+  return out;
+}
+
+void CampaignStore::on_result(const SampleDraw& draw, const RunRecord& record) {
+  pending_.push_back({draw, record});
+  if (pending_.size() >= batch_size) commit();
+}
+
+void CampaignStore::commit() {
+  if (pending_.empty()) return;
+  const CampaignSpec& spec = *spec_;
+  const std::vector<std::string> columns = sample_columns(spec);
+  std::string insert_sample = "INSERT OR IGNORE INTO samples (sample";
+  std::string values = "?1";
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    insert_sample += ", " + quoted(columns[i]);
+    values += ", ?" + std::to_string(i + 2);
+  }
+  insert_sample += ") VALUES (" + values + ")";
+  std::string insert_run = "INSERT INTO runs (sample, arm, status";
+  values = "?1, ?2, ?3";
+  int index = 4;
+  for (const std::string& m : spec.metrics) {
+    insert_run += ", " + quoted(m);
+    values += ", ?" + std::to_string(index++);
+  }
+  insert_run += ", wall_s, error_time_s, error_variable, message) VALUES (" + values;
+  for (int k = 0; k < 4; ++k) insert_run += ", ?" + std::to_string(index++);
+  insert_run += ")";
+
+  const std::vector<std::string>& all_metrics = metric_names();
+  std::vector<std::size_t> kept;
+  for (const std::string& m : spec.metrics) {
+    kept.push_back(static_cast<std::size_t>(std::find(all_metrics.begin(), all_metrics.end(), m) -
+                                            all_metrics.begin()));
+  }
+  execute("BEGIN IMMEDIATE");
+  try {
+    Statement sample(db_, insert_sample, path_);
+    Statement run(db_, insert_run, path_);
+    for (const Pending& p : pending_) {
+      sample.bind(1, static_cast<std::int64_t>(p.draw.index));
+      for (std::size_t i = 0; i < p.draw.values.size(); ++i) {
+        sample.bind(static_cast<int>(i + 2), p.draw.values[i]);
+      }
+      if (sample.run() != SQLITE_DONE) throw StoreError(path_ + ": " + sqlite3_errmsg(db_));
+      const RunRecord& r = p.record;
+      run.bind(1, static_cast<std::int64_t>(r.sample));
+      run.bind(2, spec.arms[r.arm].name);
+      run.bind(3, std::string(to_string(r.status)));
+      const std::vector<double> metrics = metric_values(r.metrics);
+      int i = 4;
+      for (std::size_t k : kept) {
+        run.bind(i++, r.status == RunStatus::ok ? metrics[k] : std::nan(""));
+      }
+      run.bind(i++, r.wall_s);
+      run.bind(i++, r.error_time_s);
+      run.bind(i++, r.error_variable);
+      run.bind(i++, r.message);
+      if (run.run() != SQLITE_DONE) throw StoreError(path_ + ": " + sqlite3_errmsg(db_));
+    }
+    execute("COMMIT");
+  } catch (...) {
+    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
+  pending_.clear();
+}
+
+void CampaignStore::finish() {
+  commit();
+  if (!missing_runs().empty()) return;
+  Statement put(db_, "INSERT OR REPLACE INTO campaign (key, value) VALUES ('finished_utc', ?1)",
+                path_);
+  put.bind(1, utc_now());
+  if (put.run() != SQLITE_DONE) throw StoreError(path_ + ": " + sqlite3_errmsg(db_));
+}
+
+std::vector<StoredRun> CampaignStore::read_runs(const std::string& path,
+                                                std::vector<std::string>* metric_columns) {
+  sqlite3* db = nullptr;
+  if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+    const std::string message = db ? sqlite3_errmsg(db) : "out of memory";
+    sqlite3_close(db);
+    throw StoreError(path + ": could not be opened: " + message);
+  }
+  std::vector<StoredRun> out;
+  try {
+    std::vector<std::string> metrics;
+    {
+      Statement read(db, "SELECT value FROM campaign WHERE key = 'metrics'", path);
+      if (sqlite3_step(read.get()) != SQLITE_ROW) {
+        throw StoreError(path + ": is not an auvsim campaign store");
+      }
+      const std::string list = column_text(read.get(), 0);
+      std::size_t start = 0;
+      while (start <= list.size() && !list.empty()) {
+        const std::size_t comma = list.find(',', start);
+        metrics.push_back(list.substr(start, comma - start));
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+      }
+    }
+    std::string sql = "SELECT sample, arm, status, error_variable, error_time_s";
+    for (const std::string& m : metrics) sql += ", " + quoted(m);
+    sql += " FROM runs ORDER BY sample, arm";
+    Statement read(db, sql, path);
+    while (sqlite3_step(read.get()) == SQLITE_ROW) {
+      StoredRun run;
+      run.sample = static_cast<std::uint64_t>(sqlite3_column_int64(read.get(), 0));
+      run.arm = column_text(read.get(), 1);
+      run.status = column_text(read.get(), 2);
+      run.error_variable = column_text(read.get(), 3);
+      run.error_time_s = sqlite3_column_type(read.get(), 4) == SQLITE_NULL
+                             ? std::nan("")
+                             : sqlite3_column_double(read.get(), 4);
+      for (std::size_t k = 0; k < metrics.size(); ++k) {
+        const int c = static_cast<int>(k) + 5;
+        run.metrics.push_back(sqlite3_column_type(read.get(), c) == SQLITE_NULL
+                                  ? std::nan("")
+                                  : sqlite3_column_double(read.get(), c));
+      }
+      out.push_back(std::move(run));
+    }
+    if (metric_columns) *metric_columns = metrics;
+  } catch (...) {
+    sqlite3_close(db);
+    throw;
+  }
+  sqlite3_close(db);
+  return out;
+}
+
+}  // namespace auvsim::campaign

@@ -1,0 +1,339 @@
+// Campaigns: counter-based draws, distributions, the campaign file's bad input, model error on
+// the plant only, and the store (threads, resuming, refusing another campaign).
+#include <gtest/gtest.h>
+#include <sqlite3.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "auvsim/campaign/campaign_file.hpp"
+#include "auvsim/campaign/store.hpp"
+#include "auvsim/core/error.hpp"
+
+namespace auvsim::campaign {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string source_path(const std::string& relative) {
+  return std::string(AUVSIM_SOURCE_DIR) + "/" + relative;
+}
+
+/// A fresh temporary folder, removed at the end of the test.
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    path = fs::temp_directory_path() /
+           ("auvsim-campaign-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+            "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() { fs::remove_all(path); }
+  std::string file(const std::string& name) const { return (path / name).string(); }
+};
+
+Distribution of(DistributionKind kind) {
+  Distribution d;
+  d.kind = kind;
+  return d;
+}
+
+TEST(CounterRandom, EachNumberIsAPureFunctionOfItsKey) {
+  CounterRandom a(1, 5, 2), b(1, 5, 2);
+  for (int k = 0; k < 10; ++k) EXPECT_EQ(a.next(), b.next());
+  EXPECT_EQ(CounterRandom(1, 5, 2).word(7), a.word(7));
+  std::set<std::uint64_t> firsts;
+  for (std::uint64_t seed : {1u, 2u}) {
+    for (std::uint64_t sample : {0u, 1u, 2u}) {
+      for (std::uint64_t stream : {0u, 1u})
+        firsts.insert(CounterRandom(seed, sample, stream).word(0));
+    }
+  }
+  EXPECT_EQ(firsts.size(), 12u);  // no two keys share a first number
+}
+
+TEST(CounterRandom, UniformAndNormalHaveTheirMoments) {
+  constexpr int kCount = 200'000;
+  double sum = 0, sum2 = 0, nsum = 0, nsum2 = 0;
+  for (int i = 0; i < kCount; ++i) {
+    CounterRandom r(42, static_cast<std::uint64_t>(i),
+                    0);  // one number per key, as campaigns use it
+    const double u = r.uniform();
+    ASSERT_GE(u, 0.0);
+    ASSERT_LT(u, 1.0);
+    sum += u;
+    sum2 += u * u;
+    const double n = r.normal();
+    nsum += n;
+    nsum2 += n * n;
+  }
+  const double mean = sum / kCount, var = sum2 / kCount - mean * mean;
+  // 5 standard errors: σ/√n for the means.
+  EXPECT_NEAR(mean, 0.5, 5 * std::sqrt(1.0 / 12 / kCount));
+  EXPECT_NEAR(var, 1.0 / 12, 5 * std::sqrt((1.0 / 80 - 1.0 / 144) / kCount));
+  EXPECT_NEAR(nsum / kCount, 0.0, 5 / std::sqrt(kCount));
+  EXPECT_NEAR(nsum2 / kCount, 1.0, 5 * std::sqrt(2.0 / kCount));
+}
+
+TEST(Distribution, DrawsStayInsideTheirLaws) {
+  Distribution uniform = of(DistributionKind::uniform);
+  uniform.min = -2;
+  uniform.max = 3;
+  Distribution truncated = of(DistributionKind::normal);
+  truncated.mean = 1;
+  truncated.std = 0.5;
+  truncated.min = 0.9;
+  truncated.max = 1.3;
+  Distribution log = of(DistributionKind::log_uniform);
+  log.min = 0.01;
+  log.max = 10;
+  double log_sum = 0;
+  for (std::uint64_t i = 0; i < 20'000; ++i) {
+    CounterRandom r(3, i, 0);
+    const double u = uniform.draw(r, i);
+    ASSERT_TRUE(u >= -2 && u < 3) << u;
+    const double t = truncated.draw(r, i);
+    ASSERT_TRUE(t >= 0.9 && t <= 1.3) << t;
+    const double l = log.draw(r, i);
+    ASSERT_TRUE(l >= 0.01 && l < 10) << l;
+    log_sum += std::log10(l);
+  }
+  EXPECT_NEAR(log_sum / 20'000, -0.5, 0.03);  // log10 uniform on [−2, 1]
+
+  Distribution choice = of(DistributionKind::choice);
+  choice.values = {1, 2, 3};
+  choice.weights = {1, 0, 3};
+  int counts[4] = {0, 0, 0, 0};
+  for (std::uint64_t i = 0; i < 8'000; ++i) {
+    CounterRandom r(9, i, 1);
+    ++counts[static_cast<int>(choice.draw(r, i))];
+  }
+  EXPECT_EQ(counts[2], 0);
+  EXPECT_NEAR(counts[3] / 8000.0, 0.75, 0.03);
+
+  Distribution list = of(DistributionKind::list);
+  list.values = {5, 6};
+  Distribution sequence = of(DistributionKind::sequence);
+  sequence.start = 10;
+  sequence.step = 2;
+  CounterRandom r(1, 0, 0);
+  EXPECT_EQ(list.draw(r, 3), 6);
+  EXPECT_EQ(sequence.draw(r, 4), 18);
+}
+
+TEST(Distribution, ImpossibleParametersAreRefused) {
+  const auto refused = [](Distribution d, const std::string& key) {
+    const auto error = d.validate();
+    ASSERT_TRUE(error.has_value());
+    EXPECT_EQ(error->key, key) << error->message;
+  };
+  Distribution d = of(DistributionKind::normal);
+  d.std = -1;
+  refused(d, "std");
+  d = of(DistributionKind::uniform);
+  d.min = 2;
+  d.max = 1;
+  refused(d, "max");
+  d = of(DistributionKind::log_uniform);
+  d.min = 0;
+  d.max = 1;
+  refused(d, "min");
+  d = of(DistributionKind::choice);
+  d.values = {1, 2};
+  d.weights = {1};
+  refused(d, "weights");
+  d = of(DistributionKind::normal);
+  d.mean = 0;
+  d.std = 0.1;
+  d.min = 5;
+  d.max = 6;
+  refused(d, "min");  // the truncation holds almost nothing
+  d = of(DistributionKind::list);
+  refused(d, "values");
+}
+
+/// Writes a campaign file in `dir` whose base is the shipped Case 4, with `body` appended.
+std::string campaign_file(const TempDir& dir, const std::string& body,
+                          const std::string& head = "", const std::string& samples = "4") {
+  const std::string path = dir.file("campaign.toml");
+  std::ofstream(path) << "name = \"test\"\nscenario = \""
+                      << source_path("data/scenarios/case4.toml") << "\"\nsamples = " << samples << "\n"
+                      << head << "\n[[arms]]\nname = \"bismc\"\ncontroller = \"bismc\"\n"
+                      << body;
+  return path;
+}
+
+void expect_input_error(const std::string& path, const std::string& key, int line,
+                        const std::string& words) {
+  try {
+    load_campaign(path);
+    FAIL() << "no error for key " << key;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), key) << e.what();
+    if (line > 0) {
+      EXPECT_EQ(e.line(), line) << e.what();
+    }
+    EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+}
+
+TEST(CampaignFile, BadInputNamesFileLineAndKey) {
+  TempDir dir;
+  expect_input_error(campaign_file(dir, "", "sampels = 3"), "sampels", 4, "samples");
+  expect_input_error(campaign_file(dir,
+                                   "[[vary]]\nparameter = \"current.sped_mps\"\ndistribution = "
+                                   "\"uniform\"\nmin = 0\nmax = 1\n"),
+                     "vary[0].parameter", 9, "current.speed_mps");
+  expect_input_error(campaign_file(dir,
+                                   "[[vary]]\nparameter = \"current.speed_mps\"\ndistribution = "
+                                   "\"normal\"\nmean = 0.3\nstd = -0.1\n"),
+                     "vary[0].std", 12, "≥ 0");
+  expect_input_error(campaign_file(dir,
+                                   "[[vary]]\nparameter = \"current.speed_mps\"\n"
+                                   "distribution = \"gauss\"\n"),
+                     "vary[0].distribution", 10, "normal");
+  expect_input_error(campaign_file(dir, "[[arms]]\nname = \"bismc\"\ncontroller = \"smc\"\n"),
+                     "arms[1].name", 0, "two arms");
+  expect_input_error(campaign_file(dir, "[arms.depth.gains.bismc]\ninner_k1 = -1\n"),
+                     "arms[0].depth.gains.bismc.inner_k1", 9, "> 0");
+  expect_input_error(campaign_file(dir, "", "", "0"), "samples", 3, "≥ 1");
+}
+
+TEST(CampaignFile, ShippedCampaignsLoad) {
+  for (const char* name : {"case4-seeds", "currents", "model-error"}) {
+    SCOPED_TRACE(name);
+    const CampaignSpec spec = load_campaign(source_path("data/campaigns/") + name + ".toml");
+    EXPECT_FALSE(spec.validate().has_value());
+    EXPECT_EQ(spec.arms.size(), 3u);
+  }
+}
+
+TEST(Campaign, ADrawDependsOnlyOnItsSample) {
+  const CampaignSpec spec = load_campaign(source_path("data/campaigns/currents.toml"));
+  const SampleDraw alone = draw_sample(spec, 17);
+  for (std::uint64_t i = 0; i < 17; ++i) draw_sample(spec, i);
+  EXPECT_EQ(draw_sample(spec, 17).values, alone.values);
+  EXPECT_NE(draw_sample(spec, 18).values, alone.values);
+}
+
+TEST(Campaign, ModelErrorChangesThePlantNotTheAutopilot) {
+  const CampaignSpec spec = load_campaign(source_path("data/campaigns/model-error.toml"));
+  const SampleDraw draw = draw_sample(spec, 3);
+  const Scenario s = sample_scenario(spec, draw, 0);
+  ASSERT_TRUE(s.autopilot_vehicle.has_value());
+  EXPECT_EQ(s.autopilot_vehicle->hydro.X_uu, spec.base.vehicle.hydro.X_uu);
+  EXPECT_EQ(s.vehicle.hydro.X_uu, spec.base.vehicle.hydro.X_uu * draw.values[0]);
+  EXPECT_EQ(s.vehicle.hydro.M_uw, spec.base.vehicle.hydro.M_uw * draw.values[1]);
+  EXPECT_EQ(s.vehicle.body.mass_kg, spec.base.vehicle.body.mass_kg * draw.values[4]);
+  EXPECT_EQ(s.heading.type, ControllerType::bc);
+}
+
+/// A short version of a shipped campaign (40 s runs) so that stores fill quickly.
+CampaignSpec short_campaign(const std::string& name, std::uint64_t samples) {
+  CampaignSpec spec = load_campaign(source_path("data/campaigns/") + name + ".toml");
+  spec.samples = samples;
+  spec.base.timing.duration_s = 40;
+  spec.base.metrics.heading_end_s = 40;
+  spec.base.metrics.depth_end_s = 40;
+  return spec;
+}
+
+std::vector<StoredRun> run_into(const std::string& store, const CampaignSpec& spec,
+                                unsigned threads, std::size_t stop_after = 0) {
+  {
+    CampaignStore s(store, spec, false, "test");
+    s.batch_size = 5;
+    CampaignRunOptions options;
+    options.threads = threads;
+    std::size_t seen = 0;
+    struct Counting final : CampaignSink {
+      CampaignStore& store;
+      std::size_t& seen;
+      Counting(CampaignStore& s, std::size_t& n) : store(s), seen(n) {}
+      void on_result(const SampleDraw& d, const RunRecord& r) override {
+        store.on_result(d, r);
+        ++seen;
+      }
+    } counting(s, seen);
+    if (stop_after > 0) options.stop_requested = [&] { return seen >= stop_after; };
+    run_campaign(spec, s.missing_runs(), options, counting);
+    s.finish();
+  }
+  return CampaignStore::read_runs(store);
+}
+
+void expect_same_runs(const std::vector<StoredRun>& a, const std::vector<StoredRun>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].sample, b[i].sample);
+    EXPECT_EQ(a[i].arm, b[i].arm);
+    EXPECT_EQ(a[i].status, b[i].status);
+    ASSERT_EQ(a[i].metrics.size(), b[i].metrics.size());
+    for (std::size_t k = 0; k < a[i].metrics.size(); ++k) {
+      // Bit for bit (NaN for a metric of a run that did not finish).
+      EXPECT_TRUE(a[i].metrics[k] == b[i].metrics[k] ||
+                  (std::isnan(a[i].metrics[k]) && std::isnan(b[i].metrics[k])))
+          << "sample " << a[i].sample << " arm " << a[i].arm << " metric " << k;
+    }
+  }
+}
+
+TEST(CampaignStore, OneAndTwoThreadsStoreTheSameBits) {
+  TempDir dir;
+  const CampaignSpec spec = short_campaign("currents", 6);
+  const auto one = run_into(dir.file("one.sqlite"), spec, 1);
+  const auto two = run_into(dir.file("two.sqlite"), spec, 2);
+  EXPECT_EQ(one.size(), 18u);
+  expect_same_runs(one, two);
+}
+
+TEST(CampaignStore, AStoppedCampaignResumesToTheSameResults) {
+  TempDir dir;
+  const CampaignSpec spec = short_campaign("model-error", 5);
+  const auto whole = run_into(dir.file("whole.sqlite"), spec, 2);
+  const std::string store = dir.file("resumed.sqlite");
+  const auto part = run_into(store, spec, 2, 4);
+  EXPECT_GE(part.size(), 4u);
+  EXPECT_LT(part.size(), 15u);
+  const auto resumed = run_into(store, spec, 1);
+  expect_same_runs(whole, resumed);
+}
+
+TEST(CampaignStore, RefusesAnotherCampaignAndFilesThatAreNotStores) {
+  TempDir dir;
+  const std::string store = dir.file("s.sqlite");
+  CampaignSpec spec = short_campaign("currents", 1);
+  run_into(store, spec, 1);
+  CampaignSpec other = spec;
+  other.fingerprint_text += "\n# edited";
+  try {
+    CampaignStore s(store, other, false, "test");
+    FAIL() << "a changed campaign was accepted";
+  } catch (const StoreError& e) {
+    EXPECT_NE(std::string(e.what()).find("--new"), std::string::npos) << e.what();
+  }
+  CampaignStore anew(store, other, true, "test");
+  EXPECT_EQ(anew.missing_runs().size(), 3u);
+
+  const std::string text = dir.file("notes.txt");
+  std::ofstream(text) << "not a database, just some notes that are long enough to read\n";
+  EXPECT_THROW(CampaignStore(text, spec, false, "test"), StoreError);
+  const std::string foreign = dir.file("foreign.sqlite");
+  sqlite3* db = nullptr;
+  sqlite3_open(foreign.c_str(), &db);
+  sqlite3_exec(db, "CREATE TABLE t (x)", nullptr, nullptr, nullptr);
+  sqlite3_close(db);
+  try {
+    CampaignStore s(foreign, spec, false, "test");
+    FAIL() << "a foreign database was accepted";
+  } catch (const StoreError& e) {
+    EXPECT_NE(std::string(e.what()).find("not an auvsim campaign store"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace auvsim::campaign
