@@ -100,10 +100,11 @@ add_library(auvsim_campaign STATIC
   campaign/src/campaign.cpp
   campaign/src/campaign_file.cpp
   campaign/src/store.cpp
+  campaign/src/report.cpp
 )
 target_include_directories(auvsim_campaign PUBLIC campaign/include PRIVATE src/io)
 target_link_libraries(auvsim_campaign PUBLIC auvsim::auvsim
-  PRIVATE auvsim_warnings SQLite::SQLite3 tomlplusplus::tomlplusplus)
+  PRIVATE auvsim_warnings SQLite::SQLite3 tomlplusplus::tomlplusplus fmt::fmt)
 
 add_executable(auvsim_cli
   apps/auvsim/main.cpp

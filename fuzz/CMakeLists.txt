@@ -14,7 +14,7 @@ if(AUVSIM_FUZZ)
   endif()
   # The library is instrumented by the preset's -fsanitize=fuzzer-no-link; this links libFuzzer.
   add_executable(auvsim_fuzz_loaders loaders_fuzzer.cpp)
-  target_link_libraries(auvsim_fuzz_loaders PRIVATE auvsim::auvsim auvsim_warnings)
+  target_link_libraries(auvsim_fuzz_loaders PRIVATE auvsim::auvsim auvsim_campaign auvsim_warnings)
   target_compile_options(auvsim_fuzz_loaders PRIVATE -fsanitize=fuzzer)
   target_link_options(auvsim_fuzz_loaders PRIVATE -fsanitize=fuzzer)
   target_compile_definitions(auvsim_fuzz_loaders PRIVATE

@@ -1,8 +1,8 @@
 // libFuzzer harness for the file loaders (docs/dependencies.md, "Fuzzing the file loaders").
 // Each input is read as the text of one file by `validate`'s kind detection and by the vehicle,
-// scenario and profile loaders; a profile that loads is also applied to a scenario. A loader may
-// reject an input only with InputError: any other exception, a crash or a sanitizer report is a
-// finding. A file that a loader accepts must also be detected as that loader's kind, or
+// scenario, profile and campaign loaders; a profile that loads is also applied to a scenario. A
+// loader may reject an input only with InputError: any other exception, a crash or a sanitizer
+// report is a finding. A file that a loader accepts must also be detected as that loader's kind, or
 // `auvsim validate` would check it as the wrong kind.
 #include <cstddef>
 #include <cstdint>
@@ -12,6 +12,7 @@
 #include <string>
 #include <string_view>
 
+#include "auvsim/campaign/campaign_file.hpp"
 #include "auvsim/core/error.hpp"
 #include "auvsim/io/file_kind.hpp"
 #include "auvsim/io/profile_file.hpp"
@@ -58,6 +59,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (accepts([&] { (void)auvsim::load_scenario_from_text(text, input_path); }) &&
       kind != FileKind::scenario) {
     finding("a file the scenario loader accepts is not detected as a scenario");
+  }
+  if (accepts([&] { (void)auvsim::campaign::load_campaign_from_text(text, input_path); }) &&
+      kind != FileKind::campaign) {
+    finding("a file the campaign loader accepts is not detected as a campaign");
   }
   std::optional<auvsim::Profile> profile;
   if (accepts([&] { profile = auvsim::load_profile_from_text(text, input_path); })) {

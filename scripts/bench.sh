@@ -10,6 +10,8 @@
 #   2. `auvsim run data/scenarios/case2.toml --out DIR`, whole process: median of N runs
 #   3. `auvsim reproduce --no-plots --no-turn` (24 runs and their files): median of N runs
 #   4. 10 000 Case 4 runs on 2 threads: BM_Case4Batch/2 (100 runs per iteration) × 100
+#   5. a campaign of 10 000 Case 4 runs (one arm, BISMC, a seed per sample) on 2 threads, store
+#      included: `auvsim campaign run` wall time, once (--quick: 1000 runs, × 10); new build only
 set -euo pipefail
 cd "$(dirname "$0")/.."
 new=build/release
@@ -103,6 +105,19 @@ row "one 200 s Case 4 run, BISMC, metrics only (BM_Case4MetricsOnly)" "< 1 ms" m
 row "\`auvsim run case2.toml\`, whole process, 20 001-row CSV" "< 20 ms" ms 1
 row "\`auvsim reproduce --no-plots --no-turn\`, 24 runs and files" "< 150 ms" ms 2
 row "10 000 Case 4 runs on 2 threads (BM_Case4Batch/2 × 100)" "< 5 s" s 3
+
+# The campaign throughput (issue: robustness campaigns), through the command and its store.
+campaign_samples=10000
+[ "$repetitions" = 3 ] && campaign_samples=1000
+sed -e "s/^samples = .*/samples = $campaign_samples/" \
+  -e "s|^scenario = .*|scenario = \"$PWD/data/scenarios/case4.toml\"|" \
+  -e '/^\[\[arms\]\]/,$d' data/campaigns/case4-seeds.toml > "$work/campaign.toml"
+printf '[[arms]]\nname = "bismc"\ncontroller = "bismc"\n[[vary]]\nparameter = "seed"\ndistribution = "sequence"\nstart = 1\n' >> "$work/campaign.toml"
+start=$(date +%s%N)
+"$new/auvsim" campaign run "$work/campaign.toml" --store "$work/campaign.sqlite" --threads 2 --quiet
+end=$(date +%s%N)
+campaign_s=$($python -c "print(f'{($end - $start) / 1e9 * 10000 / $campaign_samples:.1f}')")
+printf '| %s | %s | %s | %s s |\n' "campaign of 10 000 Case 4 runs, 2 threads, store included ($campaign_samples run)" "< 5 s" "—" "$campaign_s"
 
 if [ "$instructions" = 1 ]; then
   run_instructions() {  # build → instructions of a whole `auvsim run case2.toml`, millions

@@ -309,3 +309,59 @@ TEST(SimulatorTest, CsvSinkStreamsTheSameFileAsTheRecordedTrace) {
 
 }  // namespace
 }  // namespace auvsim
+
+namespace auvsim {
+namespace {
+
+// Sensor errors reach the autopilot only. BISMC's integral drives the *measured* heading to the
+// reference, so with a heading bias b the true heading settles at ψ_d − b; the log is the truth.
+TEST(SensorNoise, AHeadingBiasShiftsTheTrueHeadingByMinusTheBias) {
+  Scenario s = paper_case(1, "bismc");
+  s.timing.duration_s = 55;  // 25 s after the 30 s step, before the next one
+  const double bias = deg_to_rad(2.0);
+  s.sensors.heading_bias_rad = bias;
+  const SimulationResult r = simulate(s);
+  const LogRecord& last = r.trace.back();
+  EXPECT_NEAR(wrap_angle(last.vehicle.psi_rad - last.psi_reference_rad), -bias, 1e-4);
+  Scenario clean = paper_case(1, "bismc");
+  clean.timing.duration_s = 55;
+  const SimulationResult clean_run = simulate(clean);
+  const LogRecord& clean_last = clean_run.trace.back();
+  EXPECT_NEAR(wrap_angle(clean_last.vehicle.psi_rad - clean_last.psi_reference_rad), 0.0, 1e-4);
+}
+
+TEST(SensorNoise, WhiteNoiseIsSeededAndZeroNoiseChangesNothing) {
+  Scenario s = paper_case(2, "smc");
+  s.timing.duration_s = 40;
+  const SimulationResult clean = simulate(s);
+  Scenario zero = s;
+  zero.sensors = SensorNoise{};  // all zero: the measurement untouched, bit for bit
+  EXPECT_TRUE(identical(simulate(zero).trace, clean.trace));
+  s.sensors.depth_white_m = 0.05;
+  s.sensors.rate_white_radps = deg_to_rad(0.5);
+  const SimulationResult a = simulate(s), b = simulate(s);
+  EXPECT_TRUE(identical(a.trace, b.trace));
+  EXPECT_FALSE(identical(a.trace, clean.trace));
+  Scenario other_seed = s;
+  other_seed.seed += 1;
+  EXPECT_FALSE(identical(simulate(other_seed).trace, a.trace));
+}
+
+TEST(SensorNoise, TheScenarioFileReadsAndChecksTheSensorsTable) {
+  const std::string path = test::source_path("data/scenarios/case1.toml");
+  std::string text =
+      test::read_text(path) + "\n[sensors]\nheading_bias_deg = 1.5\ndepth_white_m = 0.02\n";
+  const Scenario s = load_scenario_from_text(text, path);
+  EXPECT_NEAR(s.sensors.heading_bias_rad, deg_to_rad(1.5), 1e-15);
+  EXPECT_EQ(s.sensors.depth_white_m, 0.02);
+  try {
+    load_scenario_from_text(test::read_text(path) + "\n[sensors]\ndepth_white_m = -1\n", path);
+    FAIL() << "a negative standard deviation was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "sensors.depth_white_m");
+    EXPECT_GT(e.line(), 0);
+  }
+}
+
+}  // namespace
+}  // namespace auvsim

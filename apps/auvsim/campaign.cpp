@@ -2,14 +2,20 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <thread>
 
 #include "auvsim/campaign/campaign_file.hpp"
+#include "auvsim/campaign/report.hpp"
 #include "auvsim/campaign/store.hpp"
+#include "auvsim/core/error.hpp"
+#include "auvsim/core/text.hpp"
 #include "auvsim/io/outputs.hpp"
+#include "auvsim/sim/simulate.hpp"
 #include "command.hpp"
 
 namespace auvsim::cli {
@@ -138,6 +144,79 @@ int campaign_export_command(const CampaignExportOptions& o) {
     check_output_file("--out", o.out_path);
     write_file_atomically(o.out_path, csv);
   }
+  return 0;
+}
+
+int campaign_report_command(const CampaignReportOptions& o) {
+  if (!o.out_dir.empty()) {
+    check_output_folder("--out", o.out_dir, {"report.md", "summary.csv", "paired.csv"});
+  }
+  const campaign::CampaignReport report = campaign::analyse(campaign::read_store(o.store_path));
+  const std::string command =
+      "auvsim campaign report " + o.store_path + (o.out_dir.empty() ? "" : " --out " + o.out_dir);
+  const std::string markdown = campaign::report_markdown(report, o.store_path, command);
+  if (o.out_dir.empty()) {
+    std::fwrite(markdown.data(), 1, markdown.size(), stdout);
+    return 0;
+  }
+  const std::filesystem::path dir(o.out_dir);
+  write_files_together({{(dir / "report.md").string(), markdown},
+                        {(dir / "summary.csv").string(), campaign::summaries_csv(report)},
+                        {(dir / "paired.csv").string(), campaign::comparisons_csv(report)}});
+  print_line("wrote " + (dir / "report.md").string() + ", summary.csv, paired.csv");
+  return 0;
+}
+
+int campaign_rerun_command(const CampaignRerunOptions& o) {
+  check_output_folder("--out", o.out_dir, {"trace.csv", "summary.json"});
+  const auto [file, hash] = campaign::CampaignStore::campaign_identity(o.store_path);
+  const campaign::CampaignSpec spec = campaign::load_campaign(file);
+  if (campaign::text_hash(spec.fingerprint_text) != hash) {
+    throw campaign::StoreError(o.store_path + ": its campaign file " + file +
+                               " (or the base scenario or vehicle) changed since the store was "
+                               "made; the sample cannot be rerun as it was");
+  }
+  std::vector<std::string> arms;
+  for (const campaign::Arm& a : spec.arms) arms.push_back(a.name);
+  const auto arm = std::find(arms.begin(), arms.end(), o.arm);
+  if (arm == arms.end()) {
+    throw InputError(
+        "command line", 0, "--arm",
+        "no arm '" + o.arm + "' in campaign '" + spec.name + "'; " + suggestion(o.arm, arms, true));
+  }
+  if (o.sample >= spec.samples) {
+    throw InputError("command line", 0, "sample",
+                     "must be < " + std::to_string(spec.samples) +
+                         " (the campaign's samples), got " + std::to_string(o.sample));
+  }
+  const campaign::SampleDraw draw = campaign::draw_sample(spec, o.sample);
+  const Scenario scenario =
+      campaign::sample_scenario(spec, draw, static_cast<std::size_t>(arm - arms.begin()));
+  const SimulationResult result = simulate(scenario);
+  write_run_outputs(o.out_dir, scenario, result);
+  std::string drawn;
+  for (std::size_t k = 0; k < draw.values.size(); ++k) {
+    drawn += fmt::format("{}{} = {}", k ? ", " : "", spec.variations[k].parameter, draw.values[k]);
+  }
+  print_line(fmt::format("sample {} of '{}', arm {}: {}", o.sample, spec.name, o.arm,
+                         drawn.empty() ? "nothing varied" : drawn));
+  // The rerun must give the stored metrics to the bit (the same draw, the same arithmetic).
+  const std::vector<double> now = campaign::metric_values(result.metrics);
+  std::vector<std::string> columns;
+  for (const campaign::StoredRun& r : campaign::CampaignStore::read_runs(o.store_path, &columns)) {
+    if (r.sample != o.sample || r.arm != o.arm || r.status != "ok") continue;
+    const auto& names = campaign::metric_names();
+    bool same = true;
+    for (std::size_t k = 0; k < columns.size(); ++k) {
+      const auto i = static_cast<std::size_t>(std::find(names.begin(), names.end(), columns[k]) -
+                                              names.begin());
+      if (i < now.size() && now[i] != r.metrics[k]) same = false;
+    }
+    print_line(same ? "metrics equal the stored run's, bit for bit"
+                    : "warning: metrics differ from the stored run's");
+  }
+  print_line("wrote " + (std::filesystem::path(o.out_dir) / "trace.csv").string() +
+             " and summary.json");
   return 0;
 }
 

@@ -6,6 +6,7 @@
 
 #include <sys/types.h>
 
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -71,6 +72,20 @@ struct CampaignExportOptions {
   std::string out_path;  ///< CSV file; "" or "-": standard output
 };
 int campaign_export_command(const CampaignExportOptions& options);  // campaign.cpp
+
+struct CampaignReportOptions {
+  std::string store_path;
+  std::string out_dir;  ///< "": the markdown to standard output
+};
+int campaign_report_command(const CampaignReportOptions& options);  // campaign.cpp
+
+struct CampaignRerunOptions {
+  std::string store_path;
+  std::uint64_t sample = 0;
+  std::string arm;
+  std::string out_dir = "results/rerun";
+};
+int campaign_rerun_command(const CampaignRerunOptions& options);  // campaign.cpp
 
 struct PlotOptions {
   std::string results_dir;

@@ -23,11 +23,20 @@ struct AllOptions {
   PlotOptions plot;
   CampaignRunOptions campaign_run;
   CampaignExportOptions campaign_export;
+  CampaignReportOptions campaign_report;
+  CampaignRerunOptions campaign_rerun;
 };
 
-/// `auvsim campaign run|export`: returns the two nested commands.
-std::pair<CLI::App*, CLI::App*> add_campaign(CLI::App& app, CampaignRunOptions& run,
-                                             CampaignExportOptions& out) {
+struct CampaignCommands {
+  CLI::App* run;
+  CLI::App* exporter;
+  CLI::App* report;
+  CLI::App* rerun;
+};
+
+/// `auvsim campaign run|export|report`.
+CampaignCommands add_campaign(CLI::App& app, CampaignRunOptions& run, CampaignExportOptions& out,
+                              CampaignReportOptions& report, CampaignRerunOptions& rerun) {
   CLI::App* campaign = app.add_subcommand(
       "campaign", "Robustness campaigns: many paired runs over currents and model errors");
   campaign->require_subcommand(1);
@@ -44,7 +53,20 @@ std::pair<CLI::App*, CLI::App*> add_campaign(CLI::App& app, CampaignRunOptions& 
       campaign->add_subcommand("export", "Write a store's runs as CSV (sorted by sample, arm)");
   exporter->add_option("store", out.store_path, "SQLite store")->required();
   exporter->add_option("--out", out.out_path, "CSV file (default: standard output)");
-  return {sub, exporter};
+  CLI::App* reporter = campaign->add_subcommand(
+      "report", "Statistics of a store: per arm, paired between arms, failures, sensitivity");
+  reporter->add_option("store", report.store_path, "SQLite store")->required();
+  reporter->add_option("--out", report.out_dir,
+                       "Folder for report.md, summary.csv, paired.csv (default: the markdown "
+                       "to standard output)");
+  CLI::App* rerunner = campaign->add_subcommand(
+      "rerun", "Rerun one sample of a store's campaign with its full trace (trace.csv, summary)");
+  rerunner->add_option("store", rerun.store_path, "SQLite store")->required();
+  rerunner->add_option("sample", rerun.sample, "Sample index (0-based, as in the store)")
+      ->required();
+  rerunner->add_option("--arm", rerun.arm, "Arm name (as in the campaign file)")->required();
+  rerunner->add_option("--out", rerun.out_dir, "Output folder")->capture_default_str();
+  return {sub, exporter, reporter, rerunner};
 }
 
 CLI::App* add_run(CLI::App& app, RunOptions& o) {
@@ -68,7 +90,8 @@ CLI::App* add_turn(CLI::App& app, TurnOptions& o) {
 
 CLI::App* add_validate(CLI::App& app, ValidateOptions& o) {
   CLI::App* sub = app.add_subcommand(
-      "validate", "Check a vehicle, scenario or profile file (its kind is read from its tables)");
+      "validate",
+      "Check a vehicle, scenario, profile or campaign file (its kind is read from its tables)");
   sub->add_option("file", o.path, "TOML file")->required();
   return sub;
 }
@@ -219,11 +242,16 @@ CommandLine parse_command_line(int argc, char** argv) {
        [options] { return calibrate_command(options->calibrate); }},
       {add_plot(app, o.plot), [options] { return plot_command(options->plot); }},
   };
-  const auto [campaign_run, campaign_export] = add_campaign(app, o.campaign_run, o.campaign_export);
-  commands.emplace_back(campaign_run,
+  const CampaignCommands campaign =
+      add_campaign(app, o.campaign_run, o.campaign_export, o.campaign_report, o.campaign_rerun);
+  commands.emplace_back(campaign.run,
                         [options] { return campaign_run_command(options->campaign_run); });
-  commands.emplace_back(campaign_export,
+  commands.emplace_back(campaign.exporter,
                         [options] { return campaign_export_command(options->campaign_export); });
+  commands.emplace_back(campaign.report,
+                        [options] { return campaign_report_command(options->campaign_report); });
+  commands.emplace_back(campaign.rerun,
+                        [options] { return campaign_rerun_command(options->campaign_rerun); });
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

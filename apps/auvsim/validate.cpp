@@ -1,6 +1,7 @@
-// auvsim validate FILE: check a vehicle, scenario or profile file, run nothing.
+// auvsim validate FILE: check a vehicle, scenario, profile or campaign file, run nothing.
 #include <fmt/format.h>
 
+#include "auvsim/campaign/campaign_file.hpp"
 #include "auvsim/io/file_kind.hpp"
 #include "auvsim/io/profile_file.hpp"
 #include "auvsim/io/scenario_file.hpp"
@@ -28,6 +29,14 @@ int validate_command(const ValidateOptions& options) {
       const Profile profile = load_profile(path);
       fmt::print("{}: valid profile '{}' ({} heading and {} depth gain tables)\n", path,
                  profile.name, profile.heading_gains.size(), profile.depth_gains.size());
+      break;
+    }
+    case FileKind::campaign: {
+      const campaign::CampaignSpec spec = campaign::load_campaign(path);
+      fmt::print(
+          "{}: valid campaign '{}' ({} samples x {} arms, {} varied parameters, base "
+          "scenario '{}')\n",
+          path, spec.name, spec.samples, spec.arms.size(), spec.variations.size(), spec.base.name);
       break;
     }
   }

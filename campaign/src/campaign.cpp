@@ -77,6 +77,22 @@ std::vector<CampaignParameter> make_parameters() {
       [](Scenario& s, double v) { s.initial.z_m = v; });
   add("initial.u_r_mps", "m/s", "initial surge through the water",
       [](Scenario& s, double v) { s.initial.u_r_mps = v; });
+  add("sensors.heading_bias_deg", "deg", "bias of the measured heading",
+      [](Scenario& s, double v) { s.sensors.heading_bias_rad = v * kDegToRad; });
+  add("sensors.heading_white_deg", "deg", "white noise (std per tick) of the measured heading",
+      [](Scenario& s, double v) { s.sensors.heading_white_rad = v * kDegToRad; });
+  add("sensors.pitch_bias_deg", "deg", "bias of the measured pitch",
+      [](Scenario& s, double v) { s.sensors.pitch_bias_rad = v * kDegToRad; });
+  add("sensors.pitch_white_deg", "deg", "white noise of the measured pitch",
+      [](Scenario& s, double v) { s.sensors.pitch_white_rad = v * kDegToRad; });
+  add("sensors.depth_bias_m", "m", "bias of the measured depth",
+      [](Scenario& s, double v) { s.sensors.depth_bias_m = v; });
+  add("sensors.depth_white_m", "m", "white noise of the measured depth",
+      [](Scenario& s, double v) { s.sensors.depth_white_m = v; });
+  add("sensors.velocity_white_mps", "m/s", "white noise of the measured u, v, w",
+      [](Scenario& s, double v) { s.sensors.velocity_white_mps = v; });
+  add("sensors.rate_white_degps", "deg/s", "white noise of the measured q, r",
+      [](Scenario& s, double v) { s.sensors.rate_white_radps = v * kDegToRad; });
   add("vehicle.mass_scale", "—", "plant mass and weight × value (the autopilot keeps nominal)",
       [](Scenario& s, double v) {
         Vehicle& p = plant(s);

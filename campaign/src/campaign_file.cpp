@@ -93,7 +93,9 @@ Distribution read_distribution(TableReader& table) {
 CampaignSpec read_campaign(const toml::table& root, const std::string& path,
                            std::string_view text) {
   TableReader top(root, path, "");
-  top.expect({"name", "description", "scenario", "samples", "seed", "metrics", "arms", "vary"});
+  top.expect(
+      {"kind", "name", "description", "scenario", "samples", "seed", "metrics", "arms", "vary"});
+  if (top.has("kind")) top.choice("kind", {"campaign"}, "campaign");
   CampaignSpec spec;
   spec.file = path;
   spec.name = top.string("name");

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <filesystem>
 #include <set>
 #include <utility>
 
@@ -38,7 +39,7 @@ std::string utc_now() {
 /// A prepared statement, finalised on scope exit.
 class Statement {
  public:
-  Statement(sqlite3* db, const std::string& sql, const std::string& path) : db_(db) {
+  Statement(sqlite3* db, const std::string& sql, const std::string& path) {
     if (sqlite3_prepare_v2(db, sql.c_str(), -1, &statement_, nullptr) != SQLITE_OK) {
       throw StoreError(path + ": " + sqlite3_errmsg(db) + " (in: " + sql + ")");
     }
@@ -68,7 +69,6 @@ class Statement {
   }
 
  private:
-  sqlite3* db_;
   sqlite3_stmt* statement_ = nullptr;
 };
 
@@ -175,7 +175,7 @@ CampaignStore::CampaignStore(const std::string& path, const CampaignSpec& spec, 
     for (const std::string& m : spec.metrics) metrics += (metrics.empty() ? "" : ",") + m;
     const std::vector<std::pair<std::string, std::string>> rows{
         {"name", spec.name},
-        {"file", spec.file},
+        {"file", spec.file.empty() ? "" : std::filesystem::absolute(spec.file).string()},
         {"fingerprint_hash", hash},
         {"fingerprint_text", spec.fingerprint_text},
         {"auvsim_version", std::move(version)},
@@ -288,6 +288,28 @@ void CampaignStore::finish() {
                 path_);
   put.bind(1, utc_now());
   if (put.run() != SQLITE_DONE) throw StoreError(path_ + ": " + sqlite3_errmsg(db_));
+}
+
+std::pair<std::string, std::string> CampaignStore::campaign_identity(const std::string& path) {
+  sqlite3* db = nullptr;
+  if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+    const std::string message = db ? sqlite3_errmsg(db) : "out of memory";
+    sqlite3_close(db);
+    throw StoreError(path + ": could not be opened: " + message);
+  }
+  std::string file, hash;
+  sqlite3_stmt* read = nullptr;
+  if (sqlite3_prepare_v2(db, "SELECT key, value FROM campaign", -1, &read, nullptr) == SQLITE_OK) {
+    while (sqlite3_step(read) == SQLITE_ROW) {
+      const std::string key = column_text(read, 0);
+      if (key == "file") file = column_text(read, 1);
+      if (key == "fingerprint_hash") hash = column_text(read, 1);
+    }
+  }
+  sqlite3_finalize(read);
+  sqlite3_close(db);
+  if (hash.empty()) throw StoreError(path + ": is not an auvsim campaign store");
+  return {file, hash};
 }
 
 std::vector<StoredRun> CampaignStore::read_runs(const std::string& path,

@@ -14,6 +14,8 @@ const char* to_string(FileKind kind) {
       return "scenario";
     case FileKind::profile:
       return "profile";
+    case FileKind::campaign:
+      return "campaign";
   }
   return "unknown";
 }
@@ -22,7 +24,7 @@ namespace {
 
 FileKind kind_of(const toml::table& root, const std::string& path) {
   if (const toml::node* kind = root.get("kind")) {
-    const std::vector<std::string> kinds{"vehicle", "scenario", "profile"};
+    const std::vector<std::string> kinds{"vehicle", "scenario", "profile", "campaign"};
     const auto name = kind->value_exact<std::string>();
     for (std::size_t i = 0; name && i < kinds.size(); ++i) {
       if (*name == kinds[i]) return static_cast<FileKind>(i);
@@ -32,6 +34,9 @@ FileKind kind_of(const toml::table& root, const std::string& path) {
                          suggestion(name.value_or(""), kinds, true));
   }
   if (root.get_as<toml::table>("body") != nullptr) return FileKind::vehicle;
+  if (root.contains("arms") || (root.contains("scenario") && root.contains("samples"))) {
+    return FileKind::campaign;
+  }
   if (root.contains("vehicle")) {
     for (const char* axis : {"heading", "depth"}) {
       if (const toml::table* table = root.get_as<toml::table>(axis)) {

@@ -113,7 +113,7 @@ std::string vehicle_path(TableReader& top, const std::string& scenario_path) {
 Scenario read_scenario(const toml::table& root, const std::string& path) {
   TableReader top(root, path, "");
   top.expect({"name", "description", "vehicle", "seed", "timing", "propulsion", "initial",
-              "current", "heading", "depth", "metrics", "kind"});
+              "sensors", "current", "heading", "depth", "metrics", "kind"});
   Scenario s;
   s.file = path;
   s.name = top.string("name");
@@ -134,6 +134,19 @@ Scenario read_scenario(const toml::table& root, const std::string& path) {
   if (auto propulsion = top.optional_table("propulsion")) {
     s.propeller_rpm = propulsion->number_or("rpm", s.propeller_rpm);
     propulsion->finish();
+  }
+  if (auto sensors = top.optional_table("sensors")) {
+    SensorNoise& n = s.sensors;
+    n.heading_bias_rad = deg_to_rad(sensors->number_or("heading_bias_deg", 0.0));
+    n.heading_white_rad = deg_to_rad(sensors->number_or("heading_white_deg", 0.0));
+    n.pitch_bias_rad = deg_to_rad(sensors->number_or("pitch_bias_deg", 0.0));
+    n.pitch_white_rad = deg_to_rad(sensors->number_or("pitch_white_deg", 0.0));
+    n.depth_bias_m = sensors->number_or("depth_bias_m", 0.0);
+    n.depth_white_m = sensors->number_or("depth_white_m", 0.0);
+    n.velocity_white_mps = sensors->number_or("velocity_white_mps", 0.0);
+    n.rate_white_radps = deg_to_rad(sensors->number_or("rate_white_degps", 0.0));
+    if (auto error = n.validate()) sensors->fail(*error);
+    sensors->finish();
   }
   if (auto initial = top.optional_table("initial")) {
     s.initial.u_r_mps = initial->number_or("u_r_mps", 0.0);

@@ -107,6 +107,7 @@ std::optional<ParameterError> Scenario::validate() const {
   }
   if (auto e = check_timing(timing, vehicle)) return e;
   if (auto e = with_key_prefix(current.validate(), "current.")) return e;
+  if (auto e = with_key_prefix(sensors.validate(), "sensors.")) return e;
   if (auto e = with_key_prefix(heading.gains.validate(), "heading.gains.")) return e;
   if (auto e = with_key_prefix(depth.gains.validate(), "depth.gains.")) return e;
   if (auto e =

@@ -10,7 +10,8 @@ Simulator make_simulator(const Scenario& scenario) {
   validate_scenario(scenario);
   return Simulator(Sprite200Model(scenario.vehicle), scenario.current, scenario.seed,
                    scenario.autopilot_config(), scenario.timing, scenario.initial,
-                   scenario.autopilot_vehicle ? &*scenario.autopilot_vehicle : nullptr);
+                   scenario.autopilot_vehicle ? &*scenario.autopilot_vehicle : nullptr,
+                   scenario.sensors);
 }
 
 }  // namespace auvsim

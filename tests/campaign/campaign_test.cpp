@@ -6,9 +6,11 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <set>
 
 #include "auvsim/campaign/campaign_file.hpp"
+#include "auvsim/campaign/report.hpp"
 #include "auvsim/campaign/store.hpp"
 #include "auvsim/core/error.hpp"
 
@@ -156,11 +158,12 @@ TEST(Distribution, ImpossibleParametersAreRefused) {
 }
 
 /// Writes a campaign file in `dir` whose base is the shipped Case 4, with `body` appended.
-std::string campaign_file(const TempDir& dir, const std::string& body,
-                          const std::string& head = "", const std::string& samples = "4") {
+std::string campaign_file(const TempDir& dir, const std::string& body, const std::string& head = "",
+                          const std::string& samples = "4") {
   const std::string path = dir.file("campaign.toml");
   std::ofstream(path) << "name = \"test\"\nscenario = \""
-                      << source_path("data/scenarios/case4.toml") << "\"\nsamples = " << samples << "\n"
+                      << source_path("data/scenarios/case4.toml") << "\"\nsamples = " << samples
+                      << "\n"
                       << head << "\n[[arms]]\nname = \"bismc\"\ncontroller = \"bismc\"\n"
                       << body;
   return path;
@@ -229,6 +232,8 @@ TEST(Campaign, ModelErrorChangesThePlantNotTheAutopilot) {
   EXPECT_EQ(s.vehicle.hydro.X_uu, spec.base.vehicle.hydro.X_uu * draw.values[0]);
   EXPECT_EQ(s.vehicle.hydro.M_uw, spec.base.vehicle.hydro.M_uw * draw.values[1]);
   EXPECT_EQ(s.vehicle.body.mass_kg, spec.base.vehicle.body.mass_kg * draw.values[4]);
+  EXPECT_NEAR(s.sensors.heading_bias_rad, draw.values[6] * std::numbers::pi / 180, 1e-15);
+  EXPECT_EQ(s.sensors.depth_white_m, draw.values[8]);
   EXPECT_EQ(s.heading.type, ControllerType::bc);
 }
 
@@ -333,6 +338,75 @@ TEST(CampaignStore, RefusesAnotherCampaignAndFilesThatAreNotStores) {
   } catch (const StoreError& e) {
     EXPECT_NE(std::string(e.what()).find("not an auvsim campaign store"), std::string::npos);
   }
+}
+
+}  // namespace
+}  // namespace auvsim::campaign
+
+namespace auvsim::campaign {
+namespace {
+
+/// A store of two arms and one metric over n samples, made in memory.
+StoreContents two_arms(const std::vector<double>& a, const std::vector<double>& b) {
+  StoreContents s;
+  s.name = "stats";
+  s.samples = a.size();
+  s.arms = {"a", "b"};
+  s.metrics = {"heading_IAE"};
+  s.parameters = {"p"};
+  for (std::size_t i = 0; i < a.size(); ++i) s.draws.push_back({static_cast<double>(i)});
+  s.values.assign(2, {});
+  s.status.assign(2, {});
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    s.values[0].push_back({a[i]});
+    s.values[1].push_back({b[i]});
+    s.status[0].push_back(std::isfinite(a[i]) ? "ok" : "diverged");
+    s.status[1].push_back(std::isfinite(b[i]) ? "ok" : "diverged");
+  }
+  return s;
+}
+
+TEST(CampaignReport, PairedStatisticsOnKnownData) {
+  // a better than b on all 10 samples, by 1 … 10: W₊ = 55 of 55, so r = +1, and the normal
+  // approximation gives z = (55 − 27.5 − 0.5)/√96.25 = 2.752, p = 0.00592.
+  std::vector<double> a, b;
+  for (int i = 1; i <= 10; ++i) {
+    a.push_back(10.0 + i);
+    b.push_back(10.0 + 2 * i);
+  }
+  const CampaignReport r = analyse(two_arms(a, b), 500);
+  ASSERT_EQ(r.comparisons.size(), 1u);
+  const PairedComparison& c = r.comparisons[0];
+  EXPECT_EQ(c.pairs, 10u);
+  EXPECT_DOUBLE_EQ(c.mean_difference, -5.5);
+  EXPECT_DOUBLE_EQ(c.win_rate_a, 1.0);
+  EXPECT_DOUBLE_EQ(c.rank_biserial, 1.0);
+  EXPECT_NEAR(c.wilcoxon_p, 0.00592, 1e-4);
+  EXPECT_LT(c.difference_ci.low, -5.5);
+  EXPECT_GT(c.difference_ci.high, -5.5);
+  // The metric grows with the parameter (the sample index): Spearman +1.
+  for (const Sensitivity& s : r.sensitivities) EXPECT_NEAR(s.spearman, 1.0, 1e-12);
+  // Quantiles and the summary.
+  const MetricSummary& sa = r.summaries[0];
+  EXPECT_DOUBLE_EQ(sa.mean, 15.5);
+  EXPECT_DOUBLE_EQ(sa.median, 15.5);
+  EXPECT_DOUBLE_EQ(sa.worst, 20.0);
+  EXPECT_NEAR(sa.p5, 11.45, 1e-12);
+}
+
+TEST(CampaignReport, SymmetricDifferencesShowNoEffectAndFailuresAreCounted) {
+  const double nan = std::nan("");
+  const std::vector<double> a{1, 2, 3, 4, 5, 6, nan}, b{2, 1, 4, 3, 6, 5, 1};
+  const CampaignReport r = analyse(two_arms(a, b), 200);
+  const PairedComparison& c = r.comparisons[0];
+  EXPECT_EQ(c.pairs, 6u);  // the diverged sample is left out
+  EXPECT_DOUBLE_EQ(c.mean_difference, 0.0);
+  EXPECT_DOUBLE_EQ(c.win_rate_a, 0.5);
+  EXPECT_DOUBLE_EQ(c.rank_biserial, 0.0);
+  EXPECT_DOUBLE_EQ(c.wilcoxon_p, 1.0);
+  EXPECT_EQ(r.failures[0].diverged, 1u);
+  EXPECT_EQ(r.failures[1].diverged, 0u);
+  EXPECT_NE(report_markdown(r, "s.sqlite", "cmd").find("| a | 7 | 1 | 0 | 0 |"), std::string::npos);
 }
 
 }  // namespace

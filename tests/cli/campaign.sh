@@ -21,6 +21,36 @@ sed -e 's/^samples = .*/samples = 40/' -e "s|^scenario = .*|scenario = \"$src/da
 "$auvsim" campaign export "$work/whole.sqlite" --out "$work/whole.csv"
 [ "$(wc -l < "$work/whole.csv")" -eq 121 ] || { echo "uninterrupted store lacks runs"; exit 1; }
 
+# One sample rerun with its full trace gives the stored metrics to the bit.
+out=$("$auvsim" campaign rerun "$work/whole.sqlite" 7 --arm smc --out "$work/rerun")
+grep -q "metrics equal the stored run's, bit for bit" <<<"$out" || { echo "rerun: $out"; exit 1; }
+[ -s "$work/rerun/trace.csv" ] && [ -s "$work/rerun/summary.json" ] || { echo "rerun wrote no trace"; exit 1; }
+grep -q "seed = 8" <<<"$out" || { echo "rerun of sample 7 did not draw seed 8: $out"; exit 1; }
+
+# Command-line mistakes: house format, did-you-mean, exit 2.
+expect_bad() {
+  local words=$1
+  shift
+  set +e
+  out=$("$auvsim" "$@" 2>&1)
+  status=$?
+  set -e
+  [ "$status" -eq 2 ] && grep -qF -- "$words" <<<"$out" || {
+    echo "auvsim $*: status $status, no '$words' in: $out"
+    exit 1
+  }
+}
+expect_bad "no arm 'smx' in campaign 'case4-seeds'; did you mean 'smc'?" campaign rerun \
+  "$work/whole.sqlite" 1 --arm smx
+expect_bad "must be < 40" campaign rerun "$work/whole.sqlite" 40 --arm smc
+# The report of a store: statistics files, and the markdown on standard output.
+"$auvsim" campaign report "$work/whole.sqlite" --out "$work/report" >/dev/null
+for f in report.md summary.csv paired.csv; do
+  [ -s "$work/report/$f" ] || { echo "campaign report wrote no $f"; exit 1; }
+done
+grep -q "| heading_IAE | bc − bismc | 40 |" "$work/report/report.md" ||
+  { echo "report lacks the paired heading IAE row"; exit 1; }
+
 kills=0
 for attempt in 1 2 3 4 5; do
   "$auvsim" campaign run "$work/c.toml" --store "$work/killed.sqlite" --threads 2 --quiet &
@@ -73,19 +103,6 @@ set -e
 "$auvsim" campaign export "$work/int.sqlite" --out "$work/int.csv"
 rows=$(($(wc -l < "$work/int.csv") - 1))
 [ "$rows" -gt 0 ] && [ "$rows" -lt 600 ] || { echo "after SIGTERM the store holds $rows runs"; exit 1; }
-# Command-line mistakes: house format, did-you-mean, exit 2.
-expect_bad() {
-  local words=$1
-  shift
-  set +e
-  out=$("$auvsim" "$@" 2>&1)
-  status=$?
-  set -e
-  [ "$status" -eq 2 ] && grep -qF -- "$words" <<<"$out" || {
-    echo "auvsim $*: status $status, no '$words' in: $out"
-    exit 1
-  }
-}
 expect_bad "unknown command 'rnu' of 'auvsim campaign'; did you mean 'run'?" campaign rnu x
 expect_bad "give a command of 'auvsim campaign': run, export" campaign
 expect_bad "did you mean '--store'?" campaign run "$work/c.toml" --stor x

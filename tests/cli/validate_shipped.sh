@@ -9,7 +9,7 @@ cd "$tmp"  # paths inside scenarios are relative to the file, not to the working
 
 count=0
 for file in "$src"/data/scenarios/*.toml "$src"/data/vehicles/*.toml "$src"/data/profiles/*.toml \
-  "$src"/data/profiles/experiments/*.toml; do
+  "$src"/data/profiles/experiments/*.toml "$src"/data/campaigns/*.toml; do
   out=$("$bin" validate "$file" 2>&1) || fail "validate $file exited $?: $out"
   grep -q "valid" <<<"$out" || fail "validate $file printed: $out"
   count=$((count + 1))
@@ -21,6 +21,9 @@ out=$("$bin" validate "$src/data/vehicles/sprite200.toml")
 grep -q "valid vehicle" <<<"$out" || fail "sprite200 not reported as a vehicle: $out"
 out=$("$bin" validate "$src/data/profiles/calibrated.toml")
 grep -q "valid profile 'calibrated'" <<<"$out" || fail "calibrated not reported as a profile: $out"
+out=$("$bin" validate "$src/data/campaigns/currents.toml")
+grep -q "valid campaign 'currents' (500 samples x 3 arms, 3 varied" <<<"$out" ||
+  fail "currents not reported as a campaign: $out"
 
 # The kind comes from the parsed structure: spacing inside a table header, dotted keys, and a
 # comment that mentions [body] do not fool it; a declared kind wins.

@@ -1,6 +1,8 @@
 // What kind of auvsim file a TOML file is, decided from its parsed structure (or from a
-// declared top-level `kind = "vehicle" | "scenario" | "profile"`), never from a text search:
+// declared top-level `kind = "vehicle" | "scenario" | "profile" | "campaign"`), never from a
+// text search:
 //   vehicle:  a [body] table;
+//   campaign: an `arms` key, or `scenario` and `samples` keys (docs/campaign-format.md);
 //   scenario: a `vehicle` key and a [heading] or [depth] table with a `controller` or
 //             `reference` (a scenario's axes are more than gain tables);
 //   profile:  anything else with a `name` (prefilters, fin scales, gain tables only).
@@ -13,12 +15,12 @@
 
 namespace auvsim {
 
-enum class FileKind { vehicle, scenario, profile };
+enum class FileKind { vehicle, scenario, profile, campaign };
 
 const char* to_string(FileKind kind);
 
 /// Parses the file and tells its kind. Throws InputError for a file that cannot be read or
-/// parsed, or a declared kind that is not one of the three.
+/// parsed, or a declared kind that is not one of the four.
 FileKind detect_file_kind(const std::string& path);
 
 /// The same from TOML text: reads `text` as the content of the file `path`, which only names it

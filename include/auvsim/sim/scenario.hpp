@@ -15,6 +15,7 @@
 #include "auvsim/guidance/reference.hpp"
 #include "auvsim/model/vehicle.hpp"
 #include "auvsim/model/vehicle_model.hpp"
+#include "auvsim/sim/sensor_noise.hpp"
 
 namespace auvsim {
 
@@ -62,6 +63,7 @@ struct Scenario {
   MetricWindows metrics;
   std::uint64_t seed = 1;
   InitialCondition initial;  ///< all zero: the paper starts from rest
+  SensorNoise sensors;       ///< errors of the autopilot's measurement; none by default
 
   /// Everything checked before a run (keys as in the scenario file: "timing.plant_step_s",
   /// "heading.gains.bismc.k1", "current.speed_mps", "vehicle: body.mass_kg", ...): the vehicle,

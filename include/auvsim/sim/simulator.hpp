@@ -1,7 +1,8 @@
 // The Simulator: owns the mutable state of one run (like MuJoCo's mjData or Drake's Context),
 // steps it with fixed-step RK4 and hands every control tick to its sinks. One control tick k
 // at t_k = k · control_period_s:
-//   current v_c(t_k) → model.measure → Autopilot.update → LogRecord → every sink's on_tick
+//   current v_c(t_k) → model.measure → (sensor errors) → Autopilot.update → LogRecord → every
+//   sink's on_tick
 //   → RK4 substeps of the model derivative with the command held (current at each stage time;
 //     a substep that contains the current's switch-on is split there, so the current starts
 //     exactly at its start time) → model.project (fin stops) → model.check (throws SimulationError)
@@ -27,6 +28,7 @@
 #include "auvsim/model/vehicle_model.hpp"
 #include "auvsim/sim/record.hpp"
 #include "auvsim/sim/scenario.hpp"
+#include "auvsim/sim/sensor_noise.hpp"
 
 namespace auvsim {
 
@@ -153,10 +155,12 @@ class BasicSimulator {
 
   /// Throws InvalidParameterError for an invalid current, timing or gains. The autopilot's
   /// model-based laws and fin allocation assume `autopilot_vehicle`, or the plant's vehicle
-  /// where it is null (a model error is a plant that differs from it).
+  /// where it is null (a model error is a plant that differs from it). `sensors` adds errors
+  /// to what the autopilot measures (keyed by `seed` and the tick; none by default).
   BasicSimulator(Model model, const CurrentConfig& current, std::uint64_t seed,
                  const AutopilotConfig& autopilot, const Timing& timing,
-                 const InitialCondition& initial, const Vehicle* autopilot_vehicle = nullptr)
+                 const InitialCondition& initial, const Vehicle* autopilot_vehicle = nullptr,
+                 const SensorNoise& sensors = {})
       : model_(std::move(model)),
         current_at_(CurrentField(current, seed, timing.duration_s)),
         autopilot_(autopilot, autopilot_vehicle ? *autopilot_vehicle : model_.params()),
@@ -164,7 +168,10 @@ class BasicSimulator {
         substeps_(timing.substeps()),
         step_s_(timing.control_period_s / substeps_),
         ticks_(timing.ticks()),
-        state_(model_.initial_state(initial)) {
+        state_(model_.initial_state(initial)),
+        sensors_(sensors),
+        seed_(seed),
+        noisy_sensors_(sensors.any()) {
     if (!(timing.control_period_s > 0) || substeps_ < 1 || !(timing.duration_s > 0)) {
       throw InvalidParameterError({"timing",
                                    "control_period_s, plant_step_s and duration_s must "
@@ -216,6 +223,9 @@ class BasicSimulator {
   double step_s_;
   std::size_t ticks_;
   State state_;
+  SensorNoise sensors_;
+  std::uint64_t seed_;
+  bool noisy_sensors_;
   LogRecord record_;  ///< reused every tick
   std::size_t tick_ = 0;
   bool done_ = false;
@@ -240,7 +250,9 @@ void BasicSimulator<Model>::step() {
   } else {
     m = model_.measure(state_, current_I, t);
   }
-  const AutopilotOutput decision = autopilot_.update(m);
+  // The autopilot sees the sensors' errors; the log and the metrics keep the truth.
+  const AutopilotOutput decision =
+      autopilot_.update(noisy_sensors_ ? sensors_.apply(m, seed_, tick_) : m);
   const typename Model::Input input = model_.input(decision.command);
 
   LogRecord& record = record_;

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "auvsim/analysis/metrics.hpp"
-#include "auvsim/campaign/counter_random.hpp"
+#include "auvsim/core/counter_random.hpp"
 #include "auvsim/control/factory.hpp"
 #include "auvsim/core/parameters.hpp"
 #include "auvsim/sim/scenario.hpp"

@@ -57,6 +57,8 @@ class CampaignStore final : public CampaignSink {
   void finish();
   std::size_t batch_size = 64;
 
+  /// The campaign file a store was made from (absolute path) and its fingerprint hash.
+  static std::pair<std::string, std::string> campaign_identity(const std::string& path);
   /// Every stored run, ordered by sample and arm (for tests, exports and reports).
   static std::vector<StoredRun> read_runs(const std::string& path,
                                           std::vector<std::string>* metric_columns = nullptr);

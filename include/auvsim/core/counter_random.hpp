@@ -1,6 +1,7 @@
-// Counter-based random numbers for campaigns: the k-th number of a stream is a pure function of
-// (campaign seed, sample index, stream, k), so a sample's draw does not depend on how many
-// threads or processes run the campaign, in which order runs finish, or on resuming it.
+// Counter-based random numbers (campaign draws, sensor noise): the k-th number of a stream is a
+// pure function of (seed, index, stream, k), so a campaign sample's draw does not depend on how
+// many threads or processes run the campaign, in which order runs finish, or on resuming it,
+// and a tick's sensor noise does not depend on what was drawn before it.
 //
 // Construction: SplitMix64's output function (Steele, Lea & Flood 2014, "Fast splittable
 // pseudorandom number generators"; the mixer passes TestU01's BigCrush) used as a hash. The key
@@ -13,7 +14,7 @@
 #include <cstdint>
 #include <numbers>
 
-namespace auvsim::campaign {
+namespace auvsim {
 
 /// SplitMix64's output function (a bijection of 64-bit words).
 constexpr std::uint64_t splitmix64_mix(std::uint64_t z) {
@@ -49,4 +50,4 @@ class CounterRandom {
   std::uint64_t counter_ = 0;
 };
 
-}  // namespace auvsim::campaign
+}  // namespace auvsim

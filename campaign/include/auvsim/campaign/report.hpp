@@ -1,0 +1,90 @@
+// The analysis of a campaign store: per arm and metric the distribution (mean, std, median,
+// p5/p95, worst) with a bootstrap 95 % confidence interval of the mean; paired differences
+// between arms over the samples both finished (mean difference with its bootstrap interval,
+// win rate, Wilcoxon signed-rank test, rank-biserial effect size); failure rates; the worst
+// samples with their drawn parameters; and the rank correlation of every metric with every
+// varied parameter. Every metric is an error or an effort, so lower is better throughout.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace auvsim::campaign {
+
+/// What a store holds, read back whole.
+struct StoreContents {
+  std::string name;
+  std::string version;
+  std::uint64_t samples = 0;
+  std::vector<std::string> arms;
+  std::vector<std::string> metrics;
+  std::vector<std::string> parameters;     ///< varied, in campaign order
+  std::vector<std::vector<double>> draws;  ///< [sample][parameter]
+  /// [arm][sample][metric]; NaN where the run is missing, diverged or failed.
+  std::vector<std::vector<std::vector<double>>> values;
+  /// [arm][sample]: "ok", "diverged", "failed", or "" where not run yet.
+  std::vector<std::vector<std::string>> status;
+};
+/// Throws StoreError for a file that is not a campaign store.
+StoreContents read_store(const std::string& path);
+
+struct Interval {
+  double low = 0;
+  double high = 0;
+};
+
+struct MetricSummary {
+  std::string arm;
+  std::string metric;
+  std::size_t count = 0;  ///< finished runs
+  double mean = 0, std = 0, median = 0, p5 = 0, p95 = 0, worst = 0;
+  Interval mean_ci;  ///< bootstrap 95 %
+};
+
+struct PairedComparison {
+  std::string arm_a, arm_b, metric;
+  std::size_t pairs = 0;       ///< samples where both finished
+  double mean_difference = 0;  ///< mean of a − b (negative: a is better)
+  Interval difference_ci;      ///< bootstrap 95 %
+  double win_rate_a = 0;       ///< share of pairs with a < b (ties count half)
+  double wilcoxon_p = 1;       ///< two-sided, normal approximation with tie correction
+  double rank_biserial = 0;    ///< (W₊ − W₋)/(W₊ + W₋) of b − a: +1 when a always wins
+};
+
+struct FailureRate {
+  std::string arm;
+  std::size_t runs = 0, diverged = 0, failed = 0, missing = 0;
+};
+
+struct WorstSample {
+  std::string arm, metric;
+  std::uint64_t sample = 0;
+  double value = 0;
+  std::vector<double> draw;
+};
+
+struct Sensitivity {
+  std::string arm, metric, parameter;
+  double spearman = 0;
+};
+
+struct CampaignReport {
+  StoreContents store;
+  std::vector<MetricSummary> summaries;
+  std::vector<PairedComparison> comparisons;
+  std::vector<FailureRate> failures;
+  std::vector<WorstSample> worst;
+  std::vector<Sensitivity> sensitivities;
+};
+
+/// The whole analysis. `bootstrap_resamples` resamples (seeded: the report is reproducible).
+CampaignReport analyse(StoreContents store, int bootstrap_resamples = 2000);
+
+/// The report as markdown; `store_path` and `command` are quoted in its header.
+std::string report_markdown(const CampaignReport& report, const std::string& store_path,
+                            const std::string& command);
+std::string summaries_csv(const CampaignReport& report);
+std::string comparisons_csv(const CampaignReport& report);
+
+}  // namespace auvsim::campaign
