@@ -117,7 +117,7 @@ start=$(date +%s%N)
 "$new/auvsim" campaign run "$work/campaign.toml" --store "$work/campaign.sqlite" --threads 2 --quiet
 end=$(date +%s%N)
 campaign_s=$($python -c "print(f'{($end - $start) / 1e9 * 10000 / $campaign_samples:.1f}')")
-printf '| %s | %s | %s | %s s |\n' "campaign of 10 000 Case 4 runs, 2 threads, store included ($campaign_samples run)" "< 5 s" "—" "$campaign_s"
+printf '| %s | %s | %s | %s s |\n' "campaign of 10 000 Case 4 runs, 2 threads, store included (measured on $campaign_samples)" "< 5 s" "—" "$campaign_s"
 
 if [ "$instructions" = 1 ]; then
   run_instructions() {  # build → instructions of a whole `auvsim run case2.toml`, millions
