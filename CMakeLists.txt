@@ -101,10 +101,21 @@ add_library(auvsim_campaign STATIC
   campaign/src/campaign_file.cpp
   campaign/src/store.cpp
   campaign/src/report.cpp
+  campaign/src/mpi_runner.cpp
 )
 target_include_directories(auvsim_campaign PUBLIC campaign/include PRIVATE src/io)
 target_link_libraries(auvsim_campaign PUBLIC auvsim::auvsim
   PRIVATE auvsim_warnings SQLite::SQLite3 tomlplusplus::tomlplusplus fmt::fmt)
+# Campaigns under mpirun (OpenMPI from Debian, libopenmpi-dev): optional; without it a campaign
+# uses the threads of one machine and `mpirun` is refused with a clear message.
+# (The C API, through the CXX component without the deprecated C++ bindings.)
+set(MPI_CXX_SKIP_MPICXX ON)
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND)
+  target_compile_definitions(auvsim_campaign PRIVATE AUVSIM_HAVE_MPI=1)
+  target_link_libraries(auvsim_campaign PRIVATE MPI::MPI_CXX)
+  message(STATUS "auvsim: campaigns under MPI (${MPI_CXX_LIBRARY_VERSION_STRING})")
+endif()
 
 add_executable(auvsim_cli
   apps/auvsim/main.cpp

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "auvsim/campaign/campaign_file.hpp"
+#include "auvsim/campaign/mpi_runner.hpp"
 #include "auvsim/campaign/report.hpp"
 #include "auvsim/campaign/store.hpp"
 #include "auvsim/core/error.hpp"
@@ -77,7 +78,70 @@ class ProgressSink final : public campaign::CampaignSink {
 
 }  // namespace
 
+namespace {
+
+/// `auvsim campaign run` under mpirun -n K (K ≥ 2): rank 0 opens the store, hands out the runs
+/// it lacks and writes every result; the other ranks compute (one run at a time each). An error
+/// on any rank ends all of them (MPI_Abort) after its message.
+int campaign_run_mpi(const CampaignRunOptions& o) {
+  campaign::MpiSession mpi;
+  try {
+    const campaign::CampaignSpec spec = campaign::load_campaign(o.campaign_path);
+    enable_graceful_stop();
+    if (mpi.rank() != 0) {
+      campaign::run_campaign_mpi(spec, {}, nullptr, {});
+      return 0;
+    }
+    campaign::CampaignStore store(o.store_path, spec, o.start_new, AUVSIM_VERSION);
+    const std::vector<campaign::RunKey> todo = store.missing_runs();
+    const std::size_t total = spec.samples * spec.arms.size();
+    if (!o.quiet) {
+      print_line(
+          fmt::format("campaign '{}': {} samples x {} arms = {} runs; {} stored, {} to run "
+                      "on {} MPI ranks ({} computing)",
+                      spec.name, spec.samples, spec.arms.size(), total, total - todo.size(),
+                      todo.size(), mpi.size(), mpi.size() - 1));
+    }
+    ProgressSink progress(store, todo.size(), o.quiet);
+    const auto start = Clock::now();
+    campaign::run_campaign_mpi(spec, todo, &progress,
+                               [] { return graceful_stop_requested() != 0; });
+    store.finish();
+    progress.show(true);
+    const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+    if (const int signal = graceful_stop_requested(); signal != 0) {
+      fmt::print(stderr,
+                 "error: interrupted by {}: {} runs stored in this call, {} left; the same "
+                 "command resumes the campaign\n",
+                 signal_text(signal), progress.done(), todo.size() - progress.done());
+      return 128 + signal;
+    }
+    if (!o.quiet) {
+      print_line(fmt::format("{} runs in {:.1f} s ({:.0f} runs/s), {} diverged or failed; store {}",
+                             progress.done(), wall,
+                             wall > 0 ? static_cast<double>(progress.done()) / wall : 0.0,
+                             progress.not_ok(), o.store_path));
+    }
+    return 0;
+  } catch (const std::exception& error) {
+    fmt::print(stderr, "error: rank {}: {}\n", mpi.rank(), error.what());
+    std::fflush(stderr);
+    campaign::MpiSession::abort(error.what()[0] ? kExitInput : 1);
+  }
+}
+
+}  // namespace
+
 int campaign_run_command(const CampaignRunOptions& o) {
+  if (campaign::mpi_launched()) {
+    if (!campaign::mpi_built()) {
+      throw InputError("command line", 0, "",
+                       "started by an MPI launcher, but this auvsim was built without MPI "
+                       "(install libopenmpi-dev and rebuild), so every rank would run the whole "
+                       "campaign: run it without mpirun");
+    }
+    return campaign_run_mpi(o);
+  }
   const campaign::CampaignSpec spec = campaign::load_campaign(o.campaign_path);
   campaign::CampaignStore store(o.store_path, spec, o.start_new, AUVSIM_VERSION);
   const std::vector<campaign::RunKey> todo = store.missing_runs();

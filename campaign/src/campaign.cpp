@@ -265,6 +265,24 @@ std::vector<double> metric_values(const RunMetrics& m) {
           m.elevator.high_frequency_share};
 }
 
+RunMetrics metrics_from_values(const std::vector<double>& v) {
+  if (v.size() != metric_names().size()) {
+    throw std::invalid_argument("metrics_from_values: expected " +
+                                std::to_string(metric_names().size()) + " values, got " +
+                                std::to_string(v.size()));
+  }
+  RunMetrics m;
+  m.heading_deg = {v[0], v[1], v[2], v[3]};
+  m.depth_m = {v[4], v[5], v[6], v[7]};
+  m.rudder.total_variation_degps = v[8];
+  m.rudder.saturated_fraction = v[9];
+  m.rudder.high_frequency_share = v[10];
+  m.elevator.total_variation_degps = v[11];
+  m.elevator.saturated_fraction = v[12];
+  m.elevator.high_frequency_share = v[13];
+  return m;
+}
+
 std::optional<ParameterError> CampaignSpec::validate() const {
   if (samples < 1) return ParameterError{"samples", "must be ≥ 1, got 0"};
   if (arms.empty()) return ParameterError{"arms", "must list at least one arm"};

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <numeric>
 
-#include "auvsim/core/counter_random.hpp"
 #include "auvsim/campaign/store.hpp"
+#include "auvsim/core/counter_random.hpp"
 
 namespace auvsim::campaign {
 

@@ -17,8 +17,8 @@
 #include <vector>
 
 #include "auvsim/analysis/metrics.hpp"
-#include "auvsim/core/counter_random.hpp"
 #include "auvsim/control/factory.hpp"
+#include "auvsim/core/counter_random.hpp"
 #include "auvsim/core/parameters.hpp"
 #include "auvsim/sim/scenario.hpp"
 
@@ -85,6 +85,8 @@ struct Arm {
 const std::vector<std::string>& metric_names();
 /// The metrics of a run in the order of metric_names().
 std::vector<double> metric_values(const RunMetrics& metrics);
+/// The inverse of metric_values.
+RunMetrics metrics_from_values(const std::vector<double>& values);
 
 struct CampaignSpec {
   std::string name;

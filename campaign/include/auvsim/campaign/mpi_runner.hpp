@@ -1,0 +1,45 @@
+// Campaigns over MPI processes (OpenMPI from Debian; optional at build time): rank 0 is the one
+// writer and hands out runs one at a time to the other ranks as they finish (dynamic load
+// balancing: a rank that draws slow runs simply asks less often); every other rank computes.
+// A run's result does not depend on which rank computed it, so a campaign stores the same bits
+// on 1 thread, 2 threads or K ranks.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "auvsim/campaign/campaign.hpp"
+
+namespace auvsim::campaign {
+
+/// Whether this build has MPI support.
+bool mpi_built();
+/// Whether this process was started by an MPI launcher with more than one rank (mpirun -n K,
+/// srun): read from the launcher's environment, before MPI is initialised.
+bool mpi_launched();
+
+/// MPI for one command: initialised on construction, finalised on destruction.
+class MpiSession {
+ public:
+  MpiSession();
+  ~MpiSession();
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+  /// Ends every rank at once (after an error on one of them).
+  [[noreturn]] static void abort(int status);
+
+ private:
+  int rank_ = 0;
+  int size_ = 1;
+};
+
+/// Runs `todo` over the ranks of an MpiSession of at least two ranks; call it on every rank.
+/// On rank 0, results go to `sink` (the store) in completion order and `stop_requested` is
+/// polled between results; other ranks ignore both. Returns the number of runs completed
+/// (rank 0) or computed (others).
+std::size_t run_campaign_mpi(const CampaignSpec& spec, const std::vector<RunKey>& todo,
+                             CampaignSink* sink, const std::function<bool()>& stop_requested);
+
+}  // namespace auvsim::campaign

@@ -1,0 +1,192 @@
+#include "auvsim/campaign/mpi_runner.hpp"
+
+#include <cstdlib>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+#ifdef AUVSIM_HAVE_MPI
+#include <mpi.h>
+#endif
+
+namespace auvsim::campaign {
+
+bool mpi_built() {
+#ifdef AUVSIM_HAVE_MPI
+  return true;
+#else
+  return false;
+#endif
+}
+
+bool mpi_launched() {
+  // OpenMPI's mpirun, then the generic PMI variables of Slurm's srun and MPICH's launchers.
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"}) {
+    if (const char* value = std::getenv(name)) return std::atoi(value) > 1;
+  }
+  return false;
+}
+
+#ifdef AUVSIM_HAVE_MPI
+
+namespace {
+
+enum Tag : int { kRequest = 1, kResult = 2, kWork = 3, kStop = 4 };
+
+void put(std::string& out, const void* data, std::size_t size) {
+  out.append(static_cast<const char*>(data), size);
+}
+template <class T>
+void put(std::string& out, T value) {
+  put(out, &value, sizeof value);
+}
+void put_text(std::string& out, const std::string& text) {
+  put(out, static_cast<std::uint64_t>(text.size()));
+  out += text;
+}
+
+struct Reader {
+  const std::string& in;
+  std::size_t at = 0;
+  template <class T>
+  T get() {
+    if (at + sizeof(T) > in.size()) throw std::runtime_error("campaign MPI: truncated result");
+    T value;
+    std::memcpy(&value, in.data() + at, sizeof value);
+    at += sizeof value;
+    return value;
+  }
+  std::string text() {
+    const auto size = get<std::uint64_t>();
+    if (at + size > in.size()) throw std::runtime_error("campaign MPI: truncated result");
+    std::string out = in.substr(at, size);
+    at += size;
+    return out;
+  }
+};
+
+std::string pack(const RunRecord& r) {
+  std::string out;
+  put(out, static_cast<std::uint64_t>(r.sample));
+  put(out, static_cast<std::uint64_t>(r.arm));
+  put(out, static_cast<std::int32_t>(r.status));
+  const std::vector<double> metrics = metric_values(r.metrics);
+  put(out, static_cast<std::uint64_t>(metrics.size()));
+  for (double x : metrics) put(out, x);
+  put(out, r.wall_s);
+  put(out, r.error_time_s);
+  put_text(out, r.error_variable);
+  put_text(out, r.message);
+  return out;
+}
+
+RunRecord unpack(const std::string& in) {
+  Reader reader{in};
+  RunRecord r;
+  r.sample = reader.get<std::uint64_t>();
+  r.arm = static_cast<std::size_t>(reader.get<std::uint64_t>());
+  r.status = static_cast<RunStatus>(reader.get<std::int32_t>());
+  std::vector<double> metrics(reader.get<std::uint64_t>());
+  for (double& x : metrics) x = reader.get<double>();
+  r.metrics = metrics_from_values(metrics);
+  r.wall_s = reader.get<double>();
+  r.error_time_s = reader.get<double>();
+  r.error_variable = reader.text();
+  r.message = reader.text();
+  return r;
+}
+
+std::size_t coordinate(const CampaignSpec& spec, const std::vector<RunKey>& todo,
+                       CampaignSink& sink, const std::function<bool()>& stop_requested, int size) {
+  std::size_t next = 0, completed = 0;
+  int stopped = 0;
+  bool stop = false;
+  std::string buffer;
+  while (stopped < size - 1) {
+    MPI_Status status;
+    MPI_Probe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
+    int count = 0;
+    MPI_Get_count(&status, MPI_BYTE, &count);
+    buffer.resize(static_cast<std::size_t>(count));
+    MPI_Recv(buffer.data(), count, MPI_BYTE, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD,
+             MPI_STATUS_IGNORE);
+    if (status.MPI_TAG == kResult) {
+      const RunRecord record = unpack(buffer);
+      sink.on_result(draw_sample(spec, record.sample), record);
+      ++completed;
+    }
+    if (!stop && stop_requested && stop_requested()) stop = true;
+    if (!stop && next < todo.size()) {
+      const std::uint64_t work[2] = {todo[next].sample, todo[next].arm};
+      ++next;
+      MPI_Send(work, 2, MPI_UINT64_T, status.MPI_SOURCE, kWork, MPI_COMM_WORLD);
+    } else {
+      MPI_Send(nullptr, 0, MPI_BYTE, status.MPI_SOURCE, kStop, MPI_COMM_WORLD);
+      ++stopped;
+    }
+  }
+  return completed;
+}
+
+std::size_t compute(const CampaignSpec& spec) {
+  std::size_t computed = 0;
+  MPI_Send(nullptr, 0, MPI_BYTE, 0, kRequest, MPI_COMM_WORLD);
+  for (;;) {
+    std::uint64_t work[2] = {0, 0};
+    MPI_Status status;
+    MPI_Recv(work, 2, MPI_UINT64_T, 0, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
+    if (status.MPI_TAG == kStop) break;
+    const std::string result =
+        pack(run_one(spec, draw_sample(spec, work[0]), static_cast<std::size_t>(work[1])));
+    MPI_Send(result.data(), static_cast<int>(result.size()), MPI_BYTE, 0, kResult, MPI_COMM_WORLD);
+    ++computed;
+  }
+  return computed;
+}
+
+}  // namespace
+
+MpiSession::MpiSession() {
+  int provided = 0;
+  MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+  MPI_Comm_size(MPI_COMM_WORLD, &size_);
+}
+
+MpiSession::~MpiSession() { MPI_Finalize(); }
+
+void MpiSession::abort(int status) {
+  MPI_Abort(MPI_COMM_WORLD, status);
+  std::_Exit(status);
+}
+
+std::size_t run_campaign_mpi(const CampaignSpec& spec, const std::vector<RunKey>& todo,
+                             CampaignSink* sink, const std::function<bool()>& stop_requested) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  if (size < 2) throw std::logic_error("run_campaign_mpi needs at least two ranks");
+  if (rank == 0) {
+    if (sink == nullptr) throw std::logic_error("run_campaign_mpi: rank 0 needs a sink");
+    return coordinate(spec, todo, *sink, stop_requested, size);
+  }
+  return compute(spec);
+}
+
+#else
+
+MpiSession::MpiSession() {
+  throw std::runtime_error(
+      "this auvsim was built without MPI (install libopenmpi-dev and "
+      "rebuild to run a campaign under mpirun)");
+}
+MpiSession::~MpiSession() = default;
+void MpiSession::abort(int status) { std::_Exit(status); }
+std::size_t run_campaign_mpi(const CampaignSpec&, const std::vector<RunKey>&, CampaignSink*,
+                             const std::function<bool()>&) {
+  throw std::runtime_error("this auvsim was built without MPI");
+}
+
+#endif
+
+}  // namespace auvsim::campaign
