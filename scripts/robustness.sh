@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The shipped campaigns (data/campaigns/) and docs/robustness.md, which this script writes whole
-# (never edit it by hand). After a Release build. Stores, reports and tables go to
-# results/campaigns/. A rerun resumes the stores; pass --new to start them again.
+# (never edit it by hand). After a Release build. Stores, reports, tables and figures
+# (tools/auvsim_campaign_plot.py) go to results/campaigns/. A rerun resumes the stores; pass --new to start them again.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 auvsim=./build/release/auvsim
@@ -15,6 +15,7 @@ for c in "${campaigns[@]}"; do
   "$auvsim" campaign run "data/campaigns/$c.toml" --store "$out/$c.sqlite" "${new[@]}" --quiet
   echo "$c: $((SECONDS - t0)) s"
   "$auvsim" campaign report "$out/$c.sqlite" --out "$out/$c" >/dev/null
+  /usr/bin/python3 tools/auvsim_campaign_plot.py "$out/$c" >/dev/null  # ECDF, box, paired, parameters
 done
 
 doc=docs/robustness.md
@@ -34,6 +35,9 @@ doc=docs/robustness.md
   echo "  added mass ±10 %, mass and buoyancy ±2 % (truncated normal, σ 1 %), a heading bias"
   echo "  (normal, σ 0.5°, within ±1.5°) and white noise on heading (≤ 0.5°), depth (≤ 5 cm) and"
   echo "  the rates (≤ 0.5°/s), 500 samples; the autopilot keeps the nominal model."
+  echo
+  echo "Figures (ECDF, box plots, paired differences, metrics against the varied parameters) are"
+  echo 'in `results/campaigns/<campaign>/figures/` after the script has run.'
   echo
   echo "## Which of the paper's claims survive"
   echo

@@ -464,4 +464,32 @@ std::string comparisons_csv(const CampaignReport& r) {
   return csv;
 }
 
+std::string runs_csv(const StoreContents& s) {
+  std::string csv = "sample,arm,status";
+  for (const std::vector<std::string>* names : {&s.parameters, &s.metrics}) {
+    for (const std::string& name : *names) {
+      csv += ',';
+      csv += name;
+    }
+  }
+  csv += '\n';
+  const auto cell = [](double x) {
+    return std::isfinite(x) ? fmt::format("{}", x) : std::string();
+  };
+  for (std::uint64_t i = 0; i < s.samples; ++i) {
+    for (std::size_t a = 0; a < s.arms.size(); ++a) {
+      if (s.status[a][i].empty()) continue;
+      csv += fmt::format("{},{},{}", i, s.arms[a], s.status[a][i]);
+      for (const std::vector<double>* row : {&s.draws[i], &s.values[a][i]}) {
+        for (double x : *row) {
+          csv += ',';
+          csv += cell(x);
+        }
+      }
+      csv += '\n';
+    }
+  }
+  return csv;
+}
+
 }  // namespace auvsim::campaign

@@ -45,7 +45,7 @@ expect_bad "no arm 'smx' in campaign 'case4-seeds'; did you mean 'smc'?" campaig
 expect_bad "must be < 40" campaign rerun "$work/whole.sqlite" 40 --arm smc
 # The report of a store: statistics files, and the markdown on standard output.
 "$auvsim" campaign report "$work/whole.sqlite" --out "$work/report" >/dev/null
-for f in report.md summary.csv paired.csv; do
+for f in report.md summary.csv paired.csv runs.csv; do
   [ -s "$work/report/$f" ] || { echo "campaign report wrote no $f"; exit 1; }
 done
 grep -q "| heading_IAE | bc − bismc | 40 |" "$work/report/report.md" ||

@@ -86,5 +86,8 @@ std::string report_markdown(const CampaignReport& report, const std::string& sto
                             const std::string& command);
 std::string summaries_csv(const CampaignReport& report);
 std::string comparisons_csv(const CampaignReport& report);
+/// Every run with its sample's drawn parameters: sample, arm, status, parameters…, metrics…
+/// (what tools/auvsim_campaign_plot.py draws from).
+std::string runs_csv(const StoreContents& store);
 
 }  // namespace auvsim::campaign
