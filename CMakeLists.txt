@@ -103,15 +103,22 @@ add_library(auvsim_campaign STATIC
   campaign/src/report.cpp
   campaign/src/mpi_runner.cpp
 )
-target_include_directories(auvsim_campaign PUBLIC campaign/include PRIVATE src/io)
+add_library(auvsim::campaign ALIAS auvsim_campaign)
+set_target_properties(auvsim_campaign PROPERTIES EXPORT_NAME campaign)
+target_include_directories(auvsim_campaign
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/campaign/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE src/io)
 target_link_libraries(auvsim_campaign PUBLIC auvsim::auvsim
-  PRIVATE auvsim_warnings SQLite::SQLite3 tomlplusplus::tomlplusplus fmt::fmt)
+  PRIVATE $<BUILD_INTERFACE:auvsim_warnings> SQLite::SQLite3 tomlplusplus::tomlplusplus fmt::fmt)
 # Campaigns under mpirun (OpenMPI from Debian, libopenmpi-dev): optional; without it a campaign
 # uses the threads of one machine and `mpirun` is refused with a clear message.
 # (The C API, through the CXX component without the deprecated C++ bindings.)
 set(MPI_CXX_SKIP_MPICXX ON)
 find_package(MPI COMPONENTS CXX QUIET)
+set(AUVSIM_CAMPAIGN_MPI OFF)
 if(MPI_CXX_FOUND)
+  set(AUVSIM_CAMPAIGN_MPI ON)
   target_compile_definitions(auvsim_campaign PRIVATE AUVSIM_HAVE_MPI=1)
   target_link_libraries(auvsim_campaign PRIVATE MPI::MPI_CXX)
   message(STATUS "auvsim: campaigns under MPI (${MPI_CXX_LIBRARY_VERSION_STRING})")
@@ -136,11 +143,12 @@ target_compile_definitions(auvsim_cli PRIVATE AUVSIM_VERSION="${PROJECT_VERSION}
   AUVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # Installation: the library, its headers, the command, and a package for find_package(auvsim).
-install(TARGETS auvsim EXPORT auvsimTargets
+install(TARGETS auvsim auvsim_campaign EXPORT auvsimTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY include/auvsim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY campaign/include/auvsim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS auvsim_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT auvsimTargets NAMESPACE auvsim:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/auvsim)
 configure_package_config_file(cmake/auvsimConfig.cmake.in

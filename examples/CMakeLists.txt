@@ -25,12 +25,12 @@ foreach(example embed_controller run_case)
   add_test(NAME example.${example} COMMAND example_${example})
 endforeach()
 
-# A campaign from code (campaign/, built with the project only: the campaign library is not
-# part of the installed package yet).
-if(TARGET auvsim_campaign)
-  add_executable(example_campaign_in_code campaign_in_code.cpp)
-  target_link_libraries(example_campaign_in_code PRIVATE auvsim_campaign auvsim_warnings)
-  target_compile_definitions(example_campaign_in_code PRIVATE
-    AUVSIM_EXAMPLE_DATA_DIR="${AUVSIM_EXAMPLE_DATA_DIR}")
-  add_test(NAME example.campaign_in_code COMMAND example_campaign_in_code)
+# A campaign from code (the campaign library, target auvsim::campaign).
+add_executable(example_campaign_in_code campaign_in_code.cpp)
+target_link_libraries(example_campaign_in_code PRIVATE auvsim::campaign)
+target_compile_definitions(example_campaign_in_code PRIVATE
+  AUVSIM_EXAMPLE_DATA_DIR="${AUVSIM_EXAMPLE_DATA_DIR}")
+if(TARGET auvsim_warnings)
+  target_link_libraries(example_campaign_in_code PRIVATE auvsim_warnings)
 endif()
+add_test(NAME example.campaign_in_code COMMAND example_campaign_in_code)

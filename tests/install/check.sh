@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs the built project into a temporary prefix and builds examples/ against it with
-# find_package(auvsim), then runs both examples. Usage: check.sh BUILD_DIR SOURCE_DIR
+# find_package(auvsim), then runs the examples (the campaign one through auvsim::campaign). Usage: check.sh BUILD_DIR SOURCE_DIR
 set -euo pipefail
 build=$1
 source=$2
@@ -14,4 +14,6 @@ cmake -S "$source/examples" -B "$work/examples" -DCMAKE_PREFIX_PATH="$work/prefi
 cmake --build "$work/examples" -j2 >/dev/null
 "$work/examples/example_embed_controller"
 "$work/examples/example_run_case" "$source/data/scenarios/case1.toml" bc
+test -f "$work/prefix/include/auvsim/campaign/campaign.hpp"
+"$work/examples/example_campaign_in_code" "$source/data/scenarios/case2.toml" >/dev/null
 echo "examples built against the installed auvsim in $work/prefix and ran"
