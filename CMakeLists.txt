@@ -101,7 +101,6 @@ add_library(auvsim_campaign STATIC
   campaign/src/campaign_file.cpp
   campaign/src/store.cpp
   campaign/src/report.cpp
-  campaign/src/mpi_runner.cpp
 )
 add_library(auvsim::campaign ALIAS auvsim_campaign)
 set_target_properties(auvsim_campaign PROPERTIES EXPORT_NAME campaign)
@@ -111,22 +110,10 @@ target_include_directories(auvsim_campaign
   PRIVATE src/io)
 target_link_libraries(auvsim_campaign PUBLIC auvsim::auvsim
   PRIVATE $<BUILD_INTERFACE:auvsim_warnings> SQLite::SQLite3 tomlplusplus::tomlplusplus fmt::fmt)
-# Campaigns under mpirun (OpenMPI from Debian, libopenmpi-dev): optional; without it a campaign
-# uses the threads of one machine and `mpirun` is refused with a clear message.
-# (The C API, through the CXX component without the deprecated C++ bindings.)
-set(MPI_CXX_SKIP_MPICXX ON)
-find_package(MPI COMPONENTS CXX QUIET)
-set(AUVSIM_CAMPAIGN_MPI OFF)
-if(MPI_CXX_FOUND)
-  set(AUVSIM_CAMPAIGN_MPI ON)
-  target_compile_definitions(auvsim_campaign PRIVATE AUVSIM_HAVE_MPI=1)
-  target_link_libraries(auvsim_campaign PRIVATE MPI::MPI_CXX)
-  message(STATUS "auvsim: campaigns under MPI (${MPI_CXX_LIBRARY_VERSION_STRING})")
-endif()
-
-add_executable(auvsim_cli
+set(AUVSIM_CLI_SOURCES
   apps/auvsim/main.cpp
   apps/auvsim/campaign.cpp
+  apps/auvsim/mpi_runner.cpp
   apps/auvsim/command.cpp
   apps/auvsim/command_line.cpp
   apps/auvsim/run.cpp
@@ -136,11 +123,29 @@ add_executable(auvsim_cli
   apps/auvsim/calibrate.cpp
   apps/auvsim/plot.cpp
 )
+add_executable(auvsim_cli ${AUVSIM_CLI_SOURCES})
 set_target_properties(auvsim_cli PROPERTIES OUTPUT_NAME auvsim)
 target_link_libraries(auvsim_cli PRIVATE auvsim_paper auvsim_campaign auvsim_warnings CLI11::CLI11
   fmt::fmt)
 target_compile_definitions(auvsim_cli PRIVATE AUVSIM_VERSION="${PROJECT_VERSION}"
   AUVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# The same command built with MPI, `auvsim-mpi`, for campaigns under mpirun (OpenMPI from
+# Debian, libopenmpi-dev; optional). A separate binary because linking MPI makes every process
+# load six more shared libraries at start, which `auvsim run` and every short command would pay
+# for nothing.
+set(MPI_CXX_SKIP_MPICXX ON)  # the C API, without the deprecated C++ bindings
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND)
+  add_executable(auvsim_cli_mpi ${AUVSIM_CLI_SOURCES})
+  set_target_properties(auvsim_cli_mpi PROPERTIES OUTPUT_NAME auvsim-mpi)
+  target_link_libraries(auvsim_cli_mpi PRIVATE auvsim_paper auvsim_campaign auvsim_warnings
+    CLI11::CLI11 fmt::fmt MPI::MPI_CXX)
+  target_compile_definitions(auvsim_cli_mpi PRIVATE AUVSIM_VERSION="${PROJECT_VERSION}"
+    AUVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" AUVSIM_HAVE_MPI=1)
+  install(TARGETS auvsim_cli_mpi RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  message(STATUS "auvsim: auvsim-mpi for campaigns under mpirun")
+endif()
 
 # Installation: the library, its headers, the command, and a package for find_package(auvsim).
 install(TARGETS auvsim auvsim_campaign EXPORT auvsimTargets

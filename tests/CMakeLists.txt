@@ -55,11 +55,13 @@ foreach(name bad_input campaign determinism help_version interrupt no_partial ou
   set_tests_properties(cli.${name} PROPERTIES TIMEOUT 300)
 endforeach()
 
-# A campaign on 1 thread, 2 threads and 3 MPI ranks (skipped without mpirun or MPI support).
-add_test(NAME cli.campaign_mpi
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/campaign_mpi.sh $<TARGET_FILE:auvsim_cli>
-                 ${CMAKE_SOURCE_DIR})
-set_tests_properties(cli.campaign_mpi PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 RUN_SERIAL ON)
+# A campaign on 1 thread, 2 threads and 3 MPI ranks (auvsim-mpi; skipped without mpirun).
+if(TARGET auvsim_cli_mpi)
+  add_test(NAME cli.campaign_mpi
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/campaign_mpi.sh $<TARGET_FILE:auvsim_cli>
+                   ${CMAKE_SOURCE_DIR} $<TARGET_FILE:auvsim_cli_mpi>)
+  set_tests_properties(cli.campaign_mpi PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 RUN_SERIAL ON)
+endif()
 
 # A run of 1e6 s with a sparse log under a memory cap (address-space limits and the sanitizers'
 # shadow memory do not mix: skipped there).

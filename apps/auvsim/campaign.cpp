@@ -10,7 +10,6 @@
 #include <thread>
 
 #include "auvsim/campaign/campaign_file.hpp"
-#include "auvsim/campaign/mpi_runner.hpp"
 #include "auvsim/campaign/report.hpp"
 #include "auvsim/campaign/store.hpp"
 #include "auvsim/core/error.hpp"
@@ -18,6 +17,7 @@
 #include "auvsim/io/outputs.hpp"
 #include "auvsim/sim/simulate.hpp"
 #include "command.hpp"
+#include "mpi_runner.hpp"
 
 namespace auvsim::cli {
 
@@ -136,9 +136,9 @@ int campaign_run_command(const CampaignRunOptions& o) {
   if (campaign::mpi_launched()) {
     if (!campaign::mpi_built()) {
       throw InputError("command line", 0, "",
-                       "started by an MPI launcher, but this auvsim was built without MPI "
-                       "(install libopenmpi-dev and rebuild), so every rank would run the whole "
-                       "campaign: run it without mpirun");
+                       "started by an MPI launcher, but this is the auvsim without MPI, so every "
+                       "rank would run the whole campaign: under mpirun run auvsim-mpi, the same "
+                       "command built with MPI (built where libopenmpi-dev is installed)");
     }
     return campaign_run_mpi(o);
   }

@@ -1,4 +1,5 @@
-// Campaigns over MPI processes (OpenMPI from Debian; optional at build time): rank 0 is the one
+// Campaigns over MPI processes (OpenMPI from Debian), for the `auvsim-mpi` build of the command
+// (compiled with AUVSIM_HAVE_MPI; in `auvsim` the functions refuse): rank 0 is the one
 // writer and hands out runs one at a time to the other ranks as they finish (dynamic load
 // balancing: a rank that draws slow runs simply asks less often); every other rank computes.
 // A run's result does not depend on which rank computed it, so a campaign stores the same bits
@@ -12,7 +13,7 @@
 
 namespace auvsim::campaign {
 
-/// Whether this build has MPI support.
+/// Whether this binary is the MPI build (auvsim-mpi).
 bool mpi_built();
 /// Whether this process was started by an MPI launcher with more than one rank (mpirun -n K,
 /// srun): read from the launcher's environment, before MPI is initialised.

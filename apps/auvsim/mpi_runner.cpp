@@ -1,4 +1,4 @@
-#include "auvsim/campaign/mpi_runner.hpp"
+#include "mpi_runner.hpp"
 
 #include <cstdlib>
 #include <cstring>
@@ -184,7 +184,7 @@ MpiSession::~MpiSession() = default;
 void MpiSession::abort(int status) { std::_Exit(status); }
 std::size_t run_campaign_mpi(const CampaignSpec&, const std::vector<RunKey>&, CampaignSink*,
                              const std::function<bool()>&) {
-  throw std::runtime_error("this auvsim was built without MPI");
+  throw std::runtime_error("this is the auvsim without MPI: run auvsim-mpi under mpirun");
 }
 
 #endif
