@@ -60,7 +60,9 @@ for k in 1 2 3 4; do
 done
 # shellcheck disable=SC2046
 interrupt INT 130 0.3 "$tmp/int" $(reproduce "$tmp/int")
-interrupt TERM 143 0.04 "$tmp/turn" turn --out "$tmp/turn"
+# 0.15 s: late enough that even a sanitizer build has set up its signal handling (a signal
+# before main kills it silently), early enough to land during the turning runs.
+interrupt TERM 143 0.15 "$tmp/turn" turn --out "$tmp/turn"
 if [[ -d "$tmp/turn" ]]; then  # the turning traces and their summary come together
   [[ $(find "$tmp/turn" -name 'turn_*deg.csv' | wc -l) -eq 3 && -f "$tmp/turn/turn_summary.json" ]] ||
     fail "turn: incomplete outputs: $(ls -A "$tmp/turn")"
