@@ -53,6 +53,7 @@ add_library(auvsim
   src/sim/trace_recorder.cpp
   src/sim/simulate.cpp
   src/sim/turning_test.cpp
+  src/sim/scenario_parameters.cpp
   src/analysis/metrics.cpp
   src/analysis/turning.cpp
   src/io/toml_reader.cpp

@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <numbers>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -17,6 +19,7 @@
 #include "auvsim/core/numeric.hpp"
 #include "auvsim/core/text.hpp"
 #include "auvsim/io/scenario_file.hpp"
+#include "auvsim/sim/scenario_parameters.hpp"
 #include "file_edit_support.hpp"
 #include "test_support.hpp"
 
@@ -658,6 +661,71 @@ TEST(ScenarioTest, ValidateScenarioChecksAScenarioBuiltInCode) {
   s.current.model = CurrentModel::constant;
   s.current.speed_mps = 9;
   EXPECT_TRUE(FailsWith([&] { validate_scenario(s); }, "", 0, "current.speed_mps", {"[0, 5] m/s"}));
+}
+
+}  // namespace
+}  // namespace auvsim
+
+// The registry of scenario parameters by name (sim/scenario_parameters.hpp).
+namespace auvsim {
+namespace {
+
+TEST(ScenarioParametersTest, EveryParameterRoundTripsAndReachesItsField) {
+  const Scenario base = load_scenario(test::source_path("data/scenarios/case4.toml"));
+  std::set<std::string> names;
+  for (const ScenarioParameter& p : scenario_parameters()) {
+    EXPECT_TRUE(names.insert(p.name).second) << "duplicate " << p.name;
+    Scenario s = base;
+    const double before = get_scenario_parameter(s, p.name);
+    // A choice moves to another index, a real number to another value.
+    const double value = p.is_choice()                       ? (before == 0 ? 1 : 0)
+                         : p.name == "seed"                  ? before + 7
+                         : before == 0 || std::isnan(before) ? 0.25
+                                                             : before * 1.5;
+    set_scenario_parameter(s, p.name, value);
+    EXPECT_NEAR(get_scenario_parameter(s, p.name), value, 1e-12 * std::abs(value)) << p.name;
+    // Every other parameter is unchanged.
+    for (const ScenarioParameter& q : scenario_parameters()) {
+      if (q.name == p.name) continue;
+      const double a = q.get(s), b = q.get(base);
+      EXPECT_TRUE(a == b || (std::isnan(a) && std::isnan(b))) << p.name << " changed " << q.name;
+    }
+  }
+  EXPECT_GT(names.size(), 100u);
+}
+
+TEST(ScenarioParametersTest, NamesFollowTheFilesAndUnitsConvert) {
+  Scenario s = load_scenario(test::source_path("data/scenarios/case2.toml"));
+  EXPECT_DOUBLE_EQ(get_scenario_parameter(s, "current.heading_deg"), 45.0);
+  set_scenario_parameter(s, "current.heading_deg", 90.0);
+  EXPECT_DOUBLE_EQ(s.current.heading_rad, std::numbers::pi / 2);
+  set_scenario_parameter(s, "heading.gains.bismc.k1", 3.5);
+  EXPECT_EQ(s.heading.gains.bismc.k1, 3.5);
+  set_scenario_parameter(s, "vehicle.hydro.X_udot", -1.25);
+  EXPECT_EQ(s.vehicle.hydro.X_udot, -1.25);
+  set_scenario_parameter(s, "heading.controller",
+                         scenario_parameter_choice("heading.controller", "smc"));
+  EXPECT_EQ(s.heading.type, ControllerType::smc);
+}
+
+TEST(ScenarioParametersTest, BadNamesAndChoicesAreRefusedWithWhatIsValid) {
+  Scenario s;
+  try {
+    set_scenario_parameter(s, "heading.gains.bismc.kk1", 1.0);
+    FAIL() << "no error";
+  } catch (const InvalidParameterError& e) {
+    EXPECT_EQ(e.error().key, "heading.gains.bismc.kk1");
+    EXPECT_NE(std::string(e.what()).find("heading.gains.bismc.k1"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(set_scenario_parameter(s, "heading.controller", 7), InvalidParameterError);
+  EXPECT_THROW(set_scenario_parameter(s, "seed", -1), InvalidParameterError);
+  EXPECT_THROW(set_scenario_parameter(s, "seed", 1.5), InvalidParameterError);
+  try {
+    (void)scenario_parameter_choice("current.model", "random");
+    FAIL() << "no error";
+  } catch (const InvalidParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find("random_speed"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -24,6 +24,16 @@ void Autopilot::reset() {
   depth_prefilter_.reset();
 }
 
+void Autopilot::set_heading_controller(std::unique_ptr<HeadingController> controller) {
+  heading_ = std::move(controller);
+  if (heading_) heading_->reset();
+}
+
+void Autopilot::set_depth_controller(std::unique_ptr<DepthController> controller) {
+  depth_ = std::move(controller);
+  if (depth_) depth_->reset();
+}
+
 AutopilotOutput Autopilot::update(const Measurement& m) {
   const double t = m.time_s;
   const double dt = config_.control_period_s;

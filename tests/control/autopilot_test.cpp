@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
 #include "../test_support.hpp"
 #include "auvsim/actuators/fins.hpp"
@@ -57,6 +58,45 @@ TEST(AutopilotTest, CommandsSaturateAndFixedFinsHold) {
   Autopilot held(fixed, vehicle);
   EXPECT_DOUBLE_EQ(held.update(far_off).command.rudder_rad, deg_to_rad(10));
   EXPECT_EQ(held.heading_controller(), nullptr);
+}
+
+/// A user's own heading law: a constant moment, counting its resets and updates.
+class ConstantMomentHeading final : public HeadingController {
+ public:
+  explicit ConstantMomentHeading(double moment_Nm) : moment_Nm_(moment_Nm) {}
+  void reset() override { ++resets; }
+  double update(const Measurement&, const ReferenceSample&, double) override {
+    ++updates;
+    return moment_Nm_;
+  }
+  std::string_view name() const override { return "constant"; }
+  int resets = 0, updates = 0;
+
+ private:
+  double moment_Nm_;
+};
+
+TEST(AutopilotTest, AUsersControllerReplacesTheConfiguredOneThroughTheSameAllocation) {
+  const Vehicle vehicle = test::sprite200();
+  Autopilot autopilot(heading_only(ControllerType::none), vehicle);
+  auto own = std::make_unique<ConstantMomentHeading>(2.0);
+  ConstantMomentHeading* law = own.get();
+  autopilot.set_heading_controller(std::move(own));
+  EXPECT_EQ(law->resets, 1);
+  Measurement m;
+  m.u_mps = 2.0;
+  const AutopilotOutput out = autopilot.update(m);
+  EXPECT_EQ(law->updates, 1);
+  EXPECT_EQ(out.yaw_moment_Nm, 2.0);
+  const double expected = saturate_fin_command(
+      vehicle.servo,
+      fin_angle_for_moment(vehicle.rudder, vehicle.body.water_density_kg_m3, 2.0, 2.0) /
+          vehicle.servo.gain);
+  EXPECT_DOUBLE_EQ(out.command.rudder_rad, expected);
+  autopilot.reset();
+  EXPECT_EQ(law->resets, 2);
+  autopilot.set_heading_controller(nullptr);  // back to no law: the rudder held at zero
+  EXPECT_EQ(autopilot.update(m).command.rudder_rad, 0.0);
 }
 
 TEST(AutopilotTest, ResetReturnsToTheFirstUpdate) {

@@ -54,6 +54,14 @@ class Autopilot {
   /// law produces a non-finite fin command (naming the time and the fin).
   AutopilotOutput update(const Measurement& m);
 
+  /// Runs `controller` on the heading axis in place of the one the config names: a user's own
+  /// law (in C++, or written in Python through the bindings). It is reset now; the fin
+  /// allocation turns its moment into a rudder command as for the built-in laws. nullptr: no
+  /// law, the rudder held at the config's fixed_fin_rad.
+  void set_heading_controller(std::unique_ptr<HeadingController> controller);
+  /// The same for the depth axis.
+  void set_depth_controller(std::unique_ptr<DepthController> controller);
+
   const AutopilotConfig& config() const { return config_; }
   const HeadingController* heading_controller() const { return heading_.get(); }
   const DepthController* depth_controller() const { return depth_.get(); }

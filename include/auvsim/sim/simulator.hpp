@@ -200,6 +200,9 @@ class BasicSimulator {
   const State& state() const { return state_; }
   const Model& model() const { return model_; }
   const Autopilot& autopilot() const { return autopilot_; }
+  /// The autopilot, to give it a controller of the user's own (Autopilot::set_heading_controller)
+  /// before the first step.
+  Autopilot& autopilot() { return autopilot_; }
   const CurrentField& current() const { return current_at_.field(); }
   const Timing& timing() const { return timing_; }
 

@@ -1,0 +1,54 @@
+// Every numeric setting of a scenario by name: the registry behind "change any parameter by
+// name" (the Python bindings' Scenario.set/get, users' own tools). Names are the scenario and
+// vehicle files' keys joined by dots, and values are in the files' units (degrees where the
+// name ends in _deg):
+//   seed, timing.duration_s, propulsion.rpm, initial.psi_deg, sensors.depth_white_m,
+//   current.model, current.speed_mps, heading.controller, heading.fixed_fin_deg,
+//   heading.gains.bismc.k1, depth.gains.smc.eta, vehicle.body.mass_kg, vehicle.hydro.X_udot,
+//   vehicle.fins.rudder.area_m2, vehicle.servo.max_angle_deg, ...
+// The vehicle's and the gains' entries come from those structs' own parameters() tables
+// (core/parameters.hpp), so a parameter added there appears here by itself. Texts, arrays (the
+// reference schedules, the metric windows) and the vehicle file path are not in the registry.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "auvsim/sim/scenario.hpp"
+
+namespace auvsim {
+
+struct ScenarioParameter {
+  std::string name;                  ///< dotted key, as above
+  std::string unit;                  ///< of the value as written ("-" for none)
+  std::string description;           ///< one line
+  std::vector<std::string> choices;  ///< for an enum: its names, the value is the index
+  std::function<double(const Scenario&)> get;
+  std::function<void(Scenario&, double)> set;
+
+  bool is_choice() const { return !choices.empty(); }
+};
+
+/// Every entry, in file order (top-level keys, timing, propulsion, initial, sensors, current,
+/// heading, depth, vehicle).
+const std::vector<ScenarioParameter>& scenario_parameters();
+
+/// The entry called `name`, or nullptr.
+const ScenarioParameter* find_scenario_parameter(std::string_view name);
+
+/// The value of `name` (a choice as the index of its name). Throws InvalidParameterError for an
+/// unknown name, with a suggestion.
+double get_scenario_parameter(const Scenario& scenario, std::string_view name);
+
+/// Sets `name` (a choice by the index of its name; see scenario_parameter_choice). Throws
+/// InvalidParameterError for an unknown name or an index that names no choice. Not range-checked
+/// here: Scenario::validate() checks the whole scenario, as before a run.
+void set_scenario_parameter(Scenario& scenario, std::string_view name, double value);
+
+/// The index of `choice` among the choices of `name`; throws InvalidParameterError naming the
+/// valid ones.
+double scenario_parameter_choice(std::string_view name, std::string_view choice);
+
+}  // namespace auvsim

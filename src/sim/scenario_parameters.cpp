@@ -1,0 +1,245 @@
+#include "auvsim/sim/scenario_parameters.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "auvsim/core/numeric.hpp"
+#include "auvsim/core/text.hpp"
+
+namespace auvsim {
+
+namespace {
+
+/// Adds the entries of the struct table P under `prefix`; `field` picks the struct in a
+/// scenario.
+template <class P, class Field>
+void add_table(std::vector<ScenarioParameter>& out, const std::string& prefix, Field field) {
+  for (const Parameter<P>& p : P::parameters()) {
+    const Parameter<P>* entry = &p;  // the tables are static arrays: the pointer stays valid
+    ScenarioParameter s;
+    s.name = prefix + std::string(p.name);
+    s.unit = std::string(p.unit);
+    s.description = std::string(p.description);
+    s.choices.assign(p.choices.begin(), p.choices.end());
+    s.get = [entry, field](const Scenario& scenario) {
+      return entry->get(field(const_cast<Scenario&>(scenario)));
+    };
+    s.set = [entry, field](Scenario& scenario, double value) {
+      entry->set(field(scenario), value);
+    };
+    out.push_back(std::move(s));
+  }
+}
+
+/// A real field of the scenario written in `unit` (in degrees and stored in radians where
+/// `degrees`).
+void add_real(std::vector<ScenarioParameter>& out, std::string name, std::string unit,
+              std::string description, double& (*field)(Scenario&), bool degrees) {
+  ScenarioParameter s;
+  s.name = std::move(name);
+  s.unit = std::move(unit);
+  s.description = std::move(description);
+  s.get = [field, degrees](const Scenario& scenario) {
+    const double value = field(const_cast<Scenario&>(scenario));
+    return degrees ? rad_to_deg(value) : value;
+  };
+  s.set = [field, degrees](Scenario& scenario, double value) {
+    field(scenario) = degrees ? deg_to_rad(value) : value;
+  };
+  out.push_back(std::move(s));
+}
+
+#define AUVSIM_FIELD(expr) [](Scenario& s) -> double& { return s.expr; }
+
+std::vector<ScenarioParameter> make_registry() {
+  std::vector<ScenarioParameter> out;
+  const auto real = [&](std::string name, std::string unit, std::string description,
+                        double& (*field)(Scenario&), bool degrees = false) {
+    add_real(out, std::move(name), std::move(unit), std::move(description), field, degrees);
+  };
+  const auto choice = [&](std::string name, std::vector<std::string> choices,
+                          std::string description, std::function<double(const Scenario&)> get,
+                          std::function<void(Scenario&, double)> set) {
+    out.push_back({std::move(name), "-", std::move(description), std::move(choices), std::move(get),
+                   std::move(set)});
+  };
+
+  out.push_back({"seed",
+                 "-",
+                 "seed of the random current (an integer ≥ 0)",
+                 {},
+                 [](const Scenario& s) { return static_cast<double>(s.seed); },
+                 [](Scenario& s, double v) {
+                   if (!(v >= 0) || v != std::floor(v) || v > 9007199254740992.0) {
+                     throw InvalidParameterError(
+                         {"seed", "must be an integer ≥ 0 (got " + number_text(v) + ")"});
+                   }
+                   s.seed = static_cast<std::uint64_t>(v);
+                 }});
+  real("timing.plant_step_s", "s", "RK4 step", AUVSIM_FIELD(timing.plant_step_s));
+  real("timing.control_period_s", "s", "autopilot period", AUVSIM_FIELD(timing.control_period_s));
+  real("timing.duration_s", "s", "length of the run", AUVSIM_FIELD(timing.duration_s));
+  real("timing.log_period_s", "s", "trace rows every this long", AUVSIM_FIELD(timing.log_period_s));
+  real("propulsion.rpm", "rpm", "propeller speed, held constant", AUVSIM_FIELD(propeller_rpm));
+  real("initial.u_r_mps", "m/s", "initial surge through the water", AUVSIM_FIELD(initial.u_r_mps));
+  real("initial.z_m", "m", "initial depth (NED, positive down)", AUVSIM_FIELD(initial.z_m));
+  real("initial.psi_deg", "deg", "initial heading", AUVSIM_FIELD(initial.psi_rad), true);
+  real("initial.theta_deg", "deg", "initial pitch", AUVSIM_FIELD(initial.theta_rad), true);
+  real("sensors.heading_bias_deg", "deg", "bias of the measured heading",
+       AUVSIM_FIELD(sensors.heading_bias_rad), true);
+  real("sensors.heading_white_deg", "deg", "white noise (std per tick) of the measured heading",
+       AUVSIM_FIELD(sensors.heading_white_rad), true);
+  real("sensors.pitch_bias_deg", "deg", "bias of the measured pitch",
+       AUVSIM_FIELD(sensors.pitch_bias_rad), true);
+  real("sensors.pitch_white_deg", "deg", "white noise of the measured pitch",
+       AUVSIM_FIELD(sensors.pitch_white_rad), true);
+  real("sensors.depth_bias_m", "m", "bias of the measured depth",
+       AUVSIM_FIELD(sensors.depth_bias_m));
+  real("sensors.depth_white_m", "m", "white noise of the measured depth",
+       AUVSIM_FIELD(sensors.depth_white_m));
+  real("sensors.velocity_white_mps", "m/s", "white noise of the measured u, v, w",
+       AUVSIM_FIELD(sensors.velocity_white_mps));
+  real("sensors.rate_white_degps", "deg/s", "white noise of the measured q, r",
+       AUVSIM_FIELD(sensors.rate_white_radps), true);
+
+  choice(
+      "current.model", current_model_names(), "the current's model",
+      [](const Scenario& s) { return static_cast<double>(static_cast<int>(s.current.model)); },
+      [](Scenario& s, double v) {
+        s.current.model = static_cast<CurrentModel>(static_cast<int>(v));
+      });
+  real("current.start_s", "s", "when the current switches on", AUVSIM_FIELD(current.start_s));
+  real("current.speed_mps", "m/s", "U_C, the current's (mean) speed",
+       AUVSIM_FIELD(current.speed_mps));
+  real("current.heading_deg", "deg", "ψ_c, the current's (mean) direction from north",
+       AUVSIM_FIELD(current.heading_rad), true);
+  real("current.elevation_deg", "deg", "θ_c, the current's (mean) elevation, positive down",
+       AUVSIM_FIELD(current.elevation_rad), true);
+  real("current.heading_amplitude_deg", "deg", "amplitude of the direction's oscillation",
+       AUVSIM_FIELD(current.heading_amplitude_rad), true);
+  real("current.elevation_amplitude_deg", "deg", "amplitude of the elevation's oscillation",
+       AUVSIM_FIELD(current.elevation_amplitude_rad), true);
+  real("current.angular_frequency_radps", "rad/s", "ω of the direction's oscillation",
+       AUVSIM_FIELD(current.angular_frequency_radps));
+  real("current.speed_std_mps", "m/s", "σ of the random current speed",
+       AUVSIM_FIELD(current.speed_std_mps));
+  real("current.correlation_time_s", "s", "T_c of the random current speed",
+       AUVSIM_FIELD(current.correlation_time_s));
+  real("current.sample_period_s", "s", "grid of the random current speed",
+       AUVSIM_FIELD(current.sample_period_s));
+
+  choice(
+      "heading.controller", controller_type_names(), "the heading controller",
+      [](const Scenario& s) { return static_cast<double>(static_cast<int>(s.heading.type)); },
+      [](Scenario& s, double v) {
+        s.heading.type = static_cast<ControllerType>(static_cast<int>(v));
+      });
+  real("heading.fixed_fin_deg", "deg", "rudder command of controller \"fixed\"",
+       AUVSIM_FIELD(heading.fixed_fin_rad), true);
+  add_table<control::BcHeadingGains>(
+      out, "heading.gains.bc.", [](Scenario & s) -> auto& { return s.heading.gains.bc; });
+  add_table<control::SmcHeadingGains>(
+      out, "heading.gains.smc.", [](Scenario & s) -> auto& { return s.heading.gains.smc; });
+  add_table<control::BismcHeadingGains>(
+      out, "heading.gains.bismc.", [](Scenario & s) -> auto& { return s.heading.gains.bismc; });
+  choice(
+      "depth.controller", controller_type_names(), "the depth controller",
+      [](const Scenario& s) { return static_cast<double>(static_cast<int>(s.depth.type)); },
+      [](Scenario& s, double v) {
+        s.depth.type = static_cast<ControllerType>(static_cast<int>(v));
+      });
+  real("depth.fixed_fin_deg", "deg", "elevator command of controller \"fixed\"",
+       AUVSIM_FIELD(depth.fixed_fin_rad), true);
+  add_table<control::BcDepthGains>(
+      out, "depth.gains.bc.", [](Scenario & s) -> auto& { return s.depth.gains.bc; });
+  add_table<control::SmcDepthGains>(
+      out, "depth.gains.smc.", [](Scenario & s) -> auto& { return s.depth.gains.smc; });
+  add_table<control::BismcDepthGains>(
+      out, "depth.gains.bismc.", [](Scenario & s) -> auto& { return s.depth.gains.bismc; });
+
+  add_table<RigidBody>(
+      out, "vehicle.body.", [](Scenario & s) -> auto& { return s.vehicle.body; });
+  add_table<HydroCoefficients>(
+      out, "vehicle.hydro.", [](Scenario & s) -> auto& { return s.vehicle.hydro; });
+  add_table<FinParams>(
+      out, "vehicle.fins.rudder.", [](Scenario & s) -> auto& { return s.vehicle.rudder; });
+  add_table<FinParams>(
+      out, "vehicle.fins.elevator.", [](Scenario & s) -> auto& { return s.vehicle.elevator; });
+  add_table<ServoParams>(
+      out, "vehicle.servo.", [](Scenario & s) -> auto& { return s.vehicle.servo; });
+  add_table<ThrusterParams>(
+      out, "vehicle.thruster.", [](Scenario & s) -> auto& { return s.vehicle.thruster; });
+  choice(
+      "vehicle.model.pitch_restoring_sign", {"physical", "paper_literal"},
+      "sign of the pitch restoring moment (docs/model.md, A1)",
+      [](const Scenario& s) {
+        return static_cast<double>(static_cast<int>(s.vehicle.model.pitch_restoring_sign));
+      },
+      [](Scenario& s, double v) {
+        s.vehicle.model.pitch_restoring_sign = static_cast<PitchRestoringSign>(static_cast<int>(v));
+      });
+  choice(
+      "vehicle.model.include_net_buoyancy", {"false", "true"},
+      "add the net weight W − B along the body axes (docs/model.md, A2)",
+      [](const Scenario& s) { return s.vehicle.model.include_net_buoyancy ? 1.0 : 0.0; },
+      [](Scenario& s, double v) { s.vehicle.model.include_net_buoyancy = v != 0; });
+  return out;
+}
+
+#undef AUVSIM_FIELD
+
+std::vector<std::string> registry_names() {
+  std::vector<std::string> names;
+  for (const ScenarioParameter& p : scenario_parameters()) names.push_back(p.name);
+  return names;
+}
+
+const ScenarioParameter& require(std::string_view name) {
+  const ScenarioParameter* p = find_scenario_parameter(name);
+  if (p == nullptr) {
+    throw InvalidParameterError(
+        {std::string(name), "unknown scenario parameter; " + suggestion(name, registry_names())});
+  }
+  return *p;
+}
+
+}  // namespace
+
+const std::vector<ScenarioParameter>& scenario_parameters() {
+  static const std::vector<ScenarioParameter> registry = make_registry();
+  return registry;
+}
+
+const ScenarioParameter* find_scenario_parameter(std::string_view name) {
+  for (const ScenarioParameter& p : scenario_parameters()) {
+    if (p.name == name) return &p;
+  }
+  return nullptr;
+}
+
+double get_scenario_parameter(const Scenario& scenario, std::string_view name) {
+  return require(name).get(scenario);
+}
+
+void set_scenario_parameter(Scenario& scenario, std::string_view name, double value) {
+  const ScenarioParameter& p = require(name);
+  if (p.is_choice() && !(value >= 0 && value < static_cast<double>(p.choices.size()) &&
+                         value == std::floor(value))) {
+    throw InvalidParameterError(
+        {std::string(name), "must be the index of one of " + join(p.choices)});
+  }
+  p.set(scenario, value);
+}
+
+double scenario_parameter_choice(std::string_view name, std::string_view choice) {
+  const ScenarioParameter& p = require(name);
+  const auto it = std::find(p.choices.begin(), p.choices.end(), choice);
+  if (it == p.choices.end()) {
+    throw InvalidParameterError({std::string(name), "must be one of " + join(p.choices) +
+                                                        " (got '" + std::string(choice) + "'); " +
+                                                        suggestion(choice, p.choices)});
+  }
+  return static_cast<double>(it - p.choices.begin());
+}
+
+}  // namespace auvsim
