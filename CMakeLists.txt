@@ -11,6 +11,7 @@ option(AUVSIM_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(AUVSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(AUVSIM_BUILD_EXAMPLES "Build the examples" ON)
 option(AUVSIM_WERROR "Treat warnings as errors" ON)
+option(AUVSIM_BUILD_PYTHON "Build the Python module (pybind11; docs/python.md)" OFF)
 option(AUVSIM_FUZZ "Build the libFuzzer harness for the file loaders (Clang; the fuzz preset)" OFF)
 
 include(GNUInstallDirs)
@@ -104,7 +105,7 @@ add_library(auvsim_campaign STATIC
   campaign/src/report.cpp
 )
 add_library(auvsim::campaign ALIAS auvsim_campaign)
-set_target_properties(auvsim_campaign PROPERTIES EXPORT_NAME campaign)
+set_target_properties(auvsim_campaign PROPERTIES EXPORT_NAME campaign POSITION_INDEPENDENT_CODE ON)
 target_include_directories(auvsim_campaign
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/campaign/include>
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
@@ -146,6 +147,10 @@ if(MPI_CXX_FOUND)
     AUVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" AUVSIM_HAVE_MPI=1)
   install(TARGETS auvsim_cli_mpi RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   message(STATUS "auvsim: auvsim-mpi for campaigns under mpirun")
+endif()
+
+if(AUVSIM_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 # Installation: the library, its headers, the command, and a package for find_package(auvsim).

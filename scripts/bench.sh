@@ -12,6 +12,7 @@
 #   4. 10 000 Case 4 runs on 2 threads: BM_Case4Batch/2 (100 runs per iteration) × 100
 #   5. a campaign of 10 000 Case 4 runs (one arm, BISMC, a seed per sample) on 2 threads, store
 #      included: `auvsim campaign run` wall time, once (--quick: 1000 runs, × 10); new build only
+#   6. the Python bindings against the C++ call (bench/python_bench.py), where built
 set -euo pipefail
 cd "$(dirname "$0")/.."
 new=build/release
@@ -118,6 +119,17 @@ start=$(date +%s%N)
 end=$(date +%s%N)
 campaign_s=$($python -c "print(f'{($end - $start) / 1e9 * 10000 / $campaign_samples:.1f}')")
 printf '| %s | %s | %s | %s s |\n' "campaign of 10 000 Case 4 runs, 2 threads, store included (measured on $campaign_samples)" "< 5 s" "—" "$campaign_s"
+
+# The Python bindings (docs/python.md): the Python call against the C++ call in one process.
+if [ -f "$new/python/auvsim/__init__.py" ]; then
+  echo
+  echo "Python bindings (bench/python_bench.py; goal: within 10 % of the C++ call):"
+  echo
+  echo "| what | C++ simulate() | from Python | difference |"
+  echo "|---|---|---|---|"
+  PYTHONPATH="$new/python" $python bench/python_bench.py --markdown \
+    --repetitions $((repetitions * 3))
+fi
 
 if [ "$instructions" = 1 ]; then
   run_instructions() {  # build → instructions of a whole `auvsim run case2.toml`, millions

@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # Installs the Debian packages auvsim needs (build tools, libraries, OpenMPI for campaigns under
-# mpirun, Python plotting, and Clang with its sanitizer and libFuzzer runtimes for scripts/fuzz.sh).
+# mpirun, Python plotting, pybind11/pytest/pandas for the Python module, and Clang with its
+# sanitizer and libFuzzer runtimes for scripts/fuzz.sh).
 # Safe to rerun: it installs only what is missing.
 set -euo pipefail
 packages=(build-essential cmake g++ libgtest-dev libgmock-dev googletest libbenchmark-dev
   libtomlplusplus-dev libcli11-dev libfmt-dev nlohmann-json3-dev libsqlite3-dev
-  libopenmpi-dev openmpi-bin python3-numpy python3-matplotlib clang-format clang libclang-rt-dev)
+  libopenmpi-dev openmpi-bin python3-numpy python3-matplotlib
+  pybind11-dev python3-dev python3-pytest python3-pandas clang-format clang libclang-rt-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

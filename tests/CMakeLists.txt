@@ -91,6 +91,25 @@ if(AUVSIM_PYTHON3)
                        PROPERTIES LABELS python TIMEOUT 600)
 endif()
 
+# The Python bindings (python/, docs/python.md) with pytest, and the Python examples, against the
+# module in this build tree.
+if(TARGET auvsim_python)
+  set(AUVSIM_PYTHON_ENV "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "MPLBACKEND=Agg"
+      "AUVSIM_SOURCE_DIR=${CMAKE_SOURCE_DIR}" "PYTHONDONTWRITEBYTECODE=1")
+  add_test(NAME python.bindings
+           COMMAND ${AUVSIM_PYTHON_INTERPRETER} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_SOURCE_DIR}/tests/python_bindings)
+  set_tests_properties(python.bindings PROPERTIES ENVIRONMENT "${AUVSIM_PYTHON_ENV}"
+                       LABELS python TIMEOUT 600)
+  foreach(example compare_controllers pd_heading small_campaign)
+    add_test(NAME example.python.${example}
+             COMMAND ${AUVSIM_PYTHON_INTERPRETER} ${CMAKE_SOURCE_DIR}/examples/python/${example}.py
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(example.python.${example} PROPERTIES ENVIRONMENT "${AUVSIM_PYTHON_ENV}"
+                         LABELS python TIMEOUT 300)
+  endforeach()
+endif()
+
 if(NOT AUVSIM_SANITIZE)
   add_executable(auvsim_alloc_tests alloc/no_allocation_test.cpp)
   target_link_libraries(auvsim_alloc_tests PRIVATE auvsim::auvsim auvsim_warnings GTest::gtest_main)

@@ -1,0 +1,314 @@
+"""auvsim for Python: the Sprite 200 AUV simulator, its controllers and campaigns.
+
+Units and frames are the library's: SI, angles in rad, positions in {I} (north-east-down),
+velocities in {B}. Scenario and vehicle parameters keep their files' units (degrees where the
+name ends in _deg). Every run happens in the C++ library with the GIL released.
+
+    import auvsim
+    s = auvsim.load_scenario("data/scenarios/case2.toml")
+    s.set("heading.controller", "smc")
+    r = auvsim.simulate(s)
+    r.metrics["heading"]["IAE"], r.trace["psi_rad"]
+
+See docs/python.md.
+"""
+
+from __future__ import annotations
+
+import copy as _copy
+import json as _json
+import os as _os
+from collections.abc import Mapping as _MappingBase
+from typing import Any, Callable, Dict, Iterator, Mapping, Optional
+
+from . import _auvsim
+from ._auvsim import (  # noqa: F401  (re-exported)
+    ActuatorCommand,
+    Autopilot,
+    AutopilotOutput,
+    BcDepthGains,
+    BcHeadingGains,
+    BismcDepthGains,
+    BismcHeadingGains,
+    Campaign,
+    DepthGainSet,
+    FinParams,
+    HeadingGainSet,
+    HydroCoefficients,
+    InputError,
+    Measurement,
+    NativeDepthController,
+    NativeHeadingController,
+    PitchModel,
+    ReferenceSample,
+    RigidBody,
+    Scenario,
+    ServoParams,
+    SimulationError,
+    SmcDepthGains,
+    SmcHeadingGains,
+    StoreError,
+    ThrusterParams,
+    Vehicle,
+    YawModel,
+    heading_controller,
+    depth_controller,
+    wrap_angle,
+)
+
+__version__ = _auvsim.__version__
+
+__all__ = [
+    "ActuatorCommand", "Autopilot", "AutopilotOutput", "BcDepthGains", "BcHeadingGains",
+    "BismcDepthGains", "BismcHeadingGains", "Campaign", "DepthController", "DepthGainSet",
+    "FinParams", "HeadingController", "HeadingGainSet", "HydroCoefficients", "InputError",
+    "Measurement", "NativeDepthController", "NativeHeadingController", "PitchModel",
+    "ReferenceSample", "RigidBody", "Scenario", "ServoParams", "SimulationError",
+    "SimulationResult", "Simulator", "SmcDepthGains", "SmcHeadingGains", "StoreError", "ThrusterParams", "Trace", "Vehicle",
+    "YawModel", "depth_controller", "heading_controller", "load_campaign", "load_scenario",
+    "load_vehicle", "read_store", "read_store_dataframe", "run_campaign", "scenario_from_dict",
+    "scenario_parameters", "simulate", "state_layout", "trace_columns", "wrap_angle",
+]
+
+
+# --- scenarios --------------------------------------------------------------------------------
+
+def scenario_parameters() -> list:
+    """Every parameter a Scenario can get and set by name: dicts of name, unit, description,
+    choices (names of an enum's values; empty for a number)."""
+    return _auvsim.scenario_parameters()
+
+
+def _scenario_keys(self: Scenario) -> list:
+    return [p["name"] for p in _auvsim.scenario_parameters()]
+
+
+def _scenario_update(self: Scenario, values: Optional[Mapping[str, Any]] = None,
+                     **kwargs: Any) -> Scenario:
+    """Sets several parameters by name; keyword arguments may use '__' for '.'
+    (heading__gains__bismc__k1=2). Returns the scenario."""
+    for name, value in dict(values or {}).items():
+        self.set(name, value)
+    for name, value in kwargs.items():
+        self.set(name.replace("__", "."), value)
+    return self
+
+
+def _scenario_copy(self: Scenario) -> Scenario:
+    """An independent copy."""
+    return _copy.copy(self)
+
+
+def _scenario_to_dict(self: Scenario) -> Dict[str, Any]:
+    """Every parameter by dotted name (file units, choices by name)."""
+    return {name: self.get(name) for name in _scenario_keys(self)}
+
+
+Scenario.keys = _scenario_keys
+Scenario.update = _scenario_update
+Scenario.copy = _scenario_copy
+Scenario.to_dict = _scenario_to_dict
+Scenario.__getitem__ = lambda self, name: self.get(name)
+Scenario.__setitem__ = lambda self, name, value: self.set(name, value)
+
+
+def load_vehicle(path: str) -> Vehicle:
+    """Reads and validates a vehicle file (TOML). Raises InputError with .file, .line, .key."""
+    return _auvsim.load_vehicle(_os.fspath(path))
+
+
+def load_campaign(path: str) -> Campaign:
+    """Reads and checks a campaign file (docs/campaign-format.md). Raises InputError."""
+    return _auvsim.load_campaign(_os.fspath(path))
+
+
+def load_scenario(path: str, overrides: Optional[Mapping[str, Any]] = None) -> Scenario:
+    """Reads and validates a scenario file (TOML); `overrides` sets parameters by dotted name
+    afterwards (then validated again). Raises InputError with .file, .line, .key."""
+    scenario = _auvsim.load_scenario(_os.fspath(path))
+    if overrides:
+        scenario.update(overrides)
+        scenario.validate()
+    return scenario
+
+
+def scenario_from_dict(data: Mapping[str, Any], base_dir: str = ".") -> Scenario:
+    """A scenario from a dict laid out as a scenario file (tables as nested dicts). It is read
+    by the same strict loader as a file; `vehicle` is a path relative to `base_dir`. Errors
+    name the key; their file is '<dict>' in base_dir."""
+    text = _auvsim.toml_text(dict(data))
+    return _auvsim.scenario_from_toml(text, _os.path.join(_os.fspath(base_dir), "<dict>"))
+
+
+# --- runs -------------------------------------------------------------------------------------
+
+def trace_columns() -> list:
+    """(name, unit, description) of every trace column, in order (besides 'tick')."""
+    return list(_auvsim.trace_columns())
+
+
+def state_layout() -> list:
+    """(name, unit, meaning) of the Sprite 200 model's state vector (Simulator.state)."""
+    return list(_auvsim.state_layout())
+
+
+class Trace(_MappingBase):
+    """A run's trace: one numpy float64 array per column (SI units, see `units`), rows every
+    log period from t = 0 and the last tick. `tick` is int64."""
+
+    def __init__(self, columns: Dict[str, Any]):
+        self._columns = columns
+        self.units = {"tick": "-"}
+        self.descriptions = {"tick": "control tick"}
+        for name, unit, description in _auvsim.trace_columns():
+            self.units[name] = unit
+            self.descriptions[name] = description
+
+    def __getitem__(self, name: str):
+        try:
+            return self._columns[name]
+        except KeyError:
+            raise KeyError(f"no trace column '{name}'; columns: {', '.join(self._columns)}") \
+                from None
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._columns)
+
+    def __len__(self) -> int:
+        return len(self._columns)
+
+    @property
+    def rows(self) -> int:
+        """The number of rows."""
+        return len(self._columns["time_s"])
+
+    def to_dataframe(self):
+        """The trace as a pandas DataFrame (needs python3-pandas)."""
+        pandas = _import_pandas()
+        return pandas.DataFrame(dict(self._columns))
+
+    def __repr__(self) -> str:
+        return f"<auvsim.Trace: {self.rows} rows, {len(self._columns)} columns>"
+
+
+class SimulationResult:
+    """What a run gave: `metrics` (nested dict as the summary files write it: heading and depth
+    IAE/AVE/ITAE/ASSE in deg or m units, fin activity) and `trace` (a Trace, or None)."""
+
+    def __init__(self, columns: Optional[Dict[str, Any]], metrics_json: str, scenario: str):
+        self.trace = Trace(columns) if columns is not None else None
+        self.metrics = _json.loads(metrics_json)
+        self.scenario = scenario
+
+    def __repr__(self) -> str:
+        h, d = self.metrics["heading"], self.metrics["depth"]
+        return (f"<auvsim.SimulationResult '{self.scenario}': heading IAE {h['IAE']:.6g}, "
+                f"depth IAE {d['IAE']:.6g}>")
+
+
+def simulate(scenario: Scenario, keep_trace: bool = True,
+             heading_controller: Any = None, depth_controller: Any = None) -> SimulationResult:
+    """Runs a scenario to the end. A controller given here (any object with
+    update(measurement, reference, dt_s) -> moment [N·m] and optionally reset(); see
+    HeadingController) replaces the scenario's law on its axis; the fin allocation and the
+    metrics are the same as for the built-in laws. Raises InputError for an invalid scenario,
+    SimulationError when the run leaves the physical region."""
+    columns, metrics = _auvsim.simulate(scenario, keep_trace, heading_controller,
+                                        depth_controller)
+    return SimulationResult(columns, metrics, scenario.name)
+
+
+class Simulator:
+    """A run to step from Python: step() one control tick, advance_to(t_s), run() to the end,
+    then result(). `state` is the model's state vector (state_layout()), `last_record` the
+    latest tick's trace row as a dict."""
+
+    def __init__(self, scenario: Scenario, keep_trace: bool = True,
+                 heading_controller: Any = None, depth_controller: Any = None):
+        self._name = scenario.name
+        self._native = _auvsim.Simulator(scenario, keep_trace, heading_controller,
+                                         depth_controller)
+
+    def step(self) -> None:
+        """One control tick: measure, decide, log, integrate to the next tick."""
+        self._native.step()
+
+    def advance_to(self, t_s: float) -> None:
+        """Steps until the time reaches t_s [s] or the run is done."""
+        self._native.advance_to(t_s)
+
+    def run(self) -> None:
+        """Steps to the end of the run."""
+        self._native.run()
+
+    def result(self) -> SimulationResult:
+        """The metrics and trace of the finished run."""
+        columns, metrics = self._native.result()
+        return SimulationResult(columns, metrics, self._name)
+
+    time_s = property(lambda self: self._native.time_s, doc="time of the state [s]")
+    tick = property(lambda self: self._native.tick, doc="control ticks taken")
+    ticks = property(lambda self: self._native.ticks, doc="control ticks of the whole run")
+    done = property(lambda self: self._native.done, doc="True once the last tick is logged")
+    state = property(lambda self: self._native.state, doc="the state vector (numpy)")
+    last_record = property(lambda self: self._native.last_record,
+                           doc="the latest logged tick as a dict, None before the first")
+
+
+class HeadingController:
+    """Base for a heading law written in Python (subclassing is optional: any object with
+    these methods works). update() gets the Measurement, the heading ReferenceSample
+    (ψ_d [rad] and its derivatives, after any prefilter) and the control period [s], and
+    returns the demanded yaw moment τ_r [N·m]; the autopilot turns it into a rudder command."""
+
+    def reset(self) -> None:
+        """Back to the state before the first update."""
+
+    def update(self, measurement: Measurement, reference: ReferenceSample,
+               dt_s: float) -> float:
+        raise NotImplementedError
+
+
+class DepthController:
+    """Base for a depth law written in Python: update(measurement, z reference [m, NED],
+    dt_s) returns the demanded pitch moment τ_q [N·m]."""
+
+    def reset(self) -> None:
+        """Back to the state before the first update."""
+
+    def update(self, measurement: Measurement, reference: ReferenceSample,
+               dt_s: float) -> float:
+        raise NotImplementedError
+
+
+# --- campaigns --------------------------------------------------------------------------------
+
+def run_campaign(campaign: Any, store: str, threads: int = 0, new: bool = False,
+                 progress: Optional[Callable[[int, int], None]] = None) -> dict:
+    """Runs a campaign (a Campaign or a campaign file's path) into a SQLite store, resuming
+    what the store lacks; threads=0 uses every core. `progress(done, total)` is called after
+    each stored run. Ctrl-C stops after the runs in flight, which are stored. Returns counts."""
+    if not isinstance(campaign, Campaign):
+        campaign = load_campaign(_os.fspath(campaign))
+    return _auvsim.run_campaign(campaign, _os.fspath(store), threads, new, progress)
+
+
+def read_store(store: str) -> Dict[str, Any]:
+    """A campaign store as a dict of numpy arrays, one row per (sample, arm): sample, arm,
+    status, every varied parameter and every kept metric (NaN where a run diverged, failed or
+    is missing)."""
+    return _auvsim.store_columns(_os.fspath(store))
+
+
+def read_store_dataframe(store: str):
+    """read_store as a pandas DataFrame (needs python3-pandas)."""
+    return _import_pandas().DataFrame(read_store(store))
+
+
+def _import_pandas():
+    try:
+        import pandas
+    except ImportError as error:  # pragma: no cover - depends on the machine
+        raise ImportError("this needs pandas: on Debian, apt-get install python3-pandas") \
+            from error
+    return pandas

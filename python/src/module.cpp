@@ -1,0 +1,958 @@
+// The Python module auvsim._auvsim: the library's scenarios, vehicles, simulator, autopilot,
+// controllers and campaigns for Python (docs/python.md). The package auvsim
+// (python/auvsim/__init__.py) wraps it in Pythonic result objects. No control law or model is
+// written here: every value comes from the library, every parameter from its tables.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+#include <toml++/toml.h>
+
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "auvsim/analysis/metrics.hpp"
+#include "auvsim/campaign/campaign.hpp"
+#include "auvsim/campaign/campaign_file.hpp"
+#include "auvsim/campaign/report.hpp"
+#include "auvsim/campaign/store.hpp"
+#include "auvsim/control/autopilot.hpp"
+#include "auvsim/control/common.hpp"
+#include "auvsim/core/error.hpp"
+#include "auvsim/core/numeric.hpp"
+#include "auvsim/io/json.hpp"
+#include "auvsim/io/scenario_file.hpp"
+#include "auvsim/io/vehicle_file.hpp"
+#include "auvsim/sim/scenario_parameters.hpp"
+#include "auvsim/sim/simulate.hpp"
+#include "auvsim/sim/simulator.hpp"
+#include "auvsim/sim/trace_recorder.hpp"
+#include "bindings.hpp"
+
+namespace auvsim::python {
+namespace {
+
+namespace fs = std::filesystem;
+
+// ---------------------------------------------------------------------------------------------
+// Errors: auvsim.InputError (a ValueError with file, line, key), auvsim.SimulationError (a
+// RuntimeError with time_s, variable, file), auvsim.StoreError (a RuntimeError).
+
+PyObject* g_input_error = nullptr;
+PyObject* g_simulation_error = nullptr;
+PyObject* g_store_error = nullptr;
+
+void raise_input_error(const std::string& message, const std::string& file, int line,
+                       const std::string& key) {
+  py::object type = py::reinterpret_borrow<py::object>(g_input_error);
+  py::object error = type(message);
+  error.attr("file") = file.empty() ? py::object(py::none()) : py::object(py::str(file));
+  error.attr("line") = line > 0 ? py::object(py::int_(line)) : py::object(py::none());
+  error.attr("key") = key.empty() ? py::object(py::none()) : py::object(py::str(key));
+  PyErr_SetObject(g_input_error, error.ptr());
+}
+
+void translate_errors(std::exception_ptr pending) {
+  try {
+    if (pending) std::rethrow_exception(pending);
+  } catch (const InputError& e) {
+    raise_input_error(e.what(), e.file(), e.line(), e.key());
+  } catch (const InvalidParameterError& e) {
+    raise_input_error(e.what(), "", 0, e.error().key);
+  } catch (const SimulationError& e) {
+    py::object type = py::reinterpret_borrow<py::object>(g_simulation_error);
+    py::object error = type(std::string(e.what()));
+    error.attr("time_s") = e.time_s();
+    error.attr("variable") = e.variable();
+    error.attr("file") = e.file().empty() ? py::object(py::none()) : py::object(py::str(e.file()));
+    PyErr_SetObject(g_simulation_error, error.ptr());
+  } catch (const campaign::StoreError& e) {
+    PyErr_SetString(g_store_error, e.what());
+  } catch (const OutputError& e) {
+    PyErr_SetString(PyExc_OSError, e.what());
+  }
+}
+
+PyObject* new_exception(py::module_& m, const char* name, PyObject* base, const char* doc) {
+  const std::string qualified = "auvsim." + std::string(name);
+  PyObject* type = PyErr_NewExceptionWithDoc(qualified.c_str(), doc, base, nullptr);
+  if (type == nullptr) throw py::error_already_set();
+  m.attr(name) = py::handle(type);
+  return type;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Dicts to TOML: a scenario built from a dict is written as TOML text and read by the same
+// strict loader as a file, so it gets the same checks and messages.
+
+void put_value(toml::table& table, const std::string& key, py::handle value, const std::string& at);
+
+toml::array to_array(py::handle list, const std::string& at) {
+  toml::array out;
+  for (py::handle item : list) {
+    toml::table holder;
+    put_value(holder, "x", item, at);
+    out.push_back(*holder.get("x"));
+  }
+  return out;
+}
+
+toml::table to_table(py::handle dict, const std::string& at) {
+  toml::table out;
+  for (const auto& [key, value] : py::reinterpret_borrow<py::dict>(dict)) {
+    if (!py::isinstance<py::str>(key)) {
+      throw InputError("<dict>", 0, at, "keys must be strings, got " + std::string(py::repr(key)));
+    }
+    const std::string name = key.cast<std::string>();
+    put_value(out, name, value, at.empty() ? name : at + "." + name);
+  }
+  return out;
+}
+
+void put_value(toml::table& table, const std::string& key, py::handle value,
+               const std::string& at) {
+  if (py::isinstance<py::bool_>(value)) {
+    table.insert_or_assign(key, value.cast<bool>());
+  } else if (py::isinstance<py::int_>(value)) {
+    table.insert_or_assign(key, value.cast<std::int64_t>());
+  } else if (py::isinstance<py::float_>(value)) {
+    table.insert_or_assign(key, value.cast<double>());
+  } else if (py::isinstance<py::str>(value)) {
+    table.insert_or_assign(key, value.cast<std::string>());
+  } else if (py::isinstance<py::dict>(value)) {
+    table.insert_or_assign(key, to_table(value, at));
+  } else if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
+    table.insert_or_assign(key, to_array(value, at));
+  } else if (py::hasattr(value, "tolist")) {  // numpy arrays and scalars
+    put_value(table, key, value.attr("tolist")(), at);
+  } else {
+    throw InputError("<dict>", 0, at,
+                     "a value must be a number, string, bool, list or dict, got " +
+                         std::string(py::repr(value)));
+  }
+}
+
+std::string toml_text(py::handle dict) {
+  if (!py::isinstance<py::dict>(dict)) {
+    throw InputError("<dict>", 0, "", "expected a dict, got " + std::string(py::repr(dict)));
+  }
+  std::ostringstream out;
+  out << to_table(dict, "");
+  return out.str();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Scenario parameters by name (sim/scenario_parameters.hpp), with choices as names.
+
+py::object scenario_value(const Scenario& s, const std::string& name) {
+  const ScenarioParameter* p = find_scenario_parameter(name);
+  const double value = get_scenario_parameter(s, name);  // throws for an unknown name
+  if (p->is_choice()) {
+    const auto index = static_cast<std::size_t>(value);
+    return index < p->choices.size() ? py::object(py::str(p->choices[index]))
+                                     : py::object(py::none());
+  }
+  if (name == "seed") return py::int_(s.seed);
+  return py::float_(value);
+}
+
+void set_scenario_value(Scenario& s, const std::string& name, py::handle value) {
+  const ScenarioParameter* p = find_scenario_parameter(name);
+  if (p == nullptr) {
+    (void)get_scenario_parameter(s, name);  // throws with a suggestion
+  }
+  if (p->is_choice() && name == "vehicle.model.include_net_buoyancy" &&
+      py::isinstance<py::bool_>(value)) {
+    set_scenario_parameter(s, name, value.cast<bool>() ? 1.0 : 0.0);
+    return;
+  }
+  set_scenario_parameter(
+      s, name, p->is_choice() ? choice_from(value, p->choices, name) : number_from(value, name));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Traces as columns of numpy arrays (SI units, angles in rad, {I} NED, velocities in {B}).
+
+// Every column once: name, unit, description, value of a LogRecord r.
+#define AUVSIM_TRACE_COLUMNS(X)                                                         \
+  X(time_s, "s", "time", r.time_s)                                                      \
+  X(x_m, "m", "north position {I}", r.vehicle.x_m)                                      \
+  X(y_m, "m", "east position {I}", r.vehicle.y_m)                                       \
+  X(z_m, "m", "depth {I}, positive down", r.vehicle.z_m)                                \
+  X(phi_rad, "rad", "roll (0 in 5-DOF)", r.vehicle.phi_rad)                             \
+  X(theta_rad, "rad", "pitch, nose up positive", r.vehicle.theta_rad)                   \
+  X(psi_rad, "rad", "heading, continuous (not wrapped)", r.vehicle.psi_rad)             \
+  X(u_mps, "m/s", "surge over ground {B}", r.vehicle.u_mps)                             \
+  X(v_mps, "m/s", "sway over ground {B}", r.vehicle.v_mps)                              \
+  X(w_mps, "m/s", "heave over ground {B}", r.vehicle.w_mps)                             \
+  X(u_r_mps, "m/s", "surge through the water {B}", r.vehicle.u_r_mps)                   \
+  X(v_r_mps, "m/s", "sway through the water {B}", r.vehicle.v_r_mps)                    \
+  X(w_r_mps, "m/s", "heave through the water {B}", r.vehicle.w_r_mps)                   \
+  X(p_radps, "rad/s", "roll rate", r.vehicle.p_radps)                                   \
+  X(q_radps, "rad/s", "pitch rate", r.vehicle.q_radps)                                  \
+  X(r_radps, "rad/s", "yaw rate", r.vehicle.r_radps)                                    \
+  X(psi_ref_rad, "rad", "heading reference as scheduled", r.psi_reference_rad)          \
+  X(z_ref_m, "m", "depth reference as scheduled", r.z_reference_m)                      \
+  X(theta_ref_rad, "rad", "pitch reference of the depth law (NaN without one)",         \
+    r.theta_reference_rad)                                                              \
+  X(rudder_cmd_rad, "rad", "rudder command (saturated)", r.rudder_command_rad)          \
+  X(rudder_rad, "rad", "rudder angle reached by the servo", r.vehicle.rudder_rad)       \
+  X(elevator_cmd_rad, "rad", "elevator command (saturated)", r.elevator_command_rad)    \
+  X(elevator_rad, "rad", "elevator angle reached by the servo", r.vehicle.elevator_rad) \
+  X(thrust_N, "N", "propeller thrust", r.thrust_N)                                      \
+  X(current_north_mps, "m/s", "current {I}, north", r.current_I.x)                      \
+  X(current_east_mps, "m/s", "current {I}, east", r.current_I.y)                        \
+  X(current_down_mps, "m/s", "current {I}, down", r.current_I.z)                        \
+  X(current_speed_mps, "m/s", "current speed", r.current_speed_mps)
+
+#define AUVSIM_COLUMN_COUNT(name, unit, description, value) +1
+constexpr std::size_t kTraceColumns = 0 AUVSIM_TRACE_COLUMNS(AUVSIM_COLUMN_COUNT);
+#undef AUVSIM_COLUMN_COUNT
+
+struct TraceColumn {
+  const char* name;
+  const char* unit;
+  const char* description;
+};
+
+const std::vector<TraceColumn>& trace_columns() {
+#define AUVSIM_COLUMN_ENTRY(name, unit, description, value) {#name, unit, description},
+  static const std::vector<TraceColumn> columns{AUVSIM_TRACE_COLUMNS(AUVSIM_COLUMN_ENTRY)};
+#undef AUVSIM_COLUMN_ENTRY
+  return columns;
+}
+
+/// The columns of one record, in trace_columns() order.
+void record_values(const LogRecord& r, double* out) {
+  std::size_t c = 0;
+#define AUVSIM_COLUMN_VALUE(name, unit, description, value) out[c++] = (value);
+  AUVSIM_TRACE_COLUMNS(AUVSIM_COLUMN_VALUE)
+#undef AUVSIM_COLUMN_VALUE
+}
+
+/// The trace as columns: TraceRecorder's records (every `stride`-th tick and the last), turned
+/// into numpy arrays in one pass when taken.
+class ColumnTraceSink final : public TickSink {
+ public:
+  static constexpr std::size_t kColumns = kTraceColumns;
+  ColumnTraceSink(std::size_t stride, std::size_t expected_ticks)
+      : recorder_(stride, expected_ticks) {}
+  void on_tick(const LogRecord& record) override { recorder_.on_tick(record); }
+  void on_finish() override { recorder_.on_finish(); }
+  /// {name: array}; the records are released afterwards.
+  py::dict take() {
+    const std::vector<LogRecord> records = recorder_.take();
+    const auto rows = static_cast<py::ssize_t>(records.size());
+    py::array_t<std::int64_t> ticks(rows);
+    std::int64_t* tick = ticks.mutable_data();
+    std::array<py::array_t<double>, kColumns> arrays;
+    std::array<double*, kColumns> columns;
+    for (std::size_t c = 0; c < kColumns; ++c) {
+      arrays[c] = py::array_t<double>(rows);
+      columns[c] = arrays[c].mutable_data();
+    }
+    {
+      py::gil_scoped_release release;
+      std::array<double, kColumns> values;
+      for (py::ssize_t i = 0; i < rows; ++i) {
+        const LogRecord& r = records[static_cast<std::size_t>(i)];
+        tick[i] = static_cast<std::int64_t>(r.tick);
+        record_values(r, values.data());
+        for (std::size_t c = 0; c < kColumns; ++c) columns[c][i] = values[c];
+      }
+    }
+    py::dict out;
+    out["tick"] = ticks;
+    for (std::size_t c = 0; c < kColumns; ++c) out[trace_columns()[c].name] = arrays[c];
+    return out;
+  }
+
+ private:
+  TraceRecorder recorder_;
+};
+
+py::dict record_dict(const LogRecord& record) {
+  py::dict out;
+  out["tick"] = record.tick;
+  std::array<double, ColumnTraceSink::kColumns> values;
+  record_values(record, values.data());
+  for (std::size_t c = 0; c < values.size(); ++c) out[trace_columns()[c].name] = values[c];
+  return out;
+}
+
+std::string metrics_json(const RunMetrics& metrics) { return to_json(metrics).dump(); }
+
+// ---------------------------------------------------------------------------------------------
+// Controllers written in Python: any object with update(measurement, reference, dt_s) → moment
+// [N·m] and optionally reset(), called with the GIL held (the simulation itself runs without).
+
+class PythonController {
+ public:
+  explicit PythonController(py::object object) : object_(std::move(object)) {
+    if (!py::hasattr(object_, "update")) {
+      throw InputError("", 0, "controller",
+                       "a controller needs a method update(measurement, reference, dt_s) "
+                       "returning the demanded moment [N·m]; got " +
+                           std::string(py::repr(object_)));
+    }
+    update_ = object_.attr("update");
+    if (py::hasattr(object_, "reset")) reset_ = object_.attr("reset");
+  }
+  PythonController(const PythonController&) = delete;
+  PythonController& operator=(const PythonController&) = delete;
+  ~PythonController() {
+    py::gil_scoped_acquire gil;
+    update_ = py::object();
+    reset_ = py::object();
+    object_ = py::object();
+  }
+  void reset() {
+    py::gil_scoped_acquire gil;
+    if (reset_) reset_();
+  }
+  double update(const Measurement& m, const ReferenceSample& reference, double dt_s) {
+    py::gil_scoped_acquire gil;
+    py::object moment = update_(m, reference, dt_s);
+    try {
+      return moment.cast<double>();
+    } catch (const py::cast_error&) {
+      throw py::type_error(
+          "a controller's update() must return the demanded moment as a number "
+          "[N·m], got " +
+          std::string(py::repr(moment)));
+    }
+  }
+
+ private:
+  py::object object_, update_, reset_;
+};
+
+class PythonHeadingController final : public HeadingController {
+ public:
+  explicit PythonHeadingController(py::object object) : controller_(std::move(object)) {}
+  void reset() override { controller_.reset(); }
+  double update(const Measurement& m, const ReferenceSample& ref, double dt_s) override {
+    return controller_.update(m, ref, dt_s);
+  }
+  std::string_view name() const override { return "python"; }
+
+ private:
+  PythonController controller_;
+};
+
+class PythonDepthController final : public DepthController {
+ public:
+  explicit PythonDepthController(py::object object) : controller_(std::move(object)) {}
+  void reset() override { controller_.reset(); }
+  double update(const Measurement& m, const ReferenceSample& ref, double dt_s) override {
+    return controller_.update(m, ref, dt_s);
+  }
+  std::string_view name() const override { return "python"; }
+
+ private:
+  PythonController controller_;
+};
+
+/// Puts Python controllers (where given) into an autopilot.
+void install_controllers(Autopilot& autopilot, const py::object& heading, const py::object& depth) {
+  if (!heading.is_none()) {
+    autopilot.set_heading_controller(std::make_unique<PythonHeadingController>(heading));
+  }
+  if (!depth.is_none()) {
+    autopilot.set_depth_controller(std::make_unique<PythonDepthController>(depth));
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Runs.
+
+/// A run of a scenario, steppable: the Simulator with the metrics and (optionally) a trace.
+class PySimulator {
+ public:
+  PySimulator(const Scenario& scenario, bool keep_trace, const py::object& heading,
+              const py::object& depth, bool track_last = true)
+      : scenario_(scenario),
+        simulator_(std::make_unique<Simulator>(make_simulator(scenario_))),
+        metrics_(metrics_spec(scenario_),
+                 static_cast<double>(simulator_->ticks()) * scenario_.timing.control_period_s),
+        trace_(scenario_.timing.log_stride(), keep_trace ? simulator_->ticks() + 1 : 0),
+        last_([this](const LogRecord& record) { last_record_ = record; }),
+        keep_trace_(keep_trace) {
+    install_controllers(simulator_->autopilot(), heading, depth);
+    simulator_->add_sink(metrics_);
+    if (keep_trace_) simulator_->add_sink(trace_);
+    if (track_last) simulator_->add_sink(last_);
+  }
+
+  void step() {
+    guarded([&] { simulator_->step(); });
+  }
+  void advance_to(double t_s) {
+    guarded([&] { simulator_->advance_to(t_s); });
+  }
+  void run() {
+    guarded([&] { simulator_->run(); });
+  }
+
+  const Simulator& simulator() const { return *simulator_; }
+  const LogRecord& last_record() const { return last_record_; }
+  bool stepped() const { return simulator_->tick() > 0 || simulator_->done(); }
+  /// (trace columns or None, metrics JSON) once the run is done.
+  py::tuple result() {
+    if (!simulator_->done()) {
+      throw std::logic_error("Simulator.result(): the run is not finished (call run() first)");
+    }
+    if (taken_) throw std::logic_error("Simulator.result(): already taken");
+    taken_ = true;
+    py::object columns = keep_trace_ ? py::object(trace_.take()) : py::none();
+    return py::make_tuple(columns, metrics_json(metrics_.result()));
+  }
+
+ private:
+  template <class F>
+  void guarded(F&& f) {
+    try {
+      py::gil_scoped_release release;
+      f();
+    } catch (const SimulationError& error) {
+      if (error.file().empty() && !scenario_.file.empty()) throw error.in_file(scenario_.file);
+      throw;
+    }
+  }
+
+  Scenario scenario_;
+  std::unique_ptr<Simulator> simulator_;
+  MetricsAccumulator metrics_;
+  ColumnTraceSink trace_;
+  CallbackSink last_;
+  LogRecord last_record_{};
+  bool keep_trace_;
+  bool taken_ = false;
+};
+
+py::tuple simulate_scenario(const Scenario& scenario, bool keep_trace, const py::object& heading,
+                            const py::object& depth) {
+  PySimulator simulator(scenario, keep_trace, heading, depth, /*track_last=*/false);
+  simulator.run();
+  return simulator.result();
+}
+
+/// simulate() of the C++ library timed in C++: the reference the Python call is compared with
+/// (bench/python_bench.py). Returns the best of `repeats` wall times [s].
+double time_native_simulate(const Scenario& scenario, bool keep_trace, int repeats) {
+  py::gil_scoped_release release;
+  double best = 1e300;
+  SimulationOptions options;
+  options.keep_trace = keep_trace;
+  for (int i = 0; i < repeats; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    SimulationResult result = simulate(scenario, options);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (seconds < best) best = seconds;
+  }
+  return best;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Campaigns.
+
+class PythonProgressSink final : public campaign::CampaignSink {
+ public:
+  PythonProgressSink(campaign::CampaignStore& store, std::size_t total, py::object progress)
+      : store_(store), total_(total), progress_(std::move(progress)) {}
+  void on_result(const campaign::SampleDraw& draw, const campaign::RunRecord& record) override {
+    store_.on_result(draw, record);
+    ++done_;
+    if (!progress_.is_none()) {
+      py::gil_scoped_acquire gil;
+      progress_(done_, total_);
+    }
+  }
+
+ private:
+  campaign::CampaignStore& store_;
+  std::size_t total_;
+  std::size_t done_ = 0;
+  py::object progress_;
+};
+
+py::dict run_campaign_into(const campaign::CampaignSpec& spec, const std::string& store_path,
+                           unsigned threads, bool start_new, const py::object& progress) {
+  campaign::CampaignStore store(store_path, spec, start_new, AUVSIM_VERSION);
+  const std::vector<campaign::RunKey> todo = store.missing_runs();
+  const std::size_t total = campaign::all_runs(spec).size();
+  PythonProgressSink sink(store, todo.size(), progress);
+  campaign::CampaignRunOptions options;
+  options.threads = threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : threads;
+  // Polled between runs (by the worker threads too): only the main thread sees a Ctrl-C, and
+  // PyErr_CheckSignals leaves the KeyboardInterrupt pending, raised once the runs in flight are
+  // stored.
+  std::atomic<bool> interrupted = false;
+  const std::thread::id caller = std::this_thread::get_id();
+  options.stop_requested = [&interrupted, caller] {
+    if (!interrupted && std::this_thread::get_id() == caller) {
+      py::gil_scoped_acquire gil;
+      if (PyErr_CheckSignals() != 0) interrupted = true;
+    }
+    return interrupted.load();
+  };
+  std::size_t ran = 0;
+  {
+    py::gil_scoped_release release;
+    try {
+      ran = campaign::run_campaign(spec, todo, options, sink);
+    } catch (...) {  // a KeyboardInterrupt or an error in the progress callback: keep what ran
+      store.commit();
+      throw;
+    }
+    store.finish();
+  }
+  if (interrupted) throw py::error_already_set();  // the KeyboardInterrupt, after storing
+  py::dict out;
+  out["runs"] = total;
+  out["ran"] = ran;
+  out["already_stored"] = total - todo.size();
+  out["store"] = store_path;
+  return out;
+}
+
+/// The store as columns: one row per (sample, arm), sample-major.
+py::dict store_columns(const std::string& path) {
+  const campaign::StoreContents store = campaign::read_store(path);
+  const std::size_t rows = store.arms.size() * store.samples;
+  py::dict out;
+  py::array_t<std::int64_t> sample(static_cast<py::ssize_t>(rows));
+  py::list arm, status;
+  auto sample_view = sample.mutable_unchecked<1>();
+  std::size_t row = 0;
+  for (std::uint64_t s = 0; s < store.samples; ++s) {
+    for (std::size_t a = 0; a < store.arms.size(); ++a, ++row) {
+      sample_view(static_cast<py::ssize_t>(row)) = static_cast<std::int64_t>(s);
+      arm.append(store.arms[a]);
+      status.append(store.status[a][s]);
+    }
+  }
+  py::module_ numpy = py::module_::import("numpy");
+  out["sample"] = sample;
+  out["arm"] = numpy.attr("array")(arm, "U");
+  out["status"] = numpy.attr("array")(status, "U");
+  for (std::size_t p = 0; p < store.parameters.size(); ++p) {
+    py::array_t<double> values(static_cast<py::ssize_t>(rows));
+    auto view = values.mutable_unchecked<1>();
+    row = 0;
+    for (std::uint64_t s = 0; s < store.samples; ++s) {
+      for (std::size_t a = 0; a < store.arms.size(); ++a, ++row) {
+        view(static_cast<py::ssize_t>(row)) = store.draws[s][p];
+      }
+    }
+    out[py::str(store.parameters[p])] = values;
+  }
+  for (std::size_t k = 0; k < store.metrics.size(); ++k) {
+    py::array_t<double> values(static_cast<py::ssize_t>(rows));
+    auto view = values.mutable_unchecked<1>();
+    row = 0;
+    for (std::uint64_t s = 0; s < store.samples; ++s) {
+      for (std::size_t a = 0; a < store.arms.size(); ++a, ++row) {
+        view(static_cast<py::ssize_t>(row)) = store.values[a][s][k];
+      }
+    }
+    out[py::str(store.metrics[k])] = values;
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+template <class T>
+void def_fields(py::class_<T>& cls,
+                std::initializer_list<std::pair<const char*, double T::*>> fields,
+                const char* unit_note) {
+  for (const auto& [name, member] : fields) {
+    const auto m = member;
+    cls.def_property(
+        name, [m](const T& object) { return object.*m; },
+        [m](T& object, double value) { object.*m = value; }, unit_note);
+  }
+}
+
+}  // namespace
+}  // namespace auvsim::python
+
+PYBIND11_MODULE(_auvsim, m) {
+  using namespace auvsim;
+  using namespace auvsim::python;
+  m.doc() = "auvsim's C++ core (use the package auvsim)";
+  m.attr("__version__") = AUVSIM_VERSION;
+
+  g_input_error = new_exception(
+      m, "InputError", PyExc_ValueError,
+      "Bad input: a file, dict or parameter auvsim cannot accept. Attributes: file (or None), "
+      "line (1-based, or None), key (dotted, or None).");
+  g_simulation_error = new_exception(
+      m, "SimulationError", PyExc_RuntimeError,
+      "A run that left the physical region. Attributes: time_s, variable, file (or None).");
+  g_store_error = new_exception(m, "StoreError", PyExc_RuntimeError,
+                                "A campaign store that cannot be opened, read or written.");
+  for (const char* attribute : {"file", "line", "key"}) {
+    py::handle(g_input_error).attr(attribute) = py::none();
+  }
+  for (const char* attribute : {"time_s", "variable", "file"}) {
+    py::handle(g_simulation_error).attr(attribute) = py::none();
+  }
+  py::register_exception_translator(&translate_errors);
+
+  // Parameter structs, from their tables.
+  bind_parameter_struct<RigidBody>(m, "RigidBody", "The rigid body and the water ([body]).");
+  bind_parameter_struct<HydroCoefficients>(
+      m, "HydroCoefficients", "Hydrodynamic derivatives of the 5-DOF model ([hydro]).");
+  bind_parameter_struct<FinParams>(m, "FinParams", "A fin pair ([fins.rudder], [fins.elevator]).");
+  bind_parameter_struct<ServoParams>(m, "ServoParams", "The fin servos ([servo]).");
+  bind_parameter_struct<ThrusterParams>(m, "ThrusterParams", "The propeller ([thruster]).");
+  bind_parameter_struct<control::BcHeadingGains>(m, "BcHeadingGains", "Gains of BC heading.");
+  bind_parameter_struct<control::SmcHeadingGains>(m, "SmcHeadingGains", "Gains of SMC heading.");
+  bind_parameter_struct<control::BismcHeadingGains>(m, "BismcHeadingGains",
+                                                    "Gains of BISMC heading.");
+  bind_parameter_struct<control::BcDepthGains>(m, "BcDepthGains", "Gains of BC depth.");
+  bind_parameter_struct<control::SmcDepthGains>(m, "SmcDepthGains", "Gains of SMC depth.");
+  bind_parameter_struct<control::BismcDepthGains>(m, "BismcDepthGains",
+                                                  "Gains of ISMC + BISMC depth (double loop).");
+
+  py::class_<HeadingGainSet>(m, "HeadingGainSet", "The gains of every heading family.")
+      .def(py::init<>())
+      .def_readwrite("bc", &HeadingGainSet::bc)
+      .def_readwrite("smc", &HeadingGainSet::smc)
+      .def_readwrite("bismc", &HeadingGainSet::bismc);
+  py::class_<DepthGainSet>(m, "DepthGainSet", "The gains of every depth family.")
+      .def(py::init<>())
+      .def_readwrite("bc", &DepthGainSet::bc)
+      .def_readwrite("smc", &DepthGainSet::smc)
+      .def_readwrite("bismc", &DepthGainSet::bismc);
+
+  py::class_<Vehicle>(m, "Vehicle", "A vehicle's parameters (a vehicle file).")
+      .def(py::init<>())
+      .def_readwrite("name", &Vehicle::name)
+      .def_readonly("source_file", &Vehicle::source_file)
+      .def_readwrite("body", &Vehicle::body)
+      .def_readwrite("hydro", &Vehicle::hydro)
+      .def_readwrite("rudder", &Vehicle::rudder)
+      .def_readwrite("elevator", &Vehicle::elevator)
+      .def_readwrite("servo", &Vehicle::servo)
+      .def_readwrite("thruster", &Vehicle::thruster)
+      .def_property_readonly("yaw_inertia", &Vehicle::yaw_inertia, "I_r = I_zz − N_rdot [kg·m²]")
+      .def_property_readonly("pitch_inertia", &Vehicle::pitch_inertia,
+                             "I_q = I_yy − M_qdot [kg·m²]")
+      .def(
+          "validate",
+          [](const Vehicle& v) {
+            if (auto error = v.validate()) {
+              throw InputError(v.source_file, 0, error->key, error->message);
+            }
+          },
+          "Raises InputError (with .key) for the first invalid parameter.")
+      .def("__copy__", [](const Vehicle& v) { return Vehicle(v); })
+      .def("__deepcopy__", [](const Vehicle& v, py::dict) { return Vehicle(v); })
+      .def("__repr__", [](const Vehicle& v) {
+        return "<auvsim.Vehicle '" + v.name + "' from '" + v.source_file + "'>";
+      });
+  m.def("load_vehicle", &load_vehicle, py::arg("path"),
+        "Reads and validates a vehicle file (TOML). Raises InputError with file, line, key.");
+
+  py::class_<Measurement> measurement(
+      m, "Measurement",
+      "What the autopilot measures at a tick: position {I} NED [m], attitude [rad], absolute "
+      "(over-ground) body velocity [m/s] and rates [rad/s]; never the current.");
+  measurement.def(
+      py::init([](const py::kwargs& kwargs) {
+        Measurement out;
+        py::object self = py::cast(out);
+        for (const auto& [key, value] : kwargs) {
+          const std::string name = key.cast<std::string>();
+          if (!py::hasattr(self, name.c_str())) {
+            throw InvalidParameterError(
+                {name, "unknown field; " + suggestion(name,
+                                                      {"time_s", "x_m", "y_m", "z_m", "phi_rad",
+                                                       "theta_rad", "psi_rad", "u_mps", "v_mps",
+                                                       "w_mps", "p_radps", "q_radps", "r_radps"},
+                                                      true)});
+          }
+          self.attr(name.c_str()) = number_from(value, name);
+        }
+        return self.cast<Measurement>();
+      }),
+      "Zeros, with any field given by keyword.");
+  def_fields(measurement,
+             {{"time_s", &Measurement::time_s},
+              {"x_m", &Measurement::x_m},
+              {"y_m", &Measurement::y_m},
+              {"z_m", &Measurement::z_m},
+              {"phi_rad", &Measurement::phi_rad},
+              {"theta_rad", &Measurement::theta_rad},
+              {"psi_rad", &Measurement::psi_rad},
+              {"u_mps", &Measurement::u_mps},
+              {"v_mps", &Measurement::v_mps},
+              {"w_mps", &Measurement::w_mps},
+              {"p_radps", &Measurement::p_radps},
+              {"q_radps", &Measurement::q_radps},
+              {"r_radps", &Measurement::r_radps}},
+             "SI units as the name says");
+  measurement.def("__repr__", [](const Measurement& x) {
+    std::ostringstream out;
+    out << "Measurement(time_s=" << x.time_s << ", z_m=" << x.z_m << ", theta_rad=" << x.theta_rad
+        << ", psi_rad=" << x.psi_rad << ", u_mps=" << x.u_mps << ", ...)";
+    return out.str();
+  });
+
+  py::class_<ReferenceSample> reference(m, "ReferenceSample",
+                                        "A reference and its first two derivatives (rad or m).");
+  reference.def(py::init([](double value, double rate, double accel) {
+                  return ReferenceSample{value, rate, accel};
+                }),
+                py::arg("value") = 0.0, py::arg("rate") = 0.0, py::arg("accel") = 0.0);
+  def_fields(reference,
+             {{"value", &ReferenceSample::value},
+              {"rate", &ReferenceSample::rate},
+              {"accel", &ReferenceSample::accel}},
+             "ψ_d [rad] or z_d [m] and derivatives");
+  reference.def("__repr__", [](const ReferenceSample& r) {
+    std::ostringstream out;
+    out << "ReferenceSample(value=" << r.value << ", rate=" << r.rate << ", accel=" << r.accel
+        << ")";
+    return out.str();
+  });
+
+  py::class_<control::YawModel>(m, "YawModel",
+                                "The heading design model (paper eq. 8): I_r ṙ = f_N + τ_r.")
+      .def_static("from_vehicle", &control::YawModel::from, py::arg("vehicle"))
+      .def_readonly("inertia", &control::YawModel::inertia, "I_r [kg·m²]")
+      .def("moment", &control::YawModel::moment, py::arg("u_mps"), py::arg("v_mps"),
+           py::arg("r_radps"), "f_N(u, v, r) [N·m]");
+  py::class_<control::PitchModel>(m, "PitchModel",
+                                  "The depth design model (paper eq. 21): I_q q̇ = f_M + τ_q.")
+      .def_static("from_vehicle", &control::PitchModel::from, py::arg("vehicle"))
+      .def_readonly("inertia", &control::PitchModel::inertia, "I_q [kg·m²]")
+      .def("moment", &control::PitchModel::moment, py::arg("u_mps"), py::arg("w_mps"),
+           py::arg("q_radps"), py::arg("theta_rad"), "f_M(u, w, q, θ) [N·m]");
+  m.def("wrap_angle", &wrap_angle, py::arg("rad"), "The angle wrapped to (−π, π] [rad].");
+
+  // Scenarios.
+  py::class_<Scenario>(m, "Scenario", "Everything one run needs (a scenario file).")
+      .def(py::init<>())
+      .def_readwrite("name", &Scenario::name)
+      .def_readwrite("description", &Scenario::description)
+      .def_readonly("file", &Scenario::file)
+      .def_readwrite("vehicle", &Scenario::vehicle, "the plant")
+      .def_property(
+          "heading_gains", [](Scenario& s) -> HeadingGainSet& { return s.heading.gains; },
+          [](Scenario& s, const HeadingGainSet& g) { s.heading.gains = g; },
+          py::return_value_policy::reference_internal)
+      .def_property(
+          "depth_gains", [](Scenario& s) -> DepthGainSet& { return s.depth.gains; },
+          [](Scenario& s, const DepthGainSet& g) { s.depth.gains = g; },
+          py::return_value_policy::reference_internal)
+      .def("get", &scenario_value, py::arg("name"), "A parameter by dotted name, in file units.")
+      .def("set", &set_scenario_value, py::arg("name"), py::arg("value"),
+           "Sets a parameter by dotted name (a choice by its name). Raises InputError for an "
+           "unknown name; ranges are checked by validate() and before a run.")
+      .def(
+          "reference",
+          [](const Scenario& s, const std::string& axis) {
+            const ReferenceSchedule* schedule = axis == "heading" ? &s.guidance.heading
+                                                : axis == "depth" ? &s.guidance.depth
+                                                                  : nullptr;
+            if (schedule == nullptr) {
+              throw InvalidParameterError({axis, "the axis must be 'heading' or 'depth'"});
+            }
+            py::dict out;
+            out["kind"] =
+                schedule->kind() == ReferenceSchedule::Kind::steps ? "steps" : "breakpoints";
+            out["times_s"] = schedule->times_s();
+            out["values"] = schedule->values();
+            return out;
+          },
+          py::arg("axis"), "The reference schedule of 'heading' (values in rad) or 'depth' (m).")
+      .def(
+          "set_reference",
+          [](Scenario& s, const std::string& axis, std::vector<double> times_s,
+             std::vector<double> values, const std::string& kind) {
+            if (axis != "heading" && axis != "depth") {
+              throw InvalidParameterError({axis, "the axis must be 'heading' or 'depth'"});
+            }
+            if (kind != "steps" && kind != "breakpoints") {
+              throw InvalidParameterError({axis + ".reference.kind",
+                                           "must be 'steps' or 'breakpoints', got '" + kind + "'"});
+            }
+            ReferenceSchedule schedule(kind == "steps" ? ReferenceSchedule::Kind::steps
+                                                       : ReferenceSchedule::Kind::breakpoints,
+                                       std::move(times_s), std::move(values));
+            (axis == "heading" ? s.guidance.heading : s.guidance.depth) = std::move(schedule);
+          },
+          py::arg("axis"), py::arg("times_s"), py::arg("values"), py::arg("kind") = "steps",
+          "Replaces a reference schedule: heading values in rad, depth in m (NED).")
+      .def("validate", &validate_scenario,
+           "Raises InputError (file, key) for the first problem a run would refuse.")
+      .def("__copy__", [](const Scenario& s) { return Scenario(s); })
+      .def("__deepcopy__", [](const Scenario& s, py::dict) { return Scenario(s); })
+      .def("__repr__", [](const Scenario& s) {
+        return "<auvsim.Scenario '" + s.name + "' from '" + s.file + "'>";
+      });
+  m.def("scenario_parameters", []() {
+    py::list out;
+    for (const ScenarioParameter& p : scenario_parameters()) {
+      py::dict row;
+      row["name"] = p.name;
+      row["unit"] = p.unit;
+      row["description"] = p.description;
+      row["choices"] = p.choices;
+      out.append(row);
+    }
+    return out;
+  });
+  m.def("load_scenario", &load_scenario, py::arg("path"),
+        "Reads and validates a scenario file. Raises InputError with file, line, key.");
+  m.def(
+      "scenario_from_toml",
+      [](const std::string& text, const std::string& path) {
+        return load_scenario_from_text(text, path);
+      },
+      py::arg("text"), py::arg("path"));
+  m.def("toml_text", &toml_text, py::arg("data"),
+        "A dict as TOML text (for scenarios from dicts).");
+
+  // Runs.
+  m.def("trace_columns", []() {
+    py::list out;
+    for (const TraceColumn& c : trace_columns())
+      out.append(py::make_tuple(c.name, c.unit, c.description));
+    return out;
+  });
+  m.def("simulate", &simulate_scenario, py::arg("scenario"), py::arg("keep_trace") = true,
+        py::arg("heading_controller") = py::none(), py::arg("depth_controller") = py::none());
+  m.def("time_native_simulate", &time_native_simulate, py::arg("scenario"),
+        py::arg("keep_trace") = true, py::arg("repeats") = 5);
+
+  py::class_<PySimulator>(m, "Simulator")
+      .def(py::init<const Scenario&, bool, const py::object&, const py::object&, bool>(),
+           py::arg("scenario"), py::arg("keep_trace") = true,
+           py::arg("heading_controller") = py::none(), py::arg("depth_controller") = py::none(),
+           py::arg("track_last") = true)
+      .def("step", &PySimulator::step)
+      .def("advance_to", &PySimulator::advance_to, py::arg("t_s"))
+      .def("run", &PySimulator::run)
+      .def("result", &PySimulator::result)
+      .def_property_readonly("time_s", [](const PySimulator& s) { return s.simulator().time_s(); })
+      .def_property_readonly("tick", [](const PySimulator& s) { return s.simulator().tick(); })
+      .def_property_readonly("ticks", [](const PySimulator& s) { return s.simulator().ticks(); })
+      .def_property_readonly("done", [](const PySimulator& s) { return s.simulator().done(); })
+      .def_property_readonly("state",
+                             [](const PySimulator& s) {
+                               const auto& state = s.simulator().state();
+                               py::array_t<double> out(static_cast<py::ssize_t>(state.size()));
+                               std::copy(state.begin(), state.end(), out.mutable_data());
+                               return out;
+                             })
+      .def_property_readonly("last_record", [](const PySimulator& s) -> py::object {
+        if (!s.stepped()) return py::none();
+        return record_dict(s.last_record());
+      });
+  m.def("state_layout", []() {
+    py::list out;
+    for (const StateVariable& v : Sprite200Model::state_layout()) {
+      out.append(py::make_tuple(std::string(v.name), std::string(v.unit), std::string(v.meaning)));
+    }
+    return out;
+  });
+
+  // The autopilot and the built-in controllers on their own.
+  py::class_<ActuatorCommand>(m, "ActuatorCommand", "Fin commands [rad] and propeller [rpm].")
+      .def_readonly("rudder_rad", &ActuatorCommand::rudder_rad)
+      .def_readonly("elevator_rad", &ActuatorCommand::elevator_rad)
+      .def_readonly("propeller_rpm", &ActuatorCommand::propeller_rpm);
+  py::class_<AutopilotOutput>(m, "AutopilotOutput", "What one autopilot tick decided, and why.")
+      .def_readonly("command", &AutopilotOutput::command)
+      .def_readonly("yaw_moment_Nm", &AutopilotOutput::yaw_moment_Nm)
+      .def_readonly("pitch_moment_Nm", &AutopilotOutput::pitch_moment_Nm)
+      .def_readonly("heading_reference", &AutopilotOutput::heading_reference)
+      .def_readonly("depth_reference", &AutopilotOutput::depth_reference)
+      .def_readonly("theta_reference_rad", &AutopilotOutput::theta_reference_rad);
+  py::class_<Autopilot>(m, "Autopilot")
+      .def(py::init([](const Scenario& s, const py::object& heading, const py::object& depth) {
+             validate_scenario(s);
+             auto autopilot = std::make_unique<Autopilot>(
+                 s.autopilot_config(), s.autopilot_vehicle ? *s.autopilot_vehicle : s.vehicle);
+             install_controllers(*autopilot, heading, depth);
+             return autopilot;
+           }),
+           py::arg("scenario"), py::arg("heading_controller") = py::none(),
+           py::arg("depth_controller") = py::none())
+      .def("update", &Autopilot::update, py::arg("measurement"))
+      .def("reset", &Autopilot::reset)
+      .def_property_readonly("control_period_s",
+                             [](const Autopilot& a) { return a.config().control_period_s; });
+  py::class_<HeadingController>(m, "NativeHeadingController",
+                                "A built-in heading law: update(m, ref, dt_s) → τ_r [N·m].")
+      .def("reset", &HeadingController::reset)
+      .def("update", &HeadingController::update, py::arg("measurement"), py::arg("reference"),
+           py::arg("dt_s"))
+      .def_property_readonly("name",
+                             [](const HeadingController& c) { return std::string(c.name()); });
+  py::class_<DepthController>(m, "NativeDepthController",
+                              "A built-in depth law: update(m, ref, dt_s) → τ_q [N·m].")
+      .def("reset", &DepthController::reset)
+      .def("update", &DepthController::update, py::arg("measurement"), py::arg("reference"),
+           py::arg("dt_s"))
+      .def("pitch_reference_rad", &DepthController::pitch_reference_rad)
+      .def_property_readonly("name",
+                             [](const DepthController& c) { return std::string(c.name()); });
+  m.def(
+      "heading_controller",
+      [](const Scenario& s) {
+        validate_scenario(s);
+        return make_heading_controller(s.heading, s.vehicle);
+      },
+      py::arg("scenario"));
+  m.def(
+      "depth_controller",
+      [](const Scenario& s) {
+        validate_scenario(s);
+        return make_depth_controller(s.depth, s.vehicle);
+      },
+      py::arg("scenario"));
+
+  // Campaigns.
+  py::class_<campaign::CampaignSpec>(m, "Campaign", "A campaign file, loaded and checked.")
+      .def_readonly("name", &campaign::CampaignSpec::name)
+      .def_readonly("description", &campaign::CampaignSpec::description)
+      .def_readonly("file", &campaign::CampaignSpec::file)
+      .def_readwrite("samples", &campaign::CampaignSpec::samples)
+      .def_readwrite("seed", &campaign::CampaignSpec::seed)
+      .def_readonly("base", &campaign::CampaignSpec::base)
+      .def_property_readonly("arms",
+                             [](const campaign::CampaignSpec& c) {
+                               std::vector<std::string> names;
+                               for (const auto& arm : c.arms) names.push_back(arm.name);
+                               return names;
+                             })
+      .def_property_readonly("parameters",
+                             [](const campaign::CampaignSpec& c) {
+                               std::vector<std::string> names;
+                               for (const auto& v : c.variations) names.push_back(v.parameter);
+                               return names;
+                             })
+      .def_readonly("metrics", &campaign::CampaignSpec::metrics)
+      .def("validate", [](const campaign::CampaignSpec& c) {
+        if (auto error = c.validate()) throw InputError(c.file, 0, error->key, error->message);
+      });
+  m.def("load_campaign", &campaign::load_campaign, py::arg("path"));
+  m.def("run_campaign", &run_campaign_into, py::arg("campaign"), py::arg("store"),
+        py::arg("threads") = 0, py::arg("new") = false, py::arg("progress") = py::none());
+  m.def("store_columns", &store_columns, py::arg("path"));
+  m.def("campaign_metric_names", &campaign::metric_names);
+}
