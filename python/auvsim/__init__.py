@@ -64,10 +64,11 @@ __all__ = [
     "FinParams", "HeadingController", "HeadingGainSet", "HydroCoefficients", "InputError",
     "Measurement", "NativeDepthController", "NativeHeadingController", "PitchModel",
     "ReferenceSample", "RigidBody", "Scenario", "ServoParams", "SimulationError",
-    "SimulationResult", "Simulator", "SmcDepthGains", "SmcHeadingGains", "StoreError", "ThrusterParams", "Trace", "Vehicle",
-    "YawModel", "depth_controller", "heading_controller", "load_campaign", "load_scenario",
-    "load_vehicle", "read_store", "read_store_dataframe", "run_campaign", "scenario_from_dict",
-    "scenario_parameters", "simulate", "state_layout", "trace_columns", "wrap_angle",
+    "SimulationResult", "Simulator", "SmcDepthGains", "SmcHeadingGains", "StoreError",
+    "ThrusterParams", "Trace", "Vehicle", "YawModel", "campaign_from_dict", "depth_controller",
+    "heading_controller", "load_campaign", "load_scenario", "load_vehicle", "read_store",
+    "read_store_dataframe", "run_campaign", "scenario_from_dict", "scenario_parameters",
+    "simulate", "state_layout", "trace_columns", "vehicle_from_dict", "wrap_angle",
 ]
 
 
@@ -138,6 +139,71 @@ def scenario_from_dict(data: Mapping[str, Any], base_dir: str = ".") -> Scenario
     name the key; their file is '<dict>' in base_dir."""
     text = _auvsim.toml_text(dict(data))
     return _auvsim.scenario_from_toml(text, _os.path.join(_os.fspath(base_dir), "<dict>"))
+
+
+def vehicle_from_dict(data: Mapping[str, Any], base_dir: str = ".") -> Vehicle:
+    """A vehicle from a dict laid out as a vehicle file ([body], [hydro], [fins.rudder], ...),
+    read by the same strict loader as a file."""
+    text = _auvsim.toml_text(dict(data))
+    return _auvsim.vehicle_from_toml(text, _os.path.join(_os.fspath(base_dir), "<dict>"))
+
+
+def campaign_from_dict(data: Mapping[str, Any], base_dir: str = ".") -> Campaign:
+    """A campaign from a dict laid out as a campaign file; its `scenario` path is relative to
+    `base_dir`."""
+    text = _auvsim.toml_text(dict(data))
+    return _auvsim.campaign_from_toml(text, _os.path.join(_os.fspath(base_dir), "<dict>"))
+
+
+def _vehicle_part(vehicle: Vehicle, name: str):
+    parts = name.split(".")
+    if len(parts) == 3 and parts[0] == "fins" and parts[1] in ("rudder", "elevator"):
+        return getattr(vehicle, parts[1]), parts[2]
+    if len(parts) == 2 and parts[0] in ("body", "hydro", "servo", "thruster"):
+        return getattr(vehicle, parts[0]), parts[1]
+    raise InputError(f"key '{name}': a vehicle parameter is SECTION.NAME (body, hydro, servo, "
+                     "thruster) or fins.rudder.NAME / fins.elevator.NAME")
+
+
+def _vehicle_get(self: Vehicle, name: str):
+    """A parameter by its vehicle-file key ("hydro.X_udot", "fins.rudder.area_m2")."""
+    part, key = _vehicle_part(self, name)
+    if key not in type(part).__dict__:
+        raise _unknown(name, [f"{name.rsplit('.', 1)[0]}.{row['name']}"
+                              for row in type(part).parameters()])
+    return getattr(part, key)
+
+
+def _vehicle_set(self: Vehicle, name: str, value: Any) -> None:
+    """Sets a parameter by its vehicle-file key; validate() checks the ranges."""
+    part, key = _vehicle_part(self, name)
+    if key not in type(part).__dict__:
+        raise _unknown(name, [f"{name.rsplit('.', 1)[0]}.{row['name']}"
+                              for row in type(part).parameters()])
+    setattr(part, key, value)
+
+
+def _vehicle_keys(self: Vehicle) -> list:
+    out = []
+    for section, cls in (("body", RigidBody), ("hydro", HydroCoefficients),
+                         ("fins.rudder", FinParams), ("fins.elevator", FinParams),
+                         ("servo", ServoParams), ("thruster", ThrusterParams)):
+        out += [f"{section}.{row['name']}" for row in cls.parameters()]
+    return out
+
+
+def _unknown(name: str, valid: list) -> InputError:
+    import difflib
+    close = difflib.get_close_matches(name, valid, n=1)
+    hint = f"did you mean '{close[0]}'?" if close else "valid: " + ", ".join(valid)
+    error = InputError(f"key '{name}': unknown parameter; {hint}")
+    error.key = name
+    return error
+
+
+Vehicle.get = _vehicle_get
+Vehicle.set = _vehicle_set
+Vehicle.keys = _vehicle_keys
 
 
 # --- runs -------------------------------------------------------------------------------------

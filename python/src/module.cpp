@@ -823,6 +823,18 @@ PYBIND11_MODULE(_auvsim, m) {
         return load_scenario_from_text(text, path);
       },
       py::arg("text"), py::arg("path"));
+  m.def(
+      "vehicle_from_toml",
+      [](const std::string& text, const std::string& path) {
+        return load_vehicle_from_text(text, path);
+      },
+      py::arg("text"), py::arg("path"));
+  m.def(
+      "campaign_from_toml",
+      [](const std::string& text, const std::string& path) {
+        return campaign::load_campaign_from_text(text, path);
+      },
+      py::arg("text"), py::arg("path"));
   m.def("toml_text", &toml_text, py::arg("data"),
         "A dict as TOML text (for scenarios from dicts).");
 

@@ -104,6 +104,34 @@ def test_a_scenario_from_a_dict_is_the_file(case):
     assert error.value.key == "current.speed_mps"
 
 
+def test_vehicles_and_campaigns_from_dicts_are_their_files():
+    path = SOURCE / "data" / "vehicles" / "sprite200.toml"
+    with open(path, "rb") as f:
+        data = tomllib.load(f)
+    from_file, from_dict = auvsim.load_vehicle(path), auvsim.vehicle_from_dict(data)
+    for name in from_file.keys():
+        assert from_dict.get(name) == from_file.get(name), name
+    from_dict.set("hydro.X_udot", -2.5)
+    assert from_dict.hydro.X_udot == -2.5
+    with pytest.raises(auvsim.InputError) as error:
+        from_dict.get("hydro.X_udt")
+    assert error.value.key == "hydro.X_udt" and "X_udot" in str(error.value)
+    data["body"]["mass_kg"] = -1
+    with pytest.raises(auvsim.InputError) as error:
+        auvsim.vehicle_from_dict(data)
+    assert error.value.key == "body.mass_kg"
+
+    campaign_path = SOURCE / "data" / "campaigns" / "case4-seeds.toml"
+    with open(campaign_path, "rb") as f:
+        campaign = tomllib.load(f)
+    made = auvsim.campaign_from_dict(campaign, base_dir=campaign_path.parent)
+    assert made.arms == ["bc", "smc", "bismc"] and made.samples == 1000
+    campaign["vary"][0]["distribution"] = "gaussian"
+    with pytest.raises(auvsim.InputError) as error:
+        auvsim.campaign_from_dict(campaign, base_dir=campaign_path.parent)
+    assert "distribution" in error.value.key
+
+
 # --- errors -----------------------------------------------------------------------------------
 
 def test_file_errors_carry_file_line_and_key(tmp_path):
