@@ -137,22 +137,30 @@ def scenario_from_dict(data: Mapping[str, Any], base_dir: str = ".") -> Scenario
     """A scenario from a dict laid out as a scenario file (tables as nested dicts). It is read
     by the same strict loader as a file; `vehicle` is a path relative to `base_dir`. Errors
     name the key; their file is '<dict>' in base_dir."""
+    return _from_dict(_auvsim.scenario_from_toml, data, base_dir)
+
+
+def _from_dict(load, data: Mapping[str, Any], base_dir: str):
+    """Reads a dict through the file loader `load`; an error names the key (its line would be
+    one of the generated text, which the caller never sees, so it is left out)."""
     text = _auvsim.toml_text(dict(data))
-    return _auvsim.scenario_from_toml(text, _os.path.join(_os.fspath(base_dir), "<dict>"))
+    try:
+        return load(text, _os.path.join(_os.fspath(base_dir), "<dict>"))
+    except InputError as error:
+        error.line = None
+        raise
 
 
 def vehicle_from_dict(data: Mapping[str, Any], base_dir: str = ".") -> Vehicle:
     """A vehicle from a dict laid out as a vehicle file ([body], [hydro], [fins.rudder], ...),
     read by the same strict loader as a file."""
-    text = _auvsim.toml_text(dict(data))
-    return _auvsim.vehicle_from_toml(text, _os.path.join(_os.fspath(base_dir), "<dict>"))
+    return _from_dict(_auvsim.vehicle_from_toml, data, base_dir)
 
 
 def campaign_from_dict(data: Mapping[str, Any], base_dir: str = ".") -> Campaign:
     """A campaign from a dict laid out as a campaign file; its `scenario` path is relative to
     `base_dir`."""
-    text = _auvsim.toml_text(dict(data))
-    return _auvsim.campaign_from_toml(text, _os.path.join(_os.fspath(base_dir), "<dict>"))
+    return _from_dict(_auvsim.campaign_from_toml, data, base_dir)
 
 
 def _vehicle_part(vehicle: Vehicle, name: str):
@@ -287,11 +295,13 @@ def simulate(scenario: Scenario, keep_trace: bool = True,
 class Simulator:
     """A run to step from Python: step() one control tick, advance_to(t_s), run() to the end,
     then result(). `state` is the model's state vector (state_layout()), `last_record` the
-    latest tick's trace row as a dict."""
+    latest tick's trace row as a dict. One thread at a time: a second thread stepping the same
+    Simulator gets a RuntimeError."""
 
     def __init__(self, scenario: Scenario, keep_trace: bool = True,
                  heading_controller: Any = None, depth_controller: Any = None):
         self._name = scenario.name
+        self._result = None
         self._native = _auvsim.Simulator(scenario, keep_trace, heading_controller,
                                          depth_controller)
 
@@ -308,9 +318,11 @@ class Simulator:
         self._native.run()
 
     def result(self) -> SimulationResult:
-        """The metrics and trace of the finished run."""
-        columns, metrics = self._native.result()
-        return SimulationResult(columns, metrics, self._name)
+        """The metrics and trace of the finished run (the same object on every call)."""
+        if self._result is None:
+            columns, metrics = self._native.result()
+            self._result = SimulationResult(columns, metrics, self._name)
+        return self._result
 
     time_s = property(lambda self: self._native.time_s, doc="time of the state [s]")
     tick = property(lambda self: self._native.tick, doc="control ticks taken")

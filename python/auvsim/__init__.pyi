@@ -35,34 +35,123 @@ class _ParameterStruct:
     def to_dict(self) -> Dict[str, Union[float, str]]: ...
     @staticmethod
     def parameters() -> List[_ParameterRow]: ...
-    def __getattr__(self, name: str) -> Union[float, str]: ...
-    def __setattr__(self, name: str, value: Union[float, str]) -> None: ...
 
 class RigidBody(_ParameterStruct):
-    """[body] of a vehicle file: mass_kg, length_m, weight_N, buoyancy_N, I*_kg_m2, z_B_m, ..."""
+    """[body] of a vehicle file."""
+    water_density_kg_m3: float  # ρ [kg/m³]
+    mass_kg: float  # m [kg]
+    length_m: float  # overall length [m]
+    weight_N: float  # W [N]
+    buoyancy_N: float  # B [N]
+    Ixx_kg_m2: float  # roll inertia [kg·m²]
+    Iyy_kg_m2: float  # pitch inertia [kg·m²]
+    Izz_kg_m2: float  # yaw inertia [kg·m²]
+    z_B_m: float  # centre of buoyancy above the centre of gravity (the sign of the restoring mo...
 
 class HydroCoefficients(_ParameterStruct):
-    """[hydro] of a vehicle file: X_udot, X_uu, ..., N_rr (Prestero's names)."""
+    """[hydro] of a vehicle file (Prestero's names)."""
+    X_udot: float  # hydrodynamic derivative (Table 1) [kg]
+    X_uu: float  # hydrodynamic derivative (Table 1) [kg/m]
+    X_wq: float  # hydrodynamic derivative (Table 1) [kg/rad]
+    X_qq: float  # hydrodynamic derivative (Table 1) [kg·m/rad²]
+    X_vr: float  # hydrodynamic derivative (Table 1) [kg/rad]
+    X_rr: float  # hydrodynamic derivative (Table 1) [kg·m/rad²]
+    Y_vdot: float  # hydrodynamic derivative (Table 1) [kg]
+    Y_vv: float  # hydrodynamic derivative (Table 1) [kg/m]
+    Y_rr: float  # hydrodynamic derivative (Table 1) [kg·m/rad²]
+    Y_uv: float  # hydrodynamic derivative (Table 1) [kg/m]
+    Y_ur: float  # hydrodynamic derivative (Table 1) [kg/rad]
+    Z_wdot: float  # hydrodynamic derivative (Table 1) [kg]
+    Z_ww: float  # hydrodynamic derivative (Table 1) [kg/m]
+    Z_qq: float  # hydrodynamic derivative (Table 1) [kg·m/rad²]
+    Z_uw: float  # hydrodynamic derivative (Table 1) [kg/m]
+    Z_uq: float  # hydrodynamic derivative (Table 1) [kg/rad]
+    M_qdot: float  # hydrodynamic derivative (Table 1) [kg·m²/rad]
+    M_qq: float  # hydrodynamic derivative (Table 1) [kg·m²/rad²]
+    M_ww: float  # hydrodynamic derivative (Table 1) [kg]
+    M_uw: float  # hydrodynamic derivative (Table 1) [kg]
+    M_uq: float  # hydrodynamic derivative (Table 1) [kg·m/rad]
+    N_rdot: float  # hydrodynamic derivative (Table 1) [kg·m²/rad]
+    N_rr: float  # hydrodynamic derivative (Table 1) [kg·m²/rad²]
+    N_vv: float  # hydrodynamic derivative (Table 1) [kg]
+    N_uv: float  # hydrodynamic derivative (Table 1) [kg]
+    N_ur: float  # hydrodynamic derivative (Table 1) [kg·m/rad]
 
 class FinParams(_ParameterStruct):
-    """[fins.rudder] / [fins.elevator]: area_m2, lift_slope, arm_m, ..."""
+    """[fins.rudder] / [fins.elevator] of a vehicle file."""
+    area_m2: float  # A, planform area of the pair [m²]
+    lift_slope_per_rad: float  # C_L, lift coefficient slope [1/rad]
+    arm_m: float  # x, fin to centre of gravity [m]
 
 class ServoParams(_ParameterStruct):
-    """[servo]: time constant, gain, max_angle_deg."""
+    """[servo] of a vehicle file."""
+    gain: float  # K, steady angle per command [-]
+    time_constant_s: float  # T [s]
+    max_angle_deg: float  # δ_max [deg]
 
 class ThrusterParams(_ParameterStruct):
-    """[thruster]: the propeller's thrust coefficient."""
+    """[thruster] of a vehicle file."""
+    thrust_coefficient_N_per_rpm2: float  # c_T in τ_x = c_T n|n| [N/rpm²]
+    max_rpm: float  # |n| ≤ max_rpm [rpm]
 
 class BcHeadingGains(_ParameterStruct):
-    k1: float
-    k2: float
-    heading_rate: _Choice
+    """Gains of BC heading ([heading.gains.bc])."""
+    k1: float  # heading-error gain of the virtual rate a1 [1/s]
+    k2: float  # rate-error gain [1/s]
+    heading_rate: _Choice  # yaw-angle rate: r (eqs. 8-9) or r / cos(theta) (one of r, r_over_co...
 
-class SmcHeadingGains(_ParameterStruct): ...
-class BismcHeadingGains(_ParameterStruct): ...
-class BcDepthGains(_ParameterStruct): ...
-class SmcDepthGains(_ParameterStruct): ...
-class BismcDepthGains(_ParameterStruct): ...
+class SmcHeadingGains(_ParameterStruct):
+    """Gains of SMC heading ([heading.gains.smc])."""
+    c1: float  # slope of the sliding surface [1/s]
+    E: float  # switching gain of the reaching law [1/s²]
+    P: float  # proportional gain of the reaching law [1/s]
+    heading_rate: _Choice  # yaw-angle rate: r (eqs. 8-9) or r / cos(theta) (one of r, r_over_co...
+
+class BismcHeadingGains(_ParameterStruct):
+    """Gains of BISMC heading ([heading.gains.bismc])."""
+    k1: float  # heading-error gain of the virtual rate a1 [1/s]
+    tau: float  # dynamic-surface filter time constant [s]
+    c1: float  # integral weight of the sliding surface [1/s]
+    E: float  # switching gain (through sat(s/M)) [rad/s²]
+    P: float  # proportional gain of the reaching law [1/s]
+    M: float  # boundary layer of sat(s/M) [rad/s]
+    form: _Choice  # law of eq. (19), or with −λ∫r_e (one of paper, lyapunov)
+    # lambda [1/s²] (a Python keyword: getattr(gains, "lambda"), or lambda= as **{"lambda": x}):
+    # λ of the lyapunov form, > c1/(4 k1); absent: c1/(2 k1)
+
+class BcDepthGains(_ParameterStruct):
+    """Gains of BC depth ([depth.gains.bc])."""
+    k1: float  # depth-error gain (step 1, virtual pitch) [1/s]
+    k2: float  # pitch-error gain (step 2, virtual pitch rate) [1/s]
+    k3: float  # pitch-rate-error gain (step 3, moment) [1/s]
+    theta_limit_deg: float  # pitch limit shared by all depth controllers [deg]
+
+class SmcDepthGains(_ParameterStruct):
+    """Gains of SMC depth ([depth.gains.smc])."""
+    c1: float  # depth-error weight of the sliding surface [1/s²]
+    c2: float  # depth-rate weight of the sliding surface [1/s]
+    E: float  # switching gain of the reaching law [m/s³]
+    P: float  # proportional gain of the reaching law [1/s]
+    theta_limit_deg: float  # pitch limit shared by all depth controllers [deg]
+
+class BismcDepthGains(_ParameterStruct):
+    """Gains of ISMC + BISMC depth ([depth.gains.bismc])."""
+    outer_c1: float  # c1 of s_z = z_e + c1∫z_e [1/s]
+    outer_E: float  # E1, switching gain [m/s]
+    outer_P: float  # P1, proportional gain [1/s]
+    outer_M: float  # M1, boundary layer [m]
+    inner_k1: float  # k1 of a2 = −k1 θ_e + θ̇_d [1/s]
+    inner_tau: float  # dynamic-surface filter time constant [s]
+    inner_c2: float  # c2 of s_θ = q_e + c2∫q_e [1/s]
+    inner_E: float  # E2, switching gain [rad/s²]
+    inner_P: float  # P2, proportional gain [1/s]
+    inner_M: float  # M2, boundary layer [rad/s]
+    inner_form: _Choice  # law of eq. (28), or with −λ∫q_e (one of paper, lyapunov)
+    inner_lambda: float  # λ of the lyapunov form, > c2/(4 k1); absent: c2/(2 k1) [1/s²]
+    inner_anti_windup: _Choice  # freeze ∫q_e while the elevator saturates against it ("conditio...
+    theta_limit_deg: float  # |θ_d| limit shared by all depth controllers [deg]
+    theta_d_rate: _Choice  # how θ̇_d is obtained for the inner loop (one of zero, filtered, ana...
+    theta_d_rate_tau: float  # filter time constant of theta_d_rate = "filtered" [s]
 
 class HeadingGainSet:
     bc: BcHeadingGains
@@ -101,6 +190,7 @@ class Scenario:
     description: str
     file: str
     vehicle: Vehicle
+    autopilot_vehicle: Optional[Vehicle]
     heading_gains: HeadingGainSet
     depth_gains: DepthGainSet
     def __init__(self) -> None: ...

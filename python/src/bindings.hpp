@@ -21,10 +21,17 @@ inline const char* keep(std::string text) {
   return kept.back().c_str();
 }
 
+/// True for numpy.bool_ (not a subclass of bool, and convertible to a number).
+inline bool is_numpy_bool(py::handle value) {
+  const py::handle type(reinterpret_cast<PyObject*>(Py_TYPE(value.ptr())));
+  return std::string(py::str(type.attr("__name__"))) == "bool_" &&
+         std::string(py::str(type.attr("__module__"))) == "numpy";
+}
+
 /// A real number from Python (float, int, numpy scalar; not bool), or InvalidParameterError
 /// naming `key`.
 inline double number_from(py::handle value, const std::string& key) {
-  if (py::isinstance<py::bool_>(value) || py::isinstance<py::str>(value)) {
+  if (py::isinstance<py::bool_>(value) || is_numpy_bool(value) || py::isinstance<py::str>(value)) {
     throw InvalidParameterError({key, "must be a number, got " + std::string(py::repr(value))});
   }
   try {

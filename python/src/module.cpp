@@ -13,6 +13,7 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -130,6 +131,8 @@ void put_value(toml::table& table, const std::string& key, py::handle value,
     table.insert_or_assign(key, to_table(value, at));
   } else if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
     table.insert_or_assign(key, to_array(value, at));
+  } else if (py::hasattr(value, "__fspath__")) {  // pathlib.Path
+    table.insert_or_assign(key, py::str(value.attr("__fspath__")()).cast<std::string>());
   } else if (py::hasattr(value, "tolist")) {  // numpy arrays and scalars
     put_value(table, key, value.attr("tolist")(), at);
   } else {
@@ -152,24 +155,39 @@ std::string toml_text(py::handle dict) {
 // Scenario parameters by name (sim/scenario_parameters.hpp), with choices as names.
 
 py::object scenario_value(const Scenario& s, const std::string& name) {
-  const ScenarioParameter* p = find_scenario_parameter(name);
   const double value = get_scenario_parameter(s, name);  // throws for an unknown name
+  const ScenarioParameter* p = find_scenario_parameter(name);
+  if (name == "seed") return py::int_(s.seed);
+  if (name == "vehicle.model.include_net_buoyancy") return py::bool_(value != 0);
   if (p->is_choice()) {
     const auto index = static_cast<std::size_t>(value);
     return index < p->choices.size() ? py::object(py::str(p->choices[index]))
                                      : py::object(py::none());
   }
-  if (name == "seed") return py::int_(s.seed);
   return py::float_(value);
 }
 
 void set_scenario_value(Scenario& s, const std::string& name, py::handle value) {
   const ScenarioParameter* p = find_scenario_parameter(name);
-  if (p == nullptr) {
-    (void)get_scenario_parameter(s, name);  // throws with a suggestion
+  if (p == nullptr) (void)get_scenario_parameter(s, name);  // throws with a suggestion
+  if (name == "seed") {  // a 64-bit integer: not through a double
+    if (!py::isinstance<py::int_>(value) || py::isinstance<py::bool_>(value)) {
+      throw InvalidParameterError(
+          {name, "must be an integer ≥ 0, got " + std::string(py::repr(value))});
+    }
+    try {
+      s.seed = value.cast<std::uint64_t>();
+    } catch (const py::cast_error&) {
+      throw InvalidParameterError(
+          {name, "must be an integer in [0, 2^64), got " + std::string(py::repr(value))});
+    }
+    return;
   }
-  if (p->is_choice() && name == "vehicle.model.include_net_buoyancy" &&
-      py::isinstance<py::bool_>(value)) {
+  if (name == "vehicle.model.include_net_buoyancy") {
+    if (!py::isinstance<py::bool_>(value)) {
+      throw InvalidParameterError(
+          {name, "must be True or False, got " + std::string(py::repr(value))});
+    }
     set_scenario_parameter(s, name, value.cast<bool>() ? 1.0 : 0.0);
     return;
   }
@@ -319,15 +337,30 @@ class PythonController {
   }
   double update(const Measurement& m, const ReferenceSample& reference, double dt_s) {
     py::gil_scoped_acquire gil;
+    if (!update_) throw std::runtime_error("a controller released by the garbage collector ran");
     py::object moment = update_(m, reference, dt_s);
-    try {
-      return moment.cast<double>();
-    } catch (const py::cast_error&) {
-      throw py::type_error(
-          "a controller's update() must return the demanded moment as a number "
-          "[N·m], got " +
-          std::string(py::repr(moment)));
+    if (!py::isinstance<py::bool_>(moment) && !is_numpy_bool(moment)) {
+      try {
+        return moment.cast<double>();
+      } catch (const py::cast_error&) {
+      }
     }
+    throw py::type_error(
+        "a controller's update() must return the demanded moment as a number [N·m], got " +
+        std::string(py::repr(moment)));
+  }
+  /// For the garbage collector: the Python objects held (a controller may refer back to the
+  /// Simulator or Autopilot that holds it, a cycle only the collector can free).
+  int traverse(visitproc visit, void* arg) const {
+    Py_VISIT(object_.ptr());
+    Py_VISIT(update_.ptr());
+    Py_VISIT(reset_.ptr());
+    return 0;
+  }
+  void clear() {
+    update_ = py::object();
+    reset_ = py::object();
+    object_ = py::object();
   }
 
  private:
@@ -342,6 +375,8 @@ class PythonHeadingController final : public HeadingController {
     return controller_.update(m, ref, dt_s);
   }
   std::string_view name() const override { return "python"; }
+  PythonController& controller() { return controller_; }
+  const PythonController& controller() const { return controller_; }
 
  private:
   PythonController controller_;
@@ -355,10 +390,55 @@ class PythonDepthController final : public DepthController {
     return controller_.update(m, ref, dt_s);
   }
   std::string_view name() const override { return "python"; }
+  PythonController& controller() { return controller_; }
+  const PythonController& controller() const { return controller_; }
 
  private:
   PythonController controller_;
 };
+
+/// The Python controllers of an autopilot, for the garbage collector.
+int traverse_controllers(const Autopilot& autopilot, visitproc visit, void* arg) {
+  if (auto* h = dynamic_cast<const PythonHeadingController*>(autopilot.heading_controller())) {
+    if (int r = h->controller().traverse(visit, arg)) return r;
+  }
+  if (auto* d = dynamic_cast<const PythonDepthController*>(autopilot.depth_controller())) {
+    if (int r = d->controller().traverse(visit, arg)) return r;
+  }
+  return 0;
+}
+void clear_controllers(const Autopilot& autopilot) {
+  if (auto* h = dynamic_cast<const PythonHeadingController*>(autopilot.heading_controller())) {
+    const_cast<PythonHeadingController*>(h)->controller().clear();
+  }
+  if (auto* d = dynamic_cast<const PythonDepthController*>(autopilot.depth_controller())) {
+    const_cast<PythonDepthController*>(d)->controller().clear();
+  }
+}
+
+/// A class whose objects hold Python controllers takes part in garbage collection.
+template <class T, const Autopilot& (*AutopilotOf)(const T&)>
+py::custom_type_setup collected() {
+  return py::custom_type_setup([](PyHeapTypeObject* heap_type) {
+    PyTypeObject* type = &heap_type->ht_type;
+    type->tp_flags |= Py_TPFLAGS_HAVE_GC;
+    type->tp_traverse = [](PyObject* self, visitproc visit, void* arg) {
+#if PY_VERSION_HEX >= 0x03090000
+      Py_VISIT(Py_TYPE(self));
+#endif
+      auto holder = reinterpret_cast<py::detail::instance*>(self)->get_value_and_holder();
+      if (!holder.holder_constructed()) return 0;
+      return traverse_controllers(AutopilotOf(py::cast<const T&>(py::handle(self))), visit, arg);
+    };
+    type->tp_clear = [](PyObject* self) {
+      auto holder = reinterpret_cast<py::detail::instance*>(self)->get_value_and_holder();
+      if (holder.holder_constructed()) {
+        clear_controllers(AutopilotOf(py::cast<const T&>(py::handle(self))));
+      }
+      return 0;
+    };
+  });
+}
 
 /// Puts Python controllers (where given) into an autopilot.
 void install_controllers(Autopilot& autopilot, const py::object& heading, const py::object& depth) {
@@ -406,6 +486,7 @@ class PySimulator {
   bool stepped() const { return simulator_->tick() > 0 || simulator_->done(); }
   /// (trace columns or None, metrics JSON) once the run is done.
   py::tuple result() {
+    check_idle();
     if (!simulator_->done()) {
       throw std::logic_error("Simulator.result(): the run is not finished (call run() first)");
     }
@@ -415,9 +496,22 @@ class PySimulator {
     return py::make_tuple(columns, metrics_json(metrics_.result()));
   }
 
+  /// Refuses a second thread while one is inside step/advance_to/run (the GIL is released
+  /// there, and the run's state is not for two).
+  void check_idle() const {
+    if (busy_) throw std::runtime_error("Simulator: another thread is stepping this run");
+  }
+
  private:
   template <class F>
   void guarded(F&& f) {
+    if (busy_.exchange(true)) {
+      throw std::runtime_error("Simulator: another thread is stepping this run");
+    }
+    struct Idle {
+      std::atomic<bool>& busy;
+      ~Idle() { busy = false; }
+    } idle{busy_};
     try {
       py::gil_scoped_release release;
       f();
@@ -435,7 +529,11 @@ class PySimulator {
   LogRecord last_record_{};
   bool keep_trace_;
   bool taken_ = false;
+  std::atomic<bool> busy_ = false;
 };
+
+const Autopilot& autopilot_of_simulator(const PySimulator& s) { return s.simulator().autopilot(); }
+const Autopilot& autopilot_itself(const Autopilot& a) { return a; }
 
 py::tuple simulate_scenario(const Scenario& scenario, bool keep_trace, const py::object& heading,
                             const py::object& depth) {
@@ -464,16 +562,33 @@ double time_native_simulate(const Scenario& scenario, bool keep_trace, int repea
 // ---------------------------------------------------------------------------------------------
 // Campaigns.
 
+/// How a campaign run from Python stops: a Ctrl-C seen between runs, or an exception raised
+/// by the progress callback (a KeyboardInterrupt there too). Either is kept, with the error
+/// indicator cleared, until the runs in flight are stored; then it is raised.
+struct CampaignStop {
+  std::atomic<bool> requested = false;
+  std::optional<py::error_already_set> error;  // touched with the GIL held
+
+  void keep(py::error_already_set&& e) {
+    if (!error) error.emplace(std::move(e));
+    requested = true;
+  }
+};
+
 class PythonProgressSink final : public campaign::CampaignSink {
  public:
-  PythonProgressSink(campaign::CampaignStore& store, std::size_t total, py::object progress)
-      : store_(store), total_(total), progress_(std::move(progress)) {}
+  PythonProgressSink(campaign::CampaignStore& store, std::size_t total, py::object progress,
+                     CampaignStop& stop)
+      : store_(store), total_(total), progress_(std::move(progress)), stop_(stop) {}
   void on_result(const campaign::SampleDraw& draw, const campaign::RunRecord& record) override {
     store_.on_result(draw, record);
     ++done_;
-    if (!progress_.is_none()) {
-      py::gil_scoped_acquire gil;
+    if (progress_.is_none() || stop_.requested) return;
+    py::gil_scoped_acquire gil;
+    try {
       progress_(done_, total_);
+    } catch (py::error_already_set& e) {
+      stop_.keep(std::move(e));
     }
   }
 
@@ -482,6 +597,7 @@ class PythonProgressSink final : public campaign::CampaignSink {
   std::size_t total_;
   std::size_t done_ = 0;
   py::object progress_;
+  CampaignStop& stop_;
 };
 
 py::dict run_campaign_into(const campaign::CampaignSpec& spec, const std::string& store_path,
@@ -489,33 +605,30 @@ py::dict run_campaign_into(const campaign::CampaignSpec& spec, const std::string
   campaign::CampaignStore store(store_path, spec, start_new, AUVSIM_VERSION);
   const std::vector<campaign::RunKey> todo = store.missing_runs();
   const std::size_t total = campaign::all_runs(spec).size();
-  PythonProgressSink sink(store, todo.size(), progress);
+  CampaignStop stop;
+  PythonProgressSink sink(store, todo.size(), progress, stop);
   campaign::CampaignRunOptions options;
   options.threads = threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : threads;
-  // Polled between runs (by the worker threads too): only the main thread sees a Ctrl-C, and
-  // PyErr_CheckSignals leaves the KeyboardInterrupt pending, raised once the runs in flight are
-  // stored.
-  std::atomic<bool> interrupted = false;
-  const std::thread::id caller = std::this_thread::get_id();
-  options.stop_requested = [&interrupted, caller] {
-    if (!interrupted && std::this_thread::get_id() == caller) {
+  // Polled between runs on this thread, which is the one that sees a Ctrl-C.
+  options.stop_requested = [&stop] {
+    if (!stop.requested) {
       py::gil_scoped_acquire gil;
-      if (PyErr_CheckSignals() != 0) interrupted = true;
+      if (PyErr_CheckSignals() != 0) stop.keep(py::error_already_set());
     }
-    return interrupted.load();
+    return stop.requested.load();
   };
   std::size_t ran = 0;
   {
     py::gil_scoped_release release;
     try {
       ran = campaign::run_campaign(spec, todo, options, sink);
-    } catch (...) {  // a KeyboardInterrupt or an error in the progress callback: keep what ran
+    } catch (...) {  // a store that cannot be written: keep what can be kept
       store.commit();
       throw;
     }
     store.finish();
   }
-  if (interrupted) throw py::error_already_set();  // the KeyboardInterrupt, after storing
+  if (stop.error) throw std::move(*stop.error);  // after every finished run is stored
   py::dict out;
   out["runs"] = total;
   out["ran"] = ran;
@@ -579,7 +692,8 @@ void def_fields(py::class_<T>& cls,
     const auto m = member;
     cls.def_property(
         name, [m](const T& object) { return object.*m; },
-        [m](T& object, double value) { object.*m = value; }, unit_note);
+        [m, name](T& object, py::handle value) { object.*m = number_from(value, name); },
+        unit_note);
   }
 }
 
@@ -712,8 +826,9 @@ PYBIND11_MODULE(_auvsim, m) {
 
   py::class_<ReferenceSample> reference(m, "ReferenceSample",
                                         "A reference and its first two derivatives (rad or m).");
-  reference.def(py::init([](double value, double rate, double accel) {
-                  return ReferenceSample{value, rate, accel};
+  reference.def(py::init([](py::handle value, py::handle rate, py::handle accel) {
+                  return ReferenceSample{number_from(value, "value"), number_from(rate, "rate"),
+                                         number_from(accel, "accel")};
                 }),
                 py::arg("value") = 0.0, py::arg("rate") = 0.0, py::arg("accel") = 0.0);
   def_fields(reference,
@@ -749,6 +864,20 @@ PYBIND11_MODULE(_auvsim, m) {
       .def_readwrite("description", &Scenario::description)
       .def_readonly("file", &Scenario::file)
       .def_readwrite("vehicle", &Scenario::vehicle, "the plant")
+      .def_property(
+          "autopilot_vehicle",
+          [](const Scenario& s) -> py::object {
+            return s.autopilot_vehicle ? py::cast(*s.autopilot_vehicle) : py::none();
+          },
+          [](Scenario& s, const py::object& v) {
+            if (v.is_none()) {
+              s.autopilot_vehicle.reset();
+            } else {
+              s.autopilot_vehicle = v.cast<Vehicle>();
+            }
+          },
+          "the vehicle the autopilot assumes (a copy; None: the plant's). Set it to the nominal "
+          "vehicle and change `vehicle` to study a model error.")
       .def_property(
           "heading_gains", [](Scenario& s) -> HeadingGainSet& { return s.heading.gains; },
           [](Scenario& s, const HeadingGainSet& g) { s.heading.gains = g; },
@@ -810,7 +939,11 @@ PYBIND11_MODULE(_auvsim, m) {
       row["name"] = p.name;
       row["unit"] = p.unit;
       row["description"] = p.description;
-      row["choices"] = p.choices;
+      if (p.name == "vehicle.model.include_net_buoyancy") {  // a bool in Python
+        row["choices"] = py::make_tuple(false, true);
+      } else {
+        row["choices"] = p.choices;
+      }
       out.append(row);
     }
     return out;
@@ -850,7 +983,7 @@ PYBIND11_MODULE(_auvsim, m) {
   m.def("time_native_simulate", &time_native_simulate, py::arg("scenario"),
         py::arg("keep_trace") = true, py::arg("repeats") = 5);
 
-  py::class_<PySimulator>(m, "Simulator")
+  py::class_<PySimulator>(m, "Simulator", collected<PySimulator, &autopilot_of_simulator>())
       .def(py::init<const Scenario&, bool, const py::object&, const py::object&, bool>(),
            py::arg("scenario"), py::arg("keep_trace") = true,
            py::arg("heading_controller") = py::none(), py::arg("depth_controller") = py::none(),
@@ -865,12 +998,14 @@ PYBIND11_MODULE(_auvsim, m) {
       .def_property_readonly("done", [](const PySimulator& s) { return s.simulator().done(); })
       .def_property_readonly("state",
                              [](const PySimulator& s) {
+                               s.check_idle();
                                const auto& state = s.simulator().state();
                                py::array_t<double> out(static_cast<py::ssize_t>(state.size()));
                                std::copy(state.begin(), state.end(), out.mutable_data());
                                return out;
                              })
       .def_property_readonly("last_record", [](const PySimulator& s) -> py::object {
+        s.check_idle();
         if (!s.stepped()) return py::none();
         return record_dict(s.last_record());
       });
@@ -884,17 +1019,25 @@ PYBIND11_MODULE(_auvsim, m) {
 
   // The autopilot and the built-in controllers on their own.
   py::class_<ActuatorCommand>(m, "ActuatorCommand", "Fin commands [rad] and propeller [rpm].")
-      .def_readonly("rudder_rad", &ActuatorCommand::rudder_rad)
-      .def_readonly("elevator_rad", &ActuatorCommand::elevator_rad)
-      .def_readonly("propeller_rpm", &ActuatorCommand::propeller_rpm);
+      .def_readonly("rudder_rad", &ActuatorCommand::rudder_rad, "rudder command, saturated [rad]")
+      .def_readonly("elevator_rad", &ActuatorCommand::elevator_rad,
+                    "elevator command, saturated [rad]")
+      .def_readonly("propeller_rpm", &ActuatorCommand::propeller_rpm, "propeller speed [rpm]");
   py::class_<AutopilotOutput>(m, "AutopilotOutput", "What one autopilot tick decided, and why.")
-      .def_readonly("command", &AutopilotOutput::command)
-      .def_readonly("yaw_moment_Nm", &AutopilotOutput::yaw_moment_Nm)
-      .def_readonly("pitch_moment_Nm", &AutopilotOutput::pitch_moment_Nm)
-      .def_readonly("heading_reference", &AutopilotOutput::heading_reference)
-      .def_readonly("depth_reference", &AutopilotOutput::depth_reference)
-      .def_readonly("theta_reference_rad", &AutopilotOutput::theta_reference_rad);
-  py::class_<Autopilot>(m, "Autopilot")
+      .def_readonly("command", &AutopilotOutput::command, "what goes to the actuators")
+      .def_readonly("yaw_moment_Nm", &AutopilotOutput::yaw_moment_Nm,
+                    "demanded yaw moment τ_r [N·m] (NaN without a heading law)")
+      .def_readonly("pitch_moment_Nm", &AutopilotOutput::pitch_moment_Nm,
+                    "demanded pitch moment τ_q [N·m] (NaN without a depth law)")
+      .def_readonly("heading_reference", &AutopilotOutput::heading_reference,
+                    "ψ_d as scheduled, before the prefilter [rad]")
+      .def_readonly("depth_reference", &AutopilotOutput::depth_reference,
+                    "z_d as scheduled, before the prefilter [m, NED]")
+      .def_readonly("theta_reference_rad", &AutopilotOutput::theta_reference_rad,
+                    "θ_d of the depth law [rad] (NaN without one)");
+  py::class_<Autopilot>(m, "Autopilot", collected<Autopilot, &autopilot_itself>(),
+                        "The autopilot a vehicle runs: update(Measurement) each control period "
+                        "→ AutopilotOutput (saturated fin commands [rad], propeller [rpm]).")
       .def(py::init([](const Scenario& s, const py::object& heading, const py::object& depth) {
              validate_scenario(s);
              auto autopilot = std::make_unique<Autopilot>(
@@ -904,8 +1047,9 @@ PYBIND11_MODULE(_auvsim, m) {
            }),
            py::arg("scenario"), py::arg("heading_controller") = py::none(),
            py::arg("depth_controller") = py::none())
-      .def("update", &Autopilot::update, py::arg("measurement"))
-      .def("reset", &Autopilot::reset)
+      .def("update", &Autopilot::update, py::arg("measurement"),
+           "One control tick at measurement.time_s: guidance, both laws, fin allocation.")
+      .def("reset", &Autopilot::reset, "Back to the state before the first update.")
       .def_property_readonly("control_period_s",
                              [](const Autopilot& a) { return a.config().control_period_s; });
   py::class_<HeadingController>(m, "NativeHeadingController",
@@ -927,25 +1071,36 @@ PYBIND11_MODULE(_auvsim, m) {
       "heading_controller",
       [](const Scenario& s) {
         validate_scenario(s);
-        return make_heading_controller(s.heading, s.vehicle);
+        return make_heading_controller(s.heading,
+                                       s.autopilot_vehicle ? *s.autopilot_vehicle : s.vehicle);
       },
-      py::arg("scenario"));
+      py::arg("scenario"),
+      "The scenario's heading law on its own (None for 'none' and 'fixed'): update(m, ref, "
+      "dt_s) → τ_r [N·m].");
   m.def(
       "depth_controller",
       [](const Scenario& s) {
         validate_scenario(s);
-        return make_depth_controller(s.depth, s.vehicle);
+        return make_depth_controller(s.depth,
+                                     s.autopilot_vehicle ? *s.autopilot_vehicle : s.vehicle);
       },
-      py::arg("scenario"));
+      py::arg("scenario"),
+      "The scenario's depth law on its own (None for 'none' and 'fixed'): update(m, ref, dt_s) "
+      "→ τ_q [N·m].");
 
   // Campaigns.
   py::class_<campaign::CampaignSpec>(m, "Campaign", "A campaign file, loaded and checked.")
-      .def_readonly("name", &campaign::CampaignSpec::name)
+      .def_readonly("name", &campaign::CampaignSpec::name, "the campaign's name")
       .def_readonly("description", &campaign::CampaignSpec::description)
-      .def_readonly("file", &campaign::CampaignSpec::file)
-      .def_readwrite("samples", &campaign::CampaignSpec::samples)
-      .def_readwrite("seed", &campaign::CampaignSpec::seed)
-      .def_readonly("base", &campaign::CampaignSpec::base)
+      .def_readonly("file", &campaign::CampaignSpec::file, "where it was loaded from")
+      .def_readwrite("samples", &campaign::CampaignSpec::samples,
+                     "the number of samples; changing it grows or shrinks the campaign (a "
+                     "sample's draw depends only on its index), and a store keeps its runs")
+      .def_readonly("seed", &campaign::CampaignSpec::seed,
+                    "read-only: a store knows its campaign by its file text")
+      .def_property_readonly(
+          "base", [](const campaign::CampaignSpec& c) { return Scenario(c.base); },
+          "a copy of the base scenario (a campaign's runs are its file's)")
       .def_property_readonly("arms",
                              [](const campaign::CampaignSpec& c) {
                                std::vector<std::string> names;

@@ -136,6 +136,9 @@ std::vector<ScenarioParameter> make_registry() {
       });
   real("heading.fixed_fin_deg", "deg", "rudder command of controller \"fixed\"",
        AUVSIM_FIELD(heading.fixed_fin_rad), true);
+  real("heading.reference.prefilter_time_constant_s", "s",
+       "time constant of the heading reference prefilter (0: off)",
+       AUVSIM_FIELD(guidance.heading_prefilter.time_constant_s));
   add_table<control::BcHeadingGains>(
       out, "heading.gains.bc.", [](Scenario & s) -> auto& { return s.heading.gains.bc; });
   add_table<control::SmcHeadingGains>(
@@ -150,6 +153,9 @@ std::vector<ScenarioParameter> make_registry() {
       });
   real("depth.fixed_fin_deg", "deg", "elevator command of controller \"fixed\"",
        AUVSIM_FIELD(depth.fixed_fin_rad), true);
+  real("depth.reference.prefilter_time_constant_s", "s",
+       "time constant of the depth reference prefilter (0: off)",
+       AUVSIM_FIELD(guidance.depth_prefilter.time_constant_s));
   add_table<control::BcDepthGains>(
       out, "depth.gains.bc.", [](Scenario & s) -> auto& { return s.depth.gains.bc; });
   add_table<control::SmcDepthGains>(
@@ -157,6 +163,9 @@ std::vector<ScenarioParameter> make_registry() {
   add_table<control::BismcDepthGains>(
       out, "depth.gains.bismc.", [](Scenario & s) -> auto& { return s.depth.gains.bismc; });
 
+  real("metrics.asse_tail_fraction", "-",
+       "ASSE: the steady part of each reference segment is its final fraction",
+       AUVSIM_FIELD(metrics.asse_tail_fraction));
   add_table<RigidBody>(
       out, "vehicle.body.", [](Scenario & s) -> auto& { return s.vehicle.body; });
   add_table<HydroCoefficients>(

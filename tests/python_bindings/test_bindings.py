@@ -3,15 +3,20 @@ threads, campaigns and memory. Run by CTest (python.bindings) with PYTHONPATH at
 python/ folder."""
 
 import ast
+import gc
+import keyword
 import copy
 import math
 import os
 import pathlib
 import resource
 import signal
+import sys
 import threading
 import time
 import tomllib
+import tracemalloc
+import weakref
 
 import numpy as np
 import pytest
@@ -90,6 +95,42 @@ def test_gains_validate_with_the_key():
         gains.k1 = "fast"
 
 
+def test_values_are_checked_for_their_kind(case):
+    s = case(1)
+    for bad in (True, np.bool_(True), "1.0"):
+        with pytest.raises(auvsim.InputError):
+            s.set("current.speed_mps", bad)
+        with pytest.raises(auvsim.InputError):
+            auvsim.Measurement(u_mps=bad)
+    s.set("current.speed_mps", np.float32(0.25))
+    assert s.get("current.speed_mps") == 0.25
+    s.set("seed", 2**53 + 1)
+    assert s.get("seed") == 2**53 + 1  # a 64-bit seed, not through a double
+    s.set("seed", 2**64 - 1)
+    for bad in (-1, 2**64, 1.0, True):
+        with pytest.raises(auvsim.InputError):
+            s.set("seed", bad)
+    s.set("vehicle.model.include_net_buoyancy", True)
+    assert s.get("vehicle.model.include_net_buoyancy") is True
+    m = auvsim.Measurement()
+    with pytest.raises(auvsim.InputError):
+        m.u_mps = True
+
+
+def test_the_autopilot_and_its_laws_assume_the_autopilot_vehicle(case):
+    s = case(1)
+    nominal = copy.copy(s.vehicle)
+    s.autopilot_vehicle = s.vehicle  # a copy of the plant as it is now
+    s.set("vehicle.body.Izz_kg_m2", s.get("vehicle.body.Izz_kg_m2") * 1.2)
+    assert s.autopilot_vehicle.body.Izz_kg_m2 == nominal.body.Izz_kg_m2
+    assert s.vehicle.body.Izz_kg_m2 == 1.2 * nominal.body.Izz_kg_m2
+    m = auvsim.Measurement(u_mps=2.0, psi_rad=0.1)
+    own = auvsim.heading_controller(s).update(m, auvsim.ReferenceSample(), 0.01)
+    plain = case(1)
+    assert own == auvsim.heading_controller(plain).update(m, auvsim.ReferenceSample(), 0.01)
+    assert auvsim.Autopilot(s).update(m).yaw_moment_Nm == own
+
+
 def test_a_scenario_from_a_dict_is_the_file(case):
     path = SCENARIOS / "case2.toml"
     with open(path, "rb") as f:
@@ -98,10 +139,12 @@ def test_a_scenario_from_a_dict_is_the_file(case):
     a = auvsim.simulate(from_dict, keep_trace=False).metrics
     b = auvsim.simulate(case(2), keep_trace=False).metrics
     assert a == b
+    data["vehicle"] = SOURCE / "data" / "vehicles" / "sprite200.toml"  # a Path is a path
+    assert auvsim.simulate(auvsim.scenario_from_dict(data), keep_trace=False).metrics == b
     data["current"]["speed_mps"] = -1
     with pytest.raises(auvsim.InputError) as error:
         auvsim.scenario_from_dict(data, base_dir=SCENARIOS)
-    assert error.value.key == "current.speed_mps"
+    assert error.value.key == "current.speed_mps" and error.value.line is None
 
 
 def test_vehicles_and_campaigns_from_dicts_are_their_files():
@@ -382,6 +425,62 @@ def test_ten_thousand_runs_do_not_leak(case):
     assert growth < 4096, f"RSS grew by {growth} KiB over 10 000 runs"
 
 
+def test_runs_keep_no_python_references():
+    """No reference to a controller, its returned moments or the results outlives a run."""
+    s = short(auvsim.load_scenario(SCENARIOS / "case2.toml"), 0.5)
+    controller = PythonBcHeading(s.vehicle)
+    auvsim.simulate(s, heading_controller=controller)
+    references = sys.getrefcount(controller)
+    tracemalloc.start()
+    auvsim.simulate(s, heading_controller=controller)
+    before = tracemalloc.take_snapshot()
+    for _ in range(300):
+        auvsim.simulate(s, heading_controller=controller)
+        sim = auvsim.Simulator(s, heading_controller=controller)
+        sim.run()
+        sim.result()
+    after = tracemalloc.take_snapshot()
+    tracemalloc.stop()
+    grown = sum(stat.size_diff for stat in after.compare_to(before, "filename"))
+    del sim
+    assert sys.getrefcount(controller) == references
+    assert grown < 64 * 1024, f"Python memory grew by {grown} bytes over 300 runs"
+
+
+class RefersToItsSimulator(auvsim.HeadingController):
+    def update(self, m, ref, dt_s):
+        return 0.0
+
+
+def test_a_controller_that_refers_to_its_simulator_is_collected():
+    s = short(auvsim.load_scenario(SCENARIOS / "case1.toml"), 0.5)
+    controller = RefersToItsSimulator()
+    controller.simulator = auvsim.Simulator(s, heading_controller=controller)
+    controller.autopilot = auvsim.Autopilot(s, heading_controller=controller)
+    gone = weakref.ref(controller)
+    del controller
+    gc.collect()
+    assert gone() is None
+
+
+def test_one_simulator_is_stepped_by_one_thread_at_a_time():
+    s = auvsim.load_scenario(SCENARIOS / "case1.toml")
+    s.set("timing.duration_s", 2000.0)
+    sim = auvsim.Simulator(s, keep_trace=False)
+    errors = []
+    worker = threading.Thread(target=sim.run)
+    worker.start()
+    time.sleep(0.05)
+    for call in (sim.step, lambda: sim.state):
+        try:
+            call()
+        except RuntimeError as error:
+            errors.append(str(error))
+    worker.join()
+    assert sim.done
+    assert len(errors) == 2 and "another thread" in errors[0]
+
+
 # --- campaigns --------------------------------------------------------------------------------
 
 def _small_campaign(tmp_path, samples=6):
@@ -446,6 +545,21 @@ def test_ctrl_c_keeps_the_runs_done_and_a_rerun_completes_to_the_same_bits(tmp_p
         np.testing.assert_array_equal(resumed[name], whole[name], err_msg=name)
 
 
+def test_a_signal_between_runs_stops_the_campaign_and_keeps_what_ran(tmp_path):
+    """Ctrl-C seen by the runner between runs (no progress callback): KeyboardInterrupt after
+    the runs in flight are stored."""
+    path = _small_campaign(tmp_path, samples=40)
+    timer = threading.Timer(0.4, lambda: os.kill(os.getpid(), signal.SIGINT))
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        auvsim.run_campaign(path, tmp_path / "cut.sqlite", threads=2)
+    timer.join()
+    stored = int(np.sum(auvsim.read_store(tmp_path / "cut.sqlite")["status"] == "ok"))
+    assert 0 < stored < 120
+    rest = auvsim.run_campaign(path, tmp_path / "cut.sqlite", threads=2)
+    assert rest["ran"] == 120 - stored
+
+
 def test_a_changed_campaign_is_refused_and_bad_stores_are_clear(tmp_path):
     path = _small_campaign(tmp_path, samples=1)
     auvsim.run_campaign(path, tmp_path / "s.sqlite", threads=1)
@@ -474,3 +588,11 @@ def test_the_stub_names_every_public_name():
     assert set(auvsim.__all__) <= names, set(auvsim.__all__) - names
     for name in auvsim.__all__:
         assert hasattr(auvsim, name), name
+    # Every parameter class lists its table's rows, so that editors complete them.
+    classes = {node.name: node for node in tree.body if isinstance(node, ast.ClassDef)}
+    for name in auvsim.__all__:
+        cls = getattr(auvsim, name)
+        if isinstance(cls, type) and hasattr(cls, "parameters") and name != "Campaign":
+            fields = {n.target.id for n in classes[name].body if isinstance(n, ast.AnnAssign)}
+            rows = {row["name"] for row in cls.parameters() if not keyword.iskeyword(row["name"])}
+            assert rows == fields, (name, rows ^ fields)

@@ -8,7 +8,8 @@
 //   vehicle.fins.rudder.area_m2, vehicle.servo.max_angle_deg, ...
 // The vehicle's and the gains' entries come from those structs' own parameters() tables
 // (core/parameters.hpp), so a parameter added there appears here by itself. Texts, arrays (the
-// reference schedules, the metric windows) and the vehicle file path are not in the registry.
+// reference schedules, the metric windows), the vehicle file path and the autopilot's own
+// vehicle (Scenario::autopilot_vehicle) are not in the registry.
 #pragma once
 
 #include <functional>
