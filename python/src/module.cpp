@@ -367,9 +367,12 @@ class PythonController {
   py::object object_, update_, reset_;
 };
 
-class PythonHeadingController final : public HeadingController {
+/// A Python controller as the Autopilot's heading (Law = HeadingController) or depth
+/// (DepthController) law; a depth law written in Python has no pitch reference (NaN).
+template <class Law>
+class PythonLaw final : public Law {
  public:
-  explicit PythonHeadingController(py::object object) : controller_(std::move(object)) {}
+  explicit PythonLaw(py::object object) : controller_(std::move(object)) {}
   void reset() override { controller_.reset(); }
   double update(const Measurement& m, const ReferenceSample& ref, double dt_s) override {
     return controller_.update(m, ref, dt_s);
@@ -381,21 +384,8 @@ class PythonHeadingController final : public HeadingController {
  private:
   PythonController controller_;
 };
-
-class PythonDepthController final : public DepthController {
- public:
-  explicit PythonDepthController(py::object object) : controller_(std::move(object)) {}
-  void reset() override { controller_.reset(); }
-  double update(const Measurement& m, const ReferenceSample& ref, double dt_s) override {
-    return controller_.update(m, ref, dt_s);
-  }
-  std::string_view name() const override { return "python"; }
-  PythonController& controller() { return controller_; }
-  const PythonController& controller() const { return controller_; }
-
- private:
-  PythonController controller_;
-};
+using PythonHeadingController = PythonLaw<HeadingController>;
+using PythonDepthController = PythonLaw<DepthController>;
 
 /// The Python controllers of an autopilot, for the garbage collector.
 int traverse_controllers(const Autopilot& autopilot, visitproc visit, void* arg) {
@@ -657,27 +647,23 @@ py::dict store_columns(const std::string& path) {
   out["sample"] = sample;
   out["arm"] = numpy.attr("array")(arm, "U");
   out["status"] = numpy.attr("array")(status, "U");
-  for (std::size_t p = 0; p < store.parameters.size(); ++p) {
+  // One float64 column per varied parameter and per metric, rows in the order above.
+  const auto column = [&](const std::string& name, auto value_of) {
     py::array_t<double> values(static_cast<py::ssize_t>(rows));
     auto view = values.mutable_unchecked<1>();
-    row = 0;
+    std::size_t r = 0;
     for (std::uint64_t s = 0; s < store.samples; ++s) {
-      for (std::size_t a = 0; a < store.arms.size(); ++a, ++row) {
-        view(static_cast<py::ssize_t>(row)) = store.draws[s][p];
+      for (std::size_t a = 0; a < store.arms.size(); ++a, ++r) {
+        view(static_cast<py::ssize_t>(r)) = value_of(s, a);
       }
     }
-    out[py::str(store.parameters[p])] = values;
+    out[py::str(name)] = values;
+  };
+  for (std::size_t p = 0; p < store.parameters.size(); ++p) {
+    column(store.parameters[p], [&](std::uint64_t s, std::size_t) { return store.draws[s][p]; });
   }
   for (std::size_t k = 0; k < store.metrics.size(); ++k) {
-    py::array_t<double> values(static_cast<py::ssize_t>(rows));
-    auto view = values.mutable_unchecked<1>();
-    row = 0;
-    for (std::uint64_t s = 0; s < store.samples; ++s) {
-      for (std::size_t a = 0; a < store.arms.size(); ++a, ++row) {
-        view(static_cast<py::ssize_t>(row)) = store.values[a][s][k];
-      }
-    }
-    out[py::str(store.metrics[k])] = values;
+    column(store.metrics[k], [&](std::uint64_t s, std::size_t a) { return store.values[a][s][k]; });
   }
   return out;
 }
