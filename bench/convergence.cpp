@@ -19,20 +19,8 @@ namespace {
 
 using namespace auvsim;
 
-const char* const kMetricNames[] = {"heading IAE", "heading AVE", "heading ITAE", "heading ASSE",
-                                    "depth IAE",   "depth AVE",   "depth ITAE",   "depth ASSE",
-                                    "rudder TV",   "rudder sat.", "elevator TV",  "elevator sat."};
-
-std::vector<double> metric_values(const RunMetrics& m) {
-  std::vector<double> out;
-  for (const TrackingMetrics& t : {m.heading_deg, m.depth_m}) {
-    out.insert(out.end(), {t.IAE, t.AVE, t.ITAE, t.ASSE});
-  }
-  for (const FinMetrics& f : {m.rudder, m.elevator}) {
-    out.insert(out.end(), {f.total_variation_degps, f.saturated_fraction});
-  }
-  return out;
-}
+/// The name of metric i of run_metric_values().
+const char* metric_name(std::size_t i) { return run_metric_fields()[i].name.data(); }
 
 /// The largest change of any metric, relative to the reference with the convergence test's
 /// floor (a metric below 0.1 of its unit is compared with 0.1).
@@ -41,11 +29,11 @@ struct Change {
   const char* metric = "";
 };
 Change worst_change(const RunMetrics& reference, const RunMetrics& other) {
-  const std::vector<double> a = metric_values(reference), b = metric_values(other);
+  const std::vector<double> a = run_metric_values(reference), b = run_metric_values(other);
   Change worst;
   for (std::size_t i = 0; i < a.size(); ++i) {
     const double change = std::abs(b[i] - a[i]) / std::max(std::abs(a[i]), 0.1);
-    if (change > worst.relative) worst = {change, kMetricNames[i]};
+    if (change > worst.relative) worst = {change, metric_name(i)};
   }
   return worst;
 }
@@ -81,12 +69,12 @@ void print_sensitivity_table() {
       for (int member = 0; member < members; ++member) {
         Scenario scenario = paper_case(number, family);
         scenario.initial.psi_rad += (member - members / 2) * 1e-6;
-        coarse_values.push_back(metric_values(metrics_at(scenario, 0.01, 0.01)));
-        fine_values.push_back(metric_values(metrics_at(scenario, 0.005, 0.01)));
+        coarse_values.push_back(run_metric_values(metrics_at(scenario, 0.01, 0.01)));
+        fine_values.push_back(run_metric_values(metrics_at(scenario, 0.005, 0.01)));
       }
       Change spread, member_change, mean_change;
       double mean_bound = 0, worst_ratio = -1;
-      for (std::size_t i = 0; i < std::size(kMetricNames); ++i) {
+      for (std::size_t i = 0; i < run_metric_fields().size(); ++i) {
         double mean_coarse = 0, mean_fine = 0;
         for (int k = 0; k < members; ++k) {
           mean_coarse += coarse_values[k][i] / members;
@@ -100,16 +88,16 @@ void print_sensitivity_table() {
           coarse_variance += c * c / (members - 1);
           change_variance += d * d / (members - 1);
           const double change = std::abs(coarse_values[k][i] - fine_values[k][i]) / scale;
-          if (change > member_change.relative) member_change = {change, kMetricNames[i]};
+          if (change > member_change.relative) member_change = {change, metric_name(i)};
         }
         const double sd = std::sqrt(coarse_variance) / scale;
-        if (sd > spread.relative) spread = {sd, kMetricNames[i]};
+        if (sd > spread.relative) spread = {sd, metric_name(i)};
         const double change = std::abs(mean_coarse - mean_fine) / scale;
         const double bound =
             (1e-3 * scale + 1e-4 + 3 * std::sqrt(change_variance / members)) / scale;
         if (change / bound > worst_ratio) {
           worst_ratio = change / bound;
-          mean_change = {change, kMetricNames[i]};
+          mean_change = {change, metric_name(i)};
           mean_bound = bound;
         }
       }

@@ -89,19 +89,8 @@ TEST(SimulationTest, TwoRunsOnTwoThreadsMatchSerialRuns) {
 // therefore draws from a distribution, and the bound holds for its mean: halving the step moves
 // the ensemble mean of every metric by less than 0.1 % plus three standard errors of the paired
 // change (25 members).
-std::vector<double> metric_values(const RunMetrics& m) {
-  std::vector<double> out;
-  for (const TrackingMetrics& t : {m.heading_deg, m.depth_m}) {
-    out.insert(out.end(), {t.IAE, t.AVE, t.ITAE, t.ASSE});
-  }
-  for (const FinMetrics& f : {m.rudder, m.elevator}) {
-    out.insert(out.end(), {f.total_variation_degps, f.saturated_fraction});
-  }
-  return out;
-}
-constexpr const char* kMetricNames[] = {
-    "heading IAE", "heading AVE", "heading ITAE", "heading ASSE", "depth IAE",   "depth AVE",
-    "depth ITAE",  "depth ASSE",  "rudder TV",    "rudder sat.",  "elevator TV", "elevator sat."};
+/// The name of metric i of run_metric_values().
+std::string_view metric_name(std::size_t i) { return run_metric_fields()[i].name; }
 
 /// |coarse − fine| in units of the tolerance 1e-3·max(|fine|, 0.1) + 1e-4 (< 1 passes).
 double change_in_tolerances(double fine, double coarse) {
@@ -115,27 +104,27 @@ TEST_P(ConvergenceTest, HalvingThePlantStepChangesEveryMetricByLessThanPointOneP
   const bool switching_law = family == "smc";
   const int members = switching_law ? 25 : 9;
   // [metric][member]: the metric at the step (coarse) and at half of it (fine).
-  std::vector<std::vector<double>> coarse_values(std::size(kMetricNames)),
-      fine_values(std::size(kMetricNames));
+  std::vector<std::vector<double>> coarse_values(run_metric_fields().size()),
+      fine_values(run_metric_fields().size());
   for (int member = 0; member < members; ++member) {
     Scenario coarse = paper_case(number, family);
     coarse.initial.psi_rad += (member - members / 2) * 1e-6;
     Scenario fine = coarse;
     fine.timing.plant_step_s = coarse.timing.plant_step_s / 2;
-    const std::vector<double> a = metric_values(simulate(coarse).metrics),
-                              b = metric_values(simulate(fine).metrics);
+    const std::vector<double> a = run_metric_values(simulate(coarse).metrics),
+                              b = run_metric_values(simulate(fine).metrics);
     for (std::size_t i = 0; i < a.size(); ++i) {
       coarse_values[i].push_back(a[i]);
       fine_values[i].push_back(b[i]);
       if (!switching_law) {
         EXPECT_LT(change_in_tolerances(b[i], a[i]), 1.0)
-            << kMetricNames[i] << ", member " << member << ": " << a[i] << " at the step, " << b[i]
+            << metric_name(i) << ", member " << member << ": " << a[i] << " at the step, " << b[i]
             << " at half the step";
       }
     }
   }
   if (!switching_law) return;
-  for (std::size_t i = 0; i < std::size(kMetricNames); ++i) {
+  for (std::size_t i = 0; i < run_metric_fields().size(); ++i) {
     double mean_coarse = 0, mean_fine = 0;
     for (int k = 0; k < members; ++k) {
       mean_coarse += coarse_values[i][k] / members;
@@ -149,7 +138,7 @@ TEST_P(ConvergenceTest, HalvingThePlantStepChangesEveryMetricByLessThanPointOneP
     const double three_standard_errors = 3 * std::sqrt(variance / members);
     const double tolerance = 1e-3 * std::max(std::abs(mean_fine), 1e-1) + 1e-4;
     EXPECT_LT(std::abs(mean_coarse - mean_fine), tolerance + three_standard_errors)
-        << kMetricNames[i] << ": ensemble mean " << mean_coarse << " at the step, " << mean_fine
+        << metric_name(i) << ": ensemble mean " << mean_coarse << " at the step, " << mean_fine
         << " at half the step (3 standard errors " << three_standard_errors << ")";
   }
 }

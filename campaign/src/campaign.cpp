@@ -240,46 +240,24 @@ const CampaignParameter* find_campaign_parameter(std::string_view name) {
 }
 
 const std::vector<std::string>& metric_names() {
-  static const std::vector<std::string> names{
-      "heading_IAE",        "heading_AVE",      "heading_ITAE",    "heading_ASSE",
-      "depth_IAE",          "depth_AVE",        "depth_ITAE",      "depth_ASSE",
-      "rudder_TV",          "rudder_saturated", "rudder_hf_share", "elevator_TV",
-      "elevator_saturated", "elevator_hf_share"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const RunMetricField& field : run_metric_fields()) out.emplace_back(field.name);
+    return out;
+  }();
   return names;
 }
 
-std::vector<double> metric_values(const RunMetrics& m) {
-  return {m.heading_deg.IAE,
-          m.heading_deg.AVE,
-          m.heading_deg.ITAE,
-          m.heading_deg.ASSE,
-          m.depth_m.IAE,
-          m.depth_m.AVE,
-          m.depth_m.ITAE,
-          m.depth_m.ASSE,
-          m.rudder.total_variation_degps,
-          m.rudder.saturated_fraction,
-          m.rudder.high_frequency_share,
-          m.elevator.total_variation_degps,
-          m.elevator.saturated_fraction,
-          m.elevator.high_frequency_share};
-}
+std::vector<double> metric_values(const RunMetrics& m) { return run_metric_values(m); }
 
 RunMetrics metrics_from_values(const std::vector<double>& v) {
-  if (v.size() != metric_names().size()) {
+  if (v.size() != run_metric_fields().size()) {
     throw std::invalid_argument("metrics_from_values: expected " +
-                                std::to_string(metric_names().size()) + " values, got " +
+                                std::to_string(run_metric_fields().size()) + " values, got " +
                                 std::to_string(v.size()));
   }
   RunMetrics m;
-  m.heading_deg = {v[0], v[1], v[2], v[3]};
-  m.depth_m = {v[4], v[5], v[6], v[7]};
-  m.rudder.total_variation_degps = v[8];
-  m.rudder.saturated_fraction = v[9];
-  m.rudder.high_frequency_share = v[10];
-  m.elevator.total_variation_degps = v[11];
-  m.elevator.saturated_fraction = v[12];
-  m.elevator.high_frequency_share = v[13];
+  for (std::size_t i = 0; i < v.size(); ++i) run_metric_fields()[i].set(m, v[i]);
   return m;
 }
 

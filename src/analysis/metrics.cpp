@@ -160,6 +160,40 @@ FinMetrics fin_metrics(const std::vector<double>& t, const std::vector<double>& 
   return accumulator.result();
 }
 
+namespace {
+#define AUVSIM_METRIC(name, unit, member)                     \
+  RunMetricField {                                            \
+    name, unit, [](const RunMetrics& m) { return m.member; }, \
+        [](RunMetrics& m, double value) { m.member = value; } \
+  }
+const RunMetricField kRunMetricFields[] = {
+    AUVSIM_METRIC("heading_IAE", "deg·s", heading_deg.IAE),
+    AUVSIM_METRIC("heading_AVE", "deg", heading_deg.AVE),
+    AUVSIM_METRIC("heading_ITAE", "deg·s²", heading_deg.ITAE),
+    AUVSIM_METRIC("heading_ASSE", "deg", heading_deg.ASSE),
+    AUVSIM_METRIC("depth_IAE", "m·s", depth_m.IAE),
+    AUVSIM_METRIC("depth_AVE", "m", depth_m.AVE),
+    AUVSIM_METRIC("depth_ITAE", "m·s²", depth_m.ITAE),
+    AUVSIM_METRIC("depth_ASSE", "m", depth_m.ASSE),
+    AUVSIM_METRIC("rudder_TV", "deg/s", rudder.total_variation_degps),
+    AUVSIM_METRIC("rudder_saturated", "-", rudder.saturated_fraction),
+    AUVSIM_METRIC("rudder_hf_share", "-", rudder.high_frequency_share),
+    AUVSIM_METRIC("elevator_TV", "deg/s", elevator.total_variation_degps),
+    AUVSIM_METRIC("elevator_saturated", "-", elevator.saturated_fraction),
+    AUVSIM_METRIC("elevator_hf_share", "-", elevator.high_frequency_share),
+};
+#undef AUVSIM_METRIC
+}  // namespace
+
+std::span<const RunMetricField> run_metric_fields() { return kRunMetricFields; }
+
+std::vector<double> run_metric_values(const RunMetrics& metrics) {
+  std::vector<double> out;
+  out.reserve(std::size(kRunMetricFields));
+  for (const RunMetricField& field : kRunMetricFields) out.push_back(field.get(metrics));
+  return out;
+}
+
 RunMetrics compute_metrics(const MetricsSpec& spec, const std::vector<LogRecord>& trace) {
   MetricsAccumulator accumulator(spec, trace.empty() ? 0.0 : trace.back().time_s);
   for (const LogRecord& record : trace) accumulator.on_tick(record);

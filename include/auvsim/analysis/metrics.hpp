@@ -3,6 +3,8 @@
 // Definitions in docs/metrics.md. Heading errors are in degrees, depth errors in metres.
 #pragma once
 
+#include <span>
+#include <string_view>
 #include <vector>
 
 #include "auvsim/sim/record.hpp"
@@ -35,6 +37,20 @@ struct RunMetrics {
   FinMetrics rudder;
   FinMetrics elevator;
 };
+
+/// One number of RunMetrics by name: the flat view that campaign stores, reports, the Python
+/// store columns and the step-convergence checks share, so the list is written once.
+struct RunMetricField {
+  std::string_view name;  ///< "heading_IAE", …, "elevator_hf_share" (store columns, campaign files)
+  std::string_view unit;
+  double (*get)(const RunMetrics&);
+  void (*set)(RunMetrics&, double);
+};
+/// Heading IAE/AVE/ITAE/ASSE, depth the same, then rudder and elevator: total variation,
+/// saturated fraction, high-frequency share.
+std::span<const RunMetricField> run_metric_fields();
+/// The metrics as numbers, in the order of run_metric_fields().
+std::vector<double> run_metric_values(const RunMetrics& metrics);
 
 /// IAE, AVE, ITAE and ASSE of an error signal e(t_k) fed in time order: trapezoidal rule over
 /// [start, end] on the piecewise-linear interpolant of the samples. `segment_starts` are the
