@@ -9,47 +9,13 @@
 
 #include "auvsim/campaign/store.hpp"
 #include "auvsim/core/counter_random.hpp"
+#include "sqlite_support.hpp"
 
 namespace auvsim::campaign {
 
 namespace {
 
 const double kNaN = std::nan("");
-
-std::vector<std::string> split(const std::string& list) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (!list.empty()) {
-    const std::size_t comma = list.find(',', start);
-    out.push_back(list.substr(start, comma - start));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return out;
-}
-
-std::string text(sqlite3_stmt* s, int column) {
-  const unsigned char* t = sqlite3_column_text(s, column);
-  return t ? reinterpret_cast<const char*>(t) : "";
-}
-
-double real(sqlite3_stmt* s, int column) {
-  return sqlite3_column_type(s, column) == SQLITE_NULL ? kNaN : sqlite3_column_double(s, column);
-}
-
-/// Runs `sql` and calls `row` for every row; throws StoreError naming the file.
-template <class Row>
-void query(sqlite3* db, const std::string& path, const std::string& sql, Row row) {
-  sqlite3_stmt* statement = nullptr;
-  if (sqlite3_prepare_v2(db, sql.c_str(), -1, &statement, nullptr) != SQLITE_OK) {
-    const std::string message = sqlite3_errmsg(db);
-    throw StoreError(path + ": is not an auvsim campaign store (" + message + ")");
-  }
-  while (sqlite3_step(statement) == SQLITE_ROW) row(statement);
-  sqlite3_finalize(statement);
-}
-
-std::string quoted(const std::string& identifier) { return "\"" + identifier + "\""; }
 
 /// Quantile by linear interpolation between order statistics (sorted input).
 double quantile(const std::vector<double>& sorted, double q) {
@@ -112,74 +78,60 @@ double pearson(const std::vector<double>& x, const std::vector<double>& y) {
   return sxx > 0 && syy > 0 ? sxy / std::sqrt(sxx * syy) : kNaN;
 }
 
-std::uint64_t key_of(const std::string& text) {
-  std::uint64_t hash = 0xcbf29ce484222325ULL;
-  for (unsigned char c : text) hash = (hash ^ c) * 0x100000001b3ULL;
-  return hash;
-}
-
 }  // namespace
 
 StoreContents read_store(const std::string& path) {
-  sqlite3* db = nullptr;
-  if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
-    const std::string message = db ? sqlite3_errmsg(db) : "out of memory";
-    sqlite3_close(db);
-    throw StoreError(path + ": could not be opened: " + message);
-  }
+  using detail::column_real;
+  using detail::column_text;
+  using detail::quoted;
+  const detail::ReadOnlyDatabase db(path);
   StoreContents out;
-  try {
-    std::string arms, metrics, samples;
-    query(db, path, "SELECT key, value FROM campaign", [&](sqlite3_stmt* s) {
-      const std::string key = text(s, 0);
-      if (key == "name") out.name = text(s, 1);
-      if (key == "auvsim_version") out.version = text(s, 1);
-      if (key == "arms") arms = text(s, 1);
-      if (key == "metrics") metrics = text(s, 1);
-      if (key == "samples") samples = text(s, 1);
-    });
-    if (arms.empty() || samples.empty()) {
-      throw StoreError(path + ": is not an auvsim campaign store (no campaign record)");
-    }
-    out.arms = split(arms);
-    out.metrics = split(metrics);
-    out.samples = std::stoull(samples);
-    query(db, path, "PRAGMA table_info(samples)", [&](sqlite3_stmt* s) {
-      const std::string column = text(s, 1);
-      if (column != "sample") out.parameters.push_back(column);
-    });
-    out.draws.assign(out.samples, std::vector<double>(out.parameters.size(), kNaN));
-    std::string sql = "SELECT sample";
-    for (const std::string& p : out.parameters) sql += ", " + quoted(p);
-    query(db, path, sql + " FROM samples", [&](sqlite3_stmt* s) {
-      const auto i = static_cast<std::uint64_t>(sqlite3_column_int64(s, 0));
-      if (i >= out.samples) return;
-      for (std::size_t k = 0; k < out.parameters.size(); ++k) {
-        out.draws[i][k] = real(s, static_cast<int>(k) + 1);
-      }
-    });
-    out.values.assign(out.arms.size(),
-                      std::vector<std::vector<double>>(
-                          out.samples, std::vector<double>(out.metrics.size(), kNaN)));
-    out.status.assign(out.arms.size(), std::vector<std::string>(out.samples));
-    sql = "SELECT sample, arm, status";
-    for (const std::string& m : out.metrics) sql += ", " + quoted(m);
-    query(db, path, sql + " FROM runs", [&](sqlite3_stmt* s) {
-      const auto i = static_cast<std::uint64_t>(sqlite3_column_int64(s, 0));
-      const auto arm = std::find(out.arms.begin(), out.arms.end(), text(s, 1));
-      if (i >= out.samples || arm == out.arms.end()) return;
-      const auto a = static_cast<std::size_t>(arm - out.arms.begin());
-      out.status[a][i] = text(s, 2);
-      if (out.status[a][i] != "ok") return;
-      for (std::size_t k = 0; k < out.metrics.size(); ++k) {
-        out.values[a][i][k] = real(s, static_cast<int>(k) + 3);
-      }
-    });
-  } catch (...) {
-    sqlite3_close(db);
-    throw;
+  std::string arms, metrics, samples;
+  db.query("SELECT key, value FROM campaign", [&](sqlite3_stmt* s) {
+    const std::string key = column_text(s, 0);
+    if (key == "name") out.name = column_text(s, 1);
+    if (key == "auvsim_version") out.version = column_text(s, 1);
+    if (key == "arms") arms = column_text(s, 1);
+    if (key == "metrics") metrics = column_text(s, 1);
+    if (key == "samples") samples = column_text(s, 1);
+  });
+  if (arms.empty() || samples.empty()) {
+    throw StoreError(path + ": is not an auvsim campaign store (no campaign record)");
   }
-  sqlite3_close(db);
+  out.arms = detail::split_list(arms);
+  out.metrics = detail::split_list(metrics);
+  out.samples = std::stoull(samples);
+  db.query("PRAGMA table_info(samples)", [&](sqlite3_stmt* s) {
+    const std::string column = column_text(s, 1);
+    if (column != "sample") out.parameters.push_back(column);
+  });
+  out.draws.assign(out.samples, std::vector<double>(out.parameters.size(), kNaN));
+  std::string sql = "SELECT sample";
+  for (const std::string& p : out.parameters) sql += ", " + quoted(p);
+  db.query(sql + " FROM samples", [&](sqlite3_stmt* s) {
+    const auto i = static_cast<std::uint64_t>(sqlite3_column_int64(s, 0));
+    if (i >= out.samples) return;
+    for (std::size_t k = 0; k < out.parameters.size(); ++k) {
+      out.draws[i][k] = column_real(s, static_cast<int>(k) + 1);
+    }
+  });
+  out.values.assign(
+      out.arms.size(),
+      std::vector<std::vector<double>>(out.samples, std::vector<double>(out.metrics.size(), kNaN)));
+  out.status.assign(out.arms.size(), std::vector<std::string>(out.samples));
+  sql = "SELECT sample, arm, status";
+  for (const std::string& m : out.metrics) sql += ", " + quoted(m);
+  db.query(sql + " FROM runs", [&](sqlite3_stmt* s) {
+    const auto i = static_cast<std::uint64_t>(sqlite3_column_int64(s, 0));
+    const auto arm = std::find(out.arms.begin(), out.arms.end(), column_text(s, 1));
+    if (i >= out.samples || arm == out.arms.end()) return;
+    const auto a = static_cast<std::size_t>(arm - out.arms.begin());
+    out.status[a][i] = column_text(s, 2);
+    if (out.status[a][i] != "ok") return;
+    for (std::size_t k = 0; k < out.metrics.size(); ++k) {
+      out.values[a][i][k] = column_real(s, static_cast<int>(k) + 3);
+    }
+  });
   return out;
 }
 
@@ -214,7 +166,7 @@ CampaignReport analyse(StoreContents store, int bootstrap_resamples) {
         double var = 0;
         for (double x : v) var += (x - s.mean) * (x - s.mean);
         s.std = v.size() > 1 ? std::sqrt(var / static_cast<double>(v.size() - 1)) : 0;
-        s.mean_ci = bootstrap_mean(v, bootstrap_resamples, key_of(s.arm + "/" + s.metric));
+        s.mean_ci = bootstrap_mean(v, bootstrap_resamples, detail::fnv1a64(s.arm + "/" + s.metric));
         std::sort(v.begin(), v.end());
         s.median = quantile(v, 0.5);
         s.p5 = quantile(v, 0.05);
@@ -239,8 +191,8 @@ CampaignReport analyse(StoreContents store, int bootstrap_resamples) {
         c.pairs = d.size();
         if (!d.empty()) {
           c.mean_difference = mean_of(d);
-          c.difference_ci = bootstrap_mean(d, bootstrap_resamples,
-                                           key_of(c.arm_a + "-" + c.arm_b + "/" + c.metric));
+          c.difference_ci = bootstrap_mean(
+              d, bootstrap_resamples, detail::fnv1a64(c.arm_a + "-" + c.arm_b + "/" + c.metric));
           double wins = 0;
           std::vector<double> nonzero;
           for (double x : d) {

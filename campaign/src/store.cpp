@@ -11,21 +11,18 @@
 #include <set>
 #include <utility>
 
+#include "sqlite_support.hpp"
+
 namespace auvsim::campaign {
 
 namespace {
 
+using detail::column_real;
+using detail::column_text;
+using detail::quoted;
+
 /// PRAGMA application_id of an auvsim campaign store ("AUVC").
 constexpr int kApplicationId = 0x41555643;
-
-std::string quoted(const std::string& identifier) {
-  std::string out = "\"";
-  for (char c : identifier) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
 
 std::string utc_now() {
   const std::time_t now = std::time(nullptr);
@@ -72,11 +69,6 @@ class Statement {
   sqlite3_stmt* statement_ = nullptr;
 };
 
-std::string column_text(sqlite3_stmt* s, int column) {
-  const unsigned char* text = sqlite3_column_text(s, column);
-  return text ? reinterpret_cast<const char*>(text) : "";
-}
-
 std::vector<std::string> sample_columns(const CampaignSpec& spec) {
   std::vector<std::string> out;
   for (const Variation& v : spec.variations) out.push_back(v.parameter);
@@ -86,13 +78,8 @@ std::vector<std::string> sample_columns(const CampaignSpec& spec) {
 }  // namespace
 
 std::string text_hash(std::string_view text) {
-  std::uint64_t hash = 0xcbf29ce484222325ULL;
-  for (unsigned char c : text) {
-    hash ^= c;
-    hash *= 0x100000001b3ULL;
-  }
   char out[17];
-  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(hash));
+  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(detail::fnv1a64(text)));
   return out;
 }
 
@@ -291,79 +278,43 @@ void CampaignStore::finish() {
 }
 
 std::pair<std::string, std::string> CampaignStore::campaign_identity(const std::string& path) {
-  sqlite3* db = nullptr;
-  if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
-    const std::string message = db ? sqlite3_errmsg(db) : "out of memory";
-    sqlite3_close(db);
-    throw StoreError(path + ": could not be opened: " + message);
-  }
+  const detail::ReadOnlyDatabase db(path);
   std::string file, hash;
-  sqlite3_stmt* read = nullptr;
-  if (sqlite3_prepare_v2(db, "SELECT key, value FROM campaign", -1, &read, nullptr) == SQLITE_OK) {
-    while (sqlite3_step(read) == SQLITE_ROW) {
-      const std::string key = column_text(read, 0);
-      if (key == "file") file = column_text(read, 1);
-      if (key == "fingerprint_hash") hash = column_text(read, 1);
-    }
-  }
-  sqlite3_finalize(read);
-  sqlite3_close(db);
+  db.query("SELECT key, value FROM campaign", [&](sqlite3_stmt* read) {
+    const std::string key = column_text(read, 0);
+    if (key == "file") file = column_text(read, 1);
+    if (key == "fingerprint_hash") hash = column_text(read, 1);
+  });
   if (hash.empty()) throw StoreError(path + ": is not an auvsim campaign store");
   return {file, hash};
 }
 
 std::vector<StoredRun> CampaignStore::read_runs(const std::string& path,
                                                 std::vector<std::string>* metric_columns) {
-  sqlite3* db = nullptr;
-  if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
-    const std::string message = db ? sqlite3_errmsg(db) : "out of memory";
-    sqlite3_close(db);
-    throw StoreError(path + ": could not be opened: " + message);
-  }
+  const detail::ReadOnlyDatabase db(path);
+  bool found = false;
+  std::vector<std::string> metrics;
+  db.query("SELECT value FROM campaign WHERE key = 'metrics'", [&](sqlite3_stmt* read) {
+    found = true;
+    metrics = detail::split_list(column_text(read, 0));
+  });
+  if (!found) throw StoreError(path + ": is not an auvsim campaign store");
+  std::string sql = "SELECT sample, arm, status, error_variable, error_time_s";
+  for (const std::string& m : metrics) sql += ", " + quoted(m);
   std::vector<StoredRun> out;
-  try {
-    std::vector<std::string> metrics;
-    {
-      Statement read(db, "SELECT value FROM campaign WHERE key = 'metrics'", path);
-      if (sqlite3_step(read.get()) != SQLITE_ROW) {
-        throw StoreError(path + ": is not an auvsim campaign store");
-      }
-      const std::string list = column_text(read.get(), 0);
-      std::size_t start = 0;
-      while (start <= list.size() && !list.empty()) {
-        const std::size_t comma = list.find(',', start);
-        metrics.push_back(list.substr(start, comma - start));
-        if (comma == std::string::npos) break;
-        start = comma + 1;
-      }
+  db.query(sql + " FROM runs ORDER BY sample, arm", [&](sqlite3_stmt* read) {
+    StoredRun run;
+    run.sample = static_cast<std::uint64_t>(sqlite3_column_int64(read, 0));
+    run.arm = column_text(read, 1);
+    run.status = column_text(read, 2);
+    run.error_variable = column_text(read, 3);
+    run.error_time_s = column_real(read, 4);
+    for (std::size_t k = 0; k < metrics.size(); ++k) {
+      run.metrics.push_back(column_real(read, static_cast<int>(k) + 5));
     }
-    std::string sql = "SELECT sample, arm, status, error_variable, error_time_s";
-    for (const std::string& m : metrics) sql += ", " + quoted(m);
-    sql += " FROM runs ORDER BY sample, arm";
-    Statement read(db, sql, path);
-    while (sqlite3_step(read.get()) == SQLITE_ROW) {
-      StoredRun run;
-      run.sample = static_cast<std::uint64_t>(sqlite3_column_int64(read.get(), 0));
-      run.arm = column_text(read.get(), 1);
-      run.status = column_text(read.get(), 2);
-      run.error_variable = column_text(read.get(), 3);
-      run.error_time_s = sqlite3_column_type(read.get(), 4) == SQLITE_NULL
-                             ? std::nan("")
-                             : sqlite3_column_double(read.get(), 4);
-      for (std::size_t k = 0; k < metrics.size(); ++k) {
-        const int c = static_cast<int>(k) + 5;
-        run.metrics.push_back(sqlite3_column_type(read.get(), c) == SQLITE_NULL
-                                  ? std::nan("")
-                                  : sqlite3_column_double(read.get(), c));
-      }
-      out.push_back(std::move(run));
-    }
-    if (metric_columns) *metric_columns = metrics;
-  } catch (...) {
-    sqlite3_close(db);
-    throw;
-  }
-  sqlite3_close(db);
+    out.push_back(std::move(run));
+  });
+  if (metric_columns) *metric_columns = metrics;
   return out;
 }
 

@@ -1,0 +1,97 @@
+// SQLite pieces shared by the store (store.cpp) and its readers (report.cpp); internal.
+#pragma once
+
+#include <sqlite3.h>
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "auvsim/campaign/store.hpp"
+
+namespace auvsim::campaign::detail {
+
+/// An SQL identifier in double quotes (a quote inside doubled).
+inline std::string quoted(const std::string& identifier) {
+  std::string out = "\"";
+  for (char c : identifier) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+/// "a,b,c" → {a, b, c}; "" → {}.
+inline std::vector<std::string> split_list(const std::string& list) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (!list.empty()) {
+    const std::size_t comma = list.find(',', start);
+    out.push_back(list.substr(start, comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+inline std::string column_text(sqlite3_stmt* s, int column) {
+  const unsigned char* text = sqlite3_column_text(s, column);
+  return text ? reinterpret_cast<const char*>(text) : "";
+}
+
+/// A REAL column, NaN for NULL (the store writes non-finite numbers as NULL).
+inline double column_real(sqlite3_stmt* s, int column) {
+  return sqlite3_column_type(s, column) == SQLITE_NULL ? std::nan("")
+                                                       : sqlite3_column_double(s, column);
+}
+
+/// FNV-1a, 64 bit: the store's fingerprint hash and the report's bootstrap keys.
+inline std::uint64_t fnv1a64(std::string_view text) {
+  std::uint64_t hash = 0xcbf29ce484222325ULL;
+  for (unsigned char c : text) {
+    hash ^= c;
+    hash *= 0x100000001b3ULL;
+  }
+  return hash;
+}
+
+/// A store opened read-only, closed on scope exit. Throws StoreError naming the file.
+class ReadOnlyDatabase {
+ public:
+  explicit ReadOnlyDatabase(const std::string& path) : path_(path) {
+    if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+      const std::string message = db_ ? sqlite3_errmsg(db_) : "out of memory";
+      sqlite3_close(db_);
+      throw StoreError(path + ": could not be opened: " + message);
+    }
+  }
+  ~ReadOnlyDatabase() { sqlite3_close(db_); }
+  ReadOnlyDatabase(const ReadOnlyDatabase&) = delete;
+  ReadOnlyDatabase& operator=(const ReadOnlyDatabase&) = delete;
+
+  /// Runs `sql` and calls `row(statement)` for every row. A statement that does not prepare
+  /// (a table or column missing) means the file is not a campaign store.
+  template <class Row>
+  void query(const std::string& sql, Row row) const {
+    sqlite3_stmt* statement = nullptr;
+    if (sqlite3_prepare_v2(db_, sql.c_str(), -1, &statement, nullptr) != SQLITE_OK) {
+      const std::string message = sqlite3_errmsg(db_);
+      throw StoreError(path_ + ": is not an auvsim campaign store (" + message + ")");
+    }
+    try {
+      while (sqlite3_step(statement) == SQLITE_ROW) row(statement);
+    } catch (...) {
+      sqlite3_finalize(statement);
+      throw;
+    }
+    sqlite3_finalize(statement);
+  }
+
+ private:
+  std::string path_;
+  sqlite3* db_ = nullptr;
+};
+
+}  // namespace auvsim::campaign::detail
