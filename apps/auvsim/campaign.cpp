@@ -80,6 +80,43 @@ class ProgressSink final : public campaign::CampaignSink {
 
 namespace {
 
+/// The part of `campaign run` the threaded and the MPI runner share: the header line, the
+/// progress, `execute(progress)` (which runs `todo` into it), the store's end, and the summary
+/// or the interrupted message. Returns the exit status.
+template <class Execute>
+int run_into_store(const CampaignRunOptions& o, const campaign::CampaignSpec& spec,
+                   campaign::CampaignStore& store, const std::vector<campaign::RunKey>& todo,
+                   const std::string& workers, Execute execute) {
+  const std::size_t total = spec.samples * spec.arms.size();
+  if (!o.quiet) {
+    print_line(
+        fmt::format("campaign '{}': {} samples x {} arms = {} runs; {} stored, {} to run "
+                    "on {}",
+                    spec.name, spec.samples, spec.arms.size(), total, total - todo.size(),
+                    todo.size(), workers));
+  }
+  ProgressSink progress(store, todo.size(), o.quiet);
+  const auto start = Clock::now();
+  execute(progress);
+  store.finish();
+  progress.show(true);
+  const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+  if (const int signal = graceful_stop_requested(); signal != 0) {
+    fmt::print(stderr,
+               "error: interrupted by {}: {} runs stored in this call, {} left; the same command "
+               "resumes the campaign\n",
+               signal_text(signal), progress.done(), todo.size() - progress.done());
+    return 128 + signal;
+  }
+  if (!o.quiet) {
+    print_line(fmt::format("{} runs in {:.1f} s ({:.0f} runs/s), {} diverged or failed; store {}",
+                           progress.done(), wall,
+                           wall > 0 ? static_cast<double>(progress.done()) / wall : 0.0,
+                           progress.not_ok(), o.store_path));
+  }
+  return 0;
+}
+
 /// `auvsim campaign run` under mpirun -n K (K ≥ 2): rank 0 opens the store, hands out the runs
 /// it lacks and writes every result; the other ranks compute (one run at a time each). An error
 /// on any rank ends all of them (MPI_Abort) after its message.
@@ -94,35 +131,13 @@ int campaign_run_mpi(const CampaignRunOptions& o) {
     }
     campaign::CampaignStore store(o.store_path, spec, o.start_new, AUVSIM_VERSION);
     const std::vector<campaign::RunKey> todo = store.missing_runs();
-    const std::size_t total = spec.samples * spec.arms.size();
-    if (!o.quiet) {
-      print_line(
-          fmt::format("campaign '{}': {} samples x {} arms = {} runs; {} stored, {} to run "
-                      "on {} MPI ranks ({} computing)",
-                      spec.name, spec.samples, spec.arms.size(), total, total - todo.size(),
-                      todo.size(), mpi.size(), mpi.size() - 1));
-    }
-    ProgressSink progress(store, todo.size(), o.quiet);
-    const auto start = Clock::now();
-    campaign::run_campaign_mpi(spec, todo, &progress,
-                               [] { return graceful_stop_requested() != 0; });
-    store.finish();
-    progress.show(true);
-    const double wall = std::chrono::duration<double>(Clock::now() - start).count();
-    if (const int signal = graceful_stop_requested(); signal != 0) {
-      fmt::print(stderr,
-                 "error: interrupted by {}: {} runs stored in this call, {} left; the same "
-                 "command resumes the campaign\n",
-                 signal_text(signal), progress.done(), todo.size() - progress.done());
-      return 128 + signal;
-    }
-    if (!o.quiet) {
-      print_line(fmt::format("{} runs in {:.1f} s ({:.0f} runs/s), {} diverged or failed; store {}",
-                             progress.done(), wall,
-                             wall > 0 ? static_cast<double>(progress.done()) / wall : 0.0,
-                             progress.not_ok(), o.store_path));
-    }
-    return 0;
+    return run_into_store(o, spec, store, todo,
+                          fmt::format("{} MPI ranks ({} computing)", mpi.size(), mpi.size() - 1),
+                          [&](ProgressSink& progress) {
+                            campaign::run_campaign_mpi(spec, todo, &progress, [] {
+                              return graceful_stop_requested() != 0;
+                            });
+                          });
   } catch (const std::exception& error) {
     fmt::print(stderr, "error: rank {}: {}\n", mpi.rank(), error.what());
     std::fflush(stderr);
@@ -145,41 +160,16 @@ int campaign_run_command(const CampaignRunOptions& o) {
   const campaign::CampaignSpec spec = campaign::load_campaign(o.campaign_path);
   campaign::CampaignStore store(o.store_path, spec, o.start_new, AUVSIM_VERSION);
   const std::vector<campaign::RunKey> todo = store.missing_runs();
-  const std::size_t total = spec.samples * spec.arms.size();
   const unsigned threads =
       o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
-  if (!o.quiet) {
-    print_line(
-        fmt::format("campaign '{}': {} samples x {} arms = {} runs; {} stored, {} to run "
-                    "on {} threads",
-                    spec.name, spec.samples, spec.arms.size(), total, total - todo.size(),
-                    todo.size(), threads));
-  }
   enable_graceful_stop();
-  ProgressSink progress(store, todo.size(), o.quiet);
-  campaign::CampaignRunOptions run;
-  run.threads = threads;
-  run.stop_requested = [] { return graceful_stop_requested() != 0; };
-  const auto start = Clock::now();
-  campaign::run_campaign(spec, todo, run, progress);
-  store.finish();
-  progress.show(true);
-  const double wall = std::chrono::duration<double>(Clock::now() - start).count();
-  if (const int signal = graceful_stop_requested(); signal != 0) {
-    fmt::print(stderr,
-               "error: interrupted by {}: {} runs stored in this call, {} left; the same command "
-               "resumes the campaign\n",
-               signal_text(signal), progress.done(), todo.size() - progress.done());
-    return 128 + signal;
-  }
-  if (!o.quiet) {
-    print_line(fmt::format(
-        "{} runs in {:.1f} s ({:.0f} runs/s), {} diverged or failed; "
-        "store {}",
-        progress.done(), wall, wall > 0 ? static_cast<double>(progress.done()) / wall : 0.0,
-        progress.not_ok(), o.store_path));
-  }
-  return 0;
+  return run_into_store(o, spec, store, todo, fmt::format("{} threads", threads),
+                        [&](ProgressSink& progress) {
+                          campaign::CampaignRunOptions run;
+                          run.threads = threads;
+                          run.stop_requested = [] { return graceful_stop_requested() != 0; };
+                          campaign::run_campaign(spec, todo, run, progress);
+                        });
 }
 
 int campaign_export_command(const CampaignExportOptions& o) {
