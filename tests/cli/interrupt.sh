@@ -12,7 +12,7 @@ tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 check_outputs() {  # out what: whatever is there is whole
   [[ -z "$(find "$tmp" -name '*.partial')" ]] || fail "$2: left $(find "$tmp" -name '*.partial')"
   [[ -e "$1" ]] || return 0
-  python3 - "$1" <<'PY' || fail "$2: outputs not whole"
+  /usr/bin/python3 - "$1" <<'PY' || fail "$2: outputs not whole"
 import json, pathlib, sys
 out = pathlib.Path(sys.argv[1])
 for name, other in (("trace.csv", "summary.json"), ("summary.json", "trace.csv")):
@@ -26,8 +26,24 @@ for path in out.rglob("*.csv"):
 PY
 }
 
+# wait_until_ready PID SIGNAL: waits (at most 30 s) until the process blocks SIGNAL, which
+# main() does before anything else it starts (a signal that arrives before that kills the
+# process silently, however slow its start-up: a sanitizer build takes longest), or has ended.
+wait_until_ready() {
+  local pid="$1" number mask
+  number=$(kill -l "$2")
+  for ((k = 0; k < 3000; ++k)); do
+    mask=$(sed -n 's/^SigBlk:[[:space:]]*//p' "/proc/$pid/status" 2>/dev/null) || return 0
+    [[ -n "$mask" ]] || return 0
+    (( (16#$mask >> (number - 1)) & 1 )) && return 0
+    sleep 0.01
+  done
+  fail "pid $pid never blocked SIG$2"
+}
+
 # interrupt SIGNAL STATUS DELAY_S OUT ARGS...: starts `auvsim ARGS` in the background, sends
-# SIGNAL after DELAY_S and expects STATUS and the message, or a run that had already finished.
+# SIGNAL DELAY_S after it is ready for it and expects STATUS and the message, or a run that had
+# already finished.
 interrupt() {
   local signal="$1" status="$2" delay="$3" out="$4"; shift 4
   local pid rc=0
@@ -35,6 +51,7 @@ interrupt() {
   "$bin" "$@" >/dev/null 2>"$tmp/stderr" &
   pid=$!
   set +m
+  wait_until_ready "$pid" "$signal"
   sleep "$delay"
   kill -"$signal" "$pid" 2>/dev/null || true
   wait "$pid" || rc=$?
@@ -60,9 +77,8 @@ for k in 1 2 3 4; do
 done
 # shellcheck disable=SC2046
 interrupt INT 130 0.3 "$tmp/int" $(reproduce "$tmp/int")
-# 0.15 s: late enough that even a sanitizer build has set up its signal handling (a signal
-# before main kills it silently), early enough to land during the turning runs.
-interrupt TERM 143 0.15 "$tmp/turn" turn --out "$tmp/turn"
+# 0.04 s after it is ready: during the turning runs.
+interrupt TERM 143 0.04 "$tmp/turn" turn --out "$tmp/turn"
 if [[ -d "$tmp/turn" ]]; then  # the turning traces and their summary come together
   [[ $(find "$tmp/turn" -name 'turn_*deg.csv' | wc -l) -eq 3 && -f "$tmp/turn/turn_summary.json" ]] ||
     fail "turn: incomplete outputs: $(ls -A "$tmp/turn")"
