@@ -286,9 +286,15 @@ def simulate(scenario: Scenario, keep_trace: bool = True,
     update(measurement, reference, dt_s) -> moment [N·m] and optionally reset(); see
     HeadingController) replaces the scenario's law on its axis; the fin allocation and the
     metrics are the same as for the built-in laws. Raises InputError for an invalid scenario,
-    SimulationError when the run leaves the physical region."""
-    columns, metrics = _auvsim.simulate(scenario, keep_trace, heading_controller,
-                                        depth_controller)
+    SimulationError when the run leaves the physical region (its `trace` attribute holds the
+    rows logged up to then)."""
+    try:
+        columns, metrics = _auvsim.simulate(scenario, keep_trace, heading_controller,
+                                            depth_controller)
+    except SimulationError as error:
+        if isinstance(error.trace, dict):  # what was logged before the failure, as a Trace
+            error.trace = Trace(error.trace)
+        raise
     return SimulationResult(columns, metrics, scenario.name)
 
 

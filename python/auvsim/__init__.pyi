@@ -21,10 +21,12 @@ class InputError(ValueError):
     key: Optional[str]
 
 class SimulationError(RuntimeError):
-    """A run that left the physical region, at time_s [s], in `variable`."""
+    """A run that left the physical region, at time_s [s], in `variable`; from simulate(), its
+    trace up to then."""
     time_s: float
     variable: str
     file: Optional[str]
+    trace: Optional["Trace"]
 
 class StoreError(RuntimeError):
     """A campaign store that cannot be opened, read or written."""

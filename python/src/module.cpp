@@ -60,6 +60,18 @@ void raise_input_error(const std::string& message, const std::string& file, int 
   PyErr_SetObject(g_input_error, error.ptr());
 }
 
+/// Sets auvsim.SimulationError from `e`, with `trace` (the columns logged before the failure,
+/// or None) as an attribute.
+void raise_simulation_error(const SimulationError& e, const py::object& trace) {
+  py::object type = py::reinterpret_borrow<py::object>(g_simulation_error);
+  py::object error = type(std::string(e.what()));
+  error.attr("time_s") = e.time_s();
+  error.attr("variable") = e.variable();
+  error.attr("file") = e.file().empty() ? py::object(py::none()) : py::object(py::str(e.file()));
+  error.attr("trace") = trace;
+  PyErr_SetObject(g_simulation_error, error.ptr());
+}
+
 void translate_errors(std::exception_ptr pending) {
   try {
     if (pending) std::rethrow_exception(pending);
@@ -68,12 +80,7 @@ void translate_errors(std::exception_ptr pending) {
   } catch (const InvalidParameterError& e) {
     raise_input_error(e.what(), "", 0, e.error().key);
   } catch (const SimulationError& e) {
-    py::object type = py::reinterpret_borrow<py::object>(g_simulation_error);
-    py::object error = type(std::string(e.what()));
-    error.attr("time_s") = e.time_s();
-    error.attr("variable") = e.variable();
-    error.attr("file") = e.file().empty() ? py::object(py::none()) : py::object(py::str(e.file()));
-    PyErr_SetObject(g_simulation_error, error.ptr());
+    raise_simulation_error(e, py::none());
   } catch (const campaign::StoreError& e) {
     PyErr_SetString(g_store_error, e.what());
   } catch (const OutputError& e) {
@@ -486,6 +493,9 @@ class PySimulator {
     return py::make_tuple(columns, metrics_json(metrics_.result()));
   }
 
+  /// The trace logged so far, taken (a run that failed keeps it for its error).
+  py::dict partial_trace() { return trace_.take(); }
+
   /// Refuses a second thread while one is inside step/advance_to/run (the GIL is released
   /// there, and the run's state is not for two).
   void check_idle() const {
@@ -528,7 +538,12 @@ const Autopilot& autopilot_itself(const Autopilot& a) { return a; }
 py::tuple simulate_scenario(const Scenario& scenario, bool keep_trace, const py::object& heading,
                             const py::object& depth) {
   PySimulator simulator(scenario, keep_trace, heading, depth, /*track_last=*/false);
-  simulator.run();
+  try {
+    simulator.run();
+  } catch (const SimulationError& error) {  // with what was logged up to the failure
+    raise_simulation_error(error, keep_trace ? py::object(simulator.partial_trace()) : py::none());
+    throw py::error_already_set();
+  }
   return simulator.result();
 }
 
@@ -698,13 +713,14 @@ PYBIND11_MODULE(_auvsim, m) {
       "line (1-based, or None), key (dotted, or None).");
   g_simulation_error = new_exception(
       m, "SimulationError", PyExc_RuntimeError,
-      "A run that left the physical region. Attributes: time_s, variable, file (or None).");
+      "A run that left the physical region. Attributes: time_s, variable, file (or None), "
+      "trace (from simulate(): the columns logged up to the failure, or None).");
   g_store_error = new_exception(m, "StoreError", PyExc_RuntimeError,
                                 "A campaign store that cannot be opened, read or written.");
   for (const char* attribute : {"file", "line", "key"}) {
     py::handle(g_input_error).attr(attribute) = py::none();
   }
-  for (const char* attribute : {"time_s", "variable", "file"}) {
+  for (const char* attribute : {"time_s", "variable", "file", "trace"}) {
     py::handle(g_simulation_error).attr(attribute) = py::none();
   }
   py::register_exception_translator(&translate_errors);

@@ -223,6 +223,9 @@ def test_a_run_that_fails_raises_simulation_error_with_time_and_variable(case):
     assert isinstance(e, RuntimeError)
     assert e.time_s == pytest.approx(1.0) and e.variable == "rudder command"
     assert e.file.endswith("case1.toml")
+    # The rows logged before the failure come with it (ticks 0 … 99: the 100th failed).
+    assert isinstance(e.trace, auvsim.Trace)
+    np.testing.assert_array_equal(e.trace["tick"], np.arange(100))
 
 
 class Broken(auvsim.HeadingController):
