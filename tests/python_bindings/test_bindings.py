@@ -429,25 +429,31 @@ def test_ten_thousand_runs_do_not_leak(case):
 
 
 def test_runs_keep_no_python_references():
-    """No reference to a controller, its returned moments or the results outlives a run."""
+    """No reference to a controller, its returned moments or the results outlives a run. The
+    first few hundred runs grow the interpreter's and pybind11's caches (about 50 KiB, then
+    flat), so the growth is measured after them: leaking even a bare object() per run adds
+    about 25 KiB over the 1000 runs measured (checked), against ~3 KiB of noise."""
     s = short(auvsim.load_scenario(SCENARIOS / "case2.toml"), 0.5)
     controller = PythonBcHeading(s.vehicle)
-    auvsim.simulate(s, heading_controller=controller)
+
+    def runs(n):
+        for _ in range(n):
+            auvsim.simulate(s, heading_controller=controller)
+            sim = auvsim.Simulator(s, heading_controller=controller)
+            sim.run()
+            sim.result()
+
+    runs(1)
     references = sys.getrefcount(controller)
     tracemalloc.start()
-    auvsim.simulate(s, heading_controller=controller)
+    runs(500)
     before = tracemalloc.take_snapshot()
-    for _ in range(300):
-        auvsim.simulate(s, heading_controller=controller)
-        sim = auvsim.Simulator(s, heading_controller=controller)
-        sim.run()
-        sim.result()
+    runs(1000)
     after = tracemalloc.take_snapshot()
     tracemalloc.stop()
     grown = sum(stat.size_diff for stat in after.compare_to(before, "filename"))
-    del sim
     assert sys.getrefcount(controller) == references
-    assert grown < 64 * 1024, f"Python memory grew by {grown} bytes over 300 runs"
+    assert grown < 24 * 1024, f"Python memory grew by {grown} bytes over 1000 runs"
 
 
 class RefersToItsSimulator(auvsim.HeadingController):
