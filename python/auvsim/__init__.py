@@ -19,6 +19,7 @@ import copy as _copy
 import json as _json
 import os as _os
 from collections.abc import Mapping as _MappingBase
+from types import MappingProxyType as _MappingProxyType
 from typing import Any, Callable, Dict, Iterator, Mapping, Optional
 
 from . import _auvsim
@@ -164,30 +165,31 @@ def campaign_from_dict(data: Mapping[str, Any], base_dir: str = ".") -> Campaign
 
 
 def _vehicle_part(vehicle: Vehicle, name: str):
+    """The parameter struct of `vehicle` and the field that the file key `name` names, or
+    InputError (with a suggestion for an unknown field)."""
     parts = name.split(".")
     if len(parts) == 3 and parts[0] == "fins" and parts[1] in ("rudder", "elevator"):
-        return getattr(vehicle, parts[1]), parts[2]
-    if len(parts) == 2 and parts[0] in ("body", "hydro", "servo", "thruster"):
-        return getattr(vehicle, parts[0]), parts[1]
-    raise InputError(f"key '{name}': a vehicle parameter is SECTION.NAME (body, hydro, servo, "
-                     "thruster) or fins.rudder.NAME / fins.elevator.NAME")
+        part, key = getattr(vehicle, parts[1]), parts[2]
+    elif len(parts) == 2 and parts[0] in ("body", "hydro", "servo", "thruster"):
+        part, key = getattr(vehicle, parts[0]), parts[1]
+    else:
+        raise InputError(f"key '{name}': a vehicle parameter is SECTION.NAME (body, hydro, "
+                         "servo, thruster) or fins.rudder.NAME / fins.elevator.NAME")
+    if key not in type(part).__dict__:
+        section = name.rsplit(".", 1)[0]
+        raise _unknown(name, [f"{section}.{row['name']}" for row in type(part).parameters()])
+    return part, key
 
 
 def _vehicle_get(self: Vehicle, name: str):
     """A parameter by its vehicle-file key ("hydro.X_udot", "fins.rudder.area_m2")."""
     part, key = _vehicle_part(self, name)
-    if key not in type(part).__dict__:
-        raise _unknown(name, [f"{name.rsplit('.', 1)[0]}.{row['name']}"
-                              for row in type(part).parameters()])
     return getattr(part, key)
 
 
 def _vehicle_set(self: Vehicle, name: str, value: Any) -> None:
     """Sets a parameter by its vehicle-file key; validate() checks the ranges."""
     part, key = _vehicle_part(self, name)
-    if key not in type(part).__dict__:
-        raise _unknown(name, [f"{name.rsplit('.', 1)[0]}.{row['name']}"
-                              for row in type(part).parameters()])
     setattr(part, key, value)
 
 
@@ -226,17 +228,21 @@ def state_layout() -> list:
     return list(_auvsim.state_layout())
 
 
+# The columns' units and meanings, read once; every result shares them, read-only.
+_TRACE_UNITS = _MappingProxyType(
+    {"tick": "-", **{name: unit for name, unit, _ in _auvsim.trace_columns()}})
+_TRACE_DESCRIPTIONS = _MappingProxyType(
+    {"tick": "control tick", **{name: text for name, _, text in _auvsim.trace_columns()}})
+
+
 class Trace(_MappingBase):
     """A run's trace: one numpy float64 array per column (SI units, see `units`), rows every
     log period from t = 0 and the last tick. `tick` is int64."""
 
     def __init__(self, columns: Dict[str, Any]):
         self._columns = columns
-        self.units = {"tick": "-"}
-        self.descriptions = {"tick": "control tick"}
-        for name, unit, description in _auvsim.trace_columns():
-            self.units[name] = unit
-            self.descriptions[name] = description
+        self.units = _TRACE_UNITS
+        self.descriptions = _TRACE_DESCRIPTIONS
 
     def __getitem__(self, name: str):
         try:
