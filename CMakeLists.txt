@@ -33,6 +33,7 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 # The library: one folder per part (docs/architecture.md).
 add_library(auvsim
@@ -40,6 +41,7 @@ add_library(auvsim
   src/core/text.cpp
   src/model/vehicle.cpp
   src/model/sprite200.cpp
+  src/model/prestero6dof.cpp
   src/environment/current.cpp
   src/actuators/fin_allocation.cpp
   src/guidance/reference.cpp
@@ -55,11 +57,15 @@ add_library(auvsim
   src/sim/simulate.cpp
   src/sim/turning_test.cpp
   src/sim/scenario_parameters.cpp
+  src/sim/manoeuvre.cpp
   src/analysis/metrics.cpp
   src/analysis/turning.cpp
+  src/analysis/manoeuvre_figures.cpp
+  src/analysis/straight_line_stability.cpp
   src/io/toml_reader.cpp
   src/io/gain_tables.cpp
   src/io/vehicle_file.cpp
+  src/io/six_dof_vehicle_file.cpp
   src/io/scenario_file.cpp
   src/io/profile_file.cpp
   src/io/file_kind.cpp
@@ -82,7 +88,7 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 target_link_libraries(auvsim
   PUBLIC nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE $<BUILD_INTERFACE:auvsim_warnings> tomlplusplus::tomlplusplus)
+  PRIVATE $<BUILD_INTERFACE:auvsim_warnings> tomlplusplus::tomlplusplus Eigen3::Eigen)
 
 # The paper's reproduction: a user of the library's public API, in its own target.
 add_library(auvsim_paper STATIC
@@ -120,6 +126,7 @@ set(AUVSIM_CLI_SOURCES
   apps/auvsim/command_line.cpp
   apps/auvsim/run.cpp
   apps/auvsim/turn.cpp
+  apps/auvsim/manoeuvre.cpp
   apps/auvsim/validate.cpp
   apps/auvsim/reproduce.cpp
   apps/auvsim/calibrate.cpp

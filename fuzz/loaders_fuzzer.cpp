@@ -1,9 +1,9 @@
 // libFuzzer harness for the file loaders (docs/dependencies.md, "Fuzzing the file loaders").
-// Each input is read as the text of one file by `validate`'s kind detection and by the vehicle,
-// scenario, profile and campaign loaders; a profile that loads is also applied to a scenario. A
-// loader may reject an input only with InputError: any other exception, a crash or a sanitizer
-// report is a finding. A file that a loader accepts must also be detected as that loader's kind, or
-// `auvsim validate` would check it as the wrong kind.
+// Each input is read as the text of one file by `validate`'s kind detection and by the vehicle
+// (5-DOF and 6-DOF), scenario, profile and campaign loaders; a profile that loads is also applied
+// to a scenario. A loader may reject an input only with InputError: any other exception, a crash or
+// a sanitizer report is a finding. A file that a loader accepts must also be detected as that
+// loader's kind, or `auvsim validate` would check it as the wrong kind.
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -17,6 +17,7 @@
 #include "auvsim/io/file_kind.hpp"
 #include "auvsim/io/profile_file.hpp"
 #include "auvsim/io/scenario_file.hpp"
+#include "auvsim/io/six_dof_vehicle_file.hpp"
 #include "auvsim/io/vehicle_file.hpp"
 
 namespace {
@@ -55,6 +56,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (accepts([&] { (void)auvsim::load_vehicle_from_text(text, input_path); }) &&
       kind != FileKind::vehicle) {
     finding("a file the vehicle loader accepts is not detected as a vehicle");
+  }
+  std::optional<auvsim::SixDofVehicle> six_dof;
+  if (accepts([&] { six_dof = auvsim::load_six_dof_vehicle_from_text(text, input_path); })) {
+    if (kind != FileKind::vehicle) {
+      finding("a file the 6-DOF vehicle loader accepts is not detected as a vehicle");
+    }
+    const auvsim::SixDofRigidBody body(*six_dof);  // a validated vehicle always builds
+    (void)body;
   }
   if (accepts([&] { (void)auvsim::load_scenario_from_text(text, input_path); }) &&
       kind != FileKind::scenario) {

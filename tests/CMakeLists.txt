@@ -19,6 +19,9 @@ add_executable(auvsim_tests
   control/autopilot_test.cpp
   outputs_test.cpp
   messages_test.cpp
+  analysis/manoeuvre_figures_test.cpp
+  remus100_test.cpp
+  manoeuvre_test.cpp
 )
 target_link_libraries(auvsim_tests PRIVATE auvsim::auvsim auvsim_warnings GTest::gtest_main Threads::Threads)
 target_compile_definitions(auvsim_tests PRIVATE AUVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -47,7 +50,8 @@ set_tests_properties(paper.claims_characterisation PROPERTIES LABELS "paper;char
                      TIMEOUT 300)
 
 # Command-line and tool tests run the built binary.
-foreach(name bad_input campaign determinism help_version interrupt no_partial output_destination
+foreach(name bad_input campaign determinism help_version interrupt manoeuvre no_partial
+             output_destination
              run_outputs
              turn validate_shipped)
   add_test(NAME cli.${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${name}.sh

@@ -17,6 +17,7 @@
 #include "auvsim/core/error.hpp"
 #include "auvsim/core/numeric.hpp"
 #include "auvsim/core/text.hpp"
+#include "auvsim/io/six_dof_vehicle_file.hpp"
 #include "auvsim/io/vehicle_file.hpp"
 #include "file_edit_support.hpp"
 #include "test_support.hpp"
@@ -107,6 +108,8 @@ TEST(VehicleTest, EveryShippedVehicleLoads) {
   for (const auto& entry : fs::directory_iterator(test::source_path("data/vehicles"))) {
     if (entry.path().extension() != ".toml") continue;
     SCOPED_TRACE(entry.path().string());
+    // 6-DOF vehicles (dynamics = "prestero-6dof") are the 6-DOF loader's: remus100_test.cpp.
+    if (is_six_dof_vehicle_file(entry.path().string())) continue;
     Vehicle v;
     ASSERT_NO_THROW(v = load_vehicle(entry.path().string()));
     EXPECT_FALSE(v.name.empty());

@@ -38,6 +38,20 @@ struct TurnOptions {
 };
 int turn_command(const TurnOptions& options);  // turn.cpp
 
+/// A comma-separated list of non-zero angles within ±90° [deg] given to `option`; throws
+/// InputError naming the option (turn.cpp).
+std::vector<double> parse_angle_list(const std::string& text, const std::string& option);
+
+struct ManoeuvreOptions {
+  std::string vehicle_path = data_path("data/vehicles/remus100.toml");
+  std::string conditions = "both";  ///< reference, realistic or both
+  std::string rudder = "10,20";     ///< turning circles [deg]
+  std::string zigzag = "10,20";     ///< horizontal zig-zags δ/ψ [deg]
+  double step_s = 0.01;
+  std::string out_dir = "results/manoeuvres";
+};
+int manoeuvre_command(const ManoeuvreOptions& options);  // manoeuvre.cpp
+
 struct ValidateOptions {
   std::string path;
 };

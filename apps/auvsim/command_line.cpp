@@ -17,6 +17,7 @@ namespace {
 struct AllOptions {
   RunOptions run;
   TurnOptions turn;
+  ManoeuvreOptions manoeuvre;
   ValidateOptions validate;
   ReproduceCommandOptions reproduce;
   CalibrateOptions calibrate;
@@ -84,6 +85,23 @@ CLI::App* add_turn(CLI::App& app, TurnOptions& o) {
       ->capture_default_str();
   sub->add_option("--vehicle", o.vehicle_path, "Vehicle TOML file (default: the scenario's)");
   sub->add_option("--scenario", o.scenario_path, "Turning scenario file")->capture_default_str();
+  sub->add_option("--out", o.out_dir, "Output folder")->capture_default_str();
+  return sub;
+}
+
+CLI::App* add_manoeuvre(CLI::App& app, ManoeuvreOptions& o) {
+  CLI::App* sub = app.add_subcommand(
+      "manoeuvre",
+      "Standard manoeuvres of a 6-DOF vehicle: turning circles, zig-zags, spiral, depth change, "
+      "straight-line stability (docs/remus100.md)");
+  sub->add_option("vehicle", o.vehicle_path, "6-DOF vehicle TOML file")->capture_default_str();
+  sub->add_option("--conditions", o.conditions, "reference, realistic or both")
+      ->capture_default_str();
+  sub->add_option("--rudder", o.rudder, "Turning-circle rudder angles [deg], comma-separated")
+      ->capture_default_str();
+  sub->add_option("--zigzag", o.zigzag, "Zig-zag angles δ = ψ [deg], comma-separated")
+      ->capture_default_str();
+  sub->add_option("--step", o.step_s, "RK4 step [s]")->capture_default_str();
   sub->add_option("--out", o.out_dir, "Output folder")->capture_default_str();
   return sub;
 }
@@ -235,6 +253,8 @@ CommandLine parse_command_line(int argc, char** argv) {
   std::vector<std::pair<CLI::App*, std::function<int()>>> commands = {
       {add_run(app, o.run), [options] { return run_command(options->run); }},
       {add_turn(app, o.turn), [options] { return turn_command(options->turn); }},
+      {add_manoeuvre(app, o.manoeuvre),
+       [options] { return manoeuvre_command(options->manoeuvre); }},
       {add_validate(app, o.validate), [options] { return validate_command(options->validate); }},
       {add_reproduce(app, o.reproduce),
        [options] { return reproduce_command(options->reproduce); }},

@@ -21,32 +21,6 @@ namespace {
 /// Every tenth control tick goes to the turning trace CSVs (the figure needs no more).
 constexpr std::size_t kTurnTraceStride = 10;
 
-std::vector<double> parse_angle_list(const std::string& text) {
-  std::vector<double> angles;
-  std::stringstream stream(text);
-  std::string item;
-  while (std::getline(stream, item, ',')) {
-    std::size_t used = 0;
-    double value = 0;
-    try {
-      value = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != item.size() || !std::isfinite(value)) {
-      throw InputError("command line", 0, "--rudder",
-                       "'" + item + "' is not a number; expected a list like 10,20,30 (degrees)");
-    }
-    if (std::abs(value) >= 90 || value == 0) {
-      throw InputError("command line", 0, "--rudder",
-                       fmt::format("angles must be non-zero and within ±90°, got {:g}", value));
-    }
-    angles.push_back(value);
-  }
-  if (angles.empty()) throw InputError("command line", 0, "--rudder", "give at least one angle");
-  return angles;
-}
-
 std::string format_number(double value) {
   return std::isfinite(value) ? fmt::format("{:.2f}", value) : std::string("-");
 }
@@ -66,10 +40,36 @@ nlohmann::json measures_json(const TurningMeasures& m, double length_m) {
 
 }  // namespace
 
+std::vector<double> parse_angle_list(const std::string& text, const std::string& option) {
+  std::vector<double> angles;
+  std::stringstream stream(text);
+  std::string item;
+  while (std::getline(stream, item, ',')) {
+    std::size_t used = 0;
+    double value = 0;
+    try {
+      value = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size() || !std::isfinite(value)) {
+      throw InputError("command line", 0, option,
+                       "'" + item + "' is not a number; expected a list like 10,20,30 (degrees)");
+    }
+    if (std::abs(value) >= 90 || value == 0) {
+      throw InputError("command line", 0, option,
+                       fmt::format("angles must be non-zero and within ±90°, got {:g}", value));
+    }
+    angles.push_back(value);
+  }
+  if (angles.empty()) throw InputError("command line", 0, option, "give at least one angle");
+  return angles;
+}
+
 int turn_command(const TurnOptions& o) {
   const std::filesystem::path out_dir(o.out_dir);
   check_output_folder("--out", o.out_dir, {"turn_summary.json"});
-  const std::vector<double> angles = parse_angle_list(o.rudder);
+  const std::vector<double> angles = parse_angle_list(o.rudder, "--rudder");
   Scenario scenario = load_scenario(o.scenario_path);
   if (!o.vehicle_path.empty()) {
     scenario.vehicle = load_vehicle(o.vehicle_path);

@@ -5,6 +5,7 @@
 #include "auvsim/io/file_kind.hpp"
 #include "auvsim/io/profile_file.hpp"
 #include "auvsim/io/scenario_file.hpp"
+#include "auvsim/io/six_dof_vehicle_file.hpp"
 #include "auvsim/io/vehicle_file.hpp"
 #include "command.hpp"
 
@@ -14,6 +15,11 @@ int validate_command(const ValidateOptions& options) {
   const std::string& path = options.path;
   switch (detect_file_kind(path)) {
     case FileKind::vehicle: {
+      if (is_six_dof_vehicle_file(path)) {
+        const SixDofVehicle vehicle = load_six_dof_vehicle(path);
+        fmt::print("{}: valid 6-DOF vehicle '{}'\n", path, vehicle.name);
+        break;
+      }
       const Vehicle vehicle = load_vehicle(path);
       fmt::print("{}: valid vehicle '{}'\n", path, vehicle.name);
       break;

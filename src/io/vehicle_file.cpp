@@ -17,6 +17,12 @@ Vehicle read_vehicle(TableReader& top, const toml::table& root, const std::strin
   v.name = top.string("name");
   top.string_or("description", "");
   top.choice("kind", {"vehicle"}, "vehicle");
+  if (top.has("dynamics")) {
+    top.fail("dynamics",
+             "this is a 6-DOF vehicle file; scenarios run the 5-DOF Sprite 200 model, whose "
+             "files have no 'dynamics' key (6-DOF vehicles run with `auvsim manoeuvre`, "
+             "docs/remus100.md)");
+  }
 
   TableReader body = top.table("body");
   read_parameters(body, v.body, parameter_names<RigidBody>());

@@ -27,8 +27,8 @@ expect_bad() {
   grep -qF -- "error: command line: " <<<"$err" || fail "'$*': not in the house format: $err"
   grep -qF -- "$text" <<<"$err" || fail "'$*': no \"$text\" in: $err"
 }
-commands="valid: run, turn, validate, reproduce, calibrate, plot, campaign"
-expect_bad "give a command: run, turn, validate, reproduce, calibrate, plot, campaign"
+commands="valid: run, turn, manoeuvre, validate, reproduce, calibrate, plot, campaign"
+expect_bad "give a command: run, turn, manoeuvre, validate, reproduce, calibrate, plot, campaign"
 # An unknown command is named; a near one is suggested (a swap or two edits away).
 expect_bad "unknown command 'frobnicate'; $commands" frobnicate
 expect_bad "unknown command 'reprodcue'; did you mean 'reproduce'?" reprodcue --out x

@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# `auvsim manoeuvre` runs the standard manoeuvres of the 6-DOF REMUS-100, prints the tables and
+# writes manoeuvres.md, manoeuvres.json and one CSV per manoeuvre; bad input is exit 2 and
+# writes nothing.
+set -euo pipefail
+bin="$1"; src="$2"
+fail() { echo "FAIL: $*" >&2; exit 1; }
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+py=/usr/bin/python3
+
+out=$("$bin" manoeuvre "$src/data/vehicles/remus100.toml" --conditions both --rudder 20 \
+  --zigzag 20 --out "$tmp/m") || fail "manoeuvre exited $?"
+for heading in "Straight-line stability" "reference conditions" "realistic conditions" \
+  "Turning circles" "Zig-zags" "Depth change" "Spiral"; do
+  grep -q "$heading" <<<"$out" || fail "no '$heading' in the output"
+done
+for c in reference realistic; do
+  for f in turn_20deg.csv zigzag_20.csv vertical_zigzag_10.csv depth_change.csv spiral.csv; do
+    [[ -s "$tmp/m/$c/$f" ]] || fail "no $c/$f"
+  done
+done
+[[ "$(head -c 5 "$tmp/m/reference/turn_20deg.csv")" == "t_s,x" ]] || fail "turn CSV header"
+$py - "$tmp/m/manoeuvres.json" <<'PY' || fail "manoeuvres.json is not as documented"
+import json, sys
+s = json.load(open(sys.argv[1]))
+assert s["straight_line_stability"]["vertical_with_pitch_hold"]["stable"] is True
+for name in ("reference", "realistic"):
+    c = s["conditions"][name]
+    t = c["turning_circles"][0]
+    assert t["rudder_deg"] == -20, t
+    assert t["tactical_diameter_m"] > 0 and t["transfer_m"] > 0
+    assert abs(t["circle_fit_radius_m"] - t["turning_radius_m"]) < 0.01 * t["turning_radius_m"]
+    z = c["zigzags"][0]
+    assert z["plane"] == "horizontal" and z["first_overshoot_deg"] > 0
+    assert len(z["switch_times_s"]) >= 3
+    assert c["depth_change"]["settling_time_s"] > 0
+    assert len(c["spiral"]["points"]) == 45
+# the realistic rudder acts at the servo limit, 13.6 degrees
+t = s["conditions"]["realistic"]["turning_circles"][0]
+assert abs(t["acting_rudder_deg"] + 13.6) < 1e-9, t
+PY
+[[ -z "$(find "$tmp/m" -name '*.partial')" ]] || fail "left a .partial file"
+
+# The default vehicle is the shipped REMUS-100.
+out=$(cd "$src" && "$bin" manoeuvre --conditions reference --rudder 10 --zigzag 10 --out "$tmp/d") ||
+  fail "manoeuvre with the default vehicle exited $?"
+grep -q "REMUS-100" "$tmp/d/manoeuvres.md" || fail "default vehicle is not REMUS-100"
+
+expect_bad() {  # expect_bad TEXT ARGS...: exit 2, TEXT in the message, nothing written
+  local text="$1"; shift
+  rc=0
+  err=$("$bin" manoeuvre "$@" --out "$tmp/bad" 2>&1 >/dev/null) || rc=$?
+  [[ $rc -eq 2 ]] || fail "manoeuvre $* exited $rc, expected 2: $err"
+  grep -qF -- "$text" <<<"$err" || fail "manoeuvre $*: no '$text' in: $err"
+  [[ ! -e "$tmp/bad" ]] || fail "manoeuvre $* wrote $tmp/bad"
+}
+expect_bad "--conditions" "$src/data/vehicles/remus100.toml" --conditions sometimes
+expect_bad "--step" "$src/data/vehicles/remus100.toml" --step 0.003
+expect_bad "--rudder" "$src/data/vehicles/remus100.toml" --rudder 10,x
+expect_bad "dynamics" "$src/data/vehicles/sprite200.toml"
+expect_bad "missing.toml" "$tmp/missing.toml"
+echo "cli.manoeuvre: ok"
