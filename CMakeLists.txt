@@ -42,6 +42,7 @@ add_library(auvsim
   src/model/vehicle.cpp
   src/model/sprite200.cpp
   src/model/prestero6dof.cpp
+  src/model/six_dof_model.cpp
   src/environment/current.cpp
   src/actuators/fin_allocation.cpp
   src/guidance/reference.cpp

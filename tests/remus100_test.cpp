@@ -355,6 +355,11 @@ TEST_F(SixDofVehicleFileTest, BadValuesAreRefusedWithFileLineKeyAndWhatIsValid) 
                   "propulsion.thrust_N", "number");
   expect_rejected(edit_lines(shipped_, {{"max_angle_deg", "95"}}), "max_angle_deg",
                   "servo.max_angle_deg", "(0, 90)");
+  const std::string with_lift = edit_lines(shipped_, {{"M_uuds", "-6.15\nlift_speed = \"speed\""}});
+  expect_rejected(with_lift, "lift_speed", "fins.lift_speed", "water_speed");
+  const std::string path =
+      write(edit_lines(shipped_, {{"M_uuds", "-6.15\nlift_speed = \"water_speed\""}}));
+  EXPECT_EQ(load_six_dof_vehicle(path).fins.lift_speed, FinLiftSpeed::water_speed);
 }
 
 TEST_F(SixDofVehicleFileTest, UnknownMissingAndMisplacedKeysAreRefused) {

@@ -27,7 +27,7 @@ SixDofVehicle read_six_dof_vehicle(TableReader& top, const toml::table& root,
   TableReader hydro = top.table("hydro");
   read_parameters(hydro, v.hydro);
   TableReader fins = top.table("fins");
-  read_parameters(fins, v.fins, parameter_names<SixDofFins>());
+  read_parameters(fins, v.fins, {"Y_uudr", "N_uudr", "Z_uuds", "M_uuds"});
   TableReader propulsion = top.table("propulsion");
   read_parameters(propulsion, v.propulsion, {"thrust_N"});
   if (auto servo = top.optional_table("servo")) read_parameters(*servo, v.servo);

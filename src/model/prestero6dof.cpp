@@ -90,11 +90,15 @@ constexpr std::array kHydro{
 };
 
 using Fn = SixDofFins;
+constexpr std::array<std::string_view, 2> kLiftSpeedNames{"surge", "water_speed"};
 constexpr std::array kFins{
     coefficient<&Fn::Y_uudr>("Y_uudr", "kg/(m·rad)", "rudder sway force Y_uuδr (× u² δr)"),
     coefficient<&Fn::N_uudr>("N_uudr", "kg/rad", "rudder yaw moment N_uuδr (× u² δr)"),
     coefficient<&Fn::Z_uuds>("Z_uuds", "kg/(m·rad)", "stern-plane heave force Z_uuδs (× u² δs)"),
     coefficient<&Fn::M_uuds>("M_uuds", "kg/rad", "stern-plane pitch moment M_uuδs (× u² δs)"),
+    choice_parameter<&Fn::lift_speed>("lift_speed", kLiftSpeedNames,
+                                      "the speed squared in the fin law: surge (u², Prestero) or "
+                                      "water_speed (u² + v² + w²)"),
 };
 
 using Pr = SixDofPropulsion;
@@ -292,6 +296,11 @@ SixDofRigidBody::SixDofRigidBody(SixDofVehicle vehicle) : vehicle_(std::move(veh
 }
 
 BodyWrench SixDofRigidBody::wrench(const SixDofState& s, const FinAngles& fins) const {
+  return wrench(s, fins, vehicle_.propulsion.thrust_N);
+}
+
+BodyWrench SixDofRigidBody::wrench(const SixDofState& s, const FinAngles& fins,
+                                   double thrust_N) const {
   const SixDofBody& b = vehicle_.body;
   const SixDofHydro& h = vehicle_.hydro;
   const SixDofFins& f = vehicle_.fins;
@@ -330,10 +339,11 @@ BodyWrench SixDofRigidBody::wrench(const SixDofState& s, const FinAngles& fins) 
   const double restoring_M = -gz * sth - gx * cth * cphi;
   const double restoring_N = gx * cth * sphi + gy * sth;
 
-  const double uu = u * u;
+  const double water_speed = std::sqrt(u * u + v * v + w * w);
+  const double uu = f.lift_speed == FinLiftSpeed::surge ? u * u : water_speed * water_speed;
   BodyWrench tau;
   tau[0] = h.X_uu * u * std::abs(u) + h.X_wq * w * q + h.X_qq * q * q + h.X_vr * v * r +
-           h.X_rr * r * r + vehicle_.propulsion.thrust_N + rigid_X + restoring_X;
+           h.X_rr * r * r + thrust_N + rigid_X + restoring_X;
   tau[1] = h.Y_vv * v * std::abs(v) + h.Y_rr * r * std::abs(r) + h.Y_uv * u * v + h.Y_wp * w * p +
            h.Y_ur * u * r + h.Y_pq * p * q + f.Y_uudr * uu * fins.rudder_rad + rigid_Y +
            restoring_Y;
@@ -350,6 +360,11 @@ BodyWrench SixDofRigidBody::wrench(const SixDofState& s, const FinAngles& fins) 
 
 SixDofState SixDofRigidBody::derivative(const SixDofState& s, const FinAngles& fins,
                                         const Vector3& current_I) const {
+  return derivative(s, fins, current_I, vehicle_.propulsion.thrust_N);
+}
+
+SixDofState SixDofRigidBody::derivative(const SixDofState& s, const FinAngles& fins,
+                                        const Vector3& current_I, double thrust_N) const {
   const bool locked = vehicle_.roll_locked;
   const double phi = locked ? 0.0 : s[k6Phi];
   const double p = locked ? 0.0 : s[k6P];
@@ -366,7 +381,7 @@ SixDofState SixDofRigidBody::derivative(const SixDofState& s, const FinAngles& f
   d[k6Theta] = q * t.cphi - r * t.sphi;
   d[k6Psi] = (q * t.sphi + r * t.cphi) / t.cth;
 
-  const BodyWrench tau = wrench(s, fins);
+  const BodyWrench tau = wrench(s, fins, thrust_N);
   for (int i = 0; i < 6; ++i) {
     double acceleration = 0;
     for (int j = 0; j < 6; ++j) acceleration += inverse_mass_matrix_[i * 6 + j] * tau[j];
@@ -388,6 +403,42 @@ Vector3 SixDofRigidBody::absolute_body_velocity(const SixDofState& s,
                                                 const Vector3& current_I) const {
   const Vector3 c_B = ned_to_body(s[k6Phi], s[k6Theta], s[k6Psi], current_I);
   return {s[k6U] + c_B.x, s[k6V] + c_B.y, s[k6W] + c_B.z};
+}
+
+SixDofVehicle roll_locked_sprite200(const Vehicle& sprite) {
+  SixDofVehicle v;
+  v.name = sprite.name + " (as a roll-locked 6-DOF vehicle)";
+  v.source_file = sprite.source_file;
+  v.body.mass_kg = sprite.body.mass_kg;
+  v.body.length_m = sprite.body.length_m;
+  v.body.buoyancy_N = sprite.body.buoyancy_N;
+  // The 5-DOF plant adds the net buoyancy only where the vehicle asks (docs/model.md, A2).
+  v.body.weight_N =
+      sprite.model.include_net_buoyancy ? sprite.body.weight_N : sprite.body.buoyancy_N;
+  v.body.Ixx_kg_m2 = sprite.body.Ixx_kg_m2;
+  v.body.Iyy_kg_m2 = sprite.body.Iyy_kg_m2;
+  v.body.Izz_kg_m2 = sprite.body.Izz_kg_m2;
+  // Origin at the CG; the CB z_B above it gives −z_B B sin θ (the physical sign, A1), below it
+  // the printed +z_B B sin θ.
+  v.body.z_b_m = sprite.model.pitch_restoring_sign == PitchRestoringSign::physical
+                     ? -sprite.body.z_B_m
+                     : sprite.body.z_B_m;
+  const HydroCoefficients& h = sprite.hydro;
+  SixDofHydro& x = v.hydro;
+  x.X_udot = h.X_udot, x.Y_vdot = h.Y_vdot, x.Z_wdot = h.Z_wdot;
+  x.M_qdot = h.M_qdot, x.N_rdot = h.N_rdot;
+  x.X_uu = h.X_uu, x.X_wq = h.X_wq, x.X_qq = h.X_qq, x.X_vr = h.X_vr, x.X_rr = h.X_rr;
+  x.Y_vv = h.Y_vv, x.Y_rr = h.Y_rr, x.Y_uv = h.Y_uv, x.Y_ur = h.Y_ur;
+  x.Z_ww = h.Z_ww, x.Z_qq = h.Z_qq, x.Z_uw = h.Z_uw, x.Z_uq = h.Z_uq;
+  x.M_ww = h.M_ww, x.M_qq = h.M_qq, x.M_uq = h.M_uq, x.M_uw = h.M_uw;
+  x.N_vv = h.N_vv, x.N_rr = h.N_rr, x.N_uv = h.N_uv, x.N_ur = h.N_ur;
+  const double rho = sprite.body.water_density_kg_m3;
+  v.fins.N_uudr = sprite.rudder.moment_coefficient(rho);
+  v.fins.M_uuds = sprite.elevator.moment_coefficient(rho);
+  v.fins.lift_speed = FinLiftSpeed::water_speed;
+  v.servo = sprite.servo;
+  v.roll_locked = true;
+  return v;
 }
 
 void check_six_dof_state(const SixDofState& s, double t_s) {

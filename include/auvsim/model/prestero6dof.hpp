@@ -70,12 +70,19 @@ struct SixDofHydro {
   std::optional<ParameterError> validate() const { return check_ranges(*this); }
 };
 
-/// Fin lift as forces and moments proportional to u² δ ([fins]).
+/// The speed whose square the fin lift multiplies.
+enum class FinLiftSpeed {
+  surge,        ///< u² (Prestero 2001)
+  water_speed,  ///< V² = u² + v² + w², the speed through the water (the BISMC paper's eq. 2)
+};
+
+/// Fin lift as forces and moments proportional to u² δ ([fins]), or V² δ.
 struct SixDofFins {
   double Y_uudr = 0;  ///< rudder sway force [kg/(m·rad)]
   double N_uudr = 0;  ///< rudder yaw moment [kg/rad]
   double Z_uuds = 0;  ///< stern-plane heave force [kg/(m·rad)]
   double M_uuds = 0;  ///< stern-plane pitch moment [kg/rad]
+  FinLiftSpeed lift_speed = FinLiftSpeed::surge;
 
   static std::span<const Parameter<SixDofFins>> parameters();
   std::optional<ParameterError> validate() const { return check_ranges(*this); }
@@ -148,10 +155,16 @@ class SixDofRigidBody {
   /// Every force and moment but the inertial ones (everything on the right of M ν̇ = τ):
   /// Coriolis and centripetal, damping, lift, restoring, fins, thrust.
   BodyWrench wrench(const SixDofState& state, const FinAngles& fins) const;
+  /// The same with the thrust given (it replaces propulsion.thrust_N; for a propeller whose
+  /// thrust the autopilot commands).
+  BodyWrench wrench(const SixDofState& state, const FinAngles& fins, double thrust_N) const;
   /// η̇ and ν̇ at `state`; current_I is the water's velocity in {I} (constant in space).
   /// With roll locked, ṗ = φ̇ = 0 and the roll row is not solved.
   SixDofState derivative(const SixDofState& state, const FinAngles& fins,
                          const Vector3& current_I) const;
+  /// The same with the thrust given (replacing propulsion.thrust_N).
+  SixDofState derivative(const SixDofState& state, const FinAngles& fins, const Vector3& current_I,
+                         double thrust_N) const;
 
   /// Kinetic energy ½ νᵀ M ν of the relative motion [J].
   double kinetic_energy(const SixDofState& state) const;
@@ -163,6 +176,13 @@ class SixDofRigidBody {
   std::array<double, 36> mass_matrix_{};
   std::array<double, 36> inverse_mass_matrix_{};  ///< of the full or the roll-locked system
 };
+
+/// The Sprite 200 5-DOF plant of the BISMC paper as a 6-DOF vehicle with roll locked: origin
+/// at the CG, the CB z_B above it (below it for the paper's literal restoring sign), diagonal
+/// added mass, the fins' moments ½ρAC_L x V² δ (lift_speed = water_speed, no fin forces), W = B
+/// unless the vehicle adds its net buoyancy, no constant thrust (the propeller is an input).
+/// Its derivative equals the 5-DOF plant's to round-off (a test on the paper's cases).
+SixDofVehicle roll_locked_sprite200(const Vehicle& vehicle);
 
 /// Throws SimulationError for a non-finite state or |θ| ≥ 85° (the Euler kinematics' limit).
 void check_six_dof_state(const SixDofState& state, double t_s);

@@ -1,0 +1,134 @@
+#include "auvsim/model/six_dof_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "auvsim/actuators/fins.hpp"
+#include "auvsim/core/error.hpp"
+#include "auvsim/core/numeric.hpp"
+#include "auvsim/core/text.hpp"
+
+namespace auvsim {
+
+SixDofModel::SixDofModel(SixDofVehicle vehicle, Vehicle autopilot_view)
+    : body_(std::move(vehicle)), view_(std::move(autopilot_view)) {
+  throw_if_invalid(view_.validate());
+  rudder_sign_ = body_.vehicle().fins.N_uudr < 0 ? -1.0 : 1.0;
+  stern_sign_ = body_.vehicle().fins.M_uuds < 0 ? -1.0 : 1.0;
+}
+
+std::span<const StateVariable> SixDofModel::state_layout() {
+  static constexpr std::array<StateVariable, kSixDofModelStateSize> layout{{
+      {"x", "m", "north, {I}"},
+      {"y", "m", "east, {I}"},
+      {"z", "m", "down, {I}"},
+      {"phi", "rad", "roll"},
+      {"theta", "rad", "pitch"},
+      {"psi", "rad", "yaw (continuous, not wrapped)"},
+      {"u_r", "m/s", "surge relative to the water, {B}"},
+      {"v_r", "m/s", "sway relative to the water, {B}"},
+      {"w_r", "m/s", "heave relative to the water, {B}"},
+      {"p", "rad/s", "roll rate"},
+      {"q", "rad/s", "pitch rate"},
+      {"r", "rad/s", "yaw rate"},
+      {"rudder", "rad", "rudder angle δr (autopilot convention)"},
+      {"stern", "rad", "stern-plane angle δs (autopilot convention)"},
+  }};
+  return layout;
+}
+
+SixDofModel::State SixDofModel::initial_state(const InitialCondition& initial) const {
+  State s{};
+  s[k6U] = initial.u_r_mps;
+  s[k6Z] = initial.z_m;
+  s[k6Psi] = initial.psi_rad;
+  s[k6Theta] = initial.theta_rad;
+  return s;
+}
+
+SixDofModel::Input SixDofModel::input(const ActuatorCommand& command) const {
+  return {command.rudder_rad, command.elevator_rad,
+          thrust_N(view_.thruster, command.propeller_rpm)};
+}
+
+SixDofModel::State SixDofModel::derivative(const State& s, const Input& input,
+                                           const Vector3& current_I) const {
+  SixDofState rigid;
+  std::copy_n(s.begin(), k6StateSize, rigid.begin());
+  const FinAngles fins{rudder_sign_ * s[kSixDofRudder], stern_sign_ * s[kSixDofStern]};
+  const SixDofState d_rigid = body_.derivative(rigid, fins, current_I, input.thrust_N);
+  State d;
+  std::copy(d_rigid.begin(), d_rigid.end(), d.begin());
+  d[kSixDofRudder] = servo_rate(view_.servo, input.rudder_command_rad, s[kSixDofRudder]);
+  d[kSixDofStern] = servo_rate(view_.servo, input.elevator_command_rad, s[kSixDofStern]);
+  return d;
+}
+
+void SixDofModel::project(State& s) const {
+  const double limit = view_.servo.max_angle_rad;
+  s[kSixDofRudder] = std::clamp(s[kSixDofRudder], -limit, limit);
+  s[kSixDofStern] = std::clamp(s[kSixDofStern], -limit, limit);
+}
+
+void SixDofModel::check(const State& s, double t_s) const {
+  SixDofState rigid;
+  std::copy_n(s.begin(), k6StateSize, rigid.begin());
+  check_six_dof_state(rigid, t_s);
+  for (int i = k6StateSize; i < kSixDofModelStateSize; ++i) {
+    if (!std::isfinite(s[i])) {
+      throw SimulationError(t_s, std::string(state_layout()[i].name), "became non-finite");
+    }
+  }
+  if (std::sqrt(s[k6U] * s[k6U] + s[k6V] * s[k6V] + s[k6W] * s[k6W]) > kMaxSpeedThroughWater_mps) {
+    throw SimulationError(
+        t_s, "u_r,v_r,w_r",
+        "speed through the water exceeded " + number_text(kMaxSpeedThroughWater_mps) + " m/s");
+  }
+  if (std::abs(s[k6Z]) > kMaxDepthMagnitude_m) {
+    throw SimulationError(t_s, "z", "left ±" + number_text(kMaxDepthMagnitude_m) + " m");
+  }
+}
+
+Measurement SixDofModel::measure(const State& s, const Vector3& current_I, double t_s) const {
+  const Vector3 c_B = ned_to_body(s[k6Phi], s[k6Theta], s[k6Psi], current_I);
+  Measurement m;
+  m.time_s = t_s;
+  m.x_m = s[k6X];
+  m.y_m = s[k6Y];
+  m.z_m = s[k6Z];
+  m.phi_rad = s[k6Phi];
+  m.theta_rad = s[k6Theta];
+  m.psi_rad = wrap_angle(s[k6Psi]);
+  m.u_mps = s[k6U] + c_B.x;
+  m.v_mps = s[k6V] + c_B.y;
+  m.w_mps = s[k6W] + c_B.z;
+  m.p_radps = s[k6P];
+  m.q_radps = s[k6Q];
+  m.r_radps = s[k6R];
+  return m;
+}
+
+VehicleLog SixDofModel::log(const State& s, const Measurement& truth) const {
+  VehicleLog out;
+  out.x_m = s[k6X];
+  out.y_m = s[k6Y];
+  out.z_m = s[k6Z];
+  out.phi_rad = s[k6Phi];
+  out.theta_rad = s[k6Theta];
+  out.psi_rad = s[k6Psi];
+  out.u_mps = truth.u_mps;
+  out.v_mps = truth.v_mps;
+  out.w_mps = truth.w_mps;
+  out.u_r_mps = s[k6U];
+  out.v_r_mps = s[k6V];
+  out.w_r_mps = s[k6W];
+  out.p_radps = s[k6P];
+  out.q_radps = s[k6Q];
+  out.r_radps = s[k6R];
+  out.rudder_rad = s[kSixDofRudder];
+  out.elevator_rad = s[kSixDofStern];
+  return out;
+}
+
+}  // namespace auvsim
