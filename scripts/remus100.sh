@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The REMUS-100 manoeuvres: builds (Release), runs `auvsim manoeuvre` on the printed coefficient
 # set and on the Y_vv = −131 alternative, under the reference and the realistic conditions,
-# writes their traces under results/manoeuvres/ and the tables to docs/remus100-manoeuvres.md
+# writes their traces and figures (tools/auvsim_manoeuvre_plot.py) under results/manoeuvres/ and the tables to docs/remus100-manoeuvres.md
 # (generated: edit this script, not that file).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -22,5 +22,53 @@ for set in remus100 remus100-yvv131; do
     --zigzag 10,20 --out "results/manoeuvres/$set" >/dev/null
   { echo; sed -E 's/^(#+) /\1# /' \
       "results/manoeuvres/$set/manoeuvres.md"; } >>"$out"
+  /usr/bin/python3 tools/auvsim_manoeuvre_plot.py "results/manoeuvres/$set" >/dev/null
 done
-echo "wrote $out and results/manoeuvres/"
+# Sensitivity to the coefficient choices: one change at a time from the printed set, reference
+# conditions.
+variants=(
+  "printed (remus100.toml)|"
+  "Y_vv = −131|--set hydro.Y_vv=-131"
+  "no rudder sway force (Y_uudr = 0)|--set fins.Y_uudr=0"
+  "no fin forces (Y_uudr = Z_uuds = 0)|--set fins.Y_uudr=0 --set fins.Z_uuds=0"
+  "no off-diagonal added mass (Y_rdot = N_vdot = Z_qdot = M_wdot = 0)|--set hydro.Y_rdot=0 --set hydro.N_vdot=0 --set hydro.Z_qdot=0 --set hydro.M_wdot=0"
+  "roll damping K_pp × 10 (as Psarhadi's script)|--set hydro.K_pp=-1.30"
+  "CG height halved (z_g = 0.0098 m)|--set body.z_g_m=0.0098"
+)
+rows=()
+for i in "${!variants[@]}"; do
+  label="${variants[$i]%%|*}"
+  args="${variants[$i]#*|}"
+  # shellcheck disable=SC2086  # the --set arguments split on purpose
+  "$bin" manoeuvre data/vehicles/remus100.toml --conditions reference --rudder 13.6 --zigzag 10,20 \
+    $args --out "results/manoeuvres/sensitivity/$i" >/dev/null
+  rows+=("$label|results/manoeuvres/sensitivity/$i/manoeuvres.json")
+done
+/usr/bin/python3 - "${rows[@]}" >>"$out" <<'PY'
+import json, sys
+print()
+print("## Sensitivity to the coefficient choices (reference conditions)")
+print()
+print("Each row changes the printed set as it says (`auvsim manoeuvre --set KEY=VALUE`). Turning "
+      "figures at 13.6° of rudder (the fin limit); zig-zag first overshoots; the spiral's yaw rate "
+      "at 0° of rudder on the way down from +20° (0 for a directionally stable vehicle); the "
+      "horizontal plane's largest eigenvalue at 1.5 m/s (> 0: unstable).")
+print()
+print("| variant | R [m] | tactical diameter [m] | U [m/s] | bank [°] | 10/10 overshoot [°] | "
+      "20/20 overshoot [°] | spiral r at 0° [°/s] | horizontal eigenvalue [1/s] |")
+print("|---|---|---|---|---|---|---|---|---|")
+for arg in sys.argv[1:]:
+    label, path = arg.split("|", 1)
+    s = json.load(open(path))
+    c = s["conditions"]["reference"]
+    t = c["turning_circles"][0]
+    z = {round(x["fin_deg"]): x for x in c["zigzags"] if x["plane"] == "horizontal"}
+    zero = [p for p in c["spiral"]["points"]
+            if p["direction"] == "decreasing" and p["rudder_deg"] == 0][0]
+    eig = s["straight_line_stability"]["horizontal"]["eigenvalues_per_s"][0][0]
+    print(f"| {label} | {t['turning_radius_m']:.2f} | {t['tactical_diameter_m']:.2f} | "
+          f"{t['steady_speed_mps']:.3f} | {t['steady_bank_angle_deg']:.2f} | "
+          f"{z[10]['first_overshoot_deg']:.2f} | {z[20]['first_overshoot_deg']:.2f} | "
+          f"{zero['yaw_rate_degps']:.2f} | {eig:.3f} |")
+PY
+echo "wrote $out, and traces and figures under results/manoeuvres/"

@@ -3,6 +3,7 @@
 // shipped ones load; bad ones are refused naming file, line and key).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -89,6 +90,37 @@ TEST(Remus100Test, EveryShipped6DofVehicleLoads) {
     ++count;
   }
   EXPECT_GE(count, 2);
+}
+
+TEST(Remus100Test, ParametersAreSetAndReadByTheirFileKeys) {
+  SixDofVehicle v = remus100();
+  const std::vector<std::string> names = six_dof_parameter_names();
+  EXPECT_EQ(names.front(), "body.mass_kg");
+  EXPECT_NE(std::find(names.begin(), names.end(), "fins.lift_speed"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "servo.max_angle_deg"), names.end());
+  // Each key reads what the file wrote, and a set changes that one field only.
+  for (const std::string& key : names) {
+    SixDofVehicle changed = v;
+    const double before = get_six_dof_parameter(v, key);
+    const double after = key == "fins.lift_speed" ? 1.0 : before + 0.5;
+    set_six_dof_parameter(changed, key, after);
+    EXPECT_NEAR(get_six_dof_parameter(changed, key), after, 1e-12) << key;
+    for (const std::string& other : names) {
+      if (other != key) {
+        EXPECT_EQ(get_six_dof_parameter(changed, other), get_six_dof_parameter(v, other))
+            << key << " changed " << other;
+      }
+    }
+  }
+  EXPECT_EQ(get_six_dof_parameter(v, "hydro.Y_vv"), -1310.0);
+  EXPECT_NEAR(get_six_dof_parameter(v, "servo.max_angle_deg"), 13.6, 1e-12);
+  try {
+    set_six_dof_parameter(v, "hydro.Y_vw", 1);
+    FAIL() << "an unknown key was taken";
+  } catch (const InvalidParameterError& error) {
+    EXPECT_NE(std::string(error.what()).find("did you mean"), std::string::npos) << error.what();
+  }
+  EXPECT_THROW(get_six_dof_parameter(v, "Y_vv"), InvalidParameterError);
 }
 
 TEST(Remus100Test, MassMatrixHasPresterosCouplingsAndIsSymmetric) {

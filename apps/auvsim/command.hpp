@@ -48,6 +48,7 @@ struct ManoeuvreOptions {
   std::string rudder = "10,20";     ///< turning circles [deg]
   std::string zigzag = "10,20";     ///< horizontal zig-zags δ/ψ [deg]
   double step_s = 0.01;
+  std::vector<std::string> sets;  ///< KEY=VALUE changes to the vehicle ("hydro.Y_vv=-131")
   std::string out_dir = "results/manoeuvres";
 };
 int manoeuvre_command(const ManoeuvreOptions& options);  // manoeuvre.cpp

@@ -102,6 +102,11 @@ CLI::App* add_manoeuvre(CLI::App& app, ManoeuvreOptions& o) {
   sub->add_option("--zigzag", o.zigzag, "Zig-zag angles δ = ψ [deg], comma-separated")
       ->capture_default_str();
   sub->add_option("--step", o.step_s, "RK4 step [s]")->capture_default_str();
+  sub->add_option("--set", o.sets,
+                  "Change a vehicle parameter, KEY=VALUE with the file's dotted key (e.g. "
+                  "hydro.Y_vv=-131, fins.Y_uudr=0); repeatable")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   sub->add_option("--out", o.out_dir, "Output folder")->capture_default_str();
   return sub;
 }

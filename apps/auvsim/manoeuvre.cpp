@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "auvsim/analysis/manoeuvre_figures.hpp"
@@ -119,6 +120,39 @@ std::string eigenvalue_text(const PlaneStability& plane) {
   return out + (plane.stable ? " (stable)" : " (unstable)");
 }
 
+/// The vehicle with the --set changes applied and validated, and the changes as text.
+std::pair<SixDofVehicle, std::string> changed_vehicle(SixDofVehicle vehicle,
+                                                      const std::vector<std::string>& sets) {
+  std::string changes;
+  for (const std::string& set : sets) {
+    const std::size_t equals = set.find('=');
+    const std::string key = set.substr(0, equals);
+    double value = 0;
+    std::size_t used = 0;
+    const std::string text = equals == std::string::npos ? "" : set.substr(equals + 1);
+    try {
+      value = std::stod(text, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (equals == std::string::npos || used == 0 || used != text.size() || !std::isfinite(value)) {
+      throw InputError("command line", 0, "--set",
+                       "'" + set + "' is not KEY=VALUE with a finite number, e.g. hydro.Y_vv=-131");
+    }
+    try {
+      set_six_dof_parameter(vehicle, key, value);
+    } catch (const InvalidParameterError& error) {
+      throw InputError("command line", 0, "--set", error.what());
+    }
+    changes += (changes.empty() ? "" : ", ") + key + " = " + text;
+  }
+  if (auto error = vehicle.validate()) {
+    throw InputError("command line", 0, "--set",
+                     "the changed vehicle is invalid: " + error->key + ": " + error->message);
+  }
+  return {std::move(vehicle), changes};
+}
+
 struct ConditionsRun {
   std::string name;
   ManoeuvreSettings settings;
@@ -148,7 +182,7 @@ int manoeuvre_command(const ManoeuvreOptions& o) {
                                  o.step_s));
   }
   check_output_folder("--out", o.out_dir, {"manoeuvres.json", "manoeuvres.md"});
-  const SixDofVehicle vehicle = load_six_dof_vehicle(o.vehicle_path);
+  const auto [vehicle, changes] = changed_vehicle(load_six_dof_vehicle(o.vehicle_path), o.sets);
   const SixDofRigidBody body(vehicle);
   const double length = vehicle.body.length_m;
   const double design_speed = ManoeuvreSettings::reference().initial_speed_mps;
@@ -159,11 +193,10 @@ int manoeuvre_command(const ManoeuvreOptions& o) {
       "# Manoeuvres of {}\n\nVehicle file `{}`; L = {} m; start at "
       "u = {} m/s, straight and level; RK4 step {} s.\n",
       vehicle.name, vehicle.source_file, length, design_speed, o.step_s);
-  nlohmann::json summary = {{"vehicle", vehicle.name},
-                            {"vehicle_file", vehicle.source_file},
-                            {"length_m", length},
-                            {"step_s", o.step_s},
-                            {"conditions", nlohmann::json::object()}};
+  if (!changes.empty()) md += fmt::format("Changed from the file: {}.\n", changes);
+  nlohmann::json summary = {{"vehicle", vehicle.name}, {"vehicle_file", vehicle.source_file},
+                            {"length_m", length},      {"step_s", o.step_s},
+                            {"changes", o.sets},       {"conditions", nlohmann::json::object()}};
 
   const StraightLineStability stability = straight_line_stability(body, design_speed);
   summary["straight_line_stability"] = {
@@ -310,7 +343,7 @@ int manoeuvre_command(const ManoeuvreOptions& o) {
       spiral_csv += fmt::format(
           "{},{},{:.3f},{:.6f},{:.6f}\n", k, direction, rad_to_deg(spiral[k].rudder_rad),
           rad_to_deg(spiral[k].yaw_rate_radps), rad_to_deg(spiral[k].heading_rate_radps));
-      points.push_back({{"rudder_deg", rad_to_deg(spiral[k].rudder_rad)},
+      points.push_back({{"rudder_deg", std::round(rad_to_deg(spiral[k].rudder_rad) * 1e9) / 1e9 + 0.0},
                         {"direction", direction},
                         {"yaw_rate_degps", rad_to_deg(spiral[k].yaw_rate_radps)},
                         {"heading_rate_degps", rad_to_deg(spiral[k].heading_rate_radps)}});

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "auvsim/core/error.hpp"
@@ -403,6 +404,61 @@ Vector3 SixDofRigidBody::absolute_body_velocity(const SixDofState& s,
                                                 const Vector3& current_I) const {
   const Vector3 c_B = ned_to_body(s[k6Phi], s[k6Theta], s[k6Psi], current_I);
   return {s[k6U] + c_B.x, s[k6V] + c_B.y, s[k6W] + c_B.z};
+}
+
+namespace {
+/// Calls `visit(prefix, object)` for each parameter table of the vehicle, in file order.
+template <class Vehicle6, class Visit>
+void for_each_table(Vehicle6& v, Visit&& visit) {
+  visit("body.", v.body);
+  visit("hydro.", v.hydro);
+  visit("fins.", v.fins);
+  visit("propulsion.", v.propulsion);
+  visit("servo.", v.servo);
+}
+}  // namespace
+
+std::vector<std::string> six_dof_parameter_names() {
+  std::vector<std::string> names;
+  SixDofVehicle v;
+  for_each_table(v, [&](std::string_view prefix, auto& table) {
+    for (const auto& p : std::remove_reference_t<decltype(table)>::parameters()) {
+      names.push_back(std::string(prefix) + std::string(p.name));
+    }
+  });
+  return names;
+}
+
+void set_six_dof_parameter(SixDofVehicle& vehicle, std::string_view key, double value) {
+  bool found = false;
+  for_each_table(vehicle, [&](std::string_view prefix, auto& table) {
+    if (found || key.substr(0, prefix.size()) != prefix) return;
+    using Table = std::remove_reference_t<decltype(table)>;
+    if (find_parameter<Table>(key.substr(prefix.size())) == nullptr) return;
+    set_parameter(table, key.substr(prefix.size()), value);
+    found = true;
+  });
+  if (!found) {
+    throw InvalidParameterError(
+        {std::string(key), "unknown parameter; " + suggestion(key, six_dof_parameter_names())});
+  }
+}
+
+double get_six_dof_parameter(const SixDofVehicle& vehicle, std::string_view key) {
+  double value = 0;
+  bool found = false;
+  for_each_table(vehicle, [&](std::string_view prefix, const auto& table) {
+    if (found || key.substr(0, prefix.size()) != prefix) return;
+    using Table = std::remove_cvref_t<decltype(table)>;
+    if (find_parameter<Table>(key.substr(prefix.size())) == nullptr) return;
+    value = get_parameter(table, key.substr(prefix.size()));
+    found = true;
+  });
+  if (!found) {
+    throw InvalidParameterError(
+        {std::string(key), "unknown parameter; " + suggestion(key, six_dof_parameter_names())});
+  }
+  return value;
 }
 
 SixDofVehicle roll_locked_sprite200(const Vehicle& sprite) {

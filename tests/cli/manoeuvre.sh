@@ -41,6 +41,18 @@ assert abs(t["acting_rudder_deg"] + 13.6) < 1e-9, t
 PY
 [[ -z "$(find "$tmp/m" -name '*.partial')" ]] || fail "left a .partial file"
 
+# The figures: one per manoeuvre and conditions, and the comparison of the two conditions.
+/usr/bin/python3 "$src/tools/auvsim_manoeuvre_plot.py" "$tmp/m" --format png >/dev/null ||
+  fail "auvsim_manoeuvre_plot.py exited $?"
+for c in reference realistic; do
+  for f in turning_circles zigzags vertical_zigzag depth_change spiral; do
+    [[ -s "$tmp/m/figures/${f}_$c.png" ]] || fail "no figure ${f}_$c.png"
+  done
+done
+[[ -s "$tmp/m/figures/turning_compare.png" ]] || fail "no turning_compare.png"
+rc=0; /usr/bin/python3 "$src/tools/auvsim_manoeuvre_plot.py" "$tmp/missing" 2>/dev/null || rc=$?
+[[ $rc -eq 2 ]] || fail "the figure tool exited $rc for a missing folder, expected 2"
+
 # The default vehicle is the shipped REMUS-100.
 out=$(cd "$src" && "$bin" manoeuvre --conditions reference --rudder 10 --zigzag 10 --out "$tmp/d") ||
   fail "manoeuvre with the default vehicle exited $?"
@@ -54,6 +66,18 @@ expect_bad() {  # expect_bad TEXT ARGS...: exit 2, TEXT in the message, nothing 
   grep -qF -- "$text" <<<"$err" || fail "manoeuvre $*: no '$text' in: $err"
   [[ ! -e "$tmp/bad" ]] || fail "manoeuvre $* wrote $tmp/bad"
 }
+# --set changes the vehicle, and the output says so.
+"$bin" manoeuvre "$src/data/vehicles/remus100.toml" --conditions reference --rudder 20 --zigzag 20 \
+  --set hydro.Y_vv=-131 --out "$tmp/s" >/dev/null || fail "manoeuvre --set exited $?"
+grep -q "Changed from the file: hydro.Y_vv = -131" "$tmp/s/manoeuvres.md" || fail "--set not reported"
+$py - "$tmp/m/manoeuvres.json" "$tmp/s/manoeuvres.json" <<'PY' || fail "--set changed nothing"
+import json, sys
+a, b = (json.load(open(p))["conditions"]["reference"]["turning_circles"][0] for p in sys.argv[1:])
+assert b["turning_radius_m"] < 0.9 * a["turning_radius_m"], (a, b)
+PY
+expect_bad "did you mean 'hydro.Y_vv'" "$src/data/vehicles/remus100.toml" --set hydro.Y_vw=1
+expect_bad "must be symmetric" "$src/data/vehicles/remus100.toml" --set hydro.N_vdot=5
+expect_bad "KEY=VALUE" "$src/data/vehicles/remus100.toml" --set hydro.Y_vv
 expect_bad "--conditions" "$src/data/vehicles/remus100.toml" --conditions sometimes
 expect_bad "--step" "$src/data/vehicles/remus100.toml" --step 0.003
 expect_bad "--rudder" "$src/data/vehicles/remus100.toml" --rudder 10,x

@@ -23,6 +23,8 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "auvsim/core/frames.hpp"
 #include "auvsim/core/parameters.hpp"
@@ -112,6 +114,16 @@ struct SixDofVehicle {
   /// is symmetric positive definite (keys as in the file: "body.mass_kg", "hydro.Y_rdot").
   std::optional<ParameterError> validate() const;
 };
+
+/// Every parameter of a 6-DOF vehicle by its dotted file key ("body.mass_kg", "hydro.Y_vv",
+/// "fins.Y_uudr", "propulsion.thrust_N", "servo.max_angle_deg"), in file order.
+std::vector<std::string> six_dof_parameter_names();
+/// Sets one by its dotted key, the value as a file writes it (degrees for a _deg name; a choice
+/// by the index of its name). Throws InvalidParameterError for an unknown key, with a "did you
+/// mean"; does not validate (call SixDofVehicle::validate()).
+void set_six_dof_parameter(SixDofVehicle& vehicle, std::string_view key, double value);
+/// Reads one by its dotted key; throws InvalidParameterError for an unknown key.
+double get_six_dof_parameter(const SixDofVehicle& vehicle, std::string_view key);
 
 /// Indices into SixDofState: the rigid body's 12 states.
 enum SixDofIndex : int {
