@@ -343,10 +343,11 @@ int manoeuvre_command(const ManoeuvreOptions& o) {
       spiral_csv += fmt::format(
           "{},{},{:.3f},{:.6f},{:.6f}\n", k, direction, rad_to_deg(spiral[k].rudder_rad),
           rad_to_deg(spiral[k].yaw_rate_radps), rad_to_deg(spiral[k].heading_rate_radps));
-      points.push_back({{"rudder_deg", std::round(rad_to_deg(spiral[k].rudder_rad) * 1e9) / 1e9 + 0.0},
-                        {"direction", direction},
-                        {"yaw_rate_degps", rad_to_deg(spiral[k].yaw_rate_radps)},
-                        {"heading_rate_degps", rad_to_deg(spiral[k].heading_rate_radps)}});
+      points.push_back(
+          {{"rudder_deg", std::round(rad_to_deg(spiral[k].rudder_rad) * 1e9) / 1e9 + 0.0},
+           {"direction", direction},
+           {"yaw_rate_degps", rad_to_deg(spiral[k].yaw_rate_radps)},
+           {"heading_rate_degps", rad_to_deg(spiral[k].heading_rate_radps)}});
     }
     for (int k = 0; k <= steps; ++k) {
       const auto back = static_cast<std::size_t>(2 * steps - k);
