@@ -71,4 +71,38 @@ for arg in sys.argv[1:]:
           f"{z[10]['first_overshoot_deg']:.2f} | {z[20]['first_overshoot_deg']:.2f} | "
           f"{zero['yaw_rate_degps']:.2f} | {eig:.3f} |")
 PY
-echo "wrote $out, and traces and figures under results/manoeuvres/"
+# The paper's four cases with REMUS-100 as the plant (auvsim run --vehicle), each controller
+# family on both axes, the paper's gains and reference schedules.
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+cases=()
+for c in 1 2 3 4; do
+  for family in bc smc bismc; do
+    sed -e "s#^vehicle = \"\.\./#vehicle = \"$PWD/data/#" -e "s/^controller = \"bismc\"/controller = \"$family\"/" \
+      "data/scenarios/case$c.toml" >"$tmp/case$c-$family.toml"
+    "$bin" run "$tmp/case$c-$family.toml" --vehicle data/vehicles/remus100.toml \
+      --out "results/remus100-cases/case$c/$family" >/dev/null
+    cases+=("$c|$family|results/remus100-cases/case$c/$family/summary.json")
+  done
+done
+/usr/bin/python3 - "${cases[@]}" >>"$out" <<'PY'
+import json, sys
+print()
+print("## The paper's four cases on REMUS-100")
+print()
+print("`auvsim run data/scenarios/caseN.toml --vehicle data/vehicles/remus100.toml`, with each "
+      "controller family on both axes (the shipped cases use BISMC), the paper's gains and "
+      "reference schedules; the plant is the 6-DOF REMUS-100 at 1200 rpm (3.645 N, 1.5 m/s), "
+      "the controllers read its 5-DOF view. Fin saturation: share of the run at the 13.6° limit.")
+print()
+print("| case | controller | heading IAE [°·s] | heading AVE [°] | heading ASSE [°] | depth IAE "
+      "[m·s] | depth AVE [m] | depth ASSE [m] | rudder saturated | elevator saturated |")
+print("|---|---|---|---|---|---|---|---|---|---|")
+for arg in sys.argv[1:]:
+    case, family, path = arg.split("|", 2)
+    m = json.load(open(path))["metrics"]
+    h, d, f = m["heading"], m["depth"], m["fins"]
+    print(f"| {case} | {family.upper()} | {h['IAE']:.2f} | {h['AVE']:.3f} | {h['ASSE']:.3f} | "
+          f"{d['IAE']:.2f} | {d['AVE']:.3f} | {d['ASSE']:.3f} | "
+          f"{f['rudder']['saturated_fraction']:.3f} | {f['elevator']['saturated_fraction']:.3f} |")
+PY
+echo "wrote $out, and traces and figures under results/manoeuvres/ and results/remus100-cases/"

@@ -6,13 +6,16 @@
 // move.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "auvsim/analysis/metrics.hpp"
+#include "auvsim/control/factory.hpp"
 #include "auvsim/io/scenario_file.hpp"
+#include "auvsim/io/six_dof_vehicle_file.hpp"
 #include "auvsim/model/six_dof_model.hpp"
 #include "auvsim/model/sprite200.hpp"
 #include "auvsim/sim/simulate.hpp"
@@ -113,6 +116,35 @@ TEST(SixDofReductionTest, ThePapersFourCasesRunTheSameToRoundOff) {
       }
       EXPECT_NEAR(a[i], b[i], 1e-9 * (1 + std::abs(b[i]))) << run_metric_fields()[i].name;
     }
+  }
+}
+
+TEST(SixDofControlTest, ThePapersControllersHoldHeadingAndDepthOnRemus100) {
+  // The paper's Case 1 schedules and gains with REMUS-100 as the plant: the controllers read
+  // its 5-DOF view; the plant has roll, the off-diagonal masses and the fin forces they do not
+  // know of, and is directionally unstable with its fins fixed. Each family still settles on
+  // every heading step, rolls little, and brings the depth toward the last step.
+  const SixDofVehicle remus = load_six_dof_vehicle(source_path("data/vehicles/remus100.toml"));
+  for (const char* family : {"bc", "smc", "bismc"}) {
+    SCOPED_TRACE(family);
+    Scenario scenario = load_scenario(source_path("data/scenarios/case1.toml"));
+    scenario.heading.type = scenario.depth.type = *parse_controller_type(family);
+    scenario = with_six_dof_plant(scenario, remus);
+    const SimulationResult run = simulate_six_dof(scenario, remus);
+    EXPECT_LT(run.metrics.heading_deg.ASSE, 0.05);
+    double largest_roll = 0;
+    for (const LogRecord& r : run.trace) {
+      largest_roll = std::max(largest_roll, std::abs(r.vehicle.phi_rad));
+    }
+    EXPECT_LT(largest_roll, 0.1) << "rad";
+    EXPECT_GT(largest_roll, 1e-4) << "the 6-DOF plant does roll";
+    // The heading reference ends at 10° (from 90 s): reached within 1° by 120 s.
+    const LogRecord& at_120 = run.trace[12000];
+    EXPECT_NEAR(at_120.vehicle.psi_rad, 10 * 3.14159265358979323846 / 180, 0.0175);
+    // Depth: the last step is −20 m (from 150 s); at 200 s within 3 m of it.
+    EXPECT_NEAR(run.trace.back().vehicle.z_m, -20, 3.0);
+    // The autopilot's view has the plant's fin limit: the metrics count saturation against it.
+    EXPECT_EQ(scenario.vehicle.servo.max_angle_rad, remus.servo.max_angle_rad);
   }
 }
 

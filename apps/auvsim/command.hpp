@@ -26,6 +26,7 @@ std::string data_path(const std::string& relative);
 
 struct RunOptions {
   std::string scenario_path;
+  std::string vehicle_path;  ///< "": the scenario's; a 6-DOF file runs the 6-DOF plant
   std::string out_dir = "results/run";
 };
 int run_command(const RunOptions& options);  // run.cpp

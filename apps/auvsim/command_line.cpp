@@ -75,6 +75,9 @@ CLI::App* add_run(CLI::App& app, RunOptions& o) {
       app.add_subcommand("run", "Run one scenario file; write trace.csv and summary.json");
   sub->add_option("scenario", o.scenario_path, "Scenario TOML file (see data/scenarios/)")
       ->required();
+  sub->add_option("--vehicle", o.vehicle_path,
+                  "Vehicle file replacing the scenario's; a 6-DOF one (remus100.toml) becomes the "
+                  "plant");
   sub->add_option("--out", o.out_dir, "Output folder")->capture_default_str();
   return sub;
 }

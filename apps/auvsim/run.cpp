@@ -1,11 +1,17 @@
-// auvsim run SCENARIO --out DIR: one scenario, its trace and summary.
+// auvsim run SCENARIO [--vehicle FILE] --out DIR: one scenario, its trace and summary; a
+// --vehicle replaces the scenario's, and a 6-DOF one (dynamics = "prestero-6dof") becomes the
+// plant, its 5-DOF view what the autopilot reads (sim/simulate.hpp, simulate_six_dof).
 #include <fmt/format.h>
 
 #include <chrono>
 #include <filesystem>
+#include <optional>
 
+#include "auvsim/core/error.hpp"
 #include "auvsim/io/outputs.hpp"
 #include "auvsim/io/scenario_file.hpp"
+#include "auvsim/io/six_dof_vehicle_file.hpp"
+#include "auvsim/io/vehicle_file.hpp"
 #include "auvsim/sim/simulate.hpp"
 #include "command.hpp"
 
@@ -13,13 +19,31 @@ namespace auvsim::cli {
 
 int run_command(const RunOptions& o) {
   check_output_folder("--out", o.out_dir, {"trace.csv", "summary.json"});
-  const Scenario scenario = load_scenario(o.scenario_path);
+  Scenario scenario = load_scenario(o.scenario_path);
+  std::optional<SixDofVehicle> six_dof;
+  if (!o.vehicle_path.empty()) {
+    if (is_six_dof_vehicle_file(o.vehicle_path)) {
+      six_dof = load_six_dof_vehicle(o.vehicle_path);
+      try {
+        scenario = with_six_dof_plant(std::move(scenario), *six_dof);
+      } catch (const InvalidParameterError& error) {
+        throw InputError(o.vehicle_path, 0, error.error().key, error.error().message);
+      }
+    } else {
+      scenario.vehicle = load_vehicle(o.vehicle_path);
+    }
+    validate_scenario(scenario);
+  }
   const auto start = std::chrono::steady_clock::now();
-  const SimulationResult result = simulate(scenario);  // a divergence names the file
+  // A divergence names the scenario file.
+  const SimulationResult result =
+      six_dof ? simulate_six_dof(scenario, *six_dof) : simulate(scenario);
   const double elapsed_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   write_run_outputs(o.out_dir, scenario, result);
   const RunMetrics& m = result.metrics;
+  if (six_dof)
+    fmt::print("{}: 6-DOF plant '{}' ({})\n", scenario.name, six_dof->name, o.vehicle_path);
   fmt::print("{}: {} s simulated in {:.1f} ms ({} samples), heading {} / depth {}\n", scenario.name,
              scenario.timing.duration_s, elapsed_ms, result.trace.size(),
              to_string(scenario.heading.type), to_string(scenario.depth.type));

@@ -131,4 +131,53 @@ VehicleLog SixDofModel::log(const State& s, const Measurement& truth) const {
   return out;
 }
 
+Vehicle autopilot_view(const SixDofVehicle& v, double propeller_rpm) {
+  if (!(propeller_rpm > 0) || !std::isfinite(propeller_rpm)) {
+    throw InvalidParameterError({"propulsion.rpm",
+                                 "must be a finite number > 0 for a 6-DOF "
+                                 "vehicle's thrust, got " +
+                                     number_text(propeller_rpm)});
+  }
+  Vehicle view;
+  view.name = v.name + " (5-DOF view for the autopilot)";
+  view.source_file = v.source_file;
+  view.body.water_density_kg_m3 = 1000;
+  view.body.mass_kg = v.body.mass_kg;
+  view.body.length_m = v.body.length_m;
+  view.body.weight_N = v.body.weight_N;
+  view.body.buoyancy_N = v.body.buoyancy_N;
+  view.body.Ixx_kg_m2 = v.body.Ixx_kg_m2;
+  view.body.Iyy_kg_m2 = v.body.Iyy_kg_m2;
+  view.body.Izz_kg_m2 = v.body.Izz_kg_m2;
+  view.body.z_B_m = v.body.z_g_m - v.body.z_b_m;
+  if (!(view.body.z_B_m >= 0)) {
+    throw InvalidParameterError(
+        {"body.z_g_m", "the autopilot's 5-DOF view needs the CG at or below the CB (z_g ≥ z_b)"});
+  }
+  const SixDofHydro& h = v.hydro;
+  HydroCoefficients& x = view.hydro;
+  x.X_udot = h.X_udot, x.X_uu = h.X_uu, x.X_wq = h.X_wq, x.X_qq = h.X_qq, x.X_vr = h.X_vr;
+  x.X_rr = h.X_rr;
+  x.Y_vdot = h.Y_vdot, x.Y_vv = h.Y_vv, x.Y_rr = h.Y_rr, x.Y_uv = h.Y_uv, x.Y_ur = h.Y_ur;
+  x.Z_wdot = h.Z_wdot, x.Z_ww = h.Z_ww, x.Z_qq = h.Z_qq, x.Z_uw = h.Z_uw, x.Z_uq = h.Z_uq;
+  x.M_qdot = h.M_qdot, x.M_qq = h.M_qq, x.M_ww = h.M_ww, x.M_uw = h.M_uw, x.M_uq = h.M_uq;
+  x.N_rdot = h.N_rdot, x.N_rr = h.N_rr, x.N_vv = h.N_vv, x.N_uv = h.N_uv, x.N_ur = h.N_ur;
+  const auto fin = [&](double coefficient) {
+    FinParams f;
+    f.lift_slope_per_rad = 1;
+    f.arm_m = 1;
+    f.area_m2 = 2 * std::abs(coefficient) / view.body.water_density_kg_m3;
+    return f;
+  };
+  view.rudder = fin(v.fins.N_uudr);
+  view.elevator = fin(v.fins.M_uuds);
+  view.servo = v.servo;
+  view.thruster.thrust_coefficient_N_per_rpm2 =
+      v.propulsion.thrust_N / (propeller_rpm * propeller_rpm);
+  view.thruster.max_rpm = std::max(ThrusterParams::kDefaultMaxRpm, 2 * propeller_rpm);
+  view.model.include_net_buoyancy = v.body.weight_N != v.body.buoyancy_N;
+  throw_if_invalid(view.validate());
+  return view;
+}
+
 }  // namespace auvsim

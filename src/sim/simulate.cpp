@@ -1,6 +1,7 @@
 #include "auvsim/sim/simulate.hpp"
 
 #include "auvsim/core/error.hpp"
+#include "auvsim/model/six_dof_model.hpp"
 #include "auvsim/sim/simulator.hpp"
 #include "auvsim/sim/trace_recorder.hpp"
 
@@ -21,9 +22,13 @@ MetricsSpec metrics_spec(const Scenario& s) {
   return spec;
 }
 
-SimulationResult simulate(const Scenario& scenario, const SimulationOptions& options,
-                          const std::vector<TickSink*>& sinks) {
-  Simulator simulator = make_simulator(scenario);
+namespace {
+
+/// A whole run of a scenario on `simulator`: its metrics, its trace if kept, the extra sinks;
+/// a SimulationError names the scenario file.
+template <class Simulator>
+SimulationResult run_whole(Simulator& simulator, const Scenario& scenario,
+                           const SimulationOptions& options, const std::vector<TickSink*>& sinks) {
   const double run_end_s =
       static_cast<double>(simulator.ticks()) * scenario.timing.control_period_s;
   MetricsAccumulator metrics(metrics_spec(scenario), run_end_s);
@@ -39,6 +44,30 @@ SimulationResult simulate(const Scenario& scenario, const SimulationOptions& opt
     throw;
   }
   return {trace.take(), metrics.result()};
+}
+
+}  // namespace
+
+SimulationResult simulate(const Scenario& scenario, const SimulationOptions& options,
+                          const std::vector<TickSink*>& sinks) {
+  Simulator simulator = make_simulator(scenario);
+  return run_whole(simulator, scenario, options, sinks);
+}
+
+Scenario with_six_dof_plant(Scenario scenario, const SixDofVehicle& plant) {
+  scenario.vehicle = autopilot_view(plant, scenario.propeller_rpm);
+  return scenario;
+}
+
+SimulationResult simulate_six_dof(const Scenario& scenario, const SixDofVehicle& plant,
+                                  const SimulationOptions& options,
+                                  const std::vector<TickSink*>& sinks) {
+  validate_scenario(scenario);
+  BasicSimulator<SixDofModel> simulator(
+      SixDofModel(plant, scenario.vehicle), scenario.current, scenario.seed,
+      scenario.autopilot_config(), scenario.timing, scenario.initial,
+      scenario.autopilot_vehicle ? &*scenario.autopilot_vehicle : nullptr, scenario.sensors);
+  return run_whole(simulator, scenario, options, sinks);
 }
 
 }  // namespace auvsim

@@ -83,4 +83,22 @@ expect_bad "--step" "$src/data/vehicles/remus100.toml" --step 0.003
 expect_bad "--rudder" "$src/data/vehicles/remus100.toml" --rudder 10,x
 expect_bad "dynamics" "$src/data/vehicles/sprite200.toml"
 expect_bad "missing.toml" "$tmp/missing.toml"
+# auvsim run --vehicle: a 6-DOF vehicle becomes the plant of a paper case, a 5-DOF one replaces
+# the scenario's; a missing one is bad input.
+sed -e "s#^vehicle = \"\.\./#vehicle = \"$src/data/#" -e 's/^duration_s = .*/duration_s = 40.0/' \
+  "$src/data/scenarios/case1.toml" >"$tmp/case1.toml"
+out=$("$bin" run "$tmp/case1.toml" --vehicle "$src/data/vehicles/remus100.toml" --out "$tmp/r6") ||
+  fail "run --vehicle remus100 exited $?"
+grep -q "6-DOF plant 'REMUS-100" <<<"$out" || fail "run did not name the 6-DOF plant: $out"
+$py - "$tmp/r6/summary.json" <<'PY' || fail "the 6-DOF run's summary"
+import json, sys
+s = json.load(open(sys.argv[1]))
+assert "REMUS-100" in s["vehicle"], s["vehicle"]
+assert s["metrics"]["heading"]["IAE"] > 0
+PY
+[[ $(wc -l <"$tmp/r6/trace.csv") -eq 4002 ]] || fail "the 6-DOF run's trace has $(wc -l <"$tmp/r6/trace.csv") lines"
+"$bin" run "$tmp/case1.toml" --vehicle "$src/data/vehicles/sprite200-corrected.toml" \
+  --out "$tmp/r5" >/dev/null || fail "run --vehicle sprite200-corrected exited $?"
+rc=0; err=$("$bin" run "$tmp/case1.toml" --vehicle "$tmp/none.toml" --out "$tmp/rbad" 2>&1) || rc=$?
+[[ $rc -eq 2 && $err == *none.toml* && ! -e "$tmp/rbad" ]] || fail "run --vehicle none.toml: rc $rc: $err"
 echo "cli.manoeuvre: ok"

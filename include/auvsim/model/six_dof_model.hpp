@@ -59,4 +59,14 @@ class SixDofModel {
 
 static_assert(VehicleModel<SixDofModel>);
 
+/// The 5-DOF description of a 6-DOF vehicle that the Autopilot and its model-based controllers
+/// read: mass and inertias with the diagonal added masses, the 5-DOF hydrodynamic terms, the
+/// righting arm z_g − z_b as z_B, fins whose moment coefficient ½ρAC_L x is |N_uuδr| and
+/// |M_uuδs| (written as a fin of C_L = 1, x = 1 m and the area that gives it), the vehicle's
+/// servo, and a thruster c_T = X_T / rpm² that gives the vehicle's thrust at `propeller_rpm`.
+/// What it leaves out (roll, the off-diagonal added masses, the fin forces, the u² rather than
+/// V² fin law) is the model error the controllers meet on the 6-DOF plant. Throws
+/// InvalidParameterError for a non-positive rpm or a CG above the CB.
+Vehicle autopilot_view(const SixDofVehicle& vehicle, double propeller_rpm);
+
 }  // namespace auvsim

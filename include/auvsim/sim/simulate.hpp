@@ -6,6 +6,7 @@
 
 #include "auvsim/analysis/metrics.hpp"
 #include "auvsim/core/error.hpp"  // InputError, thrown by the functions below
+#include "auvsim/model/prestero6dof.hpp"
 #include "auvsim/sim/record.hpp"
 #include "auvsim/sim/scenario.hpp"
 
@@ -28,5 +29,19 @@ MetricsSpec metrics_spec(const Scenario& scenario);
 /// `sinks` are called at every tick beside the trace recorder and the metrics.
 SimulationResult simulate(const Scenario& scenario, const SimulationOptions& options = {},
                           const std::vector<TickSink*>& sinks = {});
+
+/// The scenario with its vehicle replaced by the 5-DOF view of a 6-DOF plant
+/// (model/six_dof_model.hpp, autopilot_view at the scenario's propeller rpm): what the
+/// Autopilot reads, its fin limit for the metrics. Throws InvalidParameterError as
+/// autopilot_view does.
+Scenario with_six_dof_plant(Scenario scenario, const SixDofVehicle& plant);
+
+/// Runs a scenario on a 6-DOF plant (model/six_dof_model.hpp) instead of the Sprite 200 plant:
+/// the same current, guidance, controllers, timing, sensors and metrics; the Autopilot reads
+/// scenario.vehicle (with_six_dof_plant gives the plant's view) or autopilot_vehicle where set.
+/// Throws as simulate() does.
+SimulationResult simulate_six_dof(const Scenario& scenario, const SixDofVehicle& plant,
+                                  const SimulationOptions& options = {},
+                                  const std::vector<TickSink*>& sinks = {});
 
 }  // namespace auvsim
