@@ -59,6 +59,7 @@ add_library(auvsim
   src/sim/turning_test.cpp
   src/sim/scenario_parameters.cpp
   src/sim/manoeuvre.cpp
+  src/sim/six_dof_closed_loop.cpp
   src/analysis/metrics.cpp
   src/analysis/turning.cpp
   src/analysis/manoeuvre_figures.cpp

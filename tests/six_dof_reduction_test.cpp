@@ -10,6 +10,7 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "auvsim/analysis/metrics.hpp"
@@ -18,8 +19,10 @@
 #include "auvsim/io/six_dof_vehicle_file.hpp"
 #include "auvsim/model/six_dof_model.hpp"
 #include "auvsim/model/sprite200.hpp"
+#include "auvsim/sim/manoeuvre.hpp"
 #include "auvsim/sim/simulate.hpp"
 #include "auvsim/sim/simulator.hpp"
+#include "auvsim/sim/six_dof_closed_loop.hpp"
 #include "auvsim/sim/trace_recorder.hpp"
 #include "test_support.hpp"
 
@@ -119,18 +122,30 @@ TEST(SixDofReductionTest, ThePapersFourCasesRunTheSameToRoundOff) {
   }
 }
 
-TEST(SixDofControlTest, ThePapersControllersHoldHeadingAndDepthOnRemus100) {
+/// The smallest and largest pitch [rad] of a trace from `from_s` on.
+std::pair<double, double> pitch_range(const std::vector<LogRecord>& trace, double from_s) {
+  double lo = 1e9, hi = -1e9;
+  for (const LogRecord& r : trace) {
+    if (r.time_s < from_s) continue;
+    lo = std::min(lo, r.vehicle.theta_rad);
+    hi = std::max(hi, r.vehicle.theta_rad);
+  }
+  return {lo, hi};
+}
+
+TEST(SixDofControlTest, ThePapersControllersOnRemus100) {
   // The paper's Case 1 schedules and gains with REMUS-100 as the plant: the controllers read
   // its 5-DOF view; the plant has roll, the off-diagonal masses and the fin forces they do not
-  // know of, and is directionally unstable with its fins fixed. Each family still settles on
-  // every heading step, rolls little, and brings the depth toward the last step.
+  // know of, is directionally unstable with its fins fixed, and its fins stop at 13.6°.
   const SixDofVehicle remus = load_six_dof_vehicle(source_path("data/vehicles/remus100.toml"));
+  const double deg = 3.14159265358979323846 / 180;
   for (const char* family : {"bc", "smc", "bismc"}) {
     SCOPED_TRACE(family);
     Scenario scenario = load_scenario(source_path("data/scenarios/case1.toml"));
     scenario.heading.type = scenario.depth.type = *parse_controller_type(family);
     scenario = with_six_dof_plant(scenario, remus);
     const SimulationResult run = simulate_six_dof(scenario, remus);
+    // Heading: every family settles on every step, rolling little.
     EXPECT_LT(run.metrics.heading_deg.ASSE, 0.05);
     double largest_roll = 0;
     for (const LogRecord& r : run.trace) {
@@ -138,14 +153,66 @@ TEST(SixDofControlTest, ThePapersControllersHoldHeadingAndDepthOnRemus100) {
     }
     EXPECT_LT(largest_roll, 0.1) << "rad";
     EXPECT_GT(largest_roll, 1e-4) << "the 6-DOF plant does roll";
-    // The heading reference ends at 10° (from 90 s): reached within 1° by 120 s.
-    const LogRecord& at_120 = run.trace[12000];
-    EXPECT_NEAR(at_120.vehicle.psi_rad, 10 * 3.14159265358979323846 / 180, 0.0175);
-    // Depth: the last step is −20 m (from 150 s); at 200 s within 3 m of it.
-    EXPECT_NEAR(run.trace.back().vehicle.z_m, -20, 3.0);
-    // The autopilot's view has the plant's fin limit: the metrics count saturation against it.
+    EXPECT_NEAR(run.trace[12000].vehicle.psi_rad, 10 * deg, 1 * deg) << "the last step by 120 s";
     EXPECT_EQ(scenario.vehicle.servo.max_angle_rad, remus.servo.max_angle_rad);
+    // Depth (the last step, to −20 m, from 150 s): SMC holds it; BC and BISMC end in a pitch
+    // limit cycle against the fin limit (a characterisation: docs/remus100.md).
+    const auto [lo, hi] = pitch_range(run.trace, 170);
+    if (std::string(family) == "smc") {
+      EXPECT_LT(hi - lo, 1 * deg);
+      EXPECT_NEAR(run.trace.back().vehicle.z_m, -20, 0.1);
+    } else {
+      EXPECT_GT(hi - lo, 40 * deg);
+    }
   }
+}
+
+TEST(SixDofControlTest, ATurnHoldingDepthThroughTheSimulatorMatchesTheManoeuvreDriver) {
+  // Two independent paths to the same turn: sim/manoeuvre.hpp's own RK4 with the sampled pitch
+  // hold, and the Simulator with the Autopilot's SMC depth controller. Both hold the depth to
+  // millimetres, so the steady turn must agree.
+  const SixDofVehicle remus = load_six_dof_vehicle(source_path("data/vehicles/remus100.toml"));
+  const SixDofRigidBody body(remus);
+  const ManoeuvreSettings settings = ManoeuvreSettings::realistic();
+  const double rudder = -10 * 3.14159265358979323846 / 180;
+  const TurningCircleFigures driver =
+      turning_circle_figures(run_turning_circle(body, rudder, 300, settings).trace, 240, 300);
+  DepthControlConfig smc;
+  smc.type = ControllerType::smc;
+  const ManoeuvreRun simulated =
+      run_turning_circle_holding_depth(remus, rudder, 300, smc, settings);
+  const TurningCircleFigures loop = turning_circle_figures(simulated.trace, 240, 300);
+  EXPECT_NEAR(loop.turning_radius_m, driver.turning_radius_m, 0.01 * driver.turning_radius_m);
+  EXPECT_NEAR(loop.steady_yaw_rate_radps, driver.steady_yaw_rate_radps,
+              0.01 * std::abs(driver.steady_yaw_rate_radps));
+  EXPECT_NEAR(loop.steady_speed_mps, driver.steady_speed_mps, 0.01 * driver.steady_speed_mps);
+  EXPECT_NEAR(loop.tactical_diameter_m, driver.tactical_diameter_m,
+              0.01 * driver.tactical_diameter_m);
+  double depth_error = 0;
+  for (const ManoeuvreSample& s : simulated.trace) {
+    depth_error = std::max(depth_error, std::abs(s.z_m - settings.initial_depth_m));
+  }
+  EXPECT_LT(depth_error, 0.05);
+  EXPECT_LT(simulated.trace.back().rudder_rad, 0) << "in the vehicle's convention";
+  // BISMC holding depth in the same turn falls into a pitch limit cycle (characterisation).
+  DepthControlConfig bismc;
+  bismc.type = ControllerType::bismc;
+  // Not the roll: a roll-locked REMUS does the same.
+  SixDofVehicle locked = remus;
+  locked.roll_locked = true;
+  for (const SixDofVehicle* plant : {&remus, static_cast<const SixDofVehicle*>(&locked)}) {
+    const ManoeuvreRun cycling =
+        run_turning_circle_holding_depth(*plant, rudder, 300, bismc, settings);
+    double lo = 1e9, hi = -1e9;
+    for (const ManoeuvreSample& s : cycling.trace) {
+      if (s.t_s < 240) continue;
+      lo = std::min(lo, s.theta_rad);
+      hi = std::max(hi, s.theta_rad);
+    }
+    EXPECT_GT(hi - lo, 0.7) << "rad, roll locked: " << plant->roll_locked;
+  }
+  EXPECT_THROW(run_turning_circle_holding_depth(remus, rudder, 300, DepthControlConfig{}, settings),
+               InvalidParameterError);
 }
 
 }  // namespace

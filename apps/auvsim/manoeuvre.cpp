@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -19,6 +20,7 @@
 #include "auvsim/core/numeric.hpp"
 #include "auvsim/io/outputs.hpp"
 #include "auvsim/io/six_dof_vehicle_file.hpp"
+#include "auvsim/sim/six_dof_closed_loop.hpp"
 #include "command.hpp"
 
 namespace auvsim::cli {
@@ -255,6 +257,63 @@ int manoeuvre_command(const ManoeuvreOptions& o) {
           cell(f.turning_radius_m), cell(f.turning_radius_m / length), cell(f.circle.radius_m),
           cell(f.t90_s), cell(f.t180_s), cell(f.advance_m), cell(f.transfer_m),
           cell(f.tactical_diameter_m), cell(f.max_advance_m));
+    }
+
+    if (c.settings.actuation == FinActuation::servo) {
+      // The same turns flown through the Simulator, the depth held by the project's depth
+      // controllers instead of the pitch hold (sim/six_dof_closed_loop.hpp).
+      md += fmt::format(
+          "\n### Turning circles with the depth held by the project's controllers (Simulator, "
+          "autopilot at 100 Hz, the paper's gains on the vehicle's 5-DOF view; θ range over "
+          "{:g}–{:g} s)\n\n"
+          "| depth controller | δr commanded [°] | δr acting [°] | U [m/s] | r [°/s] | φ [°] | R "
+          "[m] | "
+          "tactical diameter [m] | largest \\|z − z₀\\| [m] | θ min [°] | θ max [°] |\n"
+          "|---|---|---|---|---|---|---|---|---|---|---|\n",
+          kSteadyFrom_s, kTurnDuration_s);
+      entry["turning_circles_depth_held"] = nlohmann::json::array();
+      for (const ControllerType family :
+           {ControllerType::bc, ControllerType::smc, ControllerType::bismc}) {
+        for (double rudder : rudders_deg) {
+          DepthControlConfig depth;
+          depth.type = family;
+          const ManoeuvreRun run = run_turning_circle_holding_depth(
+              vehicle, -deg_to_rad(std::abs(rudder)), kTurnDuration_s, depth, c.settings);
+          TurningCircleFigures f =
+              turning_circle_figures(run.trace, kSteadyFrom_s, kTurnDuration_s);
+          f.rudder_rad = -deg_to_rad(std::abs(rudder));
+          const double acting_rad = run.trace.back().rudder_rad;
+          double depth_error = 0, pitch_min = 0, pitch_max = 0;
+          bool first = true;
+          for (const ManoeuvreSample& sample : run.trace) {
+            depth_error = std::max(depth_error, std::abs(sample.z_m - c.settings.initial_depth_m));
+            if (sample.t_s < kSteadyFrom_s) continue;
+            pitch_min = first ? sample.theta_rad : std::min(pitch_min, sample.theta_rad);
+            pitch_max = first ? sample.theta_rad : std::max(pitch_max, sample.theta_rad);
+            first = false;
+          }
+          const std::string name =
+              fmt::format("turn_{:g}deg_depth_{}.csv", std::abs(rudder), to_string(family));
+          files.push_back({(dir / name).string(), trace_csv(run)});
+          nlohmann::json figures = turning_json(f, length);
+          figures["depth_controller"] = std::string(to_string(family));
+          figures["trace"] = c.name + "/" + name;
+          figures["acting_rudder_deg"] = degrees(acting_rad);
+          figures["largest_depth_deviation_m"] = number(depth_error);
+          figures["steady_pitch_min_deg"] = degrees(pitch_min);
+          figures["steady_pitch_max_deg"] = degrees(pitch_max);
+          entry["turning_circles_depth_held"].push_back(figures);
+          std::string label(to_string(family));
+          for (char& ch : label)
+            ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+          md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", label,
+                            cell_deg(f.rudder_rad, 1), cell_deg(acting_rad, 1),
+                            cell(f.steady_speed_mps, 3), cell_deg(f.steady_yaw_rate_radps),
+                            cell_deg(f.steady_bank_angle_rad), cell(f.turning_radius_m),
+                            cell(f.tactical_diameter_m), cell(depth_error, 3), cell_deg(pitch_min),
+                            cell_deg(pitch_max));
+        }
+      }
     }
 
     // Zig-zags.

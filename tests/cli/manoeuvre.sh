@@ -35,6 +35,11 @@ for name in ("reference", "realistic"):
     assert len(z["switch_times_s"]) >= 3
     assert c["depth_change"]["settling_time_s"] > 0
     assert len(c["spiral"]["points"]) == 45
+# under the realistic conditions the turns are also flown holding depth with each controller
+held = s["conditions"]["realistic"]["turning_circles_depth_held"]
+assert [t["depth_controller"] for t in held] == ["bc", "smc", "bismc"], held
+assert held[1]["largest_depth_deviation_m"] < 0.05, held[1]
+assert "turning_circles_depth_held" not in s["conditions"]["reference"]
 # the realistic rudder acts at the servo limit, 13.6 degrees
 t = s["conditions"]["realistic"]["turning_circles"][0]
 assert abs(t["acting_rudder_deg"] + 13.6) < 1e-9, t
