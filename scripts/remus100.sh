@@ -76,9 +76,14 @@ PY
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 cases=()
 for c in 1 2 3 4; do
-  for family in bc smc bismc; do
-    sed -e "s#^vehicle = \"\.\./#vehicle = \"$PWD/data/#" -e "s/^controller = \"bismc\"/controller = \"$family\"/" \
+  for family in bc smc bismc bismc-aw; do
+    # bismc-aw: BISMC with its inner loop's conditional anti-windup (docs/controllers.md).
+    sed -e "s#^vehicle = \"\.\./#vehicle = \"$PWD/data/#" \
+      -e "s/^controller = \"bismc\"/controller = \"${family%-aw}\"/" \
       "data/scenarios/case$c.toml" >"$tmp/case$c-$family.toml"
+    if [[ $family == *-aw ]]; then
+      printf '\n[depth.gains.bismc]\ninner_anti_windup = "conditional"\n' >>"$tmp/case$c-$family.toml"
+    fi
     "$bin" run "$tmp/case$c-$family.toml" --vehicle data/vehicles/remus100.toml \
       --out "results/remus100-cases/case$c/$family" >/dev/null
     cases+=("$c|$family|results/remus100-cases/case$c/$family/summary.json")
@@ -92,7 +97,8 @@ print()
 print("`auvsim run data/scenarios/caseN.toml --vehicle data/vehicles/remus100.toml`, with each "
       "controller family on both axes (the shipped cases use BISMC), the paper's gains and "
       "reference schedules; the plant is the 6-DOF REMUS-100 at 1200 rpm (3.645 N, 1.5 m/s), "
-      "the controllers read its 5-DOF view. Fin saturation: share of the run at the 13.6° limit.")
+      "the controllers read its 5-DOF view. Fin saturation: share of the run at the 13.6° limit. "
+      "\"BISMC, anti-windup\": BISMC with `inner_anti_windup = \"conditional\"` in depth.")
 print()
 print("| case | controller | heading IAE [°·s] | heading AVE [°] | heading ASSE [°] | depth IAE "
       "[m·s] | depth AVE [m] | depth ASSE [m] | rudder saturated | elevator saturated |")
@@ -101,7 +107,8 @@ for arg in sys.argv[1:]:
     case, family, path = arg.split("|", 2)
     m = json.load(open(path))["metrics"]
     h, d, f = m["heading"], m["depth"], m["fins"]
-    print(f"| {case} | {family.upper()} | {h['IAE']:.2f} | {h['AVE']:.3f} | {h['ASSE']:.3f} | "
+    label = "BISMC, anti-windup" if family == "bismc-aw" else family.upper()
+    print(f"| {case} | {label} | {h['IAE']:.2f} | {h['AVE']:.3f} | {h['ASSE']:.3f} | "
           f"{d['IAE']:.2f} | {d['AVE']:.3f} | {d['ASSE']:.3f} | "
           f"{f['rudder']['saturated_fraction']:.3f} | {f['elevator']['saturated_fraction']:.3f} |")
 PY
