@@ -11,11 +11,14 @@
 
 namespace auvsim {
 
+AutopilotFinSigns autopilot_fin_signs(const SixDofVehicle& vehicle) {
+  return {vehicle.fins.N_uudr < 0 ? -1.0 : 1.0, vehicle.fins.M_uuds < 0 ? -1.0 : 1.0};
+}
+
 SixDofModel::SixDofModel(SixDofVehicle vehicle, Vehicle autopilot_view)
     : body_(std::move(vehicle)), view_(std::move(autopilot_view)) {
   throw_if_invalid(view_.validate());
-  rudder_sign_ = body_.vehicle().fins.N_uudr < 0 ? -1.0 : 1.0;
-  stern_sign_ = body_.vehicle().fins.M_uuds < 0 ? -1.0 : 1.0;
+  fin_signs_ = autopilot_fin_signs(body_.vehicle());
 }
 
 std::span<const StateVariable> SixDofModel::state_layout() {
@@ -56,7 +59,7 @@ SixDofModel::State SixDofModel::derivative(const State& s, const Input& input,
                                            const Vector3& current_I) const {
   SixDofState rigid;
   std::copy_n(s.begin(), k6StateSize, rigid.begin());
-  const FinAngles fins{rudder_sign_ * s[kSixDofRudder], stern_sign_ * s[kSixDofStern]};
+  const FinAngles fins{fin_signs_.rudder * s[kSixDofRudder], fin_signs_.stern * s[kSixDofStern]};
   const SixDofState d_rigid = body_.derivative(rigid, fins, current_I, input.thrust_N);
   State d;
   std::copy(d_rigid.begin(), d_rigid.end(), d.begin());

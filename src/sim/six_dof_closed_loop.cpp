@@ -35,14 +35,13 @@ ManoeuvreRun run_turning_circle_holding_depth(const SixDofVehicle& vehicle, doub
   scenario.metrics.depth_end_s = duration_s;
   // The autopilot's convention is the paper's (a positive angle, a positive moment); the
   // plant's fins may have the opposite sign (SixDofModel maps it).
-  const double autopilot_sign = vehicle.fins.N_uudr < 0 ? -1.0 : 1.0;
+  const AutopilotFinSigns signs = autopilot_fin_signs(vehicle);
   const double limit = vehicle.servo.max_angle_rad / vehicle.servo.gain;
   scenario.heading.type = ControllerType::fixed;
-  scenario.heading.fixed_fin_rad = std::clamp(autopilot_sign * rudder_rad, -limit, limit);
+  scenario.heading.fixed_fin_rad = std::clamp(signs.rudder * rudder_rad, -limit, limit);
   scenario.depth = depth;
 
   const SimulationResult result = simulate_six_dof(scenario, vehicle);
-  const double stern_sign = vehicle.fins.M_uuds < 0 ? -1.0 : 1.0;
   ManoeuvreRun run;
   run.trace.reserve(result.trace.size());
   for (const LogRecord& record : result.trace) {
@@ -53,8 +52,8 @@ ManoeuvreRun run_turning_circle_holding_depth(const SixDofVehicle& vehicle, doub
     s.phi_rad = x.phi_rad, s.theta_rad = x.theta_rad, s.psi_rad = x.psi_rad;
     s.u_mps = x.u_mps, s.v_mps = x.v_mps, s.w_mps = x.w_mps;
     s.p_radps = x.p_radps, s.q_radps = x.q_radps, s.r_radps = x.r_radps;
-    s.rudder_rad = autopilot_sign * x.rudder_rad;
-    s.stern_rad = stern_sign * x.elevator_rad;
+    s.rudder_rad = signs.rudder * x.rudder_rad;
+    s.stern_rad = signs.stern * x.elevator_rad;
     const double cphi = std::cos(x.phi_rad), sphi = std::sin(x.phi_rad);
     s.heading_rate_radps = (x.q_radps * sphi + x.r_radps * cphi) / std::cos(x.theta_rad);
     s.pitch_rate_radps = x.q_radps * cphi - x.r_radps * sphi;

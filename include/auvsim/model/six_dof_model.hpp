@@ -25,6 +25,15 @@ inline constexpr int kSixDofRudder = k6StateSize;     ///< rudder angle δr [rad
 inline constexpr int kSixDofStern = k6StateSize + 1;  ///< stern-plane angle δs [rad]
 inline constexpr int kSixDofModelStateSize = k6StateSize + 2;
 
+/// The factor (±1) that takes a fin angle in the autopilot's convention (the paper's: a
+/// positive angle gives a positive moment) to the vehicle's own, and back: −1 for a fin whose
+/// moment coefficient is negative (Prestero's N_uuδr, M_uuδs).
+struct AutopilotFinSigns {
+  double rudder = 1;
+  double stern = 1;
+};
+AutopilotFinSigns autopilot_fin_signs(const SixDofVehicle& vehicle);
+
 class SixDofModel {
  public:
   using Params = Vehicle;
@@ -54,7 +63,7 @@ class SixDofModel {
  private:
   SixDofRigidBody body_;
   Vehicle view_;
-  double rudder_sign_ = 1, stern_sign_ = 1;  ///< autopilot convention → the body's fins
+  AutopilotFinSigns fin_signs_;  ///< autopilot convention → the body's fins
 };
 
 static_assert(VehicleModel<SixDofModel>);
