@@ -83,6 +83,7 @@ class ScenarioFileTest : public ::testing::Test {
     for (const char* folder : {"scenarios", "vehicles"}) {
       fs::create_directories(root_ / folder);
       for (const auto& entry : fs::directory_iterator(test::source_path("data/") + folder)) {
+        if (!entry.is_regular_file()) continue;  // data/scenarios/remus100/ is not needed
         fs::copy_file(entry.path(), root_ / folder / entry.path().filename());
       }
     }

@@ -167,6 +167,62 @@ TEST(SixDofControlTest, ThePapersControllersOnRemus100) {
   }
 }
 
+TEST(SixDofControlTest, TheRemus100GainsEndThePitchLimitCycleInEveryCase) {
+  // data/scenarios/remus100/caseN.toml name REMUS-100 as their plant and carry the gains of the
+  // study in scripts/remus100_gains.py (chosen on Case 1 only). With them every family settles
+  // in depth, Case 1 without current to within a degree of pitch, and in the currents (Cases
+  // 2-4, not used to choose) BC and BISMC no longer swing over ±20° against the fin limit.
+  const double deg = 3.14159265358979323846 / 180;
+  for (int case_number = 1; case_number <= 4; ++case_number) {
+    const std::string file =
+        source_path("data/scenarios/remus100/case" + std::to_string(case_number) + ".toml");
+    const ScenarioWithPlant loaded = load_scenario_with_plant(file);
+    ASSERT_TRUE(loaded.six_dof_plant.has_value()) << file;
+    for (const char* family : {"bc", "smc", "bismc"}) {
+      SCOPED_TRACE(file + " " + family);
+      Scenario scenario = loaded.scenario;
+      scenario.heading.type = scenario.depth.type = *parse_controller_type(family);
+      const SimulationResult run = simulate_six_dof(scenario, *loaded.six_dof_plant);
+      const auto [lo, hi] = pitch_range(run.trace, 180);
+      EXPECT_LT(hi - lo, (case_number == 1 ? 1 : 10) * deg);
+      EXPECT_NEAR(run.trace.back().vehicle.z_m, -20, case_number == 1 ? 0.5 : 1.0);
+      EXPECT_LT(run.metrics.elevator.saturated_fraction, 0.15);
+      EXPECT_NEAR(run.trace[12000].vehicle.psi_rad, 10 * deg, 2 * deg) << "the last heading step";
+    }
+  }
+}
+
+TEST(SixDofControlTest, AScenarioFileNamingA6DofVehicleGivesThePlantAndItsView) {
+  const std::string file = source_path("data/scenarios/remus100/case1.toml");
+  const ScenarioWithPlant loaded = load_scenario_with_plant(file);
+  ASSERT_TRUE(loaded.six_dof_plant.has_value());
+  const SixDofVehicle remus = load_six_dof_vehicle(source_path("data/vehicles/remus100.toml"));
+  EXPECT_EQ(loaded.six_dof_plant->name, remus.name);
+  // The autopilot reads the plant's 5-DOF view at the scenario's rpm.
+  const Vehicle view = autopilot_view(remus, loaded.scenario.propeller_rpm);
+  EXPECT_EQ(loaded.scenario.vehicle.name, view.name);
+  EXPECT_EQ(loaded.scenario.vehicle.servo.max_angle_rad, remus.servo.max_angle_rad);
+  EXPECT_EQ(loaded.scenario.vehicle.body.mass_kg, view.body.mass_kg);
+  // The same file through the paper's case and --vehicle gives the same run: one path.
+  Scenario paper = load_scenario(source_path("data/scenarios/case1.toml"));
+  paper = with_six_dof_plant(paper, remus);
+  Scenario shipped = loaded.scenario;
+  paper.heading = shipped.heading;
+  paper.depth = shipped.depth;
+  const SimulationResult a = simulate_six_dof(shipped, *loaded.six_dof_plant);
+  const SimulationResult b = simulate_six_dof(paper, remus);
+  EXPECT_EQ(run_metric_values(a.metrics), run_metric_values(b.metrics));
+  // A Sprite 200 scenario has no 6-DOF plant; load_scenario refuses a 6-DOF one, saying why.
+  EXPECT_FALSE(load_scenario_with_plant(source_path("data/scenarios/case1.toml")).six_dof_plant);
+  try {
+    (void)load_scenario(file);
+    ADD_FAILURE() << "load_scenario took a 6-DOF vehicle";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.key(), "vehicle");
+    EXPECT_NE(std::string(error.what()).find("6-DOF"), std::string::npos) << error.what();
+  }
+}
+
 TEST(SixDofControlTest, ATurnHoldingDepthThroughTheSimulatorMatchesTheManoeuvreDriver) {
   // Two independent paths to the same turn: sim/manoeuvre.hpp's own RK4 with the sampled pitch
   // hold, and the Simulator with the Autopilot's SMC depth controller. Both hold the depth to

@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -117,6 +118,24 @@ void check_output_folder(const std::string& option, const std::string& directory
 void check_output_file(const std::string& option, const std::string& path) {
   const std::string problem = output_file_problem(path);
   if (!problem.empty()) throw InputError("command line", 0, option, problem);
+}
+
+KeyValueArgument parse_key_value(const std::string& argument, const std::string& option,
+                                 const std::string& example) {
+  const std::size_t equals = argument.find('=');
+  if (equals == std::string::npos || equals == 0 || equals + 1 == argument.size()) {
+    throw InputError("command line", 0, option,
+                     "'" + argument + "' is not KEY=VALUE, e.g. " + example);
+  }
+  KeyValueArgument result{argument.substr(0, equals), argument.substr(equals + 1), std::nullopt};
+  try {
+    std::size_t used = 0;
+    const double value = std::stod(result.text, &used);
+    if (used == result.text.size() && std::isfinite(value)) result.value = value;
+  } catch (const std::exception&) {
+    // Not a number: a choice's name, or a mistake the caller names.
+  }
+  return result;
 }
 
 }  // namespace auvsim::cli

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,7 +27,8 @@ std::string data_path(const std::string& relative);
 
 struct RunOptions {
   std::string scenario_path;
-  std::string vehicle_path;  ///< "": the scenario's; a 6-DOF file runs the 6-DOF plant
+  std::string vehicle_path;       ///< "": the scenario's; a 6-DOF file runs the 6-DOF plant
+  std::vector<std::string> sets;  ///< KEY=VALUE changes ("heading.controller=smc")
   std::string out_dir = "results/run";
 };
 int run_command(const RunOptions& options);  // run.cpp
@@ -42,6 +44,17 @@ int turn_command(const TurnOptions& options);  // turn.cpp
 /// A comma-separated list of non-zero angles within ±90° [deg] given to `option`; throws
 /// InputError naming the option (turn.cpp).
 std::vector<double> parse_angle_list(const std::string& text, const std::string& option);
+
+/// One --set argument, KEY=VALUE, split: `value` is the number VALUE is, or empty where VALUE is
+/// not a finite number (a choice's name). Throws InputError naming `option` where the argument
+/// has no '=', an empty key or an empty value; `example` goes into that message.
+struct KeyValueArgument {
+  std::string key;
+  std::string text;
+  std::optional<double> value;
+};
+KeyValueArgument parse_key_value(const std::string& argument, const std::string& option,
+                                 const std::string& example);
 
 struct ManoeuvreOptions {
   std::string vehicle_path = data_path("data/vehicles/remus100.toml");

@@ -78,6 +78,12 @@ CLI::App* add_run(CLI::App& app, RunOptions& o) {
   sub->add_option("--vehicle", o.vehicle_path,
                   "Vehicle file replacing the scenario's; a 6-DOF one (remus100.toml) becomes the "
                   "plant");
+  sub->add_option("--set", o.sets,
+                  "Change a setting by name, KEY=VALUE in the files' units (e.g. "
+                  "heading.controller=smc, depth.gains.bc.k1=0.25, current.speed_mps=0.3, "
+                  "vehicle.hydro.Y_vv=-131 for a 6-DOF plant); repeatable, applied in order")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   sub->add_option("--out", o.out_dir, "Output folder")->capture_default_str();
   return sub;
 }

@@ -127,22 +127,13 @@ std::pair<SixDofVehicle, std::string> changed_vehicle(SixDofVehicle vehicle,
                                                       const std::vector<std::string>& sets) {
   std::string changes;
   for (const std::string& set : sets) {
-    const std::size_t equals = set.find('=');
-    const std::string key = set.substr(0, equals);
-    double value = 0;
-    std::size_t used = 0;
-    const std::string text = equals == std::string::npos ? "" : set.substr(equals + 1);
-    try {
-      value = std::stod(text, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (equals == std::string::npos || used == 0 || used != text.size() || !std::isfinite(value)) {
+    const auto [key, text, value] = parse_key_value(set, "--set", "hydro.Y_vv=-131");
+    if (!value) {
       throw InputError("command line", 0, "--set",
-                       "'" + set + "' is not KEY=VALUE with a finite number, e.g. hydro.Y_vv=-131");
+                       "'" + set + "': the value must be a finite number, e.g. hydro.Y_vv=-131");
     }
     try {
-      set_six_dof_parameter(vehicle, key, value);
+      set_six_dof_parameter(vehicle, key, *value);
     } catch (const InvalidParameterError& error) {
       throw InputError("command line", 0, "--set", error.what());
     }

@@ -1,37 +1,110 @@
-// auvsim run SCENARIO [--vehicle FILE] --out DIR: one scenario, its trace and summary; a
-// --vehicle replaces the scenario's, and a 6-DOF one (dynamics = "prestero-6dof") becomes the
-// plant, its 5-DOF view what the autopilot reads (sim/simulate.hpp, simulate_six_dof).
+// auvsim run SCENARIO [--vehicle FILE] --out DIR: one scenario, its trace and summary. The
+// scenario's vehicle, or a --vehicle that replaces it, may be a 6-DOF one
+// (dynamics = "prestero-6dof"): it becomes the plant, its 5-DOF view what the autopilot reads
+// (io/scenario_file.hpp load_scenario_with_plant, sim/simulate.hpp simulate_six_dof).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <optional>
+#include <string_view>
 
 #include "auvsim/core/error.hpp"
+#include "auvsim/core/text.hpp"
 #include "auvsim/io/outputs.hpp"
 #include "auvsim/io/scenario_file.hpp"
 #include "auvsim/io/six_dof_vehicle_file.hpp"
 #include "auvsim/io/vehicle_file.hpp"
+#include "auvsim/sim/scenario_parameters.hpp"
 #include "auvsim/sim/simulate.hpp"
 #include "command.hpp"
 
 namespace auvsim::cli {
 
+namespace {
+
+/// Applies the --set changes in order: "vehicle.KEY" to the 6-DOF plant where there is one
+/// (KEY as in its file: vehicle.hydro.Y_vv), every other key to the scenario by name
+/// (sim/scenario_parameters.hpp; a choice by its name: heading.controller=smc).
+void apply_changes(const std::vector<std::string>& sets, Scenario& scenario,
+                   std::optional<SixDofVehicle>& six_dof) {
+  constexpr std::string_view kVehicle = "vehicle.";
+  for (const std::string& set : sets) {
+    const auto [key, text, value] = parse_key_value(set, "--set", "heading.controller=smc");
+    try {
+      if (six_dof && key.starts_with(kVehicle)) {
+        if (!value) {
+          throw InputError("command line", 0, "--set",
+                           "'" + set + "': the value must be a finite number");
+        }
+        std::vector<std::string> names = six_dof_parameter_names();
+        if (std::find(names.begin(), names.end(), key.substr(kVehicle.size())) == names.end()) {
+          for (std::string& name : names) name.insert(0, kVehicle);
+          throw InputError(
+              "command line", 0, "--set",
+              "'" + set + "': unknown parameter of the 6-DOF vehicle; " + suggestion(key, names));
+        }
+        set_six_dof_parameter(*six_dof, key.substr(kVehicle.size()), *value);
+        continue;
+      }
+      const ScenarioParameter* parameter = find_scenario_parameter(key);
+      if (parameter == nullptr) {
+        (void)get_scenario_parameter(scenario, key);  // throws, saying what is valid
+        throw InputError("command line", 0, "--set", "'" + set + "': unknown key " + key);
+      }
+      if (parameter->is_choice()) {
+        set_scenario_parameter(scenario, key, scenario_parameter_choice(key, text));
+      } else if (value) {
+        set_scenario_parameter(scenario, key, *value);
+      } else {
+        throw InputError("command line", 0, "--set",
+                         "'" + set + "': the value of " + key + " must be a finite number [" +
+                             parameter->unit + "]");
+      }
+    } catch (const InvalidParameterError& error) {
+      throw InputError("command line", 0, "--set", "'" + set + "': " + error.what());
+    }
+  }
+}
+
+}  // namespace
+
 int run_command(const RunOptions& o) {
   check_output_folder("--out", o.out_dir, {"trace.csv", "summary.json"});
-  Scenario scenario = load_scenario(o.scenario_path);
-  std::optional<SixDofVehicle> six_dof;
+  ScenarioWithPlant loaded = load_scenario_with_plant(o.scenario_path);
+  Scenario scenario = std::move(loaded.scenario);
+  std::optional<SixDofVehicle> six_dof = std::move(loaded.six_dof_plant);
   if (!o.vehicle_path.empty()) {
+    six_dof.reset();
     if (is_six_dof_vehicle_file(o.vehicle_path)) {
       six_dof = load_six_dof_vehicle(o.vehicle_path);
-      try {
-        scenario = with_six_dof_plant(std::move(scenario), *six_dof);
-      } catch (const InvalidParameterError& error) {
-        throw InputError(o.vehicle_path, 0, error.error().key, error.error().message);
-      }
     } else {
       scenario.vehicle = load_vehicle(o.vehicle_path);
     }
+  }
+  apply_changes(o.sets, scenario, six_dof);
+  // Where the source of a problem is: the --vehicle file, or the command line's changes.
+  const std::string culprit = !o.sets.empty() ? "command line" : o.vehicle_path;
+  const std::string culprit_key = !o.sets.empty() ? "--set" : "";
+  if (six_dof) {
+    if (auto error = six_dof->validate()) {
+      throw InputError(culprit, 0, culprit_key.empty() ? error->key : culprit_key,
+                       "the 6-DOF vehicle is invalid: " + error->key + ": " + error->message);
+    }
+    try {
+      scenario = with_six_dof_plant(std::move(scenario), *six_dof);
+    } catch (const InvalidParameterError& error) {
+      throw InputError(culprit, 0, culprit_key.empty() ? error.error().key : culprit_key,
+                       error.error().message);
+    }
+  }
+  if (!o.sets.empty()) {
+    if (auto error = scenario.validate()) {
+      throw InputError("command line", 0, "--set",
+                       "the changed scenario is invalid: " + error->key + ": " + error->message);
+    }
+  } else if (!o.vehicle_path.empty()) {
     validate_scenario(scenario);
   }
   const auto start = std::chrono::steady_clock::now();
@@ -40,10 +113,9 @@ int run_command(const RunOptions& o) {
       six_dof ? simulate_six_dof(scenario, *six_dof) : simulate(scenario);
   const double elapsed_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  write_run_outputs(o.out_dir, scenario, result);
+  write_run_outputs(o.out_dir, scenario, result, o.sets);
   const RunMetrics& m = result.metrics;
-  if (six_dof)
-    fmt::print("{}: 6-DOF plant '{}' ({})\n", scenario.name, six_dof->name, o.vehicle_path);
+  if (six_dof) fmt::print("{}: 6-DOF plant '{}'\n", scenario.name, six_dof->name);
   fmt::print("{}: {} s simulated in {:.1f} ms ({} samples), heading {} / depth {}\n", scenario.name,
              scenario.timing.duration_s, elapsed_ms, result.trace.size(),
              to_string(scenario.heading.type), to_string(scenario.depth.type));

@@ -25,9 +25,13 @@ int validate_command(const ValidateOptions& options) {
       break;
     }
     case FileKind::scenario: {
-      const Scenario scenario = load_scenario(path);
-      fmt::print("{}: valid scenario '{}' (vehicle '{}', current '{}', heading '{}', depth '{}')\n",
-                 path, scenario.name, scenario.vehicle.name, to_string(scenario.current.model),
+      const ScenarioWithPlant loaded = load_scenario_with_plant(path);
+      const Scenario& scenario = loaded.scenario;
+      const std::string vehicle = loaded.six_dof_plant
+                                      ? "6-DOF vehicle '" + loaded.six_dof_plant->name + "'"
+                                      : "vehicle '" + scenario.vehicle.name + "'";
+      fmt::print("{}: valid scenario '{}' ({}, current '{}', heading '{}', depth '{}')\n", path,
+                 scenario.name, vehicle, to_string(scenario.current.model),
                  to_string(scenario.heading.type), to_string(scenario.depth.type));
       break;
     }

@@ -285,10 +285,12 @@ std::string trace_to_csv(const std::vector<LogRecord>& trace, std::size_t stride
   return out;
 }
 
-std::string summary_to_json(const Scenario& s, const RunMetrics& metrics) {
+std::string summary_to_json(const Scenario& s, const RunMetrics& metrics,
+                            const std::vector<std::string>& changes) {
   nlohmann::json j;
   j["scenario"] = s.name;
   j["scenario_file"] = s.file;
+  if (!changes.empty()) j["changes"] = changes;
   j["vehicle"] = s.vehicle.name;
   j["vehicle_file"] = s.vehicle.source_file;
   j["seed"] = s.seed;
@@ -309,7 +311,7 @@ std::string summary_to_json(const Scenario& s, const RunMetrics& metrics) {
 }
 
 void write_run_outputs(const std::string& directory, const Scenario& scenario,
-                       const SimulationResult& result) {
+                       const SimulationResult& result, const std::vector<std::string>& changes) {
   if (directory.empty()) {
     throw std::invalid_argument(
         "write_run_outputs: the folder name is empty ('.' is the current folder)");
@@ -317,7 +319,7 @@ void write_run_outputs(const std::string& directory, const Scenario& scenario,
   const fs::path dir(directory);
   write_files_together(
       {{(dir / "trace.csv").string(), trace_to_csv(result.trace)},
-       {(dir / "summary.json").string(), summary_to_json(scenario, result.metrics)}});
+       {(dir / "summary.json").string(), summary_to_json(scenario, result.metrics, changes)}});
 }
 
 CsvTraceSink::CsvTraceSink(std::string path, std::size_t stride)

@@ -7,7 +7,9 @@
 #include "auvsim/core/error.hpp"
 #include "auvsim/core/numeric.hpp"
 #include "auvsim/core/text.hpp"
+#include "auvsim/io/six_dof_vehicle_file.hpp"
 #include "auvsim/io/vehicle_file.hpp"
+#include "auvsim/model/six_dof_model.hpp"
 #include "gain_tables.hpp"
 #include "toml_reader.hpp"
 
@@ -110,7 +112,9 @@ std::string vehicle_path(TableReader& top, const std::string& scenario_path) {
   return path.lexically_normal().string();
 }
 
-Scenario read_scenario(const toml::table& root, const std::string& path) {
+// `six_dof_plant`: where a 6-DOF vehicle file's plant goes; null refuses such a file.
+Scenario read_scenario(const toml::table& root, const std::string& path,
+                       std::optional<SixDofVehicle>* six_dof_plant) {
   TableReader top(root, path, "");
   top.expect({"name", "description", "vehicle", "seed", "timing", "propulsion", "initial",
               "sensors", "current", "heading", "depth", "metrics", "kind"});
@@ -119,7 +123,19 @@ Scenario read_scenario(const toml::table& root, const std::string& path) {
   s.name = top.string("name");
   s.description = top.string_or("description", "");
   top.choice("kind", {"scenario"}, "scenario");
-  s.vehicle = load_vehicle(vehicle_path(top, path));
+  const std::string vehicle_file = vehicle_path(top, path);
+  const bool six_dof = is_six_dof_vehicle_file(vehicle_file);
+  if (six_dof && six_dof_plant == nullptr) {
+    top.fail("vehicle", "names a 6-DOF vehicle file ('" + vehicle_file + "', dynamics = \"" +
+                            std::string(kSixDofDynamics) +
+                            "\"), which this reader does not take: campaigns and the turning "
+                            "test run the Sprite 200 kind only; `auvsim run` takes both");
+  }
+  if (six_dof) {
+    *six_dof_plant = load_six_dof_vehicle(vehicle_file);
+  } else {
+    s.vehicle = load_vehicle(vehicle_file);
+  }
   const std::int64_t seed = top.integer_or("seed", 1);
   if (seed < 0) top.fail("seed", "must be an integer ≥ 0, got " + std::to_string(seed));
   s.seed = static_cast<std::uint64_t>(seed);
@@ -134,6 +150,15 @@ Scenario read_scenario(const toml::table& root, const std::string& path) {
   if (auto propulsion = top.optional_table("propulsion")) {
     s.propeller_rpm = propulsion->number_or("rpm", s.propeller_rpm);
     propulsion->finish();
+  }
+  if (six_dof) {
+    // What the autopilot reads: the plant's 5-DOF view at the scenario's rpm.
+    try {
+      s.vehicle = autopilot_view(**six_dof_plant, s.propeller_rpm);
+    } catch (const InvalidParameterError& error) {
+      top.fail("vehicle", "6-DOF vehicle '" + vehicle_file + "': " + error.error().key + ": " +
+                              error.error().message);
+    }
   }
   if (auto sensors = top.optional_table("sensors")) {
     SensorNoise& n = s.sensors;
@@ -189,11 +214,24 @@ Scenario read_scenario(const toml::table& root, const std::string& path) {
 }  // namespace
 
 Scenario load_scenario(const std::string& path) {
-  return read_scenario(detail::parse_toml_file(path), path);
+  return read_scenario(detail::parse_toml_file(path), path, nullptr);
 }
 
 Scenario load_scenario_from_text(std::string_view text, const std::string& path) {
-  return read_scenario(detail::parse_toml_text(text, path), path);
+  return read_scenario(detail::parse_toml_text(text, path), path, nullptr);
+}
+
+ScenarioWithPlant load_scenario_with_plant(const std::string& path) {
+  ScenarioWithPlant result;
+  result.scenario = read_scenario(detail::parse_toml_file(path), path, &result.six_dof_plant);
+  return result;
+}
+
+ScenarioWithPlant load_scenario_with_plant_from_text(std::string_view text,
+                                                     const std::string& path) {
+  ScenarioWithPlant result;
+  result.scenario = read_scenario(detail::parse_toml_text(text, path), path, &result.six_dof_plant);
+  return result;
 }
 
 }  // namespace auvsim

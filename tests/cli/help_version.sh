@@ -36,7 +36,7 @@ expect_bad "unknown command 'rnu'; did you mean 'run'?" rnu x.toml
 expect_bad "unknown command 'calbrte'; did you mean 'calibrate'?" calbrte
 expect_bad "unknown command 'valdate'; did you mean 'validate'?" valdate x.toml
 # An unknown option is named with the command it was given to, and a near one suggested.
-expect_bad "key '--no-such-option': unknown option of 'auvsim run'; valid: --help, --vehicle, --out" \
+expect_bad "key '--no-such-option': unknown option of 'auvsim run'; valid: --help, --vehicle, --set, --out" \
   run --no-such-option x.toml
 expect_bad "key '--otu': unknown option of 'auvsim run'; did you mean '--out'?" run x.toml --otu d
 expect_bad "key '--rudr': unknown option of 'auvsim turn'; did you mean '--rudder'?" turn --rudr=10

@@ -55,13 +55,16 @@ void append_trace_csv_row(std::string& out, const LogRecord& record);
 /// The trace as CSV text: the header, then every `stride`-th record plus the last.
 std::string trace_to_csv(const std::vector<LogRecord>& trace, std::size_t stride = 1);
 
-/// A JSON object (as text) with the scenario's identity, timing, gains and the run's metrics.
-std::string summary_to_json(const Scenario& scenario, const RunMetrics& metrics);
+/// A JSON object (as text) with the scenario's identity, timing, gains and the run's metrics;
+/// `changes` (e.g. `auvsim run --set` arguments), where given, as "changes".
+std::string summary_to_json(const Scenario& scenario, const RunMetrics& metrics,
+                            const std::vector<std::string>& changes = {});
 
 /// Writes DIR/trace.csv (the trace as recorded) and DIR/summary.json, together or not at
 /// all (write_files_together). `directory` must not be empty ("." is the current folder).
 void write_run_outputs(const std::string& directory, const Scenario& scenario,
-                       const SimulationResult& result);
+                       const SimulationResult& result,
+                       const std::vector<std::string>& changes = {});
 
 /// A sink that streams the trace to a CSV file as the run goes (every `stride`-th tick and
 /// the last), for runs too long to keep in memory. It writes PATH.partial and renames it to
