@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# The REMUS-100 manoeuvres: builds (Release), runs `auvsim manoeuvre` on the printed coefficient
-# set and on the Y_vv = −131 alternative, under the reference and the realistic conditions,
-# writes their traces and figures (tools/auvsim_manoeuvre_plot.py) under results/manoeuvres/ and the tables to docs/remus100-manoeuvres.md
-# (generated: edit this script, not that file).
+# The REMUS-100 manoeuvres and gains: builds (Release), runs `auvsim manoeuvre` on the printed
+# coefficient set and on the Y_vv = −131 alternative, under the reference and the realistic
+# conditions, writes their traces and figures (tools/auvsim_manoeuvre_plot.py) under
+# results/manoeuvres/ and the tables to docs/remus100-manoeuvres.md; runs the paper's cases on
+# REMUS-100 and the gain study (scripts/remus100_gains.py) to docs/remus100-gains.md.
+# (Both docs are generated: edit this script, not those files.)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
@@ -73,18 +75,15 @@ for arg in sys.argv[1:]:
 PY
 # The paper's four cases with REMUS-100 as the plant (auvsim run --vehicle), each controller
 # family on both axes, the paper's gains and reference schedules.
-tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 cases=()
 for c in 1 2 3 4; do
   for family in bc smc bismc bismc-aw; do
     # bismc-aw: BISMC with its inner loop's conditional anti-windup (docs/controllers.md).
-    sed -e "s#^vehicle = \"\.\./#vehicle = \"$PWD/data/#" \
-      -e "s/^controller = \"bismc\"/controller = \"${family%-aw}\"/" \
-      "data/scenarios/case$c.toml" >"$tmp/case$c-$family.toml"
+    changes=(--set "heading.controller=${family%-aw}" --set "depth.controller=${family%-aw}")
     if [[ $family == *-aw ]]; then
-      printf '\n[depth.gains.bismc]\ninner_anti_windup = "conditional"\n' >>"$tmp/case$c-$family.toml"
+      changes+=(--set depth.gains.bismc.inner_anti_windup=conditional)
     fi
-    "$bin" run "$tmp/case$c-$family.toml" --vehicle data/vehicles/remus100.toml \
+    "$bin" run "data/scenarios/case$c.toml" --vehicle data/vehicles/remus100.toml "${changes[@]}" \
       --out "results/remus100-cases/case$c/$family" >/dev/null
     cases+=("$c|$family|results/remus100-cases/case$c/$family/summary.json")
   done
@@ -94,11 +93,13 @@ import json, sys
 print()
 print("## The paper's four cases on REMUS-100")
 print()
-print("`auvsim run data/scenarios/caseN.toml --vehicle data/vehicles/remus100.toml`, with each "
-      "controller family on both axes (the shipped cases use BISMC), the paper's gains and "
+print("`auvsim run data/scenarios/caseN.toml --vehicle data/vehicles/remus100.toml --set "
+      "heading.controller=F --set depth.controller=F`, each controller family F on both axes "
+      "(the shipped cases use BISMC), the paper's gains and "
       "reference schedules; the plant is the 6-DOF REMUS-100 at 1200 rpm (3.645 N, 1.5 m/s), "
       "the controllers read its 5-DOF view. Fin saturation: share of the run at the 13.6° limit. "
-      "\"BISMC, anti-windup\": BISMC with `inner_anti_windup = \"conditional\"` in depth.")
+      "\"BISMC, anti-windup\": BISMC with `--set depth.gains.bismc.inner_anti_windup=conditional`. "
+      "The same cases with gains chosen for REMUS-100: [remus100-gains.md](remus100-gains.md).")
 print()
 print("| case | controller | heading IAE [°·s] | heading AVE [°] | heading ASSE [°] | depth IAE "
       "[m·s] | depth AVE [m] | depth ASSE [m] | rudder saturated | elevator saturated |")
@@ -112,4 +113,7 @@ for arg in sys.argv[1:]:
           f"{d['IAE']:.2f} | {d['AVE']:.3f} | {d['ASSE']:.3f} | "
           f"{f['rudder']['saturated_fraction']:.3f} | {f['elevator']['saturated_fraction']:.3f} |")
 PY
-echo "wrote $out, and traces and figures under results/manoeuvres/ and results/remus100-cases/"
+# The gain study behind data/scenarios/remus100/ (it checks those files hold its choice).
+/usr/bin/python3 scripts/remus100_gains.py "$bin" results/remus100-gains >docs/remus100-gains.md
+echo "wrote $out, docs/remus100-gains.md, and traces and figures under results/manoeuvres/ and"
+echo "results/remus100-cases/"
