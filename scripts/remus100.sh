@@ -26,6 +26,13 @@ for set in remus100 remus100-yvv131; do
       "results/manoeuvres/$set/manoeuvres.md"; } >>"$out"
   /usr/bin/python3 tools/auvsim_manoeuvre_plot.py "results/manoeuvres/$set" >/dev/null
 done
+# The realistic manoeuvres holding depth again, with the depth gains chosen for REMUS-100
+# (data/scenarios/remus100/, scripts/remus100_gains.py) in place of the paper's.
+"$bin" manoeuvre data/vehicles/remus100.toml --conditions realistic --rudder 10,13.6,20 \
+  --zigzag 10,20 --depth-gains data/scenarios/remus100/case1.toml \
+  --out results/manoeuvres/remus100-remus-gains >/dev/null
+{ echo; sed -E -e 's/^(#+) /\1# /' -e '1s/$/, REMUS-100 depth gains/' \
+    results/manoeuvres/remus100-remus-gains/manoeuvres.md; } >>"$out"
 # Sensitivity to the coefficient choices: one change at a time from the printed set, reference
 # conditions.
 variants=(

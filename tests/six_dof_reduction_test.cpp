@@ -8,11 +8,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <random>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "auvsim/analysis/manoeuvre_figures.hpp"
 #include "auvsim/analysis/metrics.hpp"
 #include "auvsim/control/factory.hpp"
 #include "auvsim/io/scenario_file.hpp"
@@ -190,6 +192,60 @@ TEST(SixDofControlTest, TheRemus100GainsEndThePitchLimitCycleInEveryCase) {
       EXPECT_NEAR(run.trace[12000].vehicle.psi_rad, 10 * deg, 2 * deg) << "the last heading step";
     }
   }
+}
+
+TEST(SixDofControlTest, AZigZagHoldingDepthSwitchesOnTheTickAndMirrorsExactly) {
+  // The 20/20 zig-zag through the Simulator, SMC holding depth: the rudder reverses on the
+  // autopilot tick at which the heading change reaches ±20°, the depth holds, port-first is the
+  // exact mirror image of starboard-first, and the figures are those of the reference driver's
+  // zig-zag under the same servo and fin limit to a few per cent.
+  const SixDofVehicle remus = load_six_dof_vehicle(source_path("data/vehicles/remus100.toml"));
+  const double deg = 3.14159265358979323846 / 180;
+  DepthControlConfig depth;
+  depth.type = ControllerType::smc;
+  const ManoeuvreSettings settings = ManoeuvreSettings::realistic();
+  const ManoeuvreRun a = run_zigzag_holding_depth(remus, 20 * deg, 20 * deg, 60, depth, settings);
+  const ManoeuvreRun b = run_zigzag_holding_depth(remus, -20 * deg, 20 * deg, 60, depth, settings);
+  ASSERT_GE(a.switch_times_s.size(), 4u);
+  ASSERT_EQ(a.switch_times_s, b.switch_times_s);
+  ASSERT_EQ(a.trace.size(), b.trace.size());
+  for (std::size_t k = 0; k < a.trace.size(); ++k) {
+    EXPECT_EQ(a.trace[k].psi_rad, -b.trace[k].psi_rad) << k;
+    EXPECT_EQ(a.trace[k].y_m, -b.trace[k].y_m) << k;
+    EXPECT_EQ(a.trace[k].phi_rad, -b.trace[k].phi_rad) << k;
+    EXPECT_EQ(a.trace[k].rudder_rad, -b.trace[k].rudder_rad) << k;
+    EXPECT_EQ(a.trace[k].z_m, b.trace[k].z_m) << k;
+    EXPECT_EQ(a.trace[k].theta_rad, b.trace[k].theta_rad) << k;
+  }
+  // Each switch is the first tick at or beyond the switch angle, alternately ±.
+  double sign = 1;
+  for (const double t : a.switch_times_s) {
+    const auto at = std::find_if(a.trace.begin(), a.trace.end(),
+                                 [t](const ManoeuvreSample& s) { return s.t_s == t; });
+    ASSERT_NE(at, a.trace.end());
+    ASSERT_NE(at, a.trace.begin());
+    EXPECT_GE(sign * at->psi_rad, 20 * deg) << t;
+    EXPECT_LT(sign * std::prev(at)->psi_rad, 20 * deg) << t;
+    sign = -sign;
+  }
+  double depth_error = 0;
+  for (const ManoeuvreSample& s : a.trace) {
+    depth_error = std::max(depth_error, std::abs(s.z_m - settings.initial_depth_m));
+  }
+  EXPECT_LT(depth_error, 0.5) << "m";
+  const ZigZagFigures held =
+      zigzag_figures(a.trace, a.switch_times_s, 20 * deg, ZigZagPlane::horizontal);
+  const ManoeuvreRun driver =
+      run_zigzag(SixDofRigidBody(remus), 20 * deg, 20 * deg, ZigZagPlane::horizontal, 60, settings);
+  const ZigZagFigures reference =
+      zigzag_figures(driver.trace, driver.switch_times_s, 20 * deg, ZigZagPlane::horizontal);
+  EXPECT_NEAR(held.first_overshoot_rad, reference.first_overshoot_rad,
+              0.05 * reference.first_overshoot_rad);
+  EXPECT_NEAR(held.period_s, reference.period_s, 0.05 * reference.period_s);
+  EXPECT_THROW(run_zigzag_holding_depth(remus, 0, 20 * deg, 60, depth, settings),
+               InvalidParameterError);
+  EXPECT_THROW(run_zigzag_holding_depth(remus, 20 * deg, 0, 60, depth, settings),
+               InvalidParameterError);
 }
 
 TEST(SixDofControlTest, AScenarioFileNamingA6DofVehicleGivesThePlantAndItsView) {

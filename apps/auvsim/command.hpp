@@ -63,6 +63,8 @@ struct ManoeuvreOptions {
   std::string zigzag = "10,20";     ///< horizontal zig-zags δ/ψ [deg]
   double step_s = 0.01;
   std::vector<std::string> sets;  ///< KEY=VALUE changes to the vehicle ("hydro.Y_vv=-131")
+  /// A scenario file whose [depth.gains.*] the depth-holding manoeuvres use ("": the paper's)
+  std::string depth_gains_path;
   std::string out_dir = "results/manoeuvres";
 };
 int manoeuvre_command(const ManoeuvreOptions& options);  // manoeuvre.cpp

@@ -116,6 +116,9 @@ CLI::App* add_manoeuvre(CLI::App& app, ManoeuvreOptions& o) {
                   "hydro.Y_vv=-131, fins.Y_uudr=0); repeatable")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  sub->add_option("--depth-gains", o.depth_gains_path,
+                  "Scenario file whose depth gains the manoeuvres holding depth use (e.g. "
+                  "data/scenarios/remus100/case1.toml; default: the paper's)");
   sub->add_option("--out", o.out_dir, "Output folder")->capture_default_str();
   return sub;
 }

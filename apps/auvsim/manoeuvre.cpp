@@ -19,6 +19,7 @@
 #include "auvsim/core/error.hpp"
 #include "auvsim/core/numeric.hpp"
 #include "auvsim/io/outputs.hpp"
+#include "auvsim/io/scenario_file.hpp"
 #include "auvsim/io/six_dof_vehicle_file.hpp"
 #include "auvsim/sim/six_dof_closed_loop.hpp"
 #include "command.hpp"
@@ -122,6 +123,21 @@ std::string eigenvalue_text(const PlaneStability& plane) {
   return out + (plane.stable ? " (stable)" : " (unstable)");
 }
 
+/// A controller family's name as a table shows it ("BISMC").
+std::string upper_case(std::string_view name) {
+  std::string out(name);
+  for (char& ch : out) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+  return out;
+}
+
+/// The largest |z − z0| of a trace [m].
+double largest_depth_deviation(const ManoeuvreTrace& trace, double z0_m) {
+  double largest = 0;
+  for (const ManoeuvreSample& sample : trace)
+    largest = std::max(largest, std::abs(sample.z_m - z0_m));
+  return largest;
+}
+
 /// The vehicle with the --set changes applied and validated, and the changes as text.
 std::pair<SixDofVehicle, std::string> changed_vehicle(SixDofVehicle vehicle,
                                                       const std::vector<std::string>& sets) {
@@ -176,6 +192,14 @@ int manoeuvre_command(const ManoeuvreOptions& o) {
   }
   check_output_folder("--out", o.out_dir, {"manoeuvres.json", "manoeuvres.md"});
   const auto [vehicle, changes] = changed_vehicle(load_six_dof_vehicle(o.vehicle_path), o.sets);
+  // The depth gains of the manoeuvres that hold depth with the project's controllers.
+  DepthGainSet depth_gains;
+  if (!o.depth_gains_path.empty()) {
+    depth_gains = load_scenario_with_plant(o.depth_gains_path).scenario.depth.gains;
+  }
+  const std::string gains_text = o.depth_gains_path.empty()
+                                     ? "the paper's gains"
+                                     : fmt::format("the gains of `{}`", o.depth_gains_path);
   const SixDofRigidBody body(vehicle);
   const double length = vehicle.body.length_m;
   const double design_speed = ManoeuvreSettings::reference().initial_speed_mps;
@@ -187,9 +211,14 @@ int manoeuvre_command(const ManoeuvreOptions& o) {
       "u = {} m/s, straight and level; RK4 step {} s.\n",
       vehicle.name, vehicle.source_file, length, design_speed, o.step_s);
   if (!changes.empty()) md += fmt::format("Changed from the file: {}.\n", changes);
+  if (!o.depth_gains_path.empty()) {
+    md += fmt::format("Depth gains of the manoeuvres holding depth: those of `{}`.\n",
+                      o.depth_gains_path);
+  }
   nlohmann::json summary = {{"vehicle", vehicle.name}, {"vehicle_file", vehicle.source_file},
                             {"length_m", length},      {"step_s", o.step_s},
                             {"changes", o.sets},       {"conditions", nlohmann::json::object()}};
+  summary["depth_gains_file"] = o.depth_gains_path;
 
   const StraightLineStability stability = straight_line_stability(body, design_speed);
   summary["straight_line_stability"] = {
@@ -255,29 +284,30 @@ int manoeuvre_command(const ManoeuvreOptions& o) {
       // controllers instead of the pitch hold (sim/six_dof_closed_loop.hpp).
       md += fmt::format(
           "\n### Turning circles with the depth held by the project's controllers (Simulator, "
-          "autopilot at 100 Hz, the paper's gains on the vehicle's 5-DOF view; θ range over "
+          "autopilot at 100 Hz, {} on the vehicle's 5-DOF view; θ range over "
           "{:g}–{:g} s)\n\n"
           "| depth controller | δr commanded [°] | δr acting [°] | U [m/s] | r [°/s] | φ [°] | R "
           "[m] | "
           "tactical diameter [m] | largest \\|z − z₀\\| [m] | θ min [°] | θ max [°] |\n"
           "|---|---|---|---|---|---|---|---|---|---|---|\n",
-          kSteadyFrom_s, kTurnDuration_s);
+          gains_text, kSteadyFrom_s, kTurnDuration_s);
       entry["turning_circles_depth_held"] = nlohmann::json::array();
       for (const ControllerType family :
            {ControllerType::bc, ControllerType::smc, ControllerType::bismc}) {
         for (double rudder : rudders_deg) {
           DepthControlConfig depth;
           depth.type = family;
+          depth.gains = depth_gains;
           const ManoeuvreRun run = run_turning_circle_holding_depth(
               vehicle, -deg_to_rad(std::abs(rudder)), kTurnDuration_s, depth, c.settings);
           TurningCircleFigures f =
               turning_circle_figures(run.trace, kSteadyFrom_s, kTurnDuration_s);
           f.rudder_rad = -deg_to_rad(std::abs(rudder));
           const double acting_rad = run.trace.back().rudder_rad;
-          double depth_error = 0, pitch_min = 0, pitch_max = 0;
+          const double depth_error = largest_depth_deviation(run.trace, c.settings.initial_depth_m);
+          double pitch_min = 0, pitch_max = 0;
           bool first = true;
           for (const ManoeuvreSample& sample : run.trace) {
-            depth_error = std::max(depth_error, std::abs(sample.z_m - c.settings.initial_depth_m));
             if (sample.t_s < kSteadyFrom_s) continue;
             pitch_min = first ? sample.theta_rad : std::min(pitch_min, sample.theta_rad);
             pitch_max = first ? sample.theta_rad : std::max(pitch_max, sample.theta_rad);
@@ -294,9 +324,7 @@ int manoeuvre_command(const ManoeuvreOptions& o) {
           figures["steady_pitch_min_deg"] = degrees(pitch_min);
           figures["steady_pitch_max_deg"] = degrees(pitch_max);
           entry["turning_circles_depth_held"].push_back(figures);
-          std::string label(to_string(family));
-          for (char& ch : label)
-            ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+          const std::string label = upper_case(to_string(family));
           md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", label,
                             cell_deg(f.rudder_rad, 1), cell_deg(acting_rad, 1),
                             cell(f.steady_speed_mps, 3), cell_deg(f.steady_yaw_rate_radps),
@@ -343,6 +371,47 @@ int manoeuvre_command(const ManoeuvreOptions& o) {
                fmt::format("vertical {:g}/{:g} (stern planes, θ)", kVerticalZigZag_deg,
                            kVerticalZigZag_deg),
                fmt::format("vertical_zigzag_{:g}.csv", kVerticalZigZag_deg));
+
+    if (c.settings.actuation == FinActuation::servo) {
+      // The horizontal zig-zags through the Simulator, the depth held by the project's
+      // controllers, the rudder reversed on the autopilot's tick (sim/six_dof_closed_loop.hpp).
+      md += fmt::format(
+          "\n### Horizontal zig-zags with the depth held by the project's controllers "
+          "(Simulator, autopilot at 100 Hz, {}; the rudder reversed on the first tick at or "
+          "beyond the switch angle)\n\n"
+          "| depth controller | test | t1 [s] | 1st overshoot [°] | 2nd overshoot [°] | period "
+          "t3 − t1 [s] | late overshoot [°] | largest \\|z − z₀\\| [m] |\n"
+          "|---|---|---|---|---|---|---|---|\n",
+          gains_text);
+      entry["zigzags_depth_held"] = nlohmann::json::array();
+      for (const ControllerType family :
+           {ControllerType::bc, ControllerType::smc, ControllerType::bismc}) {
+        for (double fin : zigzags_deg) {
+          const double a = std::abs(fin);
+          DepthControlConfig depth;
+          depth.type = family;
+          depth.gains = depth_gains;
+          const ManoeuvreRun run = run_zigzag_holding_depth(vehicle, deg_to_rad(a), deg_to_rad(a),
+                                                            kZigZagDuration_s, depth, c.settings);
+          const ZigZagFigures z =
+              zigzag_figures(run.trace, run.switch_times_s, deg_to_rad(a), ZigZagPlane::horizontal);
+          const double depth_error = largest_depth_deviation(run.trace, c.settings.initial_depth_m);
+          const std::string name = fmt::format("zigzag_{:g}_depth_{}.csv", a, to_string(family));
+          files.push_back({(dir / name).string(), trace_csv(run)});
+          nlohmann::json figures = zigzag_json(z, a);
+          figures["plane"] = "horizontal";
+          figures["depth_controller"] = std::string(to_string(family));
+          figures["trace"] = c.name + "/" + name;
+          figures["largest_depth_deviation_m"] = number(depth_error);
+          entry["zigzags_depth_held"].push_back(figures);
+          const std::string label = upper_case(to_string(family));
+          md += fmt::format("| {} | {:g}/{:g} | {} | {} | {} | {} | {} | {} |\n", label, a, a,
+                            cell(z.initial_turning_time_s), cell_deg(z.first_overshoot_rad),
+                            cell_deg(z.second_overshoot_rad), cell(z.period_s),
+                            cell_deg(z.late_overshoot_rad), cell(depth_error, 3));
+        }
+      }
+    }
 
     // Depth change.
     const DepthChangeSettings depth;

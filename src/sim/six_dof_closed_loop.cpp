@@ -2,25 +2,40 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <numbers>
+#include <string_view>
+#include <vector>
 
+#include "auvsim/actuators/fin_allocation.hpp"
+#include "auvsim/control/common.hpp"
+#include "auvsim/control/controller.hpp"
 #include "auvsim/core/numeric.hpp"
 #include "auvsim/model/six_dof_model.hpp"
 #include "auvsim/sim/simulate.hpp"
+#include "auvsim/sim/simulator.hpp"
+#include "auvsim/sim/trace_recorder.hpp"
 
 namespace auvsim {
 
-ManoeuvreRun run_turning_circle_holding_depth(const SixDofVehicle& vehicle, double rudder_rad,
-                                              double duration_s, const DepthControlConfig& depth,
-                                              const ManoeuvreSettings& settings) {
+namespace {
+
+constexpr double kRpm = 1200;  // any: the view's thrust coefficient gives X_T at this rpm
+
+/// The scenario of a manoeuvre flown through the Simulator: straight at the settings' speed and
+/// depth, the depth reference that depth, the rudder at `rudder_rad` (the autopilot's
+/// convention) unless a heading law replaces it.
+Scenario holding_depth_scenario(const SixDofVehicle& vehicle, double rudder_rad, double duration_s,
+                                const DepthControlConfig& depth,
+                                const ManoeuvreSettings& settings) {
   settings.validate();
   if (depth.type != ControllerType::bc && depth.type != ControllerType::smc &&
       depth.type != ControllerType::bismc) {
     throw InvalidParameterError({"depth.controller", "must be bc, smc or bismc, got " +
                                                          std::string(to_string(depth.type))});
   }
-  constexpr double kRpm = 1200;  // any: the view's thrust coefficient gives X_T at this rpm
   Scenario scenario;
-  scenario.name = "turning circle holding depth";
+  scenario.name = "manoeuvre holding depth";
   scenario.vehicle = autopilot_view(vehicle, kRpm);
   scenario.propeller_rpm = kRpm;
   scenario.timing.plant_step_s = settings.step_s;
@@ -33,18 +48,19 @@ ManoeuvreRun run_turning_circle_holding_depth(const SixDofVehicle& vehicle, doub
       ReferenceSchedule(ReferenceSchedule::Kind::steps, {0.0}, {settings.initial_depth_m});
   scenario.metrics.heading_end_s = duration_s;
   scenario.metrics.depth_end_s = duration_s;
-  // The autopilot's convention is the paper's (a positive angle, a positive moment); the
-  // plant's fins may have the opposite sign (SixDofModel maps it).
-  const AutopilotFinSigns signs = autopilot_fin_signs(vehicle);
   const double limit = vehicle.servo.max_angle_rad / vehicle.servo.gain;
   scenario.heading.type = ControllerType::fixed;
-  scenario.heading.fixed_fin_rad = std::clamp(signs.rudder * rudder_rad, -limit, limit);
+  scenario.heading.fixed_fin_rad = std::clamp(rudder_rad, -limit, limit);
   scenario.depth = depth;
+  return scenario;
+}
 
-  const SimulationResult result = simulate_six_dof(scenario, vehicle);
-  ManoeuvreRun run;
-  run.trace.reserve(result.trace.size());
-  for (const LogRecord& record : result.trace) {
+/// The Simulator's records as a manoeuvre trace, fin angles in the vehicle's convention.
+ManoeuvreTrace manoeuvre_trace(const std::vector<LogRecord>& records,
+                               const AutopilotFinSigns& signs) {
+  ManoeuvreTrace trace;
+  trace.reserve(records.size());
+  for (const LogRecord& record : records) {
     const VehicleLog& x = record.vehicle;
     ManoeuvreSample s;
     s.t_s = record.time_s;
@@ -60,8 +76,92 @@ ManoeuvreRun run_turning_circle_holding_depth(const SixDofVehicle& vehicle, doub
     const Vector3 ground =
         body_to_ned(x.phi_rad, x.theta_rad, x.psi_rad, {x.u_mps, x.v_mps, x.w_mps});
     s.horizontal_speed_mps = std::hypot(ground.x, ground.y);
-    run.trace.push_back(s);
+    trace.push_back(s);
   }
+  return trace;
+}
+
+/// The zig-zag's rudder law on the autopilot (the autopilot's convention: a positive rudder,
+/// a positive yaw moment, ψ increasing): ±|rudder| reversed on the tick the measured heading
+/// change reaches ±switch angle (its sign first for rudder > 0). It returns the yaw moment the
+/// fin allocation turns into that rudder command, so the Autopilot's path is the built-in
+/// laws' path.
+class ZigZagRudderLaw final : public HeadingController {
+ public:
+  ZigZagRudderLaw(const Vehicle& view, double rudder_rad, double switch_angle_rad,
+                  double initial_heading_rad, std::vector<double>& switch_times_s)
+      : allocation_(view),
+        rudder_rad_(rudder_rad),
+        direction_(rudder_rad > 0 ? 1.0 : -1.0),
+        switch_angle_rad_(switch_angle_rad),
+        initial_heading_rad_(initial_heading_rad),
+        switch_times_s_(switch_times_s) {}
+
+  void reset() override { sign_ = 1.0; }
+
+  double update(const Measurement& m, const ReferenceSample& /*psi_ref*/,
+                double /*dt_s*/) override {
+    const double change = direction_ * wrap_angle(m.psi_rad - initial_heading_rad_);
+    if ((sign_ > 0 && change >= switch_angle_rad_) || (sign_ < 0 && change <= -switch_angle_rad_)) {
+      sign_ = -sign_;
+      if (switch_times_s_.size() < switch_times_s_.capacity()) switch_times_s_.push_back(m.time_s);
+    }
+    // The allocation is linear in the moment below its saturation: one unit of moment gives
+    // this rudder command.
+    const double rudder_per_moment =
+        allocation_.rudder_for_moment(1.0, control::measured_speed_mps(m));
+    return sign_ * rudder_rad_ / rudder_per_moment;
+  }
+
+  std::string_view name() const override { return "zig-zag rudder"; }
+
+ private:
+  FinAllocation allocation_;
+  double rudder_rad_, direction_, switch_angle_rad_, initial_heading_rad_;
+  double sign_ = 1.0;
+  std::vector<double>& switch_times_s_;
+};
+
+}  // namespace
+
+ManoeuvreRun run_turning_circle_holding_depth(const SixDofVehicle& vehicle, double rudder_rad,
+                                              double duration_s, const DepthControlConfig& depth,
+                                              const ManoeuvreSettings& settings) {
+  // The autopilot's convention is the paper's (a positive angle, a positive moment); the
+  // plant's fins may have the opposite sign (SixDofModel maps it).
+  const AutopilotFinSigns signs = autopilot_fin_signs(vehicle);
+  const Scenario scenario =
+      holding_depth_scenario(vehicle, signs.rudder * rudder_rad, duration_s, depth, settings);
+  const SimulationResult result = simulate_six_dof(scenario, vehicle);
+  return {manoeuvre_trace(result.trace, signs), {}};
+}
+
+ManoeuvreRun run_zigzag_holding_depth(const SixDofVehicle& vehicle, double fin_rad,
+                                      double switch_angle_rad, double duration_s,
+                                      const DepthControlConfig& depth,
+                                      const ManoeuvreSettings& settings) {
+  if (!(fin_rad != 0) || !std::isfinite(fin_rad)) {
+    throw InvalidParameterError({"fin_rad", "must be a finite non-zero angle"});
+  }
+  if (!(switch_angle_rad > 0 && switch_angle_rad < std::numbers::pi / 2)) {
+    throw InvalidParameterError({"switch_angle_rad", "must be in (0, π/2)"});
+  }
+  const AutopilotFinSigns signs = autopilot_fin_signs(vehicle);
+  const Scenario scenario = holding_depth_scenario(vehicle, 0.0, duration_s, depth, settings);
+  BasicSimulator<SixDofModel> simulator(SixDofModel(vehicle, scenario.vehicle), scenario.current,
+                                        scenario.seed, scenario.autopilot_config(), scenario.timing,
+                                        scenario.initial);
+  ManoeuvreRun run;
+  run.switch_times_s.reserve(1024);
+  // In the autopilot's convention a positive rudder turns ψ up: fin_rad > 0 starts so.
+  const double limit = vehicle.servo.max_angle_rad / vehicle.servo.gain;
+  simulator.autopilot().set_heading_controller(std::make_unique<ZigZagRudderLaw>(
+      scenario.vehicle, std::clamp(fin_rad, -limit, limit), switch_angle_rad,
+      scenario.initial.psi_rad, run.switch_times_s));
+  TraceRecorder recorder(1, simulator.ticks() + 1);
+  simulator.add_sink(recorder);
+  simulator.run();
+  run.trace = manoeuvre_trace(recorder.records(), signs);
   return run;
 }
 

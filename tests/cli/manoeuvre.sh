@@ -40,6 +40,12 @@ held = s["conditions"]["realistic"]["turning_circles_depth_held"]
 assert [t["depth_controller"] for t in held] == ["bc", "smc", "bismc"], held
 assert held[1]["largest_depth_deviation_m"] < 0.05, held[1]
 assert "turning_circles_depth_held" not in s["conditions"]["reference"]
+# and the horizontal zig-zags too, the rudder reversed on the autopilot's tick
+zz = s["conditions"]["realistic"]["zigzags_depth_held"]
+assert [z["depth_controller"] for z in zz] == ["bc", "smc", "bismc"], zz
+assert all(len(z["switch_times_s"]) >= 3 and z["first_overshoot_deg"] > 0 for z in zz), zz
+assert zz[1]["largest_depth_deviation_m"] < 0.05, zz[1]
+assert s["depth_gains_file"] == ""
 # the realistic rudder acts at the servo limit, 13.6 degrees
 t = s["conditions"]["realistic"]["turning_circles"][0]
 assert abs(t["acting_rudder_deg"] + 13.6) < 1e-9, t
@@ -80,6 +86,20 @@ import json, sys
 a, b = (json.load(open(p))["conditions"]["reference"]["turning_circles"][0] for p in sys.argv[1:])
 assert b["turning_radius_m"] < 0.9 * a["turning_radius_m"], (a, b)
 PY
+# --depth-gains takes the depth gains of a scenario file (the REMUS-100 ones hold BISMC's depth).
+"$bin" manoeuvre "$src/data/vehicles/remus100.toml" --conditions realistic --rudder 10 --zigzag 10 \
+  --depth-gains "$src/data/scenarios/remus100/case1.toml" --out "$tmp/g" >/dev/null ||
+  fail "manoeuvre --depth-gains exited $?"
+grep -q "Depth gains of the manoeuvres holding depth: those of" "$tmp/g/manoeuvres.md" ||
+  fail "--depth-gains not reported"
+$py - "$tmp/g/manoeuvres.json" <<'PY' || fail "--depth-gains did not hold BISMC's depth"
+import json, sys
+c = json.load(open(sys.argv[1]))["conditions"]["realistic"]
+for key in ("turning_circles_depth_held", "zigzags_depth_held"):
+    bismc = [t for t in c[key] if t["depth_controller"] == "bismc"][0]
+    assert bismc["largest_depth_deviation_m"] < 0.05, (key, bismc)
+PY
+expect_bad "no-such.toml" "$src/data/vehicles/remus100.toml" --depth-gains "$tmp/no-such.toml"
 expect_bad "did you mean 'hydro.Y_vv'" "$src/data/vehicles/remus100.toml" --set hydro.Y_vw=1
 expect_bad "must be symmetric" "$src/data/vehicles/remus100.toml" --set hydro.N_vdot=5
 expect_bad "KEY=VALUE" "$src/data/vehicles/remus100.toml" --set hydro.Y_vv

@@ -21,4 +21,16 @@ ManoeuvreRun run_turning_circle_holding_depth(const SixDofVehicle& vehicle, doub
                                               double duration_s, const DepthControlConfig& depth,
                                               const ManoeuvreSettings& settings);
 
+/// Horizontal zig-zag fin_rad/switch_angle_rad (as run_zigzag: fin_rad > 0 turns to starboard
+/// first, ψ increasing; fin_rad < 0 runs the mirror image) with the depth held as above. The
+/// rudder law is the autopilot's: at each control tick it compares the measured heading change
+/// with ±switch_angle_rad and reverses the rudder on the tick it is reached, as a real
+/// autopilot would (the reference driver locates the instant exactly instead). The run's
+/// switch_times_s are those ticks. Throws as run_turning_circle_holding_depth, and
+/// InvalidParameterError for a zero fin or a switch angle outside (0, π/2).
+ManoeuvreRun run_zigzag_holding_depth(const SixDofVehicle& vehicle, double fin_rad,
+                                      double switch_angle_rad, double duration_s,
+                                      const DepthControlConfig& depth,
+                                      const ManoeuvreSettings& settings);
+
 }  // namespace auvsim
