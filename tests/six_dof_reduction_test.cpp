@@ -248,6 +248,37 @@ TEST(SixDofControlTest, AZigZagHoldingDepthSwitchesOnTheTickAndMirrorsExactly) {
                InvalidParameterError);
 }
 
+TEST(SixDofControlTest, ASpiralHoldingDepthMatchesTheDriversSpiral) {
+  // The spiral's sweep in one Simulator run, SMC holding depth, against the driver's spiral with
+  // its pitch hold (realistic conditions both): the same steady yaw rates, the same hysteresis
+  // (the printed set turns at 0° of rudder, to the side it came from), the depth held.
+  const SixDofVehicle remus = load_six_dof_vehicle(source_path("data/vehicles/remus100.toml"));
+  const double deg = 3.14159265358979323846 / 180;
+  const std::vector<double> rudders{20 * deg, 5 * deg, 0, -5 * deg, -20 * deg, -5 * deg, 0};
+  DepthControlConfig depth;
+  depth.type = ControllerType::smc;
+  const ManoeuvreSettings settings = ManoeuvreSettings::realistic();
+  double deviation = 0;
+  const std::vector<SpiralPoint> held =
+      run_spiral_holding_depth(remus, rudders, 60, 20, depth, settings, deviation);
+  const std::vector<SpiralPoint> driver =
+      run_spiral(SixDofRigidBody(remus), rudders, 60, 20, settings);
+  ASSERT_EQ(held.size(), rudders.size());
+  for (std::size_t i = 0; i < held.size(); ++i) {
+    EXPECT_EQ(held[i].rudder_rad, rudders[i]);
+    EXPECT_NEAR(held[i].yaw_rate_radps, driver[i].yaw_rate_radps,
+                0.01 * std::abs(driver[i].yaw_rate_radps))
+        << i;
+  }
+  EXPECT_LT(held[2].yaw_rate_radps, -1 * deg) << "from +20°, still turning at 0°";
+  EXPECT_GT(held[6].yaw_rate_radps, 1 * deg) << "from −20°, the other way at 0°";
+  EXPECT_LT(deviation, 0.05) << "m";
+  EXPECT_THROW(run_spiral_holding_depth(remus, rudders, 60.005, 20, depth, settings, deviation),
+               InvalidParameterError);
+  EXPECT_THROW(run_spiral_holding_depth(remus, rudders, 20, 60, depth, settings, deviation),
+               InvalidParameterError);
+}
+
 TEST(SixDofControlTest, AScenarioFileNamingA6DofVehicleGivesThePlantAndItsView) {
   const std::string file = source_path("data/scenarios/remus100/case1.toml");
   const ScenarioWithPlant loaded = load_scenario_with_plant(file);

@@ -480,6 +480,52 @@ int manoeuvre_command(const ManoeuvreOptions& o) {
                        {"average_s", kSpiralAverage_s},
                        {"points", points},
                        {"table", c.name + "/spiral.csv"}};
+
+    if (c.settings.actuation == FinActuation::servo) {
+      // The same sweep in one Simulator run per depth controller, the rudder scheduled on the
+      // autopilot (sim/six_dof_closed_loop.hpp).
+      std::vector<std::vector<SpiralPoint>> held;
+      std::vector<double> deviations;
+      entry["spiral_depth_held"] = nlohmann::json::array();
+      for (const ControllerType family :
+           {ControllerType::bc, ControllerType::smc, ControllerType::bismc}) {
+        DepthControlConfig depth;
+        depth.type = family;
+        depth.gains = depth_gains;
+        double deviation = 0;
+        held.push_back(run_spiral_holding_depth(vehicle, rudders, kSpiralHold_s, kSpiralAverage_s,
+                                                depth, c.settings, deviation));
+        deviations.push_back(deviation);
+        nlohmann::json family_points = nlohmann::json::array();
+        for (std::size_t k = 0; k < held.back().size(); ++k) {
+          family_points.push_back(
+              {{"rudder_deg", std::round(rad_to_deg(held.back()[k].rudder_rad) * 1e9) / 1e9 + 0.0},
+               {"direction", static_cast<int>(k) <= steps ? "decreasing" : "increasing"},
+               {"yaw_rate_degps", rad_to_deg(held.back()[k].yaw_rate_radps)},
+               {"heading_rate_degps", rad_to_deg(held.back()[k].heading_rate_radps)}});
+        }
+        entry["spiral_depth_held"].push_back({{"depth_controller", std::string(to_string(family))},
+                                              {"largest_depth_deviation_m", number(deviation)},
+                                              {"points", family_points}});
+      }
+      md += fmt::format(
+          "\n### Spiral with the depth held by the project's controllers (Simulator, {}; r "
+          "[°/s], δr decreasing / increasing)\n\n"
+          "| δr [°] | BC ↓ | BC ↑ | SMC ↓ | SMC ↑ | BISMC ↓ | BISMC ↑ |\n"
+          "|---|---|---|---|---|---|---|\n",
+          gains_text);
+      for (int k = 0; k <= steps; ++k) {
+        const auto back = static_cast<std::size_t>(2 * steps - k);
+        md += fmt::format("| {} |", cell_deg(held[0][k].rudder_rad, 1));
+        for (const std::vector<SpiralPoint>& points : held) {
+          md += fmt::format(" {} | {} |", cell_deg(points[k].yaw_rate_radps),
+                            k == steps ? std::string("—") : cell_deg(points[back].yaw_rate_radps));
+        }
+        md += "\n";
+      }
+      md += fmt::format("\nLargest |z − z₀| over the sweep: BC {} m, SMC {} m, BISMC {} m.\n",
+                        cell(deviations[0], 3), cell(deviations[1], 3), cell(deviations[2], 3));
+    }
   }
 
   files.push_back({(out_dir / "manoeuvres.md").string(), md});

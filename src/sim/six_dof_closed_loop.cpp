@@ -12,6 +12,7 @@
 #include "auvsim/control/controller.hpp"
 #include "auvsim/core/numeric.hpp"
 #include "auvsim/model/six_dof_model.hpp"
+#include "auvsim/sim/record.hpp"
 #include "auvsim/sim/simulate.hpp"
 #include "auvsim/sim/simulator.hpp"
 #include "auvsim/sim/trace_recorder.hpp"
@@ -21,6 +22,7 @@ namespace auvsim {
 namespace {
 
 constexpr double kRpm = 1200;  // any: the view's thrust coefficient gives X_T at this rpm
+constexpr double kControlPeriod_s = 0.01;
 
 /// The scenario of a manoeuvre flown through the Simulator: straight at the settings' speed and
 /// depth, the depth reference that depth, the rudder at `rudder_rad` (the autopilot's
@@ -39,7 +41,7 @@ Scenario holding_depth_scenario(const SixDofVehicle& vehicle, double rudder_rad,
   scenario.vehicle = autopilot_view(vehicle, kRpm);
   scenario.propeller_rpm = kRpm;
   scenario.timing.plant_step_s = settings.step_s;
-  scenario.timing.control_period_s = 0.01;
+  scenario.timing.control_period_s = kControlPeriod_s;
   scenario.timing.log_period_s = 0.01;
   scenario.timing.duration_s = duration_s;
   scenario.initial.u_r_mps = settings.initial_speed_mps;
@@ -122,6 +124,89 @@ class ZigZagRudderLaw final : public HeadingController {
   std::vector<double>& switch_times_s_;
 };
 
+/// The spiral's rudder schedule on the autopilot: the i-th rudder (the autopilot's
+/// convention) over ticks [i n, (i + 1) n), the last one after the schedule ends.
+class ScheduledRudderLaw final : public HeadingController {
+ public:
+  ScheduledRudderLaw(const Vehicle& view, std::vector<double> rudders_rad, long ticks_per_hold)
+      : allocation_(view), rudders_rad_(std::move(rudders_rad)), ticks_per_hold_(ticks_per_hold) {}
+
+  void reset() override { tick_ = 0; }
+
+  double update(const Measurement& m, const ReferenceSample& /*psi_ref*/,
+                double /*dt_s*/) override {
+    const auto hold =
+        std::min(static_cast<std::size_t>(tick_ / ticks_per_hold_), rudders_rad_.size() - 1);
+    ++tick_;
+    return rudders_rad_[hold] / allocation_.rudder_for_moment(1.0, control::measured_speed_mps(m));
+  }
+
+  std::string_view name() const override { return "spiral rudder schedule"; }
+
+ private:
+  FinAllocation allocation_;
+  std::vector<double> rudders_rad_;
+  long ticks_per_hold_;
+  long tick_ = 0;
+};
+
+/// Sums the body yaw rate and the Euler heading rate over the last ticks of each hold, and the
+/// largest depth deviation.
+class SpiralAverager final : public TickSink {
+ public:
+  SpiralAverager(std::size_t holds, long ticks_per_hold, long averaged_ticks,
+                 double control_period_s, double z0_m)
+      : sums_(holds),
+        ticks_per_hold_(ticks_per_hold),
+        averaged_ticks_(averaged_ticks),
+        control_period_s_(control_period_s),
+        z0_m_(z0_m) {}
+
+  void on_tick(const LogRecord& record) override {
+    const VehicleLog& x = record.vehicle;
+    largest_depth_deviation_m = std::max(largest_depth_deviation_m, std::abs(x.z_m - z0_m_));
+    // The record after tick k ends tick k of hold (k − 1) / n.
+    const long k = std::lround(record.time_s / control_period_s_);
+    if (k < 1) return;
+    const auto hold = static_cast<std::size_t>((k - 1) / ticks_per_hold_);
+    if (hold >= sums_.size() || (k - 1) % ticks_per_hold_ < ticks_per_hold_ - averaged_ticks_) {
+      return;
+    }
+    const double heading_rate =
+        (x.q_radps * std::sin(x.phi_rad) + x.r_radps * std::cos(x.phi_rad)) / std::cos(x.theta_rad);
+    sums_[hold].yaw_rate_radps += x.r_radps;
+    sums_[hold].heading_rate_radps += heading_rate;
+  }
+
+  std::vector<SpiralPoint> points(const std::vector<double>& rudders_rad) const {
+    std::vector<SpiralPoint> out = sums_;
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      out[i].rudder_rad = rudders_rad[i];
+      out[i].yaw_rate_radps /= static_cast<double>(averaged_ticks_);
+      out[i].heading_rate_radps /= static_cast<double>(averaged_ticks_);
+    }
+    return out;
+  }
+
+  double largest_depth_deviation_m = 0;
+
+ private:
+  std::vector<SpiralPoint> sums_;
+  long ticks_per_hold_, averaged_ticks_;
+  double control_period_s_, z0_m_;
+};
+
+/// `duration_s` as a whole number of control ticks of `period_s`, or InvalidParameterError.
+long whole_ticks(double duration_s, double period_s, const char* key) {
+  const double ticks = duration_s / period_s;
+  if (!(duration_s > 0) || !std::isfinite(duration_s) ||
+      std::abs(ticks - std::round(ticks)) > 1e-9 * std::max(1.0, ticks)) {
+    throw InvalidParameterError(
+        {key, "must be a positive whole number of " + std::to_string(period_s) + " s ticks"});
+  }
+  return std::lround(ticks);
+}
+
 }  // namespace
 
 ManoeuvreRun run_turning_circle_holding_depth(const SixDofVehicle& vehicle, double rudder_rad,
@@ -163,6 +248,40 @@ ManoeuvreRun run_zigzag_holding_depth(const SixDofVehicle& vehicle, double fin_r
   simulator.run();
   run.trace = manoeuvre_trace(recorder.records(), signs);
   return run;
+}
+
+std::vector<SpiralPoint> run_spiral_holding_depth(const SixDofVehicle& vehicle,
+                                                  const std::vector<double>& rudders_rad,
+                                                  double hold_s, double average_s,
+                                                  const DepthControlConfig& depth,
+                                                  const ManoeuvreSettings& settings,
+                                                  double& largest_depth_deviation_m) {
+  if (rudders_rad.empty()) throw InvalidParameterError({"rudders_rad", "must not be empty"});
+  const long per_hold = whole_ticks(hold_s, kControlPeriod_s, "hold_s");
+  const long averaged = whole_ticks(average_s, kControlPeriod_s, "average_s");
+  if (averaged > per_hold) {
+    throw InvalidParameterError({"average_s", "must be ≤ hold_s"});
+  }
+  const AutopilotFinSigns signs = autopilot_fin_signs(vehicle);
+  const double duration_s =
+      static_cast<double>(per_hold) * static_cast<double>(rudders_rad.size()) * kControlPeriod_s;
+  const Scenario scenario = holding_depth_scenario(vehicle, 0.0, duration_s, depth, settings);
+  BasicSimulator<SixDofModel> simulator(SixDofModel(vehicle, scenario.vehicle), scenario.current,
+                                        scenario.seed, scenario.autopilot_config(), scenario.timing,
+                                        scenario.initial);
+  const double limit = vehicle.servo.max_angle_rad / vehicle.servo.gain;
+  std::vector<double> commands;
+  for (const double rudder : rudders_rad) {
+    commands.push_back(std::clamp(signs.rudder * rudder, -limit, limit));
+  }
+  simulator.autopilot().set_heading_controller(
+      std::make_unique<ScheduledRudderLaw>(scenario.vehicle, std::move(commands), per_hold));
+  SpiralAverager averager(rudders_rad.size(), per_hold, averaged, kControlPeriod_s,
+                          settings.initial_depth_m);
+  simulator.add_sink(averager);
+  simulator.run();
+  largest_depth_deviation_m = averager.largest_depth_deviation_m;
+  return averager.points(rudders_rad);
 }
 
 }  // namespace auvsim

@@ -46,6 +46,10 @@ assert [z["depth_controller"] for z in zz] == ["bc", "smc", "bismc"], zz
 assert all(len(z["switch_times_s"]) >= 3 and z["first_overshoot_deg"] > 0 for z in zz), zz
 assert zz[1]["largest_depth_deviation_m"] < 0.05, zz[1]
 assert s["depth_gains_file"] == ""
+# and the spiral's sweep, in one Simulator run per controller
+sp = s["conditions"]["realistic"]["spiral_depth_held"]
+assert [x["depth_controller"] for x in sp] == ["bc", "smc", "bismc"], sp
+assert len(sp[1]["points"]) == 45 and sp[1]["largest_depth_deviation_m"] < 0.05, sp[1]
 # the realistic rudder acts at the servo limit, 13.6 degrees
 t = s["conditions"]["realistic"]["turning_circles"][0]
 assert abs(t["acting_rudder_deg"] + 13.6) < 1e-9, t
@@ -95,7 +99,7 @@ grep -q "Depth gains of the manoeuvres holding depth: those of" "$tmp/g/manoeuvr
 $py - "$tmp/g/manoeuvres.json" <<'PY' || fail "--depth-gains did not hold BISMC's depth"
 import json, sys
 c = json.load(open(sys.argv[1]))["conditions"]["realistic"]
-for key in ("turning_circles_depth_held", "zigzags_depth_held"):
+for key in ("turning_circles_depth_held", "zigzags_depth_held", "spiral_depth_held"):
     bismc = [t for t in c[key] if t["depth_controller"] == "bismc"][0]
     assert bismc["largest_depth_deviation_m"] < 0.05, (key, bismc)
 PY

@@ -33,4 +33,17 @@ ManoeuvreRun run_zigzag_holding_depth(const SixDofVehicle& vehicle, double fin_r
                                       const DepthControlConfig& depth,
                                       const ManoeuvreSettings& settings);
 
+/// The spiral test (as run_spiral: each rudder of `rudders_rad`, the vehicle's convention, held
+/// for `hold_s` in turn, the state carried on; rates averaged over the last `average_s` of each
+/// hold) with the depth held as above, in one Simulator run. `largest_depth_deviation_m`
+/// receives the largest |z − z0| of the whole run. hold_s and average_s must be whole numbers of
+/// 10 ms control ticks, 0 < average_s ≤ hold_s; throws InvalidParameterError otherwise and as
+/// run_turning_circle_holding_depth.
+std::vector<SpiralPoint> run_spiral_holding_depth(const SixDofVehicle& vehicle,
+                                                  const std::vector<double>& rudders_rad,
+                                                  double hold_s, double average_s,
+                                                  const DepthControlConfig& depth,
+                                                  const ManoeuvreSettings& settings,
+                                                  double& largest_depth_deviation_m);
+
 }  // namespace auvsim
