@@ -46,14 +46,17 @@ from ._auvsim import (  # noqa: F401  (re-exported)
     Scenario,
     ServoParams,
     SimulationError,
+    SixDofVehicle,
     SmcDepthGains,
     SmcHeadingGains,
     StoreError,
     ThrusterParams,
     Vehicle,
     YawModel,
+    autopilot_view,
     heading_controller,
     depth_controller,
+    with_six_dof_plant,
     wrap_angle,
 )
 
@@ -65,11 +68,13 @@ __all__ = [
     "FinParams", "HeadingController", "HeadingGainSet", "HydroCoefficients", "InputError",
     "Measurement", "NativeDepthController", "NativeHeadingController", "PitchModel",
     "ReferenceSample", "RigidBody", "Scenario", "ServoParams", "SimulationError",
-    "SimulationResult", "Simulator", "SmcDepthGains", "SmcHeadingGains", "StoreError",
-    "ThrusterParams", "Trace", "Vehicle", "YawModel", "campaign_from_dict", "depth_controller",
-    "heading_controller", "load_campaign", "load_scenario", "load_vehicle", "read_store",
+    "SimulationResult", "Simulator", "SixDofVehicle", "SmcDepthGains", "SmcHeadingGains", "StoreError",
+    "ThrusterParams", "Trace", "Vehicle", "YawModel", "autopilot_view", "campaign_from_dict",
+    "depth_controller", "heading_controller", "load_campaign", "load_scenario",
+    "load_scenario_with_plant", "load_six_dof_vehicle", "load_vehicle", "read_store",
     "read_store_dataframe", "run_campaign", "scenario_from_dict", "scenario_parameters",
-    "simulate", "state_layout", "trace_columns", "vehicle_from_dict", "wrap_angle",
+    "simulate", "simulate_six_dof", "state_layout", "trace_columns", "vehicle_from_dict",
+    "with_six_dof_plant", "wrap_angle",
 ]
 
 
@@ -117,6 +122,19 @@ Scenario.__setitem__ = lambda self, name, value: self.set(name, value)
 def load_vehicle(path: str) -> Vehicle:
     """Reads and validates a vehicle file (TOML). Raises InputError with .file, .line, .key."""
     return _auvsim.load_vehicle(_os.fspath(path))
+
+
+def load_six_dof_vehicle(path: str) -> SixDofVehicle:
+    """Reads and validates a 6-DOF vehicle file (dynamics = "prestero-6dof", e.g.
+    data/vehicles/remus100.toml). Raises InputError with .file, .line, .key."""
+    return _auvsim.load_six_dof_vehicle(_os.fspath(path))
+
+
+def load_scenario_with_plant(path: str):
+    """Reads a scenario file whose vehicle may be either kind: returns (scenario, plant), where
+    plant is the SixDofVehicle a 6-DOF scenario names (scenario.vehicle is then its 5-DOF view,
+    what the autopilot reads) or None for a Sprite 200 one. Run it with simulate_six_dof."""
+    return _auvsim.load_scenario_with_plant(_os.fspath(path))
 
 
 def load_campaign(path: str) -> Campaign:
@@ -299,6 +317,21 @@ def simulate(scenario: Scenario, keep_trace: bool = True,
                                             depth_controller)
     except SimulationError as error:
         if isinstance(error.trace, dict):  # what was logged before the failure, as a Trace
+            error.trace = Trace(error.trace)
+        raise
+    return SimulationResult(columns, metrics, scenario.name)
+
+
+def simulate_six_dof(scenario: Scenario, plant: SixDofVehicle,
+                     keep_trace: bool = True) -> SimulationResult:
+    """Runs a scenario with a 6-DOF plant (REMUS-100): the same current, guidance, controllers,
+    sensors and metrics as simulate(), the autopilot reading scenario.vehicle, which should be
+    the plant's view (with_six_dof_plant(scenario, plant), or load_scenario_with_plant). The
+    trace has the same columns, roll included. Raises as simulate() does."""
+    try:
+        columns, metrics = _auvsim.simulate_six_dof(scenario, plant, keep_trace)
+    except SimulationError as error:
+        if isinstance(error.trace, dict):
             error.trace = Trace(error.trace)
         raise
     return SimulationResult(columns, metrics, scenario.name)

@@ -30,7 +30,9 @@
 #include "auvsim/core/numeric.hpp"
 #include "auvsim/io/json.hpp"
 #include "auvsim/io/scenario_file.hpp"
+#include "auvsim/io/six_dof_vehicle_file.hpp"
 #include "auvsim/io/vehicle_file.hpp"
+#include "auvsim/model/six_dof_model.hpp"
 #include "auvsim/sim/scenario_parameters.hpp"
 #include "auvsim/sim/simulate.hpp"
 #include "auvsim/sim/simulator.hpp"
@@ -547,6 +549,29 @@ py::tuple simulate_scenario(const Scenario& scenario, bool keep_trace, const py:
   return simulator.result();
 }
 
+/// A run with a 6-DOF plant (simulate_six_dof): (trace columns or None, metrics JSON).
+py::tuple simulate_six_dof_plant(const Scenario& scenario, const SixDofVehicle& plant,
+                                 bool keep_trace) {
+  ColumnTraceSink trace(scenario.timing.log_stride(),
+                        keep_trace ? static_cast<std::size_t>(scenario.timing.duration_s /
+                                                              scenario.timing.control_period_s) +
+                                         2
+                                   : 0);
+  SimulationOptions options;
+  options.keep_trace = false;  // the columns come from the sink
+  std::vector<TickSink*> sinks;
+  if (keep_trace) sinks.push_back(&trace);
+  RunMetrics metrics;
+  try {
+    py::gil_scoped_release release;
+    metrics = simulate_six_dof(scenario, plant, options, sinks).metrics;
+  } catch (const SimulationError& error) {
+    raise_simulation_error(error, keep_trace ? py::object(trace.take()) : py::none());
+    throw py::error_already_set();
+  }
+  return py::make_tuple(keep_trace ? py::object(trace.take()) : py::none(), metrics_json(metrics));
+}
+
 /// simulate() of the C++ library timed in C++: the reference the Python call is compared with
 /// (bench/python_bench.py). Returns the best of `repeats` wall times [s].
 double time_native_simulate(const Scenario& scenario, bool keep_trace, int repeats) {
@@ -781,6 +806,45 @@ PYBIND11_MODULE(_auvsim, m) {
   m.def("load_vehicle", &load_vehicle, py::arg("path"),
         "Reads and validates a vehicle file (TOML). Raises InputError with file, line, key.");
 
+  py::class_<SixDofVehicle>(m, "SixDofVehicle",
+                            "A 6-DOF vehicle (a vehicle file with dynamics = \"prestero-6dof\", "
+                            "e.g. REMUS-100): parameters by their dotted file keys.")
+      .def_readwrite("name", &SixDofVehicle::name)
+      .def_readonly("source_file", &SixDofVehicle::source_file)
+      .def_readwrite("roll_locked", &SixDofVehicle::roll_locked)
+      .def(
+          "get",
+          [](const SixDofVehicle& v, const std::string& key) {
+            return get_six_dof_parameter(v, key);
+          },
+          py::arg("name"), "A parameter by its file key (\"hydro.Y_vv\"), in the file's units.")
+      .def(
+          "set",
+          [](SixDofVehicle& v, const std::string& key, double value) {
+            set_six_dof_parameter(v, key, value);
+          },
+          py::arg("name"), py::arg("value"),
+          "Sets a parameter by its file key, in the file's units; validate() checks the whole.")
+      .def("keys", [](const SixDofVehicle&) { return six_dof_parameter_names(); })
+      .def(
+          "validate",
+          [](const SixDofVehicle& v) {
+            if (auto error = v.validate()) {
+              throw InputError(v.source_file, 0, error->key, error->message);
+            }
+          },
+          "Raises InputError (with .key) for the first invalid parameter or a mass matrix that "
+          "is not symmetric positive definite.")
+      .def("__copy__", [](const SixDofVehicle& v) { return SixDofVehicle(v); })
+      .def("__deepcopy__", [](const SixDofVehicle& v, py::dict) { return SixDofVehicle(v); })
+      .def("__repr__", [](const SixDofVehicle& v) {
+        return "<auvsim.SixDofVehicle '" + v.name + "' from '" + v.source_file + "'>";
+      });
+  m.def("load_six_dof_vehicle", &load_six_dof_vehicle, py::arg("path"),
+        "Reads and validates a 6-DOF vehicle file. Raises InputError with file, line, key.");
+  m.def("autopilot_view", &autopilot_view, py::arg("vehicle"), py::arg("propeller_rpm"),
+        "The 5-DOF Vehicle the autopilot reads for a 6-DOF vehicle at this rpm.");
+
   py::class_<Measurement> measurement(
       m, "Measurement",
       "What the autopilot measures at a tick: position {I} NED [m], attitude [rad], absolute "
@@ -982,6 +1046,18 @@ PYBIND11_MODULE(_auvsim, m) {
   });
   m.def("simulate", &simulate_scenario, py::arg("scenario"), py::arg("keep_trace") = true,
         py::arg("heading_controller") = py::none(), py::arg("depth_controller") = py::none());
+  m.def("simulate_six_dof", &simulate_six_dof_plant, py::arg("scenario"), py::arg("plant"),
+        py::arg("keep_trace") = true);
+  m.def("with_six_dof_plant", &with_six_dof_plant, py::arg("scenario"), py::arg("plant"));
+  m.def(
+      "load_scenario_with_plant",
+      [](const std::string& path) {
+        ScenarioWithPlant loaded = load_scenario_with_plant(path);
+        return py::make_tuple(loaded.scenario, loaded.six_dof_plant
+                                                   ? py::cast(*loaded.six_dof_plant)
+                                                   : py::object(py::none()));
+      },
+      py::arg("path"));
   m.def("time_native_simulate", &time_native_simulate, py::arg("scenario"),
         py::arg("keep_trace") = true, py::arg("repeats") = 5);
 

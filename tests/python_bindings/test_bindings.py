@@ -585,6 +585,54 @@ def test_a_changed_campaign_is_refused_and_bad_stores_are_clear(tmp_path):
 
 # --- the stub file ----------------------------------------------------------------------------
 
+# --- the 6-DOF vehicle ---------------------------------------------------------------------------
+
+def test_a_six_dof_plant_runs_from_python_as_from_the_command_line(tmp_path):
+    """REMUS-100 from its scenario file: the plant and its view, a run equal to the command
+    line's, parameters by their file keys reaching the plant, bad keys and values refused."""
+    import json
+    import subprocess
+    scenario, plant = auvsim.load_scenario_with_plant(SCENARIOS / "remus100" / "case1.toml")
+    assert isinstance(plant, auvsim.SixDofVehicle) and "REMUS-100" in plant.name
+    assert scenario.vehicle.name == auvsim.autopilot_view(plant, 1200).name
+    assert auvsim.load_scenario_with_plant(SCENARIOS / "case1.toml")[1] is None
+    with pytest.raises(auvsim.InputError) as error:
+        auvsim.load_scenario(SCENARIOS / "remus100" / "case1.toml")
+    assert error.value.key == "vehicle"
+
+    short(scenario, 40.0)
+    result = auvsim.simulate_six_dof(scenario, plant)
+    assert result.trace.rows == 4001
+    assert np.max(np.abs(result.trace["phi_rad"])) > 1e-5, "the 6-DOF plant rolls"
+    binary = SOURCE / "build" / "release" / "auvsim"
+    if binary.exists():
+        out = tmp_path / "cli"
+        subprocess.run([str(binary), "run", str(SCENARIOS / "remus100" / "case1.toml"),
+                        "--set", "timing.duration_s=40", "--out", str(out)],
+                       check=True, capture_output=True)
+        cli = json.loads((out / "summary.json").read_text())["metrics"]
+        assert cli["heading"]["IAE"] == result.metrics["heading"]["IAE"]
+        assert cli["depth"]["IAE"] == result.metrics["depth"]["IAE"]
+
+    assert plant.get("hydro.Y_vv") == -1310.0
+    changed = copy.copy(plant)
+    changed.set("hydro.Y_vv", -131.0)
+    assert plant.get("hydro.Y_vv") == -1310.0 and changed.get("hydro.Y_vv") == -131.0
+    other = auvsim.simulate_six_dof(scenario, changed, keep_trace=False)
+    assert other.trace is None
+    assert other.metrics["heading"]["IAE"] != result.metrics["heading"]["IAE"]
+    assert "hydro.Y_vv" in plant.keys() and "body.mass_kg" in plant.keys()
+    with pytest.raises(auvsim.InputError) as error:
+        plant.get("hydro.Y_vvv")
+    assert "hydro.Y_vv" in str(error.value)
+    changed.set("hydro.N_vdot", 5.0)
+    with pytest.raises(auvsim.InputError) as error:
+        changed.validate()
+    assert error.value.key.startswith("hydro.")
+    view = auvsim.with_six_dof_plant(auvsim.load_scenario(SCENARIOS / "case1.toml"), plant)
+    assert view.vehicle.servo.max_angle_deg == pytest.approx(plant.get("servo.max_angle_deg"))
+
+
 def test_the_stub_names_every_public_name():
     stub = pathlib.Path(auvsim.__file__).with_name("__init__.pyi")
     tree = ast.parse(stub.read_text())
