@@ -289,6 +289,16 @@ std::optional<ParameterError> CampaignSpec::validate() const {
     if (!varied.insert(v.parameter).second) {
       return ParameterError{key + ".parameter", "'" + v.parameter + "' is varied twice"};
     }
+    if (six_dof_plant && v.parameter.starts_with("vehicle.")) {
+      return ParameterError{
+          key + ".parameter",
+          "'" + v.parameter +
+              "' varies the Sprite 200 model, but the base "
+              "scenario's plant is the 6-DOF '" +
+              six_dof_plant->name +
+              "', whose model a campaign does not vary yet; vary the current, the "
+              "initial state, the sensors or the seed"};
+    }
     if (auto e = with_key_prefix(v.distribution.validate(), key + ".")) return e;
   }
   for (const std::string& m : metrics) {
@@ -322,6 +332,12 @@ Scenario sample_scenario(const CampaignSpec& spec, const SampleDraw& draw, std::
   return s;
 }
 
+SimulationResult simulate_sample(const CampaignSpec& spec, const Scenario& scenario,
+                                 const SimulationOptions& options) {
+  return spec.six_dof_plant ? simulate_six_dof(scenario, *spec.six_dof_plant, options)
+                            : simulate(scenario, options);
+}
+
 const char* to_string(RunStatus status) {
   switch (status) {
     case RunStatus::ok:
@@ -342,7 +358,7 @@ RunRecord run_one(const CampaignSpec& spec, const SampleDraw& draw, std::size_t 
   try {
     SimulationOptions metrics_only;
     metrics_only.keep_trace = false;
-    record.metrics = simulate(sample_scenario(spec, draw, arm), metrics_only).metrics;
+    record.metrics = simulate_sample(spec, sample_scenario(spec, draw, arm), metrics_only).metrics;
   } catch (const SimulationError& e) {
     record.status = RunStatus::diverged;
     record.error_time_s = e.time_s();

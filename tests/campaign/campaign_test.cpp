@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -207,7 +208,7 @@ TEST(CampaignFile, BadInputNamesFileLineAndKey) {
 }
 
 TEST(CampaignFile, ShippedCampaignsLoad) {
-  for (const char* name : {"case4-seeds", "currents", "model-error"}) {
+  for (const char* name : {"case4-seeds", "currents", "model-error", "remus100-currents"}) {
     SCOPED_TRACE(name);
     const CampaignSpec spec = load_campaign(source_path("data/campaigns/") + name + ".toml");
     EXPECT_FALSE(spec.validate().has_value());
@@ -294,6 +295,46 @@ TEST(CampaignStore, OneAndTwoThreadsStoreTheSameBits) {
   const auto two = run_into(dir.file("two.sqlite"), spec, 2);
   EXPECT_EQ(one.size(), 18u);
   expect_same_runs(one, two);
+}
+
+TEST(CampaignStore, ASixDofPlantRunsItsSamplesAsARunOfItsOwn) {
+  // remus100-currents: the base scenario names REMUS-100, so every run is simulate_six_dof on
+  // the plant with the sample's current; one and two threads store the same bits, and a stored
+  // run equals the sample's scenario run on its own.
+  TempDir dir;
+  const CampaignSpec spec = short_campaign("remus100-currents", 4);
+  ASSERT_TRUE(spec.six_dof_plant.has_value());
+  const auto one = run_into(dir.file("one.sqlite"), spec, 1);
+  const auto two = run_into(dir.file("two.sqlite"), spec, 2);
+  EXPECT_EQ(one.size(), 12u);
+  expect_same_runs(one, two);
+  const Scenario sample = sample_scenario(spec, draw_sample(spec, 2), 1);
+  SimulationOptions metrics_only;
+  metrics_only.keep_trace = false;
+  const std::vector<double> alone =
+      metric_values(simulate_six_dof(sample, *spec.six_dof_plant, metrics_only).metrics);
+  const std::vector<double> sprite = metric_values(simulate(sample, metrics_only).metrics);
+  std::vector<std::string> columns;
+  for (const StoredRun& r : CampaignStore::read_runs(dir.file("one.sqlite"), &columns)) {
+    if (r.sample != 2 || r.arm != "smc") continue;
+    const auto& names = metric_names();
+    for (std::size_t k = 0; k < columns.size(); ++k) {
+      const auto i = static_cast<std::size_t>(std::find(names.begin(), names.end(), columns[k]) -
+                                              names.begin());
+      ASSERT_LT(i, alone.size());
+      EXPECT_EQ(r.metrics[k], alone[i]) << columns[k];
+    }
+  }
+  EXPECT_NE(alone, sprite) << "the 5-DOF view run as a plant is another run";
+  // The plant's model is not varied (yet): a vehicle.* variation is refused, saying why.
+  TempDir other;
+  const std::string path = other.file("campaign.toml");
+  std::ofstream(path) << "name = \"test\"\nscenario = \""
+                      << source_path("data/scenarios/remus100/case2.toml")
+                      << "\"\nsamples = 2\n\n[[arms]]\nname = \"bc\"\ncontroller = \"bc\"\n"
+                         "[[vary]]\nparameter = \"vehicle.mass_scale\"\ndistribution = "
+                         "\"uniform\"\nmin = 0.98\nmax = 1.02\n";
+  expect_input_error(path, "vary[0].parameter", 9, "6-DOF");
 }
 
 TEST(CampaignStore, AStoppedCampaignResumesToTheSameResults) {

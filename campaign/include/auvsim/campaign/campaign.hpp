@@ -4,8 +4,9 @@
 // comes from counter-based random numbers keyed by (campaign seed, sample, variation), so it
 // does not depend on threads, processes, order or resuming (counter_random.hpp).
 //
-// Data flow: CampaignSpec ─▶ draw_sample(i) ─▶ sample_scenario(draw, arm) ─▶ simulate (metrics
-// only) ─▶ RunRecord ─▶ a CampaignSink (the SQLite store of store.hpp, or the caller's own).
+// Data flow: CampaignSpec ─▶ draw_sample(i) ─▶ sample_scenario(draw, arm) ─▶ simulate_sample
+// (simulate, or simulate_six_dof on a 6-DOF plant; metrics only) ─▶ RunRecord ─▶ a
+// CampaignSink (the SQLite store of store.hpp, or the caller's own).
 #pragma once
 
 #include <cstdint>
@@ -20,7 +21,9 @@
 #include "auvsim/control/factory.hpp"
 #include "auvsim/core/counter_random.hpp"
 #include "auvsim/core/parameters.hpp"
+#include "auvsim/model/prestero6dof.hpp"
 #include "auvsim/sim/scenario.hpp"
+#include "auvsim/sim/simulate.hpp"
 
 namespace auvsim::campaign {
 
@@ -96,6 +99,10 @@ struct CampaignSpec {
   /// files it loads (see load_campaign); a store refuses a spec with another fingerprint.
   std::string fingerprint_text;
   Scenario base;
+  /// The plant where the base scenario names a 6-DOF vehicle (base.vehicle is then its 5-DOF
+  /// view, what the autopilot reads); empty for the Sprite 200 plant. Runs then go through
+  /// simulate_six_dof; the plant's own model ("vehicle.*" variations) is not varied yet.
+  std::optional<SixDofVehicle> six_dof_plant;
   std::vector<Arm> arms;
   std::vector<Variation> variations;
   std::uint64_t samples = 0;
@@ -116,6 +123,11 @@ SampleDraw draw_sample(const CampaignSpec& spec, std::uint64_t index);
 
 /// The scenario of one run: the base with the draw applied and the arm's controllers.
 Scenario sample_scenario(const CampaignSpec& spec, const SampleDraw& draw, std::size_t arm);
+
+/// Runs one sample's scenario on the campaign's plant (simulate, or simulate_six_dof where
+/// the spec has a 6-DOF plant). Throws as those do.
+SimulationResult simulate_sample(const CampaignSpec& spec, const Scenario& scenario,
+                                 const SimulationOptions& options = {});
 
 enum class RunStatus { ok, diverged, failed };
 const char* to_string(RunStatus status);
