@@ -128,8 +128,9 @@ Scenario read_scenario(const toml::table& root, const std::string& path,
   if (six_dof && six_dof_plant == nullptr) {
     top.fail("vehicle", "names a 6-DOF vehicle file ('" + vehicle_file + "', dynamics = \"" +
                             std::string(kSixDofDynamics) +
-                            "\"), which this reader does not take: campaigns and the turning "
-                            "test run the Sprite 200 kind only; `auvsim run` takes both");
+                            "\"), which this reader does not take (the turning test and "
+                            "`reproduce` run the Sprite 200 kind only); `auvsim run`, `validate`, "
+                            "campaigns and load_scenario_with_plant take both");
   }
   if (six_dof) {
     *six_dof_plant = load_six_dof_vehicle(vehicle_file);
