@@ -123,6 +123,10 @@ std::string eigenvalue_text(const PlaneStability& plane) {
   return out + (plane.stable ? " (stable)" : " (unstable)");
 }
 
+/// The depth controllers of the manoeuvres holding depth, in table order.
+constexpr std::array kDepthHoldingFamilies{ControllerType::bc, ControllerType::smc,
+                                           ControllerType::bismc};
+
 /// A controller family's name as a table shows it ("BISMC").
 std::string upper_case(std::string_view name) {
   std::string out(name);
@@ -197,6 +201,13 @@ int manoeuvre_command(const ManoeuvreOptions& o) {
   if (!o.depth_gains_path.empty()) {
     depth_gains = load_scenario_with_plant(o.depth_gains_path).scenario.depth.gains;
   }
+  // One depth controller of the manoeuvres holding depth, with those gains.
+  const auto holding = [&depth_gains](ControllerType family) {
+    DepthControlConfig depth;
+    depth.type = family;
+    depth.gains = depth_gains;
+    return depth;
+  };
   const std::string gains_text = o.depth_gains_path.empty()
                                      ? "the paper's gains"
                                      : fmt::format("the gains of `{}`", o.depth_gains_path);
@@ -292,12 +303,9 @@ int manoeuvre_command(const ManoeuvreOptions& o) {
           "|---|---|---|---|---|---|---|---|---|---|---|\n",
           gains_text, kSteadyFrom_s, kTurnDuration_s);
       entry["turning_circles_depth_held"] = nlohmann::json::array();
-      for (const ControllerType family :
-           {ControllerType::bc, ControllerType::smc, ControllerType::bismc}) {
+      for (const ControllerType family : kDepthHoldingFamilies) {
         for (double rudder : rudders_deg) {
-          DepthControlConfig depth;
-          depth.type = family;
-          depth.gains = depth_gains;
+          const DepthControlConfig depth = holding(family);
           const ManoeuvreRun run = run_turning_circle_holding_depth(
               vehicle, -deg_to_rad(std::abs(rudder)), kTurnDuration_s, depth, c.settings);
           TurningCircleFigures f =
@@ -384,13 +392,10 @@ int manoeuvre_command(const ManoeuvreOptions& o) {
           "|---|---|---|---|---|---|---|---|\n",
           gains_text);
       entry["zigzags_depth_held"] = nlohmann::json::array();
-      for (const ControllerType family :
-           {ControllerType::bc, ControllerType::smc, ControllerType::bismc}) {
+      for (const ControllerType family : kDepthHoldingFamilies) {
         for (double fin : zigzags_deg) {
           const double a = std::abs(fin);
-          DepthControlConfig depth;
-          depth.type = family;
-          depth.gains = depth_gains;
+          const DepthControlConfig depth = holding(family);
           const ManoeuvreRun run = run_zigzag_holding_depth(vehicle, deg_to_rad(a), deg_to_rad(a),
                                                             kZigZagDuration_s, depth, c.settings);
           const ZigZagFigures z =
@@ -487,11 +492,8 @@ int manoeuvre_command(const ManoeuvreOptions& o) {
       std::vector<std::vector<SpiralPoint>> held;
       std::vector<double> deviations;
       entry["spiral_depth_held"] = nlohmann::json::array();
-      for (const ControllerType family :
-           {ControllerType::bc, ControllerType::smc, ControllerType::bismc}) {
-        DepthControlConfig depth;
-        depth.type = family;
-        depth.gains = depth_gains;
+      for (const ControllerType family : kDepthHoldingFamilies) {
+        const DepthControlConfig depth = holding(family);
         double deviation = 0;
         held.push_back(run_spiral_holding_depth(vehicle, rudders, kSpiralHold_s, kSpiralAverage_s,
                                                 depth, c.settings, deviation));

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "auvsim/actuators/fin_allocation.hpp"
+#include "auvsim/actuators/fins.hpp"
 #include "auvsim/control/common.hpp"
 #include "auvsim/control/controller.hpp"
 #include "auvsim/core/numeric.hpp"
@@ -50,11 +51,23 @@ Scenario holding_depth_scenario(const SixDofVehicle& vehicle, double rudder_rad,
       ReferenceSchedule(ReferenceSchedule::Kind::steps, {0.0}, {settings.initial_depth_m});
   scenario.metrics.heading_end_s = duration_s;
   scenario.metrics.depth_end_s = duration_s;
-  const double limit = vehicle.servo.max_angle_rad / vehicle.servo.gain;
   scenario.heading.type = ControllerType::fixed;
-  scenario.heading.fixed_fin_rad = std::clamp(rudder_rad, -limit, limit);
+  scenario.heading.fixed_fin_rad = saturate_fin_command(vehicle.servo, rudder_rad);
   scenario.depth = depth;
   return scenario;
+}
+
+/// The Euler heading rate ψ̇ = (q sin φ + r cos φ) / cos θ of a logged state [rad/s].
+double euler_heading_rate(const VehicleLog& x) {
+  return (x.q_radps * std::sin(x.phi_rad) + x.r_radps * std::cos(x.phi_rad)) /
+         std::cos(x.theta_rad);
+}
+
+/// The rudder law's yaw moment [N·m] for a rudder command: the fin allocation is linear in the
+/// moment below its saturation, so one unit of moment gives rudder_for_moment(1) of command.
+double yaw_moment_for_rudder(const FinAllocation& allocation, double rudder_rad,
+                             const Measurement& m) {
+  return rudder_rad / allocation.rudder_for_moment(1.0, control::measured_speed_mps(m));
 }
 
 /// The Simulator's records as a manoeuvre trace, fin angles in the vehicle's convention.
@@ -73,7 +86,7 @@ ManoeuvreTrace manoeuvre_trace(const std::vector<LogRecord>& records,
     s.rudder_rad = signs.rudder * x.rudder_rad;
     s.stern_rad = signs.stern * x.elevator_rad;
     const double cphi = std::cos(x.phi_rad), sphi = std::sin(x.phi_rad);
-    s.heading_rate_radps = (x.q_radps * sphi + x.r_radps * cphi) / std::cos(x.theta_rad);
+    s.heading_rate_radps = euler_heading_rate(x);
     s.pitch_rate_radps = x.q_radps * cphi - x.r_radps * sphi;
     const Vector3 ground =
         body_to_ned(x.phi_rad, x.theta_rad, x.psi_rad, {x.u_mps, x.v_mps, x.w_mps});
@@ -108,11 +121,7 @@ class ZigZagRudderLaw final : public HeadingController {
       sign_ = -sign_;
       if (switch_times_s_.size() < switch_times_s_.capacity()) switch_times_s_.push_back(m.time_s);
     }
-    // The allocation is linear in the moment below its saturation: one unit of moment gives
-    // this rudder command.
-    const double rudder_per_moment =
-        allocation_.rudder_for_moment(1.0, control::measured_speed_mps(m));
-    return sign_ * rudder_rad_ / rudder_per_moment;
+    return yaw_moment_for_rudder(allocation_, sign_ * rudder_rad_, m);
   }
 
   std::string_view name() const override { return "zig-zag rudder"; }
@@ -138,7 +147,7 @@ class ScheduledRudderLaw final : public HeadingController {
     const auto hold =
         std::min(static_cast<std::size_t>(tick_ / ticks_per_hold_), rudders_rad_.size() - 1);
     ++tick_;
-    return rudders_rad_[hold] / allocation_.rudder_for_moment(1.0, control::measured_speed_mps(m));
+    return yaw_moment_for_rudder(allocation_, rudders_rad_[hold], m);
   }
 
   std::string_view name() const override { return "spiral rudder schedule"; }
@@ -172,10 +181,8 @@ class SpiralAverager final : public TickSink {
     if (hold >= sums_.size() || (k - 1) % ticks_per_hold_ < ticks_per_hold_ - averaged_ticks_) {
       return;
     }
-    const double heading_rate =
-        (x.q_radps * std::sin(x.phi_rad) + x.r_radps * std::cos(x.phi_rad)) / std::cos(x.theta_rad);
     sums_[hold].yaw_rate_radps += x.r_radps;
-    sums_[hold].heading_rate_radps += heading_rate;
+    sums_[hold].heading_rate_radps += euler_heading_rate(x);
   }
 
   std::vector<SpiralPoint> points(const std::vector<double>& rudders_rad) const {
@@ -239,9 +246,8 @@ ManoeuvreRun run_zigzag_holding_depth(const SixDofVehicle& vehicle, double fin_r
   ManoeuvreRun run;
   run.switch_times_s.reserve(1024);
   // In the autopilot's convention a positive rudder turns ψ up: fin_rad > 0 starts so.
-  const double limit = vehicle.servo.max_angle_rad / vehicle.servo.gain;
   simulator.autopilot().set_heading_controller(std::make_unique<ZigZagRudderLaw>(
-      scenario.vehicle, std::clamp(fin_rad, -limit, limit), switch_angle_rad,
+      scenario.vehicle, saturate_fin_command(vehicle.servo, fin_rad), switch_angle_rad,
       scenario.initial.psi_rad, run.switch_times_s));
   TraceRecorder recorder(1, simulator.ticks() + 1);
   simulator.add_sink(recorder);
@@ -269,10 +275,9 @@ std::vector<SpiralPoint> run_spiral_holding_depth(const SixDofVehicle& vehicle,
   BasicSimulator<SixDofModel> simulator(SixDofModel(vehicle, scenario.vehicle), scenario.current,
                                         scenario.seed, scenario.autopilot_config(), scenario.timing,
                                         scenario.initial);
-  const double limit = vehicle.servo.max_angle_rad / vehicle.servo.gain;
   std::vector<double> commands;
   for (const double rudder : rudders_rad) {
-    commands.push_back(std::clamp(signs.rudder * rudder, -limit, limit));
+    commands.push_back(saturate_fin_command(vehicle.servo, signs.rudder * rudder));
   }
   simulator.autopilot().set_heading_controller(
       std::make_unique<ScheduledRudderLaw>(scenario.vehicle, std::move(commands), per_hold));
