@@ -41,6 +41,7 @@ add_library(auvsim
   src/core/text.cpp
   src/model/vehicle.cpp
   src/model/sprite200.cpp
+  src/model/sprite200_lanes.cpp
   src/model/prestero6dof.cpp
   src/model/six_dof_model.cpp
   src/environment/current.cpp
@@ -56,6 +57,7 @@ add_library(auvsim
   src/sim/simulator.cpp
   src/sim/trace_recorder.cpp
   src/sim/simulate.cpp
+  src/sim/lockstep.cpp
   src/sim/turning_test.cpp
   src/sim/scenario_parameters.cpp
   src/sim/manoeuvre.cpp
@@ -93,6 +95,11 @@ target_link_libraries(auvsim
   PRIVATE $<BUILD_INTERFACE:auvsim_warnings> tomlplusplus::tomlplusplus Eigen3::Eigen)
 
 # The paper's reproduction: a user of the library's public API, in its own target.
+# The lockstep lanes vectorise only without errno for std::sqrt; without fused multiply-add
+# they keep the scalar plant's bits (src/model/sprite200_lanes.cpp).
+set_source_files_properties(src/model/sprite200_lanes.cpp PROPERTIES
+  COMPILE_OPTIONS "-fno-math-errno;-ffp-contract=off;-fopenmp-simd")
+
 add_library(auvsim_paper STATIC
   paper/src/study.cpp
   paper/src/paper_tables.cpp

@@ -2,7 +2,9 @@
 // Run: build/release/bench/auvsim_bench  (figures recorded in docs/performance.md)
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -13,7 +15,9 @@
 #include "auvsim/io/scenario_file.hpp"
 #include "auvsim/io/vehicle_file.hpp"
 #include "auvsim/model/sprite200.hpp"
+#include "auvsim/model/sprite200_lanes.hpp"
 #include "auvsim/paper/reproduce.hpp"
+#include "auvsim/sim/lockstep.hpp"
 #include "auvsim/sim/simulate.hpp"
 #include "auvsim/sim/simulator.hpp"
 
@@ -141,6 +145,41 @@ BENCHMARK(BM_Case4MetricsOnly)->Unit(benchmark::kMillisecond);
 
 // Throughput: a batch of Case 4 runs (each its own seed), metrics only, spread over threads by
 // parallel_for as a campaign would. Items are runs: the report's items_per_second is runs/s.
+// The plant's share of one RK4 step: the current and the step start's sines and cosines given,
+// as BM_Rk4StepLanes takes them (BM_Rk4Step evaluates both).
+void BM_Rk4StepPlantOnly(benchmark::State& state) {
+  const Sprite200Model model(load_vehicle(source("data/vehicles/sprite200.toml")));
+  const PlantState s = cruising_state();
+  const AttitudeTrig base = model.stage_base(s);
+  const PlantInput input{0.1, -0.05, 38.0};
+  const Vector3 current{0.15, 0.15, 0.2};
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(rk4_step(
+        model, s, base, input, [&](double) { return current; }, 0.0, 0.01));
+  }
+}
+BENCHMARK(BM_Rk4StepPlantOnly);
+
+// One RK4 step of kPlantLanes plants in lockstep (model/sprite200_lanes.hpp); items are
+// plant steps, to compare with BM_Rk4Step.
+void BM_Rk4StepLanes(benchmark::State& state) {
+  const Sprite200Model model(load_vehicle(source("data/vehicles/sprite200.toml")));
+  PlantLanes lanes{};
+  const PlantState s = cruising_state();
+  for (std::size_t l = 0; l < kPlantLanes; ++l) {
+    set_plant_lane(lanes, l, s, PlantInput{0.1, -0.05, 38.0}, {0.15, 0.15, 0.2}, {0.15, 0.15, 0.2},
+                   {0.15, 0.15, 0.2}, model.stage_base(s));
+  }
+  const PlantLanes start = lanes;
+  for (auto _ : state) {
+    lanes = start;
+    rk4_step_lanes(model.constants(), lanes, 0.01);
+    benchmark::DoNotOptimize(lanes);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kPlantLanes));
+}
+BENCHMARK(BM_Rk4StepLanes);
+
 void BM_Case4Batch(benchmark::State& state) {
   const Scenario base = paper_case("data/scenarios/case4.toml", "bismc");
   const auto threads = static_cast<unsigned>(state.range(0));
@@ -159,5 +198,27 @@ void BM_Case4Batch(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kRuns));
 }
 BENCHMARK(BM_Case4Batch)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The same 100 runs with their plants stepped in lockstep, kPlantLanes at a time
+// (sim/lockstep.hpp), the blocks spread over the threads; the metrics are the scalar runs'.
+void BM_Case4Lockstep(benchmark::State& state) {
+  const Scenario base = paper_case("data/scenarios/case4.toml", "bismc");
+  const auto threads = static_cast<unsigned>(state.range(0));
+  constexpr std::size_t kRuns = 100;
+  std::vector<Scenario> scenarios(kRuns, base);
+  for (std::size_t i = 0; i < kRuns; ++i) scenarios[i].seed = base.seed + i;
+  const std::size_t blocks = (kRuns + kPlantLanes - 1) / kPlantLanes;
+  std::vector<std::vector<LockstepRun>> results(blocks);
+  for (auto _ : state) {
+    parallel_for(blocks, threads, [&](std::size_t b) {
+      const std::size_t first = b * kPlantLanes;
+      results[b] = simulate_lockstep(
+          std::span(scenarios).subspan(first, std::min(kPlantLanes, kRuns - first)));
+    });
+    benchmark::DoNotOptimize(results.data());
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kRuns));
+}
+BENCHMARK(BM_Case4Lockstep)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

@@ -10,6 +10,7 @@
 #   2. `auvsim run data/scenarios/case2.toml --out DIR`, whole process: median of N runs
 #   3. `auvsim reproduce --no-plots --no-turn` (24 runs and their files): median of N runs
 #   4. 10 000 Case 4 runs on 2 threads: BM_Case4Batch/2 (100 runs per iteration) × 100
+#   4b. the same with the plants stepped in lockstep: BM_Case4Lockstep/2 × 100; new build only
 #   5. a campaign of 10 000 Case 4 runs (one arm, BISMC, a seed per sample) on 2 threads, store
 #      included: `auvsim campaign run` wall time, once (--quick: 1000 runs, × 10); new build only
 #   6. the Python bindings against the C++ call (bench/python_bench.py), where built
@@ -106,6 +107,11 @@ row "one 200 s Case 4 run, BISMC, metrics only (BM_Case4MetricsOnly)" "< 1 ms" m
 row "\`auvsim run case2.toml\`, whole process, 20 001-row CSV" "< 20 ms" ms 1
 row "\`auvsim reproduce --no-plots --no-turn\`, 24 runs and files" "< 150 ms" ms 2
 row "10 000 Case 4 runs on 2 threads (BM_Case4Batch/2 × 100)" "< 5 s" s 3
+
+# The same runs with their plants in lockstep lanes (sim/lockstep.hpp); this build only.
+lockstep_ms=$(benchmark_ms "$new" '^BM_Case4Lockstep/2/')
+printf '| %s | %s | %s | %s s |\n' "the same in lockstep, 8 plants per block (BM_Case4Lockstep/2 × 100)" "< 5 s" "—" \
+  "$($python -c "print(f'{$lockstep_ms * 100 / 1000:.2f}')")"
 
 # The campaign throughput (issue: robustness campaigns), through the command and its store.
 campaign_samples=10000

@@ -19,13 +19,7 @@
 namespace auvsim {
 namespace {
 
-Scenario paper_case(int number, const std::string& family) {
-  Scenario s =
-      load_scenario(test::source_path("data/scenarios/case" + std::to_string(number) + ".toml"));
-  const ControllerType type = *parse_controller_type(family);
-  select_controller_family(s, type, type);
-  return s;
-}
+using test::paper_case;
 
 bool same_vehicle(const VehicleLog& a, const VehicleLog& b) {
   const double av[] = {a.x_m,     a.y_m,     a.z_m,     a.phi_rad,    a.theta_rad,   a.psi_rad,

@@ -15,6 +15,14 @@ inline std::string source_path(const std::string& relative) {
 
 inline Vehicle sprite200() { return load_vehicle(source_path("data/vehicles/sprite200.toml")); }
 
+/// The paper's Case `number` (data/scenarios/case<number>.toml) with both loops of one family.
+inline Scenario paper_case(int number, const std::string& family) {
+  Scenario s = load_scenario(source_path("data/scenarios/case" + std::to_string(number) + ".toml"));
+  const ControllerType type = *parse_controller_type(family);
+  select_controller_family(s, type, type);
+  return s;
+}
+
 /// A scenario with fixed fins and no controllers, built in code (no file).
 inline Scenario open_loop_scenario(double duration_s, double rudder_deg = 0,
                                    double elevator_deg = 0, double rpm = 1200) {

@@ -79,9 +79,18 @@ double CurrentField::switch_on_s() const {
 Vector3 CurrentField::velocity_I(double t_s) const {
   const double speed = speed_mps(t_s);
   if (speed == 0.0) return {};
-  const double heading = heading_rad(t_s), elevation = elevation_rad(t_s);
-  return {speed * std::cos(elevation) * std::cos(heading),
-          speed * std::cos(elevation) * std::sin(heading), speed * std::sin(elevation)};
+  // heading_rad and elevation_rad with their common sin(ωt) taken once, and each angle's sine
+  // and cosine once: the same values, a third of the trigonometry.
+  double heading = config_.heading_rad, elevation = config_.elevation_rad;
+  if (config_.model == CurrentModel::varying_direction ||
+      config_.model == CurrentModel::random_speed) {
+    const double wave = std::sin(config_.angular_frequency_radps * t_s);
+    heading += config_.heading_amplitude_rad * wave;
+    elevation += config_.elevation_amplitude_rad * wave;
+  }
+  const double cos_elevation = std::cos(elevation);
+  return {speed * cos_elevation * std::cos(heading), speed * cos_elevation * std::sin(heading),
+          speed * std::sin(elevation)};
 }
 
 const std::vector<std::string>& current_model_names() {

@@ -48,54 +48,25 @@ PlantState plant_derivative(const Vehicle& vehicle, const PlantState& s, const P
   return plant_derivative(vehicle, s, input, current_I, attitude_trig(s));
 }
 
+Sprite200Constants::Sprite200Constants(const Vehicle& vehicle)
+    : hydro(vehicle.hydro),
+      mass_kg(vehicle.body.mass_kg),
+      net_weight_N(vehicle.model.include_net_buoyancy
+                       ? vehicle.body.weight_N - vehicle.body.buoyancy_N
+                       : 0.0),
+      pitch_restoring_N_m(pitch_restoring_coefficient(vehicle)),
+      rudder_moment(vehicle.rudder.moment_coefficient(vehicle.body.water_density_kg_m3)),
+      elevator_moment(vehicle.elevator.moment_coefficient(vehicle.body.water_density_kg_m3)),
+      surge_mass_kg(vehicle.surge_mass()),
+      sway_mass_kg(vehicle.sway_mass()),
+      heave_mass_kg(vehicle.heave_mass()),
+      pitch_inertia_kg_m2(vehicle.pitch_inertia()),
+      yaw_inertia_kg_m2(vehicle.yaw_inertia()),
+      servo(vehicle.servo) {}
+
 PlantState plant_derivative(const Vehicle& vehicle, const PlantState& s, const PlantInput& input,
                             const Vector3& current_I, const AttitudeTrig& trig) {
-  const HydroCoefficients& h = vehicle.hydro;
-  const double m = vehicle.body.mass_kg;
-  const double u = s[kUr], v = s[kVr], w = s[kWr], q = s[kQ], r = s[kR];
-  const double ct = trig.theta.cos, st = trig.theta.sin;
-  const double cp = trig.psi.cos, sp = trig.psi.sin;
-
-  PlantState d{};
-  // Kinematics (eq. 6): inertial velocity = R ν_r + current.
-  d[kX] = u * cp * ct - v * sp + w * cp * st + current_I.x;
-  d[kY] = u * sp * ct + v * cp + w * sp * st + current_I.y;
-  d[kZ] = -u * st + w * ct + current_I.z;
-  d[kTheta] = q;
-  d[kPsi] = r / ct;
-
-  // Fin moments (eq. 2) at the speed through the water.
-  const double speed = std::sqrt(u * u + v * v + w * w);
-  const double rho = vehicle.body.water_density_kg_m3;
-  const double tau_r = fin_moment(vehicle.rudder, rho, speed, s[kRudder]);
-  const double tau_q = fin_moment(vehicle.elevator, rho, speed, s[kElevator]);
-
-  // Optional net buoyancy (W − B) along the body axes (ambiguity A2, off by default).
-  const double net_weight =
-      vehicle.model.include_net_buoyancy ? vehicle.body.weight_N - vehicle.body.buoyancy_N : 0.0;
-
-  // Dynamics (eq. 7) in the relative velocity.
-  const double surge = h.X_uu * u * std::abs(u) + h.X_wq * w * q + h.X_vr * v * r + h.X_qq * q * q +
-                       h.X_rr * r * r + m * (v * r - w * q) + input.thrust_N - net_weight * st;
-  const double sway = h.Y_rr * r * std::abs(r) + h.Y_vv * v * std::abs(v) + h.Y_uv * u * v +
-                      h.Y_ur * u * r - m * u * r;
-  const double heave = h.Z_uq * u * q + h.Z_ww * w * std::abs(w) + h.Z_qq * q * std::abs(q) +
-                       h.Z_uw * u * w + m * u * q + net_weight * ct;
-  const double yaw =
-      h.N_vv * v * std::abs(v) + h.N_uv * u * v + h.N_ur * u * r + h.N_rr * r * std::abs(r) + tau_r;
-  const double pitch = h.M_uw * u * w + h.M_qq * q * std::abs(q) + h.M_ww * w * std::abs(w) +
-                       h.M_uq * u * q + pitch_restoring_moment(vehicle, trig.theta) + tau_q;
-
-  d[kUr] = surge / vehicle.surge_mass();
-  d[kVr] = sway / vehicle.sway_mass();
-  d[kWr] = heave / vehicle.heave_mass();
-  d[kQ] = pitch / vehicle.pitch_inertia();
-  d[kR] = yaw / vehicle.yaw_inertia();
-
-  // Fin servos (eq. 3).
-  d[kRudder] = servo_rate(vehicle.servo, input.rudder_command_rad, s[kRudder]);
-  d[kElevator] = servo_rate(vehicle.servo, input.elevator_command_rad, s[kElevator]);
-  return d;
+  return plant_derivative(Sprite200Constants(vehicle), s, input, current_I, trig);
 }
 
 std::span<const StateVariable> Sprite200Model::state_layout() {

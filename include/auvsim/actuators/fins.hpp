@@ -30,12 +30,13 @@ inline double saturate_fin_command(const ServoParams& servo, double command_rad)
 }
 
 /// Servo rate δ̇ = (K δ_d − δ)/T [rad/s]; held at zero where δ is at a limit and the command
-/// pushes it further out.
+/// pushes it further out. Without branches, so that lanes of plants vectorise
+/// (model/sprite200_lanes.hpp).
 inline double servo_rate(const ServoParams& servo, double command_rad, double angle_rad) {
   const double rate = (servo.gain * command_rad - angle_rad) / servo.time_constant_s;
-  if (angle_rad >= servo.max_angle_rad && rate > 0) return 0.0;
-  if (angle_rad <= -servo.max_angle_rad && rate < 0) return 0.0;
-  return rate;
+  const bool held = (angle_rad >= servo.max_angle_rad && rate > 0) ||
+                    (angle_rad <= -servo.max_angle_rad && rate < 0);
+  return held ? 0.0 : rate;
 }
 
 /// Thrust τ_x = c_T n|n| [N] at propeller speed n [rpm], n clamped to ±max_rpm.

@@ -20,22 +20,29 @@ inline SinCos sin_cos(double angle_rad) { return {std::sin(angle_rad), std::cos(
 /// 10 ms turns the vehicle by about 0.01 rad at its fastest).
 inline constexpr double kSinCosNearMaxIncrement_rad = 1.0 / 32;
 
-/// sin and cos of `angle_rad` from those of `base_rad`: with d = angle − base,
-///   sin(b + d) = sin b cos d + cos b sin d,  cos(b + d) = cos b cos d − sin b sin d,
-/// sin d and cos d by their Taylor series to d⁹ and d¹⁰ in Horner form (for |d| ≤ 1/32 the
-/// first term left out is below 1e-24). Farther than 1/32 rad from the base: std::sin and
+/// sin d and cos d of a small increment d by their Taylor series to d⁹ and d¹⁰ in Horner form
+/// (for |d| ≤ 1/32 the first term left out is below 1e-24).
+inline SinCos sin_cos_of_small(double d) {
+  const double d2 = d * d;
+  return {
+      d + d * d2 * (-1.0 / 6 + d2 * (1.0 / 120 + d2 * (-1.0 / 5040 + d2 * (1.0 / 362880)))),
+      1 + d2 * (-1.0 / 2 +
+                d2 * (1.0 / 24 + d2 * (-1.0 / 720 + d2 * (1.0 / 40320 + d2 * (-1.0 / 3628800)))))};
+}
+
+/// sin(b + d) = sin b cos d + cos b sin d and cos(b + d) = cos b cos d − sin b sin d.
+inline SinCos sin_cos_of_sum(const SinCos& b, const SinCos& d) {
+  return {b.sin * d.cos + b.cos * d.sin, b.cos * d.cos - b.sin * d.sin};
+}
+
+/// sin and cos of `angle_rad` from those of `base_rad`: with d = angle − base, the sum of base
+/// and the series of d (sin_cos_of_small). Farther than 1/32 rad from the base: std::sin and
 /// std::cos. At angle == base it returns `base` itself, bit for bit.
 inline SinCos sin_cos_near(double angle_rad, double base_rad, const SinCos& base) {
   const double d = angle_rad - base_rad;
   if (d == 0) return base;
   if (!(std::abs(d) <= kSinCosNearMaxIncrement_rad)) return sin_cos(angle_rad);
-  const double d2 = d * d;
-  const double sin_d =
-      d + d * d2 * (-1.0 / 6 + d2 * (1.0 / 120 + d2 * (-1.0 / 5040 + d2 * (1.0 / 362880))));
-  const double cos_d =
-      1 + d2 * (-1.0 / 2 +
-                d2 * (1.0 / 24 + d2 * (-1.0 / 720 + d2 * (1.0 / 40320 + d2 * (-1.0 / 3628800)))));
-  return {base.sin * cos_d + base.cos * sin_d, base.cos * cos_d - base.sin * sin_d};
+  return sin_cos_of_sum(base, sin_cos_of_small(d));
 }
 
 }  // namespace auvsim

@@ -12,6 +12,7 @@
 
 #include "auvsim/core/frames.hpp"
 #include "auvsim/core/trig.hpp"
+#include "auvsim/model/sprite200_kernel.hpp"
 #include "auvsim/model/vehicle.hpp"
 #include "auvsim/model/vehicle_model.hpp"
 
@@ -79,6 +80,17 @@ AttitudeTrig attitude_trig_near(const PlantState& state, const AttitudeTrig& bas
 PlantState plant_derivative(const Vehicle& vehicle, const PlantState& state,
                             const PlantInput& input, const Vector3& current_I,
                             const AttitudeTrig& trig);
+/// The same with the vehicle's constants taken once (model/sprite200_kernel.hpp).
+inline PlantState plant_derivative(const Sprite200Constants& constants, const PlantState& state,
+                                   const PlantInput& input, const Vector3& current_I,
+                                   const AttitudeTrig& trig) {
+  PlantState d;
+  sprite200_derivative<1>(constants, state.data(), input.rudder_command_rad,
+                          input.elevator_command_rad, input.thrust_N, current_I.x, current_I.y,
+                          current_I.z, trig.theta.sin, trig.theta.cos, trig.psi.sin, trig.psi.cos,
+                          d.data());
+  return d;
+}
 
 /// The Sprite 200 plant as a VehicleModel (model/vehicle_model.hpp).
 class Sprite200Model {
@@ -92,16 +104,18 @@ class Sprite200Model {
   static constexpr double kMaxSpeedThroughWater_mps = 20;
   static constexpr double kMaxDepthMagnitude_m = 1e4;
 
-  explicit Sprite200Model(Vehicle vehicle) : vehicle_(std::move(vehicle)) {}
+  explicit Sprite200Model(Vehicle vehicle) : vehicle_(std::move(vehicle)), constants_(vehicle_) {}
 
   static std::span<const StateVariable> state_layout();
   const Vehicle& params() const { return vehicle_; }
+  /// The derivative's constants of params() (model/sprite200_kernel.hpp).
+  const Sprite200Constants& constants() const { return constants_; }
 
   State initial_state(const InitialCondition& initial) const;
   /// Thrust from the propeller speed; the fin commands pass through.
   Input input(const ActuatorCommand& command) const;
   State derivative(const State& state, const Input& input, const Vector3& current_I) const {
-    return plant_derivative(vehicle_, state, input, current_I);
+    return plant_derivative(constants_, state, input, current_I, attitude_trig(state));
   }
   /// The RK4 stage hook (StagedVehicleModel, model/vehicle_model.hpp): the attitude's sines
   /// and cosines at a step's start, and the derivative at each stage from them.
@@ -109,7 +123,7 @@ class Sprite200Model {
   StageBase stage_base(const State& step_start) const { return attitude_trig(step_start); }
   State derivative(const State& stage, const Input& input, const Vector3& current_I,
                    const StageBase& base) const {
-    return plant_derivative(vehicle_, stage, input, current_I, attitude_trig_near(stage, base));
+    return plant_derivative(constants_, stage, input, current_I, attitude_trig_near(stage, base));
   }
   /// The servo rate is cut at the limits; integration stages can still overshoot by a hair.
   void project(State& state) const;
@@ -125,6 +139,7 @@ class Sprite200Model {
 
  private:
   Vehicle vehicle_;
+  Sprite200Constants constants_;
 };
 
 static_assert(VehicleModel<Sprite200Model>);

@@ -18,6 +18,7 @@
 #include <concepts>
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <variant>
 #include <vector>
@@ -152,6 +153,7 @@ template <VehicleModel Model>
 class BasicSimulator {
  public:
   using State = typename Model::State;
+  using StageBase = typename StageBaseOf<Model>::type;
 
   /// Throws InvalidParameterError for an invalid current, timing or gains. The autopilot's
   /// model-based laws and fin allocation assume `autopilot_vehicle`, or the plant's vehicle
@@ -185,6 +187,36 @@ class BasicSimulator {
   /// One control tick: log tick k, then integrate to t_{k+1}. At the last tick: log it and
   /// finish (done() becomes true). Throws std::logic_error when done.
   void step();
+  /// step() in its three parts, for a driver that integrates several simulators' plants
+  /// together (sim/lockstep.hpp); step() is begin_step, integrate_step, end_step.
+  struct TickPlan {
+    typename Model::Input input;  ///< held over the tick
+    StageBase base;               ///< the stage base of the tick's state (StageBaseOf)
+    double start_s = 0;           ///< the tick's time
+  };
+  /// Measures, decides and logs the tick; at the last tick finishes the run (done() becomes
+  /// true, the sinks' on_finish is called) and returns nothing. Throws std::logic_error when
+  /// done.
+  std::optional<TickPlan> begin_step();
+  /// Integrates the planned tick to the next one, as step() does.
+  void integrate_step(const TickPlan& plan);
+  /// Where the planned tick is one RK4 step of plant_step_s() with the current on or off
+  /// throughout (no substeps, no split at the switch-on): whether the current is on. Such a
+  /// step is rk4_step(model(), state(), plan.base, plan.input, current at start_s, start_s + h/2
+  /// and start_s + h from current_in_step, start_s, h), followed by model().project.
+  std::optional<bool> plain_step_current_on(const TickPlan& plan) const;
+  /// v_c at t within an integration step with the current on or off (CurrentSampler::in_step).
+  Vector3 current_in_step(double t_s, bool on) { return current_at_.in_step(t_s, on); }
+  /// The RK4 step length [s].
+  double plant_step_s() const { return step_s_; }
+  /// Checks the integrated state (throws SimulationError) and moves to the next tick.
+  void end_step();
+  /// end_step with the state integrated outside (by the plain step above).
+  void end_step(const State& integrated) {
+    state_ = integrated;
+    end_step();
+  }
+
   /// Steps until time_s() ≥ t_s or the run is done.
   void advance_to(double t_s);
   /// Steps to the end of the run.
@@ -207,7 +239,13 @@ class BasicSimulator {
   const Timing& timing() const { return timing_; }
 
  private:
-  using StageBase = typename StageBaseOf<Model>::type;
+  /// How a substep [start, end] is taken: whole, with the current on or off throughout, or
+  /// split at the current's switch-on (then current_on is unused).
+  struct SubstepPlan {
+    bool split;
+    bool current_on;
+  };
+  SubstepPlan plan_substep(double start_s, double h_s, double end_s) const;
   /// One substep [start, start + h], split at the current's switch-on if it lies inside.
   /// `end_s` is where the substep ends in exact time (the next tick for the last substep, so a
   /// switch-on on a tick is never inside a step by a rounding of start + h). `base`: the stage
@@ -240,6 +278,14 @@ using Simulator = BasicSimulator<Sprite200Model>;
 
 template <VehicleModel Model>
 void BasicSimulator<Model>::step() {
+  const std::optional<TickPlan> plan = begin_step();
+  if (!plan) return;
+  integrate_step(*plan);
+  end_step();
+}
+
+template <VehicleModel Model>
+std::optional<typename BasicSimulator<Model>::TickPlan> BasicSimulator<Model>::begin_step() {
   if (done_) throw std::logic_error("Simulator::step: the run is already finished");
   const double t = time_s();
   const Vector3 current_I = current_at_(t);
@@ -275,29 +321,56 @@ void BasicSimulator<Model>::step() {
   if (tick_ == ticks_) {
     done_ = true;
     for (TickSink* sink : sinks_) sink->on_finish();
-    return;
+    return std::nullopt;
   }
+  return TickPlan{input, base, t};
+}
+
+template <VehicleModel Model>
+void BasicSimulator<Model>::integrate_step(const TickPlan& plan) {
+  const double t = plan.start_s;
   const double next_tick_s = static_cast<double>(tick_ + 1) * timing_.control_period_s;
   for (int k = 0; k < substeps_; ++k) {
     const double start_s = t + k * step_s_;
     const double end_s = k + 1 == substeps_ ? next_tick_s : start_s + step_s_;
-    integrate(start_s, step_s_, end_s, input, k == 0 ? &base : nullptr);
+    integrate(start_s, step_s_, end_s, plan.input, k == 0 ? &plan.base : nullptr);
   }
-  model_.check(state_, t + timing_.control_period_s);
+}
+
+template <VehicleModel Model>
+std::optional<bool> BasicSimulator<Model>::plain_step_current_on(const TickPlan& plan) const {
+  if (substeps_ != 1) return std::nullopt;
+  const double next_tick_s = static_cast<double>(tick_ + 1) * timing_.control_period_s;
+  const SubstepPlan substep = plan_substep(plan.start_s, step_s_, next_tick_s);
+  if (substep.split) return std::nullopt;
+  return substep.current_on;
+}
+
+template <VehicleModel Model>
+void BasicSimulator<Model>::end_step() {
+  model_.check(state_, time_s() + timing_.control_period_s);
   ++tick_;
+}
+
+template <VehicleModel Model>
+typename BasicSimulator<Model>::SubstepPlan BasicSimulator<Model>::plan_substep(
+    double start_s, double h_s, double end_s) const {
+  const double on = current_at_.field().switch_on_s();
+  // A switch-on within 1e-9 of the step of either end counts as that end: no sliver steps.
+  const double snap_s = 1e-9 * h_s;
+  if (!(start_s < on && on < end_s) || end_s - on <= snap_s) return {false, !(start_s < on)};
+  if (on - start_s <= snap_s) return {false, true};
+  return {true, false};
 }
 
 template <VehicleModel Model>
 void BasicSimulator<Model>::integrate(double start_s, double h_s, double end_s,
                                       const typename Model::Input& input, const StageBase* base) {
-  const double on = current_at_.field().switch_on_s();
-  // A switch-on within 1e-9 of the step of either end counts as that end: no sliver steps.
-  const double snap_s = 1e-9 * h_s;
-  if (!(start_s < on && on < end_s) || end_s - on <= snap_s) {
-    integrate_piece(start_s, h_s, !(start_s < on), input, base);
-  } else if (on - start_s <= snap_s) {
-    integrate_piece(start_s, h_s, true, input, base);
+  const SubstepPlan plan = plan_substep(start_s, h_s, end_s);
+  if (!plan.split) {
+    integrate_piece(start_s, h_s, plan.current_on, input, base);
   } else {
+    const double on = current_at_.field().switch_on_s();
     integrate_piece(start_s, on - start_s, false, input, base);
     integrate_piece(on, (start_s + h_s) - on, true, input, nullptr);
   }

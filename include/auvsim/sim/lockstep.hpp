@@ -1,0 +1,35 @@
+// Whole runs of many scenarios with their plants stepped in lockstep: the throughput path of a
+// campaign (campaign/), a gain search or a batch script. Each scenario runs on its own
+// Simulator (its own current, autopilot, sensors and metrics, as simulate() builds them); at
+// every control tick the plants of up to kPlantLanes runs take their RK4 step together in
+// vector lanes (model/sprite200_lanes.hpp). The metrics are bit for bit those of
+// simulate(scenario, metrics only): the lanes do the scalar plant's arithmetic.
+//
+// A run whose tick is not one plain RK4 step (substeps, or the current switching on inside the
+// step), or whose plant or step differs from the block's first run, takes that tick on its own
+// with the same result; only the speed differs.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "auvsim/analysis/metrics.hpp"
+#include "auvsim/core/error.hpp"
+#include "auvsim/sim/scenario.hpp"
+
+namespace auvsim {
+
+/// The outcome of one run of a lockstep batch: its metrics, or the error that stopped it
+/// (naming the scenario file, as simulate()'s does).
+struct LockstepRun {
+  std::optional<RunMetrics> metrics;
+  std::optional<SimulationError> error;
+};
+
+/// Runs every scenario to its end, metrics only, kPlantLanes at a time in lockstep; entry i is
+/// scenario i's. Throws InputError for an invalid scenario (before any run); a run that
+/// diverges is reported in its entry and the others go on.
+std::vector<LockstepRun> simulate_lockstep(std::span<const Scenario> scenarios);
+
+}  // namespace auvsim

@@ -1,0 +1,140 @@
+// Compiled with -fno-math-errno (std::sqrt becomes one instruction, its argument is a sum of
+// squares), -ffp-contract=off (no fused multiply-add: the scalar build has none, and the lanes
+// must give its bits) and -fopenmp-simd (the `omp simd` loops below); see CMakeLists.txt.
+#include "auvsim/model/sprite200_lanes.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "auvsim/core/trig.hpp"
+
+namespace auvsim {
+
+namespace {
+
+constexpr std::size_t W = kPlantLanes;
+
+// Inlined into each instruction set's body of rk4_step_lanes, so that each is vectorised for it.
+#if defined(__GNUC__)
+#define AUVSIM_LANES_INLINE inline __attribute__((always_inline))
+#else
+#define AUVSIM_LANES_INLINE inline
+#endif
+using Rows = double[kStateSize][W];
+
+/// Stage trigonometry of every lane (core/trig.hpp: sin_cos_near), the Taylor series for all
+/// lanes at once and std::sin/std::cos afterwards for a lane that turned more than 1/32 rad.
+AUVSIM_LANES_INLINE void stage_trig(const PlantLanes& in, const Rows& x, double* sin_theta,
+                                    double* cos_theta, double* sin_psi, double* cos_psi) {
+  const auto near = [](double angle, double base_angle, double base_sin, double base_cos,
+                       double& out_sin, double& out_cos) {
+    // sin_cos_near without its branches: the series everywhere, the base where d is 0.
+    const double d = angle - base_angle;
+    const SinCos sum = sin_cos_of_sum({base_sin, base_cos}, sin_cos_of_small(d));
+    out_sin = d == 0 ? base_sin : sum.sin;
+    out_cos = d == 0 ? base_cos : sum.cos;
+  };
+#pragma omp simd
+  for (std::size_t l = 0; l < W; ++l) {
+    near(x[kTheta][l], in.theta_rad[l], in.sin_theta[l], in.cos_theta[l], sin_theta[l],
+         cos_theta[l]);
+    near(x[kPsi][l], in.psi_rad[l], in.sin_psi[l], in.cos_psi[l], sin_psi[l], cos_psi[l]);
+  }
+  for (std::size_t l = 0; l < W; ++l) {
+    if (!(std::abs(x[kTheta][l] - in.theta_rad[l]) <= kSinCosNearMaxIncrement_rad)) {
+      sin_theta[l] = std::sin(x[kTheta][l]);
+      cos_theta[l] = std::cos(x[kTheta][l]);
+    }
+    if (!(std::abs(x[kPsi][l] - in.psi_rad[l]) <= kSinCosNearMaxIncrement_rad)) {
+      sin_psi[l] = std::sin(x[kPsi][l]);
+      cos_psi[l] = std::cos(x[kPsi][l]);
+    }
+  }
+}
+
+/// k = f(x) for every lane with the current of `stage` (0 start, 1 middle, 2 end).
+AUVSIM_LANES_INLINE void derivative_lanes(const Sprite200Constants& c, const PlantLanes& in,
+                                          const Rows& x, std::size_t stage, Rows& k) {
+  alignas(64) double st[W], ct[W], sp[W], cp[W];
+  stage_trig(in, x, st, ct, sp, cp);
+  const auto& current = in.current_I_mps[stage];
+#pragma omp simd
+  for (std::size_t l = 0; l < W; ++l) {
+    sprite200_derivative<W>(c, &x[0][l], in.rudder_command_rad[l], in.elevator_command_rad[l],
+                            in.thrust_N[l], current[0][l], current[1][l], current[2][l], st[l],
+                            ct[l], sp[l], cp[l], &k[0][l]);
+  }
+}
+
+AUVSIM_LANES_INLINE void add_scaled(const Rows& a, const Rows& b, double scale, Rows& out) {
+  for (std::size_t i = 0; i < kStateSize; ++i) {
+#pragma omp simd
+    for (std::size_t l = 0; l < W; ++l) out[i][l] = a[i][l] + scale * b[i][l];
+  }
+}
+
+AUVSIM_LANES_INLINE void rk4_lanes(const Sprite200Constants& c, PlantLanes& lanes, double h) {
+  alignas(64) Rows k1, k2, k3, k4, x;
+  const Rows& s = lanes.state;
+  derivative_lanes(c, lanes, s, 0, k1);
+  add_scaled(s, k1, 0.5 * h, x);
+  derivative_lanes(c, lanes, x, 1, k2);
+  add_scaled(s, k2, 0.5 * h, x);
+  derivative_lanes(c, lanes, x, 1, k3);
+  add_scaled(s, k3, h, x);
+  derivative_lanes(c, lanes, x, 2, k4);
+  for (std::size_t i = 0; i < kStateSize; ++i) {
+#pragma omp simd
+    for (std::size_t l = 0; l < W; ++l) {
+      lanes.state[i][l] =
+          s[i][l] + h / 6.0 * (k1[i][l] + 2.0 * k2[i][l] + 2.0 * k3[i][l] + k4[i][l]);
+    }
+  }
+  const double limit = c.servo.max_angle_rad;
+#pragma omp simd
+  for (std::size_t l = 0; l < W; ++l) {
+    lanes.state[kRudder][l] = std::clamp(lanes.state[kRudder][l], -limit, limit);
+    lanes.state[kElevator][l] = std::clamp(lanes.state[kElevator][l], -limit, limit);
+  }
+}
+
+}  // namespace
+
+void set_plant_lane(PlantLanes& lanes, std::size_t lane, const PlantState& state,
+                    const PlantInput& input, const Vector3& current_start,
+                    const Vector3& current_middle, const Vector3& current_end,
+                    const AttitudeTrig& trig) {
+  for (std::size_t i = 0; i < kStateSize; ++i) lanes.state[i][lane] = state[i];
+  lanes.rudder_command_rad[lane] = input.rudder_command_rad;
+  lanes.elevator_command_rad[lane] = input.elevator_command_rad;
+  lanes.thrust_N[lane] = input.thrust_N;
+  const Vector3* currents[3] = {&current_start, &current_middle, &current_end};
+  for (std::size_t stage = 0; stage < 3; ++stage) {
+    lanes.current_I_mps[stage][0][lane] = currents[stage]->x;
+    lanes.current_I_mps[stage][1][lane] = currents[stage]->y;
+    lanes.current_I_mps[stage][2][lane] = currents[stage]->z;
+  }
+  lanes.theta_rad[lane] = trig.theta_rad;
+  lanes.psi_rad[lane] = trig.psi_rad;
+  lanes.sin_theta[lane] = trig.theta.sin;
+  lanes.cos_theta[lane] = trig.theta.cos;
+  lanes.sin_psi[lane] = trig.psi.sin;
+  lanes.cos_psi[lane] = trig.psi.cos;
+}
+
+PlantState plant_lane_state(const PlantLanes& lanes, std::size_t lane) {
+  PlantState s;
+  for (std::size_t i = 0; i < kStateSize; ++i) s[i] = lanes.state[i][lane];
+  return s;
+}
+
+// One body per instruction set, the best the processor has chosen at load time (GCC's
+// function multi-versioning); the shipped build assumes nothing beyond x86-64.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void rk4_step_lanes(const Sprite200Constants& constants, PlantLanes& lanes, double h_s) {
+  rk4_lanes(constants, lanes, h_s);
+}
+
+}  // namespace auvsim

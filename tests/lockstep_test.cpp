@@ -1,0 +1,145 @@
+// Lockstep lanes (model/sprite200_lanes.hpp) and lockstep runs (sim/lockstep.hpp): the lanes do
+// the scalar plant's arithmetic, so every result must equal the scalar path's bit for bit.
+#include "auvsim/sim/lockstep.hpp"
+
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "auvsim/core/counter_random.hpp"
+#include "auvsim/model/sprite200_lanes.hpp"
+#include "auvsim/sim/simulate.hpp"
+#include "auvsim/sim/simulator.hpp"
+#include "test_support.hpp"
+
+namespace auvsim {
+namespace {
+
+using test::paper_case;
+
+void expect_same_bits(const RunMetrics& expected, const RunMetrics& actual,
+                      const std::string& what) {
+  const std::vector<double> a = run_metric_values(expected), b = run_metric_values(actual);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(a[i]), std::bit_cast<std::uint64_t>(b[i]))
+        << what << ": " << run_metric_fields()[i].name << " " << a[i] << " vs " << b[i];
+  }
+}
+
+TEST(LockstepTest, EveryLaneIsTheScalarRk4StepBitForBit) {
+  const Vehicle vehicle = load_vehicle(test::source_path("data/vehicles/sprite200.toml"));
+  const Sprite200Model model(vehicle);
+  // States spread over the envelope, fins at and beyond their stops, one lane turning more
+  // than 1/32 rad in the step (its stage trigonometry falls back to std::sin/std::cos).
+  CounterRandom random(2024, 7, 0);
+  PlantLanes lanes{};
+  std::vector<PlantState> states(kPlantLanes);
+  std::vector<PlantInput> inputs(kPlantLanes);
+  std::vector<std::array<Vector3, 3>> currents(kPlantLanes);
+  const double limit = vehicle.servo.max_angle_rad;
+  for (std::size_t l = 0; l < kPlantLanes; ++l) {
+    const auto u = [&](double lo, double hi) { return lo + (hi - lo) * random.uniform(); };
+    PlantState& s = states[l];
+    s = {u(-50, 50),   u(-50, 50),   u(0, 60),         u(-1.2, 1.2),
+         u(-10, 10),   u(-0.5, 3),   u(-0.4, 0.4),     u(-0.4, 0.4),
+         u(-0.5, 0.5), u(-0.8, 0.8), u(-limit, limit), u(-limit, limit)};
+    if (l == 1) s[kRudder] = limit;  // at the stop, pushed further out below
+    if (l == 2) s[kElevator] = -limit;
+    if (l == 3) s[kR] = 5.0;  // 0.05 rad per step of yaw
+    inputs[l] = {u(-1, 1), u(-1, 1), u(0, 60)};
+    if (l == 1) inputs[l].rudder_command_rad = 1.0;
+    if (l == 2) inputs[l].elevator_command_rad = -1.0;
+    for (Vector3& c : currents[l]) c = {u(-1, 1), u(-1, 1), u(-0.3, 0.3)};
+    set_plant_lane(lanes, l, s, inputs[l], currents[l][0], currents[l][1], currents[l][2],
+                   model.stage_base(s));
+  }
+  const double h = 0.01;
+  rk4_step_lanes(model.constants(), lanes, h);
+  for (std::size_t l = 0; l < kPlantLanes; ++l) {
+    const auto current_at = [&](double t) {
+      return t == 0 ? currents[l][0] : t == 0.5 * h ? currents[l][1] : currents[l][2];
+    };
+    const PlantState expected = rk4_step(model, states[l], inputs[l], current_at, 0.0, h);
+    const PlantState actual = plant_lane_state(lanes, l);
+    for (int i = 0; i < kStateSize; ++i) {
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(expected[i]), std::bit_cast<std::uint64_t>(actual[i]))
+          << "lane " << l << ", " << Sprite200Model::state_layout()[i].name;
+    }
+  }
+}
+
+TEST(LockstepTest, RunsGiveSimulateMetricsBitForBit) {
+  // Two blocks, the second partly filled; every family, every current model; one run whose
+  // current switches on inside a step, one with two RK4 substeps per tick and one with another
+  // plant (a model error) take their ticks alone in the same block.
+  std::vector<Scenario> scenarios;
+  for (int seed = 1; seed <= 4; ++seed) {
+    Scenario s = paper_case(4, "bismc");
+    s.seed = static_cast<std::uint64_t>(seed);
+    scenarios.push_back(s);
+  }
+  scenarios.push_back(paper_case(1, "bc"));
+  scenarios.push_back(paper_case(2, "smc"));
+  scenarios.push_back(paper_case(3, "bismc"));
+  Scenario off_tick = paper_case(2, "bismc");
+  off_tick.current.start_s = 30.004;
+  scenarios.push_back(off_tick);
+  Scenario substeps = paper_case(3, "bc");
+  substeps.timing.plant_step_s = 0.005;
+  scenarios.push_back(substeps);
+  Scenario model_error = paper_case(4, "smc");
+  model_error.vehicle.hydro.N_rr *= 1.2;
+  scenarios.push_back(model_error);
+  for (Scenario& s : scenarios) s.timing.duration_s = 60;
+
+  const std::vector<LockstepRun> runs = simulate_lockstep(scenarios);
+  ASSERT_EQ(runs.size(), scenarios.size());
+  SimulationOptions metrics_only;
+  metrics_only.keep_trace = false;
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    ASSERT_TRUE(runs[i].metrics.has_value()) << i << ": " << runs[i].error->what();
+    EXPECT_FALSE(runs[i].error.has_value());
+    expect_same_bits(simulate(scenarios[i], metrics_only).metrics, *runs[i].metrics,
+                     "scenario " + std::to_string(i));
+  }
+}
+
+TEST(LockstepTest, ADivergingRunIsReportedAndTheOthersGoOn) {
+  Scenario dives = test::open_loop_scenario(60.0, 0.0, 30.0);  // full elevator, no controller
+  dives.vehicle.elevator.area_m2 *= 20;                        // absurd authority
+  dives.file = "dives.toml";
+  std::vector<Scenario> scenarios{paper_case(1, "bismc"), dives, paper_case(2, "bc")};
+  for (Scenario& s : scenarios) s.timing.duration_s = 40;
+  const std::vector<LockstepRun> runs = simulate_lockstep(scenarios);
+  ASSERT_TRUE(runs[1].error.has_value());
+  EXPECT_FALSE(runs[1].metrics.has_value());
+  EXPECT_EQ(runs[1].error->file(), "dives.toml");
+  try {
+    simulate(scenarios[1]);
+    FAIL() << "expected a SimulationError";
+  } catch (const SimulationError& error) {
+    EXPECT_STREQ(error.what(), runs[1].error->what());
+  }
+  SimulationOptions metrics_only;
+  metrics_only.keep_trace = false;
+  for (std::size_t i : {0u, 2u}) {
+    ASSERT_TRUE(runs[i].metrics.has_value());
+    expect_same_bits(simulate(scenarios[i], metrics_only).metrics, *runs[i].metrics,
+                     "scenario " + std::to_string(i));
+  }
+}
+
+TEST(LockstepTest, AnInvalidScenarioIsRefusedBeforeAnyRun) {
+  std::vector<Scenario> scenarios{paper_case(1, "bc"), paper_case(1, "bc")};
+  scenarios[1].timing.duration_s = -1;
+  EXPECT_THROW(simulate_lockstep(scenarios), InputError);
+  EXPECT_TRUE(simulate_lockstep(std::span<const Scenario>{}).empty());
+}
+
+}  // namespace
+}  // namespace auvsim
