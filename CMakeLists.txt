@@ -127,10 +127,10 @@ target_include_directories(auvsim_campaign
   PRIVATE src/io)
 target_link_libraries(auvsim_campaign PUBLIC auvsim::auvsim
   PRIVATE $<BUILD_INTERFACE:auvsim_warnings> SQLite::SQLite3 tomlplusplus::tomlplusplus fmt::fmt)
-set(AUVSIM_CLI_SOURCES
+# The command's sources but the MPI runner, compiled once for `auvsim` and `auvsim-mpi`.
+add_library(auvsim_cli_objects OBJECT
   apps/auvsim/main.cpp
   apps/auvsim/campaign.cpp
-  apps/auvsim/mpi_runner.cpp
   apps/auvsim/command.cpp
   apps/auvsim/command_line.cpp
   apps/auvsim/run.cpp
@@ -141,12 +141,13 @@ set(AUVSIM_CLI_SOURCES
   apps/auvsim/calibrate.cpp
   apps/auvsim/plot.cpp
 )
-add_executable(auvsim_cli ${AUVSIM_CLI_SOURCES})
-set_target_properties(auvsim_cli PROPERTIES OUTPUT_NAME auvsim)
-target_link_libraries(auvsim_cli PRIVATE auvsim_paper auvsim_campaign auvsim_warnings CLI11::CLI11
-  fmt::fmt)
-target_compile_definitions(auvsim_cli PRIVATE AUVSIM_VERSION="${PROJECT_VERSION}"
+target_link_libraries(auvsim_cli_objects PUBLIC auvsim_paper auvsim_campaign CLI11::CLI11 fmt::fmt
+  PRIVATE auvsim_warnings)
+target_compile_definitions(auvsim_cli_objects PRIVATE AUVSIM_VERSION="${PROJECT_VERSION}"
   AUVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_executable(auvsim_cli apps/auvsim/mpi_runner.cpp)
+set_target_properties(auvsim_cli PROPERTIES OUTPUT_NAME auvsim)
+target_link_libraries(auvsim_cli PRIVATE auvsim_cli_objects auvsim_warnings)
 
 # The same command built with MPI, `auvsim-mpi`, for campaigns under mpirun (OpenMPI from
 # Debian, libopenmpi-dev; optional). A separate binary because linking MPI makes every process
@@ -155,12 +156,10 @@ target_compile_definitions(auvsim_cli PRIVATE AUVSIM_VERSION="${PROJECT_VERSION}
 set(MPI_CXX_SKIP_MPICXX ON)  # the C API, without the deprecated C++ bindings
 find_package(MPI COMPONENTS CXX QUIET)
 if(MPI_CXX_FOUND)
-  add_executable(auvsim_cli_mpi ${AUVSIM_CLI_SOURCES})
+  add_executable(auvsim_cli_mpi apps/auvsim/mpi_runner.cpp)
   set_target_properties(auvsim_cli_mpi PROPERTIES OUTPUT_NAME auvsim-mpi)
-  target_link_libraries(auvsim_cli_mpi PRIVATE auvsim_paper auvsim_campaign auvsim_warnings
-    CLI11::CLI11 fmt::fmt MPI::MPI_CXX)
-  target_compile_definitions(auvsim_cli_mpi PRIVATE AUVSIM_VERSION="${PROJECT_VERSION}"
-    AUVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" AUVSIM_HAVE_MPI=1)
+  target_link_libraries(auvsim_cli_mpi PRIVATE auvsim_cli_objects auvsim_warnings MPI::MPI_CXX)
+  target_compile_definitions(auvsim_cli_mpi PRIVATE AUVSIM_HAVE_MPI=1)
   install(TARGETS auvsim_cli_mpi RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   message(STATUS "auvsim: auvsim-mpi for campaigns under mpirun")
 endif()
