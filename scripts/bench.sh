@@ -12,7 +12,8 @@
 #   4. 10 000 Case 4 runs on 2 threads: BM_Case4Batch/2 (100 runs per iteration) × 100
 #   4b. the same with the plants stepped in lockstep: BM_Case4Lockstep/2 × 100; new build only
 #   5. a campaign of 10 000 Case 4 runs (one arm, BISMC, a seed per sample) on 2 threads, store
-#      included: `auvsim campaign run` wall time, once (--quick: 1000 runs, × 10); new build only
+#      included: `auvsim campaign run` wall time, once (--quick: 1000 runs, × 10), in lockstep
+#      blocks and, in the "before" column, --one-at-a-time; new build only
 #   6. the Python bindings against the C++ call (bench/python_bench.py), where built
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -120,11 +121,18 @@ sed -e "s/^samples = .*/samples = $campaign_samples/" \
   -e "s|^scenario = .*|scenario = \"$PWD/data/scenarios/case4.toml\"|" \
   -e '/^\[\[arms\]\]/,$d' data/campaigns/case4-seeds.toml > "$work/campaign.toml"
 printf '[[arms]]\nname = "bismc"\ncontroller = "bismc"\n[[vary]]\nparameter = "seed"\ndistribution = "sequence"\nstart = 1\n' >> "$work/campaign.toml"
-start=$(date +%s%N)
-"$new/auvsim" campaign run "$work/campaign.toml" --store "$work/campaign.sqlite" --threads 2 --quiet
-end=$(date +%s%N)
-campaign_s=$($python -c "print(f'{($end - $start) / 1e9 * 10000 / $campaign_samples:.1f}')")
-printf '| %s | %s | %s | %s s |\n' "campaign of 10 000 Case 4 runs, 2 threads, store included (measured on $campaign_samples)" "< 5 s" "—" "$campaign_s"
+campaign_s() {  # extra flags → seconds for 10 000 runs
+  rm -f "$work/campaign.sqlite"*
+  local start end
+  start=$(date +%s%N)
+  "$new/auvsim" campaign run "$work/campaign.toml" --store "$work/campaign.sqlite" --threads 2 \
+    --quiet "$@"
+  end=$(date +%s%N)
+  $python -c "print(f'{($end - $start) / 1e9 * 10000 / $campaign_samples:.1f}')"
+}
+lockstep_campaign_s=$(campaign_s)
+alone_campaign_s=$(campaign_s --one-at-a-time)
+printf '| %s | %s | %s | %s s |\n' "campaign of 10 000 Case 4 runs, 2 threads, store included (measured on $campaign_samples)" "< 5 s" "$alone_campaign_s s one at a time" "$lockstep_campaign_s"
 
 # The Python bindings (docs/python.md): the Python call against the C++ call in one process.
 if [ -f "$new/python/auvsim/__init__.py" ]; then

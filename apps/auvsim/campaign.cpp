@@ -167,6 +167,7 @@ int campaign_run_command(const CampaignRunOptions& o) {
                         [&](ProgressSink& progress) {
                           campaign::CampaignRunOptions run;
                           run.threads = threads;
+                          run.lockstep = !o.one_at_a_time;
                           run.stop_requested = [] { return graceful_stop_requested() != 0; };
                           campaign::run_campaign(spec, todo, run, progress);
                         });

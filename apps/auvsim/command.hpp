@@ -95,6 +95,7 @@ struct CampaignRunOptions {
   unsigned threads = 0;  ///< 0: every core
   bool start_new = false;
   bool quiet = false;
+  bool one_at_a_time = false;  ///< --one-at-a-time: no lockstep blocks (for comparison)
 };
 int campaign_run_command(const CampaignRunOptions& options);  // campaign.cpp
 

@@ -50,6 +50,9 @@ CampaignCommands add_campaign(CLI::App& app, CampaignRunOptions& run, CampaignEx
   sub->add_option("--threads", run.threads, "Worker threads (default: every core)");
   sub->add_flag("--new", run.start_new, "Empty an existing store of another campaign first");
   sub->add_flag("--quiet", run.quiet, "No progress output");
+  sub->add_flag("--one-at-a-time", run.one_at_a_time,
+                "Run one run per thread at a time instead of 8 in lockstep (the same results; "
+                "to compare speed)");
   CLI::App* exporter =
       campaign->add_subcommand("export", "Write a store's runs as CSV (sorted by sample, arm)");
   exporter->add_option("store", out.store_path, "SQLite store")->required();

@@ -13,6 +13,8 @@
 #include "auvsim/core/error.hpp"
 #include "auvsim/core/numeric.hpp"
 #include "auvsim/core/text.hpp"
+#include "auvsim/model/sprite200_lanes.hpp"
+#include "auvsim/sim/lockstep.hpp"
 #include "auvsim/sim/simulate.hpp"
 
 namespace auvsim::campaign {
@@ -350,6 +352,13 @@ const char* to_string(RunStatus status) {
   return "failed";
 }
 
+namespace {
+/// The wall time since `start` [s].
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+}  // namespace
+
 RunRecord run_one(const CampaignSpec& spec, const SampleDraw& draw, std::size_t arm) {
   RunRecord record;
   record.sample = draw.index;
@@ -368,8 +377,57 @@ RunRecord run_one(const CampaignSpec& spec, const SampleDraw& draw, std::size_t 
     record.status = RunStatus::failed;
     record.message = e.what();
   }
-  record.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  record.wall_s = seconds_since(start);
   return record;
+}
+
+std::vector<RunRecord> run_block(const CampaignSpec& spec, std::span<const SampleDraw> draws,
+                                 std::span<const std::size_t> arms) {
+  const auto run_each = [&] {
+    std::vector<RunRecord> records;
+    for (std::size_t i = 0; i < draws.size(); ++i)
+      records.push_back(run_one(spec, draws[i], arms[i]));
+    return records;
+  };
+  if (spec.six_dof_plant) return run_each();
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<RunRecord> records(draws.size());
+  std::vector<Scenario> scenarios;
+  std::vector<std::size_t> record_of_lane;
+  for (std::size_t i = 0; i < draws.size(); ++i) {
+    records[i].sample = draws[i].index;
+    records[i].arm = arms[i];
+    try {
+      Scenario scenario = sample_scenario(spec, draws[i], arms[i]);
+      validate_scenario(scenario);  // an invalid sample fails alone, as in run_one
+      scenarios.push_back(std::move(scenario));
+      record_of_lane.push_back(i);
+    } catch (const std::exception& e) {
+      records[i].status = RunStatus::failed;
+      records[i].message = e.what();
+    }
+  }
+  std::vector<LockstepRun> runs;
+  try {
+    runs = simulate_lockstep(scenarios);
+  } catch (const std::exception&) {
+    return run_each();  // a scenario the simulator refuses: each run says which, alone
+  }
+  for (std::size_t lane = 0; lane < runs.size(); ++lane) {
+    RunRecord& record = records[record_of_lane[lane]];
+    if (runs[lane].metrics) {
+      record.metrics = *runs[lane].metrics;
+    } else {
+      const SimulationError& e = *runs[lane].error;
+      record.status = RunStatus::diverged;
+      record.error_time_s = e.time_s();
+      record.error_variable = e.variable();
+      record.message = e.situation();
+    }
+  }
+  const double wall_s = seconds_since(start) / static_cast<double>(draws.size());
+  for (RunRecord& record : records) record.wall_s = wall_s;
+  return records;
 }
 
 std::vector<RunKey> all_runs(const CampaignSpec& spec) {
@@ -394,19 +452,33 @@ std::size_t run_campaign(const CampaignSpec& spec, const std::vector<RunKey>& to
   bool stop = false;
   const unsigned workers = std::max(1u, options.threads);
 
+  const std::size_t block = options.lockstep ? kPlantLanes : 1;
   const auto worker = [&] {
+    std::vector<SampleDraw> draws;
+    std::vector<std::size_t> arms;
     for (;;) {
-      std::size_t i = 0;
+      std::size_t first = 0, count = 0;
       {
         std::lock_guard lock(mutex);
         if (stop || next >= todo.size()) break;
-        i = next++;
+        first = next;
+        count = std::min(block, todo.size() - next);
+        next += count;
       }
-      SampleDraw draw = draw_sample(spec, todo[i].sample);
-      RunRecord record = run_one(spec, draw, todo[i].arm);
+      draws.clear();
+      arms.clear();
+      for (std::size_t i = first; i < first + count; ++i) {
+        draws.push_back(draw_sample(spec, todo[i].sample));
+        arms.push_back(todo[i].arm);
+      }
+      std::vector<RunRecord> records =
+          count == 1 ? std::vector<RunRecord>{run_one(spec, draws[0], arms[0])}
+                     : run_block(spec, draws, arms);
       {
         std::lock_guard lock(mutex);
-        queue.push_back({std::move(draw), std::move(record)});
+        for (std::size_t k = 0; k < count; ++k) {
+          queue.push_back({std::move(draws[k]), std::move(records[k])});
+        }
       }
       ready.notify_one();
     }

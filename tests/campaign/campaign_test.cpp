@@ -14,6 +14,7 @@
 #include "auvsim/campaign/report.hpp"
 #include "auvsim/campaign/store.hpp"
 #include "auvsim/core/error.hpp"
+#include "auvsim/model/sprite200_lanes.hpp"
 
 namespace auvsim::campaign {
 namespace {
@@ -249,12 +250,14 @@ CampaignSpec short_campaign(const std::string& name, std::uint64_t samples) {
 }
 
 std::vector<StoredRun> run_into(const std::string& store, const CampaignSpec& spec,
-                                unsigned threads, std::size_t stop_after = 0) {
+                                unsigned threads, std::size_t stop_after = 0,
+                                bool lockstep = true) {
   {
     CampaignStore s(store, spec, false, "test");
     s.batch_size = 5;
     CampaignRunOptions options;
     options.threads = threads;
+    options.lockstep = lockstep;
     std::size_t seen = 0;
     struct Counting final : CampaignSink {
       CampaignStore& store;
@@ -285,6 +288,19 @@ void expect_same_runs(const std::vector<StoredRun>& a, const std::vector<StoredR
                   (std::isnan(a[i].metrics[k]) && std::isnan(b[i].metrics[k])))
           << "sample " << a[i].sample << " arm " << a[i].arm << " metric " << k;
     }
+  }
+}
+
+TEST(CampaignStore, RunsInLockstepStoreTheBitsOfRunsOneAtATime) {
+  // 33 runs: blocks of 8 and a last one of 1. Under model errors every sample has its own
+  // plant, so a block mixes runs in lanes with runs taken alone (sim/lockstep.hpp).
+  TempDir dir;
+  for (const char* name : {"currents", "model-error"}) {
+    const CampaignSpec spec = short_campaign(name, 11);
+    const auto alone = run_into(dir.file(std::string(name) + "-alone.sqlite"), spec, 2, 0, false);
+    const auto lockstep = run_into(dir.file(std::string(name) + "-lanes.sqlite"), spec, 2);
+    EXPECT_EQ(alone.size(), 33u);
+    expect_same_runs(alone, lockstep);
   }
 }
 
@@ -339,12 +355,13 @@ TEST(CampaignStore, ASixDofPlantRunsItsSamplesAsARunOfItsOwn) {
 
 TEST(CampaignStore, AStoppedCampaignResumesToTheSameResults) {
   TempDir dir;
-  const CampaignSpec spec = short_campaign("model-error", 5);
+  // 60 runs: a stop after 4 leaves at most the blocks in flight (kPlantLanes runs per thread).
+  const CampaignSpec spec = short_campaign("model-error", 20);
   const auto whole = run_into(dir.file("whole.sqlite"), spec, 2);
   const std::string store = dir.file("resumed.sqlite");
   const auto part = run_into(store, spec, 2, 4);
   EXPECT_GE(part.size(), 4u);
-  EXPECT_LT(part.size(), 15u);
+  EXPECT_LE(part.size(), 4 * kPlantLanes);
   const auto resumed = run_into(store, spec, 1);
   expect_same_runs(whole, resumed);
 }

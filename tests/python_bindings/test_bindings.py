@@ -531,7 +531,8 @@ def test_a_campaign_runs_resumes_and_reads_back(tmp_path):
 
 
 def test_ctrl_c_keeps_the_runs_done_and_a_rerun_completes_to_the_same_bits(tmp_path):
-    path = _small_campaign(tmp_path, samples=8)
+    # 60 runs: the stop leaves the blocks in flight (8 runs per thread in lockstep) to finish.
+    path = _small_campaign(tmp_path, samples=20)
     auvsim.run_campaign(path, tmp_path / "whole.sqlite", threads=2)
     sent = []
 
@@ -545,9 +546,9 @@ def test_ctrl_c_keeps_the_runs_done_and_a_rerun_completes_to_the_same_bits(tmp_p
                             progress=interrupt_after_three)
     cut = auvsim.read_store(tmp_path / "cut.sqlite")
     stored = int(np.sum(cut["status"] == "ok"))
-    assert 3 <= stored < 24
+    assert 3 <= stored < 60
     rest = auvsim.run_campaign(path, tmp_path / "cut.sqlite", threads=1)
-    assert rest["ran"] == 24 - stored
+    assert rest["ran"] == 60 - stored
     whole, resumed = auvsim.read_store(tmp_path / "whole.sqlite"), \
         auvsim.read_store(tmp_path / "cut.sqlite")
     for name in whole:

@@ -13,6 +13,7 @@
 #include <functional>
 #include <limits>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -147,6 +148,13 @@ struct RunRecord {
 /// Runs one sample × arm, metrics only. A diverged or failed run is recorded, not thrown.
 RunRecord run_one(const CampaignSpec& spec, const SampleDraw& draw, std::size_t arm);
 
+/// Runs sample × arm pairs (draws[i] with arms[i]), metrics only, each recorded as run_one
+/// records it and with the same metrics to the bit: the Sprite 200 runs with their plants in
+/// lockstep vector lanes (sim/lockstep.hpp), 6-DOF runs one after another. Each record's wall
+/// time is the block's shared equally.
+std::vector<RunRecord> run_block(const CampaignSpec& spec, std::span<const SampleDraw> draws,
+                                 std::span<const std::size_t> arms);
+
 /// Receives results on the thread that called run_campaign, in completion order.
 class CampaignSink {
  public:
@@ -161,6 +169,9 @@ struct RunKey {
 
 struct CampaignRunOptions {
   unsigned threads = 1;
+  /// Hand each thread kPlantLanes runs at a time for run_block (the same results as one at a
+  /// time with run_one, about a third faster; docs/performance.md).
+  bool lockstep = true;
   /// Polled between runs; true stops handing out new runs (those in flight finish).
   std::function<bool()> stop_requested;
 };
