@@ -95,6 +95,10 @@ target_link_libraries(auvsim
   PRIVATE $<BUILD_INTERFACE:auvsim_warnings> tomlplusplus::tomlplusplus Eigen3::Eigen)
 
 # The paper's reproduction: a user of the library's public API, in its own target.
+# No fused multiply-add anywhere in the library: the lockstep lanes (built without it) must
+# give the scalar plant's bits even where a user builds for a processor that has FMA. The
+# x86-64 baseline has none, so this changes no result of the shipped build.
+target_compile_options(auvsim PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
 # The lockstep lanes vectorise only without errno for std::sqrt; without fused multiply-add
 # they keep the scalar plant's bits (src/model/sprite200_lanes.cpp).
 set_source_files_properties(src/model/sprite200_lanes.cpp PROPERTIES

@@ -74,15 +74,18 @@ TEST(LockstepTest, EveryLaneIsTheScalarRk4StepBitForBit) {
 }
 
 TEST(LockstepTest, RunsGiveSimulateMetricsBitForBit) {
-  // Two blocks, the second partly filled; every family, every current model; one run whose
-  // current switches on inside a step, one with two RK4 substeps per tick and one with another
-  // plant (a model error) take their ticks alone in the same block.
+  // Two blocks, the second partly filled; every family, every current model. A run with
+  // another plant (a model error) in the first block, one whose current switches on inside a
+  // step and one with two RK4 substeps per tick in the second take those ticks alone.
   std::vector<Scenario> scenarios;
   for (int seed = 1; seed <= 4; ++seed) {
     Scenario s = paper_case(4, "bismc");
     s.seed = static_cast<std::uint64_t>(seed);
     scenarios.push_back(s);
   }
+  Scenario model_error = paper_case(4, "smc");
+  model_error.vehicle.hydro.N_rr *= 1.2;
+  scenarios.push_back(model_error);
   scenarios.push_back(paper_case(1, "bc"));
   scenarios.push_back(paper_case(2, "smc"));
   scenarios.push_back(paper_case(3, "bismc"));
@@ -92,9 +95,6 @@ TEST(LockstepTest, RunsGiveSimulateMetricsBitForBit) {
   Scenario substeps = paper_case(3, "bc");
   substeps.timing.plant_step_s = 0.005;
   scenarios.push_back(substeps);
-  Scenario model_error = paper_case(4, "smc");
-  model_error.vehicle.hydro.N_rr *= 1.2;
-  scenarios.push_back(model_error);
   for (Scenario& s : scenarios) s.timing.duration_s = 60;
 
   const std::vector<LockstepRun> runs = simulate_lockstep(scenarios);
@@ -107,31 +107,58 @@ TEST(LockstepTest, RunsGiveSimulateMetricsBitForBit) {
     expect_same_bits(simulate(scenarios[i], metrics_only).metrics, *runs[i].metrics,
                      "scenario " + std::to_string(i));
   }
+  // Which ticks took the lanes: every tick of a plain run (6000 in 60 s), all but the one
+  // containing the switch-on, none with substeps or another plant than the block's first.
+  for (std::size_t i : {0u, 1u, 2u, 3u, 5u, 6u, 7u}) EXPECT_EQ(runs[i].ticks_in_lanes, 6000u) << i;
+  EXPECT_EQ(runs[4].ticks_in_lanes, 0u);  // another plant than its block's first
+  EXPECT_EQ(runs[8].ticks_in_lanes, 5999u);
+  EXPECT_EQ(runs[9].ticks_in_lanes, 0u);
 }
 
 TEST(LockstepTest, ADivergingRunIsReportedAndTheOthersGoOn) {
-  Scenario dives = test::open_loop_scenario(60.0, 0.0, 30.0);  // full elevator, no controller
-  dives.vehicle.elevator.area_m2 *= 20;                        // absurd authority
-  dives.file = "dives.toml";
-  std::vector<Scenario> scenarios{paper_case(1, "bismc"), dives, paper_case(2, "bc")};
+  // The paper's vehicle with a thousand times the thrust: the same plant constants as the
+  // other runs (thrust is an input), so it diverges inside the lanes, past 20 m/s.
+  Scenario runaway = test::open_loop_scenario(40.0);
+  runaway.vehicle.thruster.thrust_coefficient_N_per_rpm2 *= 1e3;
+  runaway.vehicle.thruster.max_rpm = 1e5;
+  runaway.propeller_rpm = 1e4;
+  runaway.file = "runaway.toml";
+  std::vector<Scenario> scenarios{paper_case(1, "bismc"), runaway, paper_case(2, "bc")};
   for (Scenario& s : scenarios) s.timing.duration_s = 40;
   const std::vector<LockstepRun> runs = simulate_lockstep(scenarios);
   ASSERT_TRUE(runs[1].error.has_value());
   EXPECT_FALSE(runs[1].metrics.has_value());
-  EXPECT_EQ(runs[1].error->file(), "dives.toml");
+  EXPECT_GT(runs[1].ticks_in_lanes, 0u);
+  EXPECT_EQ(runs[1].error->file(), "runaway.toml");
   try {
     simulate(scenarios[1]);
     FAIL() << "expected a SimulationError";
   } catch (const SimulationError& error) {
     EXPECT_STREQ(error.what(), runs[1].error->what());
+    EXPECT_EQ(error.time_s(), runs[1].error->time_s());
   }
   SimulationOptions metrics_only;
   metrics_only.keep_trace = false;
   for (std::size_t i : {0u, 2u}) {
     ASSERT_TRUE(runs[i].metrics.has_value());
+    EXPECT_EQ(runs[i].ticks_in_lanes, 4000u);
     expect_same_bits(simulate(scenarios[i], metrics_only).metrics, *runs[i].metrics,
                      "scenario " + std::to_string(i));
   }
+}
+
+TEST(LockstepTest, TheStepPartsRefuseToRunOutOfOrder) {
+  Simulator simulator = make_simulator(paper_case(1, "bc"));
+  EXPECT_THROW(simulator.end_step(), std::logic_error);
+  const auto plan = simulator.begin_step();
+  ASSERT_TRUE(plan.has_value());
+  EXPECT_THROW(simulator.begin_step(), std::logic_error);
+  simulator.integrate_step(*plan);
+  EXPECT_THROW(simulator.integrate_step(*plan), std::logic_error);
+  EXPECT_THROW(simulator.end_step(simulator.state()), std::logic_error);
+  simulator.end_step();
+  EXPECT_EQ(simulator.tick(), 1u);
+  EXPECT_THROW(simulator.end_step(), std::logic_error);
 }
 
 TEST(LockstepTest, AnInvalidScenarioIsRefusedBeforeAnyRun) {

@@ -8,6 +8,8 @@
 #include <mutex>
 #include <numbers>
 #include <set>
+#include <stdexcept>
+#include <string>
 #include <thread>
 
 #include "auvsim/core/error.hpp"
@@ -383,6 +385,10 @@ RunRecord run_one(const CampaignSpec& spec, const SampleDraw& draw, std::size_t 
 
 std::vector<RunRecord> run_block(const CampaignSpec& spec, std::span<const SampleDraw> draws,
                                  std::span<const std::size_t> arms) {
+  if (draws.size() != arms.size()) {
+    throw std::invalid_argument("run_block: " + std::to_string(draws.size()) + " draws but " +
+                                std::to_string(arms.size()) + " arms; give one arm per draw");
+  }
   const auto run_each = [&] {
     std::vector<RunRecord> records;
     for (std::size_t i = 0; i < draws.size(); ++i)

@@ -81,6 +81,7 @@ void run_block(std::span<const Scenario> scenarios, std::span<LockstepRun> outco
     for (std::size_t l = 0; l < in_block.size(); ++l) {
       Lane& lane = *in_block[l];
       try {
+        ++lane.outcome->ticks_in_lanes;
         lane.simulator.end_step(plant_lane_state(block, l));
       } catch (const SimulationError& error) {
         fail(lane, error);

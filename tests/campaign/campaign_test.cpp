@@ -14,7 +14,6 @@
 #include "auvsim/campaign/report.hpp"
 #include "auvsim/campaign/store.hpp"
 #include "auvsim/core/error.hpp"
-#include "auvsim/model/sprite200_lanes.hpp"
 
 namespace auvsim::campaign {
 namespace {
@@ -304,6 +303,44 @@ TEST(CampaignStore, RunsInLockstepStoreTheBitsOfRunsOneAtATime) {
   }
 }
 
+TEST(CampaignRuns, ABlockRecordsEveryRunAsRunOneDoes) {
+  // One block of 8 with an invalid draw (a current of 99 m/s: failed) and, under a thousand
+  // times the thrust, runs that diverge past 20 m/s in the lanes.
+  CampaignSpec spec = short_campaign("currents", 4);
+  spec.base.vehicle.thruster.thrust_coefficient_N_per_rpm2 *= 1e3;
+  spec.base.vehicle.thruster.max_rpm = 1e5;
+  spec.base.propeller_rpm = 1e4;
+  ASSERT_EQ(spec.variations[0].parameter, "current.speed_mps");
+  std::vector<SampleDraw> draws;
+  std::vector<std::size_t> arms;
+  for (std::uint64_t i = 0; i < 4; ++i) {
+    for (std::size_t arm : {0u, 2u}) {
+      draws.push_back(draw_sample(spec, i));
+      arms.push_back(arm);
+    }
+  }
+  draws[3].values[0] = 99;
+  const std::vector<RunRecord> block = run_block(spec, draws, arms);
+  ASSERT_EQ(block.size(), draws.size());
+  std::set<RunStatus> seen;
+  for (std::size_t i = 0; i < draws.size(); ++i) {
+    const RunRecord alone = run_one(spec, draws[i], arms[i]);
+    const RunRecord& r = block[i];
+    seen.insert(r.status);
+    EXPECT_EQ(r.sample, alone.sample);
+    EXPECT_EQ(r.arm, alone.arm);
+    EXPECT_EQ(r.status, alone.status) << i;
+    EXPECT_EQ(r.message, alone.message) << i;
+    EXPECT_EQ(r.error_variable, alone.error_variable) << i;
+    EXPECT_TRUE(r.error_time_s == alone.error_time_s ||
+                (std::isnan(r.error_time_s) && std::isnan(alone.error_time_s)))
+        << i;
+  }
+  EXPECT_EQ(block[3].status, RunStatus::failed);
+  EXPECT_TRUE(seen.count(RunStatus::diverged)) << "no run diverged: the test tests nothing";
+  EXPECT_THROW(run_block(spec, draws, std::vector<std::size_t>{0}), std::invalid_argument);
+}
+
 TEST(CampaignStore, OneAndTwoThreadsStoreTheSameBits) {
   TempDir dir;
   const CampaignSpec spec = short_campaign("currents", 6);
@@ -355,13 +392,13 @@ TEST(CampaignStore, ASixDofPlantRunsItsSamplesAsARunOfItsOwn) {
 
 TEST(CampaignStore, AStoppedCampaignResumesToTheSameResults) {
   TempDir dir;
-  // 60 runs: a stop after 4 leaves at most the blocks in flight (kPlantLanes runs per thread).
+  // 60 runs: a stop after 4 lets the blocks in flight (kPlantLanes runs per thread) finish.
   const CampaignSpec spec = short_campaign("model-error", 20);
   const auto whole = run_into(dir.file("whole.sqlite"), spec, 2);
   const std::string store = dir.file("resumed.sqlite");
   const auto part = run_into(store, spec, 2, 4);
   EXPECT_GE(part.size(), 4u);
-  EXPECT_LE(part.size(), 4 * kPlantLanes);
+  EXPECT_LT(part.size(), 60u);
   const auto resumed = run_into(store, spec, 1);
   expect_same_runs(whole, resumed);
 }

@@ -1,7 +1,8 @@
 // Lanes of Sprite 200 plants stepped in lockstep: a structure of arrays (one row per state
 // variable, one column per plant) advanced by one RK4 step for every plant at once, so that the
-// compiler's vector instructions take several plants per instruction (SSE2 everywhere; AVX2 or
-// AVX-512 where the processor has them, chosen when the program starts).
+// compiler's vector instructions take several plants per instruction (SSE2 everywhere, AVX2
+// where the processor has it, chosen when the program starts; an AVX-512 body made whole runs
+// slower on the processor measured, docs/performance.md).
 //
 // Bit for bit rk4_step(Sprite200Model, ...) of each lane (sim/simulator.hpp): the same
 // arithmetic (model/sprite200_kernel.hpp) in the same order, no fused multiply-add, and the
@@ -15,7 +16,7 @@
 
 namespace auvsim {
 
-/// Plants per lockstep block: 8 doubles fill one AVX-512 register, two AVX2 ones.
+/// Plants per lockstep block: 8 doubles fill two AVX2 registers (four SSE2 ones).
 inline constexpr std::size_t kPlantLanes = 8;
 
 /// One RK4 step's data for kPlantLanes plants; entry [..][lane] is that plant's.

@@ -10,6 +10,7 @@
 // with the same result; only the speed differs.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <span>
 #include <vector>
@@ -25,11 +26,13 @@ namespace auvsim {
 struct LockstepRun {
   std::optional<RunMetrics> metrics;
   std::optional<SimulationError> error;
+  std::size_t ticks_in_lanes = 0;  ///< ticks whose RK4 step was taken in the vector lanes
 };
 
 /// Runs every scenario to its end, metrics only, kPlantLanes at a time in lockstep; entry i is
 /// scenario i's. Throws InputError for an invalid scenario (before any run); a run that
-/// diverges is reported in its entry and the others go on.
+/// diverges is reported in its entry and the others go on. Any other exception (a simulator
+/// refusing a scenario that validated) leaves the call with no outcomes.
 std::vector<LockstepRun> simulate_lockstep(std::span<const Scenario> scenarios);
 
 }  // namespace auvsim

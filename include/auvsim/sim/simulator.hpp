@@ -188,7 +188,9 @@ class BasicSimulator {
   /// finish (done() becomes true). Throws std::logic_error when done.
   void step();
   /// step() in its three parts, for a driver that integrates several simulators' plants
-  /// together (sim/lockstep.hpp); step() is begin_step, integrate_step, end_step.
+  /// together (sim/lockstep.hpp); step() is begin_step, integrate_step, end_step. Each tick
+  /// that begin_step plans must be integrated and ended before the next begins; out of that
+  /// order they throw std::logic_error.
   struct TickPlan {
     typename Model::Input input;  ///< held over the tick
     StageBase base;               ///< the stage base of the tick's state (StageBaseOf)
@@ -203,7 +205,7 @@ class BasicSimulator {
   /// Where the planned tick is one RK4 step of plant_step_s() with the current on or off
   /// throughout (no substeps, no split at the switch-on): whether the current is on. Such a
   /// step is rk4_step(model(), state(), plan.base, plan.input, current at start_s, start_s + h/2
-  /// and start_s + h from current_in_step, start_s, h), followed by model().project.
+  /// and start_s + h from current_in_step, start_s, h), which ends with model().project.
   std::optional<bool> plain_step_current_on(const TickPlan& plan) const;
   /// v_c at t within an integration step with the current on or off (CurrentSampler::in_step).
   Vector3 current_in_step(double t_s, bool on) { return current_at_.in_step(t_s, on); }
@@ -213,6 +215,9 @@ class BasicSimulator {
   void end_step();
   /// end_step with the state integrated outside (by the plain step above).
   void end_step(const State& integrated) {
+    if (!planned_ || integrated_) {
+      throw std::logic_error("Simulator::end_step: no planned tick, or it was integrated here");
+    }
     state_ = integrated;
     end_step();
   }
@@ -270,6 +275,8 @@ class BasicSimulator {
   LogRecord record_;  ///< reused every tick
   std::size_t tick_ = 0;
   bool done_ = false;
+  bool planned_ = false;     ///< begin_step planned this tick; end_step not yet called
+  bool integrated_ = false;  ///< the planned tick was integrated
   std::vector<TickSink*> sinks_;
 };
 
@@ -287,6 +294,7 @@ void BasicSimulator<Model>::step() {
 template <VehicleModel Model>
 std::optional<typename BasicSimulator<Model>::TickPlan> BasicSimulator<Model>::begin_step() {
   if (done_) throw std::logic_error("Simulator::step: the run is already finished");
+  if (planned_) throw std::logic_error("Simulator::begin_step: the planned tick has not ended");
   const double t = time_s();
   const Vector3 current_I = current_at_(t);
   // A staged model computes the state's shared work (the Sprite 200's attitude sin/cos) once
@@ -323,11 +331,17 @@ std::optional<typename BasicSimulator<Model>::TickPlan> BasicSimulator<Model>::b
     for (TickSink* sink : sinks_) sink->on_finish();
     return std::nullopt;
   }
+  planned_ = true;
+  integrated_ = false;
   return TickPlan{input, base, t};
 }
 
 template <VehicleModel Model>
 void BasicSimulator<Model>::integrate_step(const TickPlan& plan) {
+  if (!planned_ || integrated_) {
+    throw std::logic_error("Simulator::integrate_step: no planned tick to integrate");
+  }
+  integrated_ = true;
   const double t = plan.start_s;
   const double next_tick_s = static_cast<double>(tick_ + 1) * timing_.control_period_s;
   for (int k = 0; k < substeps_; ++k) {
@@ -348,6 +362,8 @@ std::optional<bool> BasicSimulator<Model>::plain_step_current_on(const TickPlan&
 
 template <VehicleModel Model>
 void BasicSimulator<Model>::end_step() {
+  if (!planned_) throw std::logic_error("Simulator::end_step: no planned tick to end");
+  planned_ = false;
   model_.check(state_, time_s() + timing_.control_period_s);
   ++tick_;
 }

@@ -151,7 +151,8 @@ RunRecord run_one(const CampaignSpec& spec, const SampleDraw& draw, std::size_t 
 /// Runs sample × arm pairs (draws[i] with arms[i]), metrics only, each recorded as run_one
 /// records it and with the same metrics to the bit: the Sprite 200 runs with their plants in
 /// lockstep vector lanes (sim/lockstep.hpp), 6-DOF runs one after another. Each record's wall
-/// time is the block's shared equally.
+/// time is the block's shared equally. Throws std::invalid_argument unless there is one arm
+/// per draw.
 std::vector<RunRecord> run_block(const CampaignSpec& spec, std::span<const SampleDraw> draws,
                                  std::span<const std::size_t> arms);
 
@@ -170,7 +171,7 @@ struct RunKey {
 struct CampaignRunOptions {
   unsigned threads = 1;
   /// Hand each thread kPlantLanes runs at a time for run_block (the same results as one at a
-  /// time with run_one, about a third faster; docs/performance.md).
+  /// time with run_one; about 10 % faster through `auvsim campaign run`, docs/performance.md).
   bool lockstep = true;
   /// Polled between runs; true stops handing out new runs (those in flight finish).
   std::function<bool()> stop_requested;
