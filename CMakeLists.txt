@@ -101,8 +101,10 @@ target_link_libraries(auvsim
 target_compile_options(auvsim PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
 # The lockstep lanes vectorise only without errno for std::sqrt; without fused multiply-add
 # they keep the scalar plant's bits (src/model/sprite200_lanes.cpp).
+# Clang reports an `omp simd` loop it leaves scalar (at -O1, in the sanitizer builds) as a
+# warning: the loops are still correct, only slower, so that report is not an error here.
 set_source_files_properties(src/model/sprite200_lanes.cpp PROPERTIES
-  COMPILE_OPTIONS "-fno-math-errno;-ffp-contract=off;-fopenmp-simd")
+  COMPILE_OPTIONS "-fno-math-errno;-ffp-contract=off;-fopenmp-simd;$<$<CXX_COMPILER_ID:Clang>:-Wno-pass-failed>")
 
 add_library(auvsim_paper STATIC
   paper/src/study.cpp
