@@ -94,17 +94,17 @@ target_link_libraries(auvsim
   PUBLIC nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE $<BUILD_INTERFACE:auvsim_warnings> tomlplusplus::tomlplusplus Eigen3::Eigen)
 
-# The paper's reproduction: a user of the library's public API, in its own target.
 # No fused multiply-add anywhere in the library: the lockstep lanes (built without it) must
 # give the scalar plant's bits even where a user builds for a processor that has FMA. The
 # x86-64 baseline has none, so this changes no result of the shipped build.
 target_compile_options(auvsim PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
-# The lockstep lanes vectorise only without errno for std::sqrt; without fused multiply-add
-# they keep the scalar plant's bits (src/model/sprite200_lanes.cpp).
+# The lockstep lanes vectorise only without errno for std::sqrt (src/model/sprite200_lanes.cpp).
 # Clang reports an `omp simd` loop it leaves scalar (at -O1, in the sanitizer builds) as a
 # warning: the loops are still correct, only slower, so that report is not an error here.
 set_source_files_properties(src/model/sprite200_lanes.cpp PROPERTIES
-  COMPILE_OPTIONS "-fno-math-errno;-ffp-contract=off;-fopenmp-simd;$<$<CXX_COMPILER_ID:Clang>:-Wno-pass-failed>")
+  COMPILE_OPTIONS "-fno-math-errno;-fopenmp-simd;$<$<CXX_COMPILER_ID:Clang>:-Wno-pass-failed>")
+
+# The paper's reproduction: a user of the library's public API, in its own target.
 
 add_library(auvsim_paper STATIC
   paper/src/study.cpp

@@ -143,8 +143,6 @@ void BM_Case4MetricsOnly(benchmark::State& state) {
 }
 BENCHMARK(BM_Case4MetricsOnly)->Unit(benchmark::kMillisecond);
 
-// Throughput: a batch of Case 4 runs (each its own seed), metrics only, spread over threads by
-// parallel_for as a campaign would. Items are runs: the report's items_per_second is runs/s.
 // The plant's share of one RK4 step: the current and the step start's sines and cosines given,
 // as BM_Rk4StepLanes takes them (BM_Rk4Step evaluates both).
 void BM_Rk4StepPlantOnly(benchmark::State& state) {
@@ -161,7 +159,7 @@ void BM_Rk4StepPlantOnly(benchmark::State& state) {
 BENCHMARK(BM_Rk4StepPlantOnly);
 
 // One RK4 step of kPlantLanes plants in lockstep (model/sprite200_lanes.hpp); items are
-// plant steps, to compare with BM_Rk4Step.
+// plant steps, to compare with BM_Rk4StepPlantOnly.
 void BM_Rk4StepLanes(benchmark::State& state) {
   const Sprite200Model model(load_vehicle(source("data/vehicles/sprite200.toml")));
   PlantLanes lanes{};
@@ -180,6 +178,8 @@ void BM_Rk4StepLanes(benchmark::State& state) {
 }
 BENCHMARK(BM_Rk4StepLanes);
 
+// Throughput: a batch of Case 4 runs (each its own seed), metrics only, spread over threads by
+// parallel_for as a campaign would. Items are runs: the report's items_per_second is runs/s.
 void BM_Case4Batch(benchmark::State& state) {
   const Scenario base = paper_case("data/scenarios/case4.toml", "bismc");
   const auto threads = static_cast<unsigned>(state.range(0));

@@ -359,6 +359,18 @@ namespace {
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
+/// A run that left the physical bounds: when, which variable, what happened.
+void record_divergence(RunRecord& record, const SimulationError& e) {
+  record.status = RunStatus::diverged;
+  record.error_time_s = e.time_s();
+  record.error_variable = e.variable();
+  record.message = e.situation();
+}
+/// A run that could not be made or run at all.
+void record_failure(RunRecord& record, const std::exception& e) {
+  record.status = RunStatus::failed;
+  record.message = e.what();
+}
 }  // namespace
 
 RunRecord run_one(const CampaignSpec& spec, const SampleDraw& draw, std::size_t arm) {
@@ -371,13 +383,9 @@ RunRecord run_one(const CampaignSpec& spec, const SampleDraw& draw, std::size_t 
     metrics_only.keep_trace = false;
     record.metrics = simulate_sample(spec, sample_scenario(spec, draw, arm), metrics_only).metrics;
   } catch (const SimulationError& e) {
-    record.status = RunStatus::diverged;
-    record.error_time_s = e.time_s();
-    record.error_variable = e.variable();
-    record.message = e.situation();
+    record_divergence(record, e);
   } catch (const std::exception& e) {
-    record.status = RunStatus::failed;
-    record.message = e.what();
+    record_failure(record, e);
   }
   record.wall_s = seconds_since(start);
   return record;
@@ -409,8 +417,7 @@ std::vector<RunRecord> run_block(const CampaignSpec& spec, std::span<const Sampl
       scenarios.push_back(std::move(scenario));
       record_of_lane.push_back(i);
     } catch (const std::exception& e) {
-      records[i].status = RunStatus::failed;
-      records[i].message = e.what();
+      record_failure(records[i], e);
     }
   }
   std::vector<LockstepRun> runs;
@@ -424,11 +431,7 @@ std::vector<RunRecord> run_block(const CampaignSpec& spec, std::span<const Sampl
     if (runs[lane].metrics) {
       record.metrics = *runs[lane].metrics;
     } else {
-      const SimulationError& e = *runs[lane].error;
-      record.status = RunStatus::diverged;
-      record.error_time_s = e.time_s();
-      record.error_variable = e.variable();
-      record.message = e.situation();
+      record_divergence(record, *runs[lane].error);
     }
   }
   const double wall_s = seconds_since(start) / static_cast<double>(draws.size());

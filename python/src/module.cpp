@@ -459,8 +459,7 @@ class PySimulator {
               const py::object& depth, bool track_last = true)
       : scenario_(scenario),
         simulator_(std::make_unique<Simulator>(make_simulator(scenario_))),
-        metrics_(metrics_spec(scenario_),
-                 static_cast<double>(simulator_->ticks()) * scenario_.timing.control_period_s),
+        metrics_(metrics_accumulator(scenario_)),
         trace_(scenario_.timing.log_stride(), keep_trace ? simulator_->ticks() + 1 : 0),
         last_([this](const LogRecord& record) { last_record_ = record; }),
         keep_trace_(keep_trace) {
@@ -518,8 +517,7 @@ class PySimulator {
       py::gil_scoped_release release;
       f();
     } catch (const SimulationError& error) {
-      if (error.file().empty() && !scenario_.file.empty()) throw error.in_file(scenario_.file);
-      throw;
+      throw error.in_file_if_unnamed(scenario_.file);
     }
   }
 

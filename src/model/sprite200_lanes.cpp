@@ -1,6 +1,7 @@
 // Compiled with -fno-math-errno (std::sqrt becomes one instruction, its argument is a sum of
-// squares), -ffp-contract=off (no fused multiply-add: the scalar build has none, and the lanes
-// must give its bits) and -fopenmp-simd (the `omp simd` loops below); see CMakeLists.txt.
+// squares) and -fopenmp-simd (the `omp simd` loops below), and, as the whole library, with
+// -ffp-contract=off (no fused multiply-add, so the lanes give the scalar plant's bits); see
+// CMakeLists.txt.
 #include "auvsim/model/sprite200_lanes.hpp"
 
 #include <algorithm>
@@ -42,12 +43,14 @@ AUVSIM_LANES_INLINE void stage_trig(const PlantLanes& in, const Rows& x, double*
   }
   for (std::size_t l = 0; l < W; ++l) {
     if (!(std::abs(x[kTheta][l] - in.theta_rad[l]) <= kSinCosNearMaxIncrement_rad)) {
-      sin_theta[l] = std::sin(x[kTheta][l]);
-      cos_theta[l] = std::cos(x[kTheta][l]);
+      const SinCos theta = sin_cos(x[kTheta][l]);
+      sin_theta[l] = theta.sin;
+      cos_theta[l] = theta.cos;
     }
     if (!(std::abs(x[kPsi][l] - in.psi_rad[l]) <= kSinCosNearMaxIncrement_rad)) {
-      sin_psi[l] = std::sin(x[kPsi][l]);
-      cos_psi[l] = std::cos(x[kPsi][l]);
+      const SinCos psi = sin_cos(x[kPsi][l]);
+      sin_psi[l] = psi.sin;
+      cos_psi[l] = psi.cos;
     }
   }
 }

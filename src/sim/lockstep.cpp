@@ -25,12 +25,8 @@ void run_block(std::span<const Scenario> scenarios, std::span<LockstepRun> outco
   std::vector<std::unique_ptr<Lane>> lanes;
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     const Scenario& scenario = scenarios[i];
-    Simulator simulator = make_simulator(scenario);
-    const double run_end_s =
-        static_cast<double>(simulator.ticks()) * scenario.timing.control_period_s;
     lanes.push_back(std::make_unique<Lane>(
-        Lane{std::move(simulator), MetricsAccumulator(metrics_spec(scenario), run_end_s), &scenario,
-             &outcomes[i]}));
+        Lane{make_simulator(scenario), metrics_accumulator(scenario), &scenario, &outcomes[i]}));
     lanes.back()->simulator.add_sink(lanes.back()->metrics);
   }
   const Sprite200Constants& constants = lanes.front()->simulator.model().constants();
@@ -45,9 +41,7 @@ void run_block(std::span<const Scenario> scenarios, std::span<LockstepRun> outco
   std::vector<Lane*> running;
   for (auto& lane : lanes) running.push_back(lane.get());
   const auto fail = [](Lane& lane, const SimulationError& error) {
-    lane.outcome->error = error.file().empty() && !lane.scenario->file.empty()
-                              ? error.in_file(lane.scenario->file)
-                              : error;
+    lane.outcome->error = error.in_file_if_unnamed(lane.scenario->file);
   };
   while (!running.empty()) {
     in_block.clear();

@@ -22,6 +22,11 @@ MetricsSpec metrics_spec(const Scenario& s) {
   return spec;
 }
 
+MetricsAccumulator metrics_accumulator(const Scenario& s) {
+  return MetricsAccumulator(metrics_spec(s),
+                            static_cast<double>(s.timing.ticks()) * s.timing.control_period_s);
+}
+
 namespace {
 
 /// A whole run of a scenario on `simulator`: its metrics, its trace if kept, the extra sinks;
@@ -29,9 +34,7 @@ namespace {
 template <class Simulator>
 SimulationResult run_whole(Simulator& simulator, const Scenario& scenario,
                            const SimulationOptions& options, const std::vector<TickSink*>& sinks) {
-  const double run_end_s =
-      static_cast<double>(simulator.ticks()) * scenario.timing.control_period_s;
-  MetricsAccumulator metrics(metrics_spec(scenario), run_end_s);
+  MetricsAccumulator metrics = metrics_accumulator(scenario);
   TraceRecorder trace(scenario.timing.log_stride(), options.keep_trace ? simulator.ticks() + 1 : 0);
   simulator.add_sink(metrics);
   if (options.keep_trace) simulator.add_sink(trace);
@@ -40,8 +43,7 @@ SimulationResult run_whole(Simulator& simulator, const Scenario& scenario,
     simulator.run();
   } catch (const SimulationError& error) {
     // Every caller (run, turn, reproduce, calibrate) then names the scenario file.
-    if (error.file().empty() && !scenario.file.empty()) throw error.in_file(scenario.file);
-    throw;
+    throw error.in_file_if_unnamed(scenario.file);
   }
   return {trace.take(), metrics.result()};
 }

@@ -61,6 +61,10 @@ class SimulationError : public std::runtime_error {
   SimulationError in_file(std::string file) const {
     return SimulationError(time_s_, variable_, detail_, std::move(file));
   }
+  /// in_file(file) where this error names no file yet and `file` is known; else this error.
+  SimulationError in_file_if_unnamed(const std::string& file) const {
+    return file_.empty() && !file.empty() ? in_file(file) : *this;
+  }
 
  private:
   static std::string compose(const std::string& file, double time_s, const std::string& variable,

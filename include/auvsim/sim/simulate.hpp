@@ -23,6 +23,8 @@ struct SimulationResult {
 
 /// What the metrics of a scenario's run need to know (windows, reference segments, fin limit).
 MetricsSpec metrics_spec(const Scenario& scenario);
+/// The streaming metrics of a scenario's run: its metrics_spec, the run ending at its last tick.
+MetricsAccumulator metrics_accumulator(const Scenario& scenario);
 
 /// Runs a scenario. Throws InputError for an invalid scenario, SimulationError when the state
 /// becomes non-finite or leaves the physical bounds (naming the time and the variable).
