@@ -373,9 +373,15 @@ def test_a_python_bc_gives_the_builtin_bc_metrics(case, number):
 # --- threads, memory --------------------------------------------------------------------------
 
 def test_runs_release_the_gil(case):
-    """While one thread is inside a 2000 s run, the main thread keeps running Python."""
+    """While one thread is inside a long run, the main thread keeps running Python."""
     s = case(1)
+    # Long enough to last about half a second on this machine, whatever its speed (the window
+    # must hold many main-thread stamps): time a 2000 s run, then scale the duration.
     s.set("timing.duration_s", 2000.0)
+    start = time.perf_counter()
+    auvsim.simulate(s, keep_trace=False)
+    seconds_per_simulated_s = (time.perf_counter() - start) / 2000.0
+    s.set("timing.duration_s", float(round(min(1e6, max(2000.0, 0.5 / seconds_per_simulated_s)))))
     window = {}
 
     def run():
