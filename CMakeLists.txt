@@ -47,6 +47,8 @@ add_library(auvsim
   src/environment/current.cpp
   src/actuators/fin_allocation.cpp
   src/guidance/reference.cpp
+  src/guidance/guidance.cpp
+  src/guidance/schedule_guidance.cpp
   src/control/common.cpp
   src/control/bc.cpp
   src/control/smc.cpp

@@ -34,6 +34,7 @@ from ._auvsim import (  # noqa: F401  (re-exported)
     Campaign,
     DepthGainSet,
     FinParams,
+    GuidanceOutput,
     HeadingGainSet,
     HydroCoefficients,
     InputError,
@@ -65,7 +66,7 @@ __version__ = _auvsim.__version__
 __all__ = [
     "ActuatorCommand", "Autopilot", "AutopilotOutput", "BcDepthGains", "BcHeadingGains",
     "BismcDepthGains", "BismcHeadingGains", "Campaign", "DepthController", "DepthGainSet",
-    "FinParams", "HeadingController", "HeadingGainSet", "HydroCoefficients", "InputError",
+    "FinParams", "GuidanceOutput", "HeadingController", "HeadingGainSet", "HydroCoefficients", "InputError",
     "Measurement", "NativeDepthController", "NativeHeadingController", "PitchModel",
     "ReferenceSample", "RigidBody", "Scenario", "ServoParams", "SimulationError",
     "SimulationResult", "Simulator", "SixDofVehicle", "SmcDepthGains", "SmcHeadingGains", "StoreError",
@@ -257,10 +258,15 @@ class Trace(_MappingBase):
     """A run's trace: one numpy float64 array per column (SI units, see `units`), rows every
     log period from t = 0 and the last tick. `tick` is int64."""
 
-    def __init__(self, columns: Dict[str, Any]):
+    def __init__(self, columns: Dict[str, Any], guidance_fields=()):
         self._columns = columns
         self.units = _TRACE_UNITS
         self.descriptions = _TRACE_DESCRIPTIONS
+        if guidance_fields:  # the guidance law's own columns, after the loop's
+            self.units = _MappingProxyType(
+                {**_TRACE_UNITS, **{name: unit for name, unit, _ in guidance_fields}})
+            self.descriptions = _MappingProxyType(
+                {**_TRACE_DESCRIPTIONS, **{name: text for name, _, text in guidance_fields}})
 
     def __getitem__(self, name: str):
         try:
@@ -293,8 +299,9 @@ class SimulationResult:
     """What a run gave: `metrics` (nested dict as the summary files write it: heading and depth
     IAE/AVE/ITAE/ASSE in deg or m units, fin activity) and `trace` (a Trace, or None)."""
 
-    def __init__(self, columns: Optional[Dict[str, Any]], metrics_json: str, scenario: str):
-        self.trace = Trace(columns) if columns is not None else None
+    def __init__(self, columns: Optional[Dict[str, Any]], metrics_json: str, scenario: str,
+                 guidance_fields=()):
+        self.trace = Trace(columns, guidance_fields) if columns is not None else None
         self.metrics = _json.loads(metrics_json)
         self.scenario = scenario
 
@@ -305,21 +312,26 @@ class SimulationResult:
 
 
 def simulate(scenario: Scenario, keep_trace: bool = True,
-             heading_controller: Any = None, depth_controller: Any = None) -> SimulationResult:
+             heading_controller: Any = None, depth_controller: Any = None,
+             guidance: Any = None) -> SimulationResult:
     """Runs a scenario to the end. A controller given here (any object with
     update(measurement, reference, dt_s) -> moment [N·m] and optionally reset(); see
     HeadingController) replaces the scenario's law on its axis; the fin allocation and the
-    metrics are the same as for the built-in laws. Raises InputError for an invalid scenario,
-    SimulationError when the run leaves the physical region (its `trace` attribute holds the
+    metrics are the same as for the built-in laws. A `guidance` law (any object with
+    update(measurement, dt_s) -> GuidanceOutput, optionally reset() and `log_fields`, a list of
+    names or (name, unit, description) tuples) replaces the scenario's reference schedules: the
+    controllers track what it returns, the metrics and psi_ref/z_ref are taken against its
+    reported references, and its log values become trace columns. Raises InputError for an
+    invalid scenario, SimulationError when the run leaves the physical region (its `trace` attribute holds the
     rows logged up to then)."""
     try:
-        columns, metrics = _auvsim.simulate(scenario, keep_trace, heading_controller,
-                                            depth_controller)
+        columns, metrics, fields = _auvsim.simulate(scenario, keep_trace, heading_controller,
+                                                    depth_controller, guidance)
     except SimulationError as error:
         if isinstance(error.trace, dict):  # what was logged before the failure, as a Trace
             error.trace = Trace(error.trace)
         raise
-    return SimulationResult(columns, metrics, scenario.name)
+    return SimulationResult(columns, metrics, scenario.name, fields)
 
 
 def simulate_six_dof(scenario: Scenario, plant: SixDofVehicle,
@@ -344,11 +356,12 @@ class Simulator:
     Simulator gets a RuntimeError."""
 
     def __init__(self, scenario: Scenario, keep_trace: bool = True,
-                 heading_controller: Any = None, depth_controller: Any = None):
+                 heading_controller: Any = None, depth_controller: Any = None,
+                 guidance: Any = None):
         self._name = scenario.name
         self._result = None
         self._native = _auvsim.Simulator(scenario, keep_trace, heading_controller,
-                                         depth_controller)
+                                         depth_controller, guidance=guidance)
 
     def step(self) -> None:
         """One control tick: measure, decide, log, integrate to the next tick."""
@@ -365,8 +378,8 @@ class Simulator:
     def result(self) -> SimulationResult:
         """The metrics and trace of the finished run (the same object on every call)."""
         if self._result is None:
-            columns, metrics = self._native.result()
-            self._result = SimulationResult(columns, metrics, self._name)
+            columns, metrics, fields = self._native.result()
+            self._result = SimulationResult(columns, metrics, self._name, fields)
         return self._result
 
     time_s = property(lambda self: self._native.time_s, doc="time of the state [s]")

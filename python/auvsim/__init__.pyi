@@ -2,7 +2,7 @@
 # Units: SI, angles in rad, {I} north-east-down, velocities in {B}; scenario and vehicle
 # parameters in their files' units (degrees where the name ends in _deg).
 from collections.abc import Mapping
-from typing import Any, Callable, Dict, Iterator, List, Optional, Tuple, Union
+from typing import Any, Callable, Dict, Iterator, List, Optional, Sequence, Tuple, Union
 from os import PathLike
 
 import numpy as np
@@ -249,6 +249,17 @@ class ReferenceSample:
     accel: float
     def __init__(self, value: float = ..., rate: float = ..., accel: float = ...) -> None: ...
 
+class GuidanceOutput:
+    heading: ReferenceSample
+    depth: ReferenceSample
+    heading_reported: ReferenceSample
+    depth_reported: ReferenceSample
+    log: List[float]
+    def __init__(self, heading: Union[float, ReferenceSample], depth: Union[float, ReferenceSample],
+                 log: Sequence[float] = ...,
+                 heading_reported: Optional[Union[float, ReferenceSample]] = ...,
+                 depth_reported: Optional[Union[float, ReferenceSample]] = ...) -> None: ...
+
 class YawModel:
     inertia: float
     @staticmethod
@@ -301,11 +312,12 @@ class AutopilotOutput:
     heading_reference: ReferenceSample
     depth_reference: ReferenceSample
     theta_reference_rad: float
+    guidance_log: List[float]
 
 class Autopilot:
     control_period_s: float
     def __init__(self, scenario: Scenario, heading_controller: Any = ...,
-                 depth_controller: Any = ...) -> None: ...
+                 depth_controller: Any = ..., guidance: Any = ...) -> None: ...
     def update(self, measurement: Measurement) -> AutopilotOutput: ...
     def reset(self) -> None: ...
 
@@ -327,7 +339,7 @@ class SimulationResult:
     scenario: str
 
 def simulate(scenario: Scenario, keep_trace: bool = ..., heading_controller: Any = ...,
-             depth_controller: Any = ...) -> SimulationResult: ...
+             depth_controller: Any = ..., guidance: Any = ...) -> SimulationResult: ...
 def simulate_six_dof(scenario: Scenario, plant: SixDofVehicle,
                      keep_trace: bool = ...) -> SimulationResult: ...
 def with_six_dof_plant(scenario: Scenario, plant: SixDofVehicle) -> Scenario: ...
@@ -341,7 +353,7 @@ class Simulator:
     state: npt.NDArray[np.float64]
     last_record: Optional[Dict[str, float]]
     def __init__(self, scenario: Scenario, keep_trace: bool = ..., heading_controller: Any = ...,
-                 depth_controller: Any = ...) -> None: ...
+                 depth_controller: Any = ..., guidance: Any = ...) -> None: ...
     def step(self) -> None: ...
     def advance_to(self, t_s: float) -> None: ...
     def run(self) -> None: ...

@@ -7,6 +7,7 @@
 #include <pybind11/stl.h>
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <chrono>
@@ -271,9 +272,13 @@ class ColumnTraceSink final : public TickSink {
   static constexpr std::size_t kColumns = kTraceColumns;
   ColumnTraceSink(std::size_t stride, std::size_t expected_ticks)
       : recorder_(stride, expected_ticks) {}
+  void on_start(const RunStart& run) override {
+    guidance_fields_.assign(run.guidance_fields.begin(), run.guidance_fields.end());
+  }
   void on_tick(const LogRecord& record) override { recorder_.on_tick(record); }
   void on_finish() override { recorder_.on_finish(); }
-  /// {name: array}; the records are released afterwards.
+  /// {name: array}, the guidance law's own columns after the loop's; the records are released
+  /// afterwards.
   py::dict take() {
     const std::vector<LogRecord> records = recorder_.take();
     const auto rows = static_cast<py::ssize_t>(records.size());
@@ -298,19 +303,31 @@ class ColumnTraceSink final : public TickSink {
     py::dict out;
     out["tick"] = ticks;
     for (std::size_t c = 0; c < kColumns; ++c) out[trace_columns()[c].name] = arrays[c];
+    for (std::size_t g = 0; g < guidance_fields_.size(); ++g) {
+      py::array_t<double> column(rows);
+      double* values = column.mutable_data();
+      for (py::ssize_t i = 0; i < rows; ++i) {
+        values[i] = records[static_cast<std::size_t>(i)].guidance_log.values[g];
+      }
+      out[py::str(guidance_fields_[g].name)] = column;
+    }
     return out;
   }
 
  private:
   TraceRecorder recorder_;
+  std::vector<GuidanceLogField> guidance_fields_;
 };
 
-py::dict record_dict(const LogRecord& record) {
+py::dict record_dict(const LogRecord& record, std::span<const GuidanceLogField> guidance_fields) {
   py::dict out;
   out["tick"] = record.tick;
   std::array<double, ColumnTraceSink::kColumns> values;
   record_values(record, values.data());
   for (std::size_t c = 0; c < values.size(); ++c) out[trace_columns()[c].name] = values[c];
+  for (std::size_t g = 0; g < guidance_fields.size(); ++g) {
+    out[py::str(guidance_fields[g].name)] = record.guidance_log.values[g];
+  }
   return out;
 }
 
@@ -320,21 +337,24 @@ std::string metrics_json(const RunMetrics& metrics) { return to_json(metrics).du
 // Controllers written in Python: any object with update(measurement, reference, dt_s) → moment
 // [N·m] and optionally reset(), called with the GIL held (the simulation itself runs without).
 
-class PythonController {
+/// A Python object with update(...) and optionally reset(), held for a C++ law: its methods
+/// are called with the GIL taken, and it lets go of them under the GIL.
+class PythonObject {
  public:
-  explicit PythonController(py::object object) : object_(std::move(object)) {
+  /// `what` names the law in messages; `signature` is the update method's, as the error shows.
+  PythonObject(py::object object, const char* what, const char* signature)
+      : object_(std::move(object)) {
     if (!py::hasattr(object_, "update")) {
-      throw InputError("", 0, "controller",
-                       "a controller needs a method update(measurement, reference, dt_s) "
-                       "returning the demanded moment [N·m]; got " +
+      throw InputError("", 0, what,
+                       std::string("a ") + what + " needs a method " + signature + "; got " +
                            std::string(py::repr(object_)));
     }
     update_ = object_.attr("update");
     if (py::hasattr(object_, "reset")) reset_ = object_.attr("reset");
   }
-  PythonController(const PythonController&) = delete;
-  PythonController& operator=(const PythonController&) = delete;
-  ~PythonController() {
+  PythonObject(const PythonObject&) = delete;
+  PythonObject& operator=(const PythonObject&) = delete;
+  ~PythonObject() {
     py::gil_scoped_acquire gil;
     update_ = py::object();
     reset_ = py::object();
@@ -344,21 +364,14 @@ class PythonController {
     py::gil_scoped_acquire gil;
     if (reset_) reset_();
   }
-  double update(const Measurement& m, const ReferenceSample& reference, double dt_s) {
-    py::gil_scoped_acquire gil;
-    if (!update_) throw std::runtime_error("a controller released by the garbage collector ran");
-    py::object moment = update_(m, reference, dt_s);
-    if (!py::isinstance<py::bool_>(moment) && !is_numpy_bool(moment)) {
-      try {
-        return moment.cast<double>();
-      } catch (const py::cast_error&) {
-      }
-    }
-    throw py::type_error(
-        "a controller's update() must return the demanded moment as a number [N·m], got " +
-        std::string(py::repr(moment)));
+  /// update(args...) with the GIL held (the caller takes it).
+  template <class... Args>
+  py::object call_update(Args&&... args) {
+    if (!update_) throw std::runtime_error("a Python law released by the garbage collector ran");
+    return update_(std::forward<Args>(args)...);
   }
-  /// For the garbage collector: the Python objects held (a controller may refer back to the
+  const py::object& object() const { return object_; }
+  /// For the garbage collector: the Python objects held (a law may refer back to the
   /// Simulator or Autopilot that holds it, a cycle only the collector can free).
   int traverse(visitproc visit, void* arg) const {
     Py_VISIT(object_.ptr());
@@ -374,6 +387,28 @@ class PythonController {
 
  private:
   py::object object_, update_, reset_;
+};
+
+// Controllers written in Python: any object with update(measurement, reference, dt_s) → moment
+// [N·m] and optionally reset(), called with the GIL held (the simulation itself runs without).
+class PythonController : public PythonObject {
+ public:
+  explicit PythonController(py::object object)
+      : PythonObject(std::move(object), "controller",
+                     "update(measurement, reference, dt_s) returning the demanded moment [N·m]") {}
+  double update(const Measurement& m, const ReferenceSample& reference, double dt_s) {
+    py::gil_scoped_acquire gil;
+    py::object moment = call_update(m, reference, dt_s);
+    if (!py::isinstance<py::bool_>(moment) && !is_numpy_bool(moment)) {
+      try {
+        return moment.cast<double>();
+      } catch (const py::cast_error&) {
+      }
+    }
+    throw py::type_error(
+        "a controller's update() must return the demanded moment as a number [N·m], got " +
+        std::string(py::repr(moment)));
+  }
 };
 
 /// A Python controller as the Autopilot's heading (Law = HeadingController) or depth
@@ -396,23 +431,104 @@ class PythonLaw final : public Law {
 using PythonHeadingController = PythonLaw<HeadingController>;
 using PythonDepthController = PythonLaw<DepthController>;
 
-/// The Python controllers of an autopilot, for the garbage collector.
-int traverse_controllers(const Autopilot& autopilot, visitproc visit, void* arg) {
+/// Guidance written in Python: any object with update(measurement, dt_s) → GuidanceOutput, and
+/// optionally reset() and `log_fields`, a list of names or (name, unit, description) tuples of
+/// the values its outputs' `log` holds (trace columns: the unit in the name, "cross_track_m").
+class PythonGuidance final : public Guidance {
+ public:
+  explicit PythonGuidance(py::object object)
+      : law_(std::move(object), "guidance",
+             "update(measurement, dt_s) returning a GuidanceOutput") {
+    if (py::hasattr(law_.object(), "log_fields")) {
+      for (py::handle entry : law_.object().attr("log_fields")) {
+        if (py::isinstance<py::str>(entry)) {
+          fields_.push_back({entry.cast<std::string>(), "-", ""});
+          continue;
+        }
+        const py::tuple parts = py::reinterpret_borrow<py::object>(entry).cast<py::tuple>();
+        if (parts.size() != 3) {
+          throw InputError("", 0, "guidance.log_fields",
+                           "each entry is a name or a (name, unit, description) tuple; got " +
+                               std::string(py::repr(entry)));
+        }
+        fields_.push_back({parts[0].cast<std::string>(), parts[1].cast<std::string>(),
+                           parts[2].cast<std::string>()});
+      }
+    }
+    const std::string problem = guidance_log_fields_problem(fields_);
+    if (!problem.empty()) throw InputError("", 0, "guidance.log_fields", problem);
+  }
+  void reset() override { law_.reset(); }
+  GuidanceOutput update(const Measurement& m, double dt_s) override {
+    py::gil_scoped_acquire gil;
+    py::object out = law_.call_update(m, dt_s);
+    if (!py::isinstance<GuidanceOutput>(out)) {
+      throw py::type_error("a guidance law's update() must return an auvsim.GuidanceOutput, got " +
+                           std::string(py::repr(out)));
+    }
+    const GuidanceOutput& result = out.cast<const GuidanceOutput&>();
+    if (result.log.count != fields_.size()) {
+      throw py::value_error("a guidance law's update() returned " +
+                            std::to_string(result.log.count) + " log values for its " +
+                            std::to_string(fields_.size()) + " log_fields");
+    }
+    return result;
+  }
+  std::span<const GuidanceLogField> log_fields() const override { return fields_; }
+  /// From the law's optional reference_segments() → {"heading_starts_s": [...],
+  /// "depth_starts_s": [...], "heading_steps": bool, "depth_steps": bool} (missing keys: no
+  /// segments, steps).
+  ReferenceSegments reference_segments() const override {
+    py::gil_scoped_acquire gil;
+    ReferenceSegments out;
+    if (!py::hasattr(law_.object(), "reference_segments")) return out;
+    const py::dict d = law_.object().attr("reference_segments")().cast<py::dict>();
+    if (d.contains("heading_starts_s")) {
+      out.heading_starts_s = d["heading_starts_s"].cast<std::vector<double>>();
+    }
+    if (d.contains("depth_starts_s")) {
+      out.depth_starts_s = d["depth_starts_s"].cast<std::vector<double>>();
+    }
+    if (d.contains("heading_steps")) out.heading_steps = d["heading_steps"].cast<bool>();
+    if (d.contains("depth_steps")) out.depth_steps = d["depth_steps"].cast<bool>();
+    for (const auto* starts : {&out.heading_starts_s, &out.depth_starts_s}) {
+      if (!std::is_sorted(starts->begin(), starts->end())) {
+        throw InputError("", 0, "guidance.reference_segments",
+                         "segment starts must be in increasing time order");
+      }
+    }
+    return out;
+  }
+  std::string_view name() const override { return "python"; }
+  PythonObject& law() { return law_; }
+
+ private:
+  PythonObject law_;
+  std::vector<GuidanceLogField> fields_;
+};
+
+/// The Python laws of an autopilot (controllers and guidance), for the garbage collector.
+std::vector<PythonObject*> python_laws(const Autopilot& autopilot) {
+  std::vector<PythonObject*> out;
   if (auto* h = dynamic_cast<const PythonHeadingController*>(autopilot.heading_controller())) {
-    if (int r = h->controller().traverse(visit, arg)) return r;
+    out.push_back(&const_cast<PythonHeadingController*>(h)->controller());
   }
   if (auto* d = dynamic_cast<const PythonDepthController*>(autopilot.depth_controller())) {
-    if (int r = d->controller().traverse(visit, arg)) return r;
+    out.push_back(&const_cast<PythonDepthController*>(d)->controller());
+  }
+  if (auto* g = dynamic_cast<const PythonGuidance*>(&autopilot.guidance())) {
+    out.push_back(&const_cast<PythonGuidance*>(g)->law());
+  }
+  return out;
+}
+int traverse_controllers(const Autopilot& autopilot, visitproc visit, void* arg) {
+  for (const PythonObject* law : python_laws(autopilot)) {
+    if (int r = law->traverse(visit, arg)) return r;
   }
   return 0;
 }
 void clear_controllers(const Autopilot& autopilot) {
-  if (auto* h = dynamic_cast<const PythonHeadingController*>(autopilot.heading_controller())) {
-    const_cast<PythonHeadingController*>(h)->controller().clear();
-  }
-  if (auto* d = dynamic_cast<const PythonDepthController*>(autopilot.depth_controller())) {
-    const_cast<PythonDepthController*>(d)->controller().clear();
-  }
+  for (PythonObject* law : python_laws(autopilot)) law->clear();
 }
 
 /// A class whose objects hold Python controllers takes part in garbage collection.
@@ -439,14 +555,16 @@ py::custom_type_setup collected() {
   });
 }
 
-/// Puts Python controllers (where given) into an autopilot.
-void install_controllers(Autopilot& autopilot, const py::object& heading, const py::object& depth) {
+/// Puts Python controllers and guidance (where given) into an autopilot.
+void install_controllers(Autopilot& autopilot, const py::object& heading, const py::object& depth,
+                         const py::object& guidance = py::none()) {
   if (!heading.is_none()) {
     autopilot.set_heading_controller(std::make_unique<PythonHeadingController>(heading));
   }
   if (!depth.is_none()) {
     autopilot.set_depth_controller(std::make_unique<PythonDepthController>(depth));
   }
+  if (!guidance.is_none()) autopilot.set_guidance(std::make_unique<PythonGuidance>(guidance));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -456,14 +574,14 @@ void install_controllers(Autopilot& autopilot, const py::object& heading, const 
 class PySimulator {
  public:
   PySimulator(const Scenario& scenario, bool keep_trace, const py::object& heading,
-              const py::object& depth, bool track_last = true)
+              const py::object& depth, bool track_last = true,
+              const py::object& guidance = py::none())
       : scenario_(scenario),
-        simulator_(std::make_unique<Simulator>(make_simulator(scenario_))),
-        metrics_(metrics_accumulator(scenario_)),
+        simulator_(with_laws(make_simulator(scenario_), heading, depth, guidance)),
+        metrics_(metrics_accumulator(scenario_, simulator_->autopilot().guidance())),
         trace_(scenario_.timing.log_stride(), keep_trace ? simulator_->ticks() + 1 : 0),
         last_([this](const LogRecord& record) { last_record_ = record; }),
         keep_trace_(keep_trace) {
-    install_controllers(simulator_->autopilot(), heading, depth);
     simulator_->add_sink(metrics_);
     if (keep_trace_) simulator_->add_sink(trace_);
     if (track_last) simulator_->add_sink(last_);
@@ -482,7 +600,8 @@ class PySimulator {
   const Simulator& simulator() const { return *simulator_; }
   const LogRecord& last_record() const { return last_record_; }
   bool stepped() const { return simulator_->tick() > 0 || simulator_->done(); }
-  /// (trace columns or None, metrics JSON) once the run is done.
+  /// (trace columns or None, metrics JSON, the guidance law's log fields as (name, unit,
+  /// description)) once the run is done.
   py::tuple result() {
     check_idle();
     if (!simulator_->done()) {
@@ -491,7 +610,11 @@ class PySimulator {
     if (taken_) throw std::logic_error("Simulator.result(): already taken");
     taken_ = true;
     py::object columns = keep_trace_ ? py::object(trace_.take()) : py::none();
-    return py::make_tuple(columns, metrics_json(metrics_.result()));
+    py::list fields;
+    for (const GuidanceLogField& f : simulator_->autopilot().guidance().log_fields()) {
+      fields.append(py::make_tuple(f.name, f.unit, f.description));
+    }
+    return py::make_tuple(columns, metrics_json(metrics_.result()), fields);
   }
 
   /// The trace logged so far, taken (a run that failed keeps it for its error).
@@ -504,6 +627,15 @@ class PySimulator {
   }
 
  private:
+  /// The simulator with the Python laws given installed (before the metrics, which take the
+  /// guidance law's reference segments).
+  static std::unique_ptr<Simulator> with_laws(Simulator simulator, const py::object& heading,
+                                              const py::object& depth, const py::object& guidance) {
+    auto out = std::make_unique<Simulator>(std::move(simulator));
+    install_controllers(out->autopilot(), heading, depth, guidance);
+    return out;
+  }
+
   template <class F>
   void guarded(F&& f) {
     if (busy_.exchange(true)) {
@@ -536,8 +668,8 @@ const Autopilot& autopilot_of_simulator(const PySimulator& s) { return s.simulat
 const Autopilot& autopilot_itself(const Autopilot& a) { return a; }
 
 py::tuple simulate_scenario(const Scenario& scenario, bool keep_trace, const py::object& heading,
-                            const py::object& depth) {
-  PySimulator simulator(scenario, keep_trace, heading, depth, /*track_last=*/false);
+                            const py::object& depth, const py::object& guidance) {
+  PySimulator simulator(scenario, keep_trace, heading, depth, /*track_last=*/false, guidance);
   try {
     simulator.run();
   } catch (const SimulationError& error) {  // with what was logged up to the failure
@@ -907,6 +1039,49 @@ PYBIND11_MODULE(_auvsim, m) {
     return out.str();
   });
 
+  py::class_<GuidanceOutput>(m, "GuidanceOutput",
+                             "What a guidance law returns each tick: the references the "
+                             "controllers track, those the run is measured against, its log.")
+      .def(py::init([](py::handle heading, py::handle depth, py::handle log,
+                       py::handle heading_reported, py::handle depth_reported) {
+             const auto sample = [](py::handle value, const char* name) {
+               if (py::isinstance<ReferenceSample>(value)) return value.cast<ReferenceSample>();
+               return ReferenceSample{number_from(value, name), 0.0, 0.0};
+             };
+             GuidanceOutput out;
+             out.heading_tracked = sample(heading, "heading");
+             out.depth_tracked = sample(depth, "depth");
+             out.heading_reported = heading_reported.is_none()
+                                        ? out.heading_tracked
+                                        : sample(heading_reported, "heading_reported");
+             out.depth_reported = depth_reported.is_none()
+                                      ? out.depth_tracked
+                                      : sample(depth_reported, "depth_reported");
+             for (py::handle value : log) {
+               if (out.log.count == GuidanceLogValues::kMaxFields) {
+                 throw py::value_error("a GuidanceOutput holds at most " +
+                                       std::to_string(GuidanceLogValues::kMaxFields) +
+                                       " log values");
+               }
+               out.log.values[out.log.count++] = number_from(value, "log");
+             }
+             return out;
+           }),
+           py::arg("heading"), py::arg("depth"), py::arg("log") = py::tuple(),
+           py::arg("heading_reported") = py::none(), py::arg("depth_reported") = py::none(),
+           "heading: ψ_d [rad], depth: z_d [m, NED] (numbers or ReferenceSamples with rates); "
+           "the reported ones default to them; log: the values of the law's log_fields")
+      .def_readonly("heading", &GuidanceOutput::heading_tracked, "ψ_d the controller tracks")
+      .def_readonly("depth", &GuidanceOutput::depth_tracked, "z_d the controller tracks")
+      .def_readonly("heading_reported", &GuidanceOutput::heading_reported,
+                    "ψ_d the run is measured against (psi_ref)")
+      .def_readonly("depth_reported", &GuidanceOutput::depth_reported,
+                    "z_d the run is measured against (z_ref)")
+      .def_property_readonly("log", [](const GuidanceOutput& o) {
+        const std::span<const double> values = o.log.view();
+        return std::vector<double>(values.begin(), values.end());
+      });
+
   py::class_<control::YawModel>(m, "YawModel",
                                 "The heading design model (paper eq. 8): I_r ṙ = f_N + τ_r.")
       .def_static("from_vehicle", &control::YawModel::from, py::arg("vehicle"))
@@ -1043,7 +1218,8 @@ PYBIND11_MODULE(_auvsim, m) {
     return out;
   });
   m.def("simulate", &simulate_scenario, py::arg("scenario"), py::arg("keep_trace") = true,
-        py::arg("heading_controller") = py::none(), py::arg("depth_controller") = py::none());
+        py::arg("heading_controller") = py::none(), py::arg("depth_controller") = py::none(),
+        py::arg("guidance") = py::none());
   m.def("simulate_six_dof", &simulate_six_dof_plant, py::arg("scenario"), py::arg("plant"),
         py::arg("keep_trace") = true);
   m.def("with_six_dof_plant", &with_six_dof_plant, py::arg("scenario"), py::arg("plant"));
@@ -1060,10 +1236,11 @@ PYBIND11_MODULE(_auvsim, m) {
         py::arg("keep_trace") = true, py::arg("repeats") = 5);
 
   py::class_<PySimulator>(m, "Simulator", collected<PySimulator, &autopilot_of_simulator>())
-      .def(py::init<const Scenario&, bool, const py::object&, const py::object&, bool>(),
+      .def(py::init<const Scenario&, bool, const py::object&, const py::object&, bool,
+                    const py::object&>(),
            py::arg("scenario"), py::arg("keep_trace") = true,
            py::arg("heading_controller") = py::none(), py::arg("depth_controller") = py::none(),
-           py::arg("track_last") = true)
+           py::arg("track_last") = true, py::arg("guidance") = py::none())
       .def("step", &PySimulator::step)
       .def("advance_to", &PySimulator::advance_to, py::arg("t_s"))
       .def("run", &PySimulator::run)
@@ -1083,7 +1260,7 @@ PYBIND11_MODULE(_auvsim, m) {
       .def_property_readonly("last_record", [](const PySimulator& s) -> py::object {
         s.check_idle();
         if (!s.stepped()) return py::none();
-        return record_dict(s.last_record());
+        return record_dict(s.last_record(), s.simulator().autopilot().guidance().log_fields());
       });
   m.def("state_layout", []() {
     py::list out;
@@ -1106,23 +1283,31 @@ PYBIND11_MODULE(_auvsim, m) {
       .def_readonly("pitch_moment_Nm", &AutopilotOutput::pitch_moment_Nm,
                     "demanded pitch moment τ_q [N·m] (NaN without a depth law)")
       .def_readonly("heading_reference", &AutopilotOutput::heading_reference,
-                    "ψ_d as scheduled, before the prefilter [rad]")
+                    "ψ_d as guidance reports it, before a prefilter [rad]")
       .def_readonly("depth_reference", &AutopilotOutput::depth_reference,
-                    "z_d as scheduled, before the prefilter [m, NED]")
+                    "z_d as guidance reports it, before a prefilter [m, NED]")
+      .def_property_readonly(
+          "guidance_log",
+          [](const AutopilotOutput& o) {
+            const std::span<const double> values = o.guidance_log.view();
+            return std::vector<double>(values.begin(), values.end());
+          },
+          "the guidance law's own log values (in the order of its log_fields)")
       .def_readonly("theta_reference_rad", &AutopilotOutput::theta_reference_rad,
                     "θ_d of the depth law [rad] (NaN without one)");
   py::class_<Autopilot>(m, "Autopilot", collected<Autopilot, &autopilot_itself>(),
                         "The autopilot a vehicle runs: update(Measurement) each control period "
                         "→ AutopilotOutput (saturated fin commands [rad], propeller [rpm]).")
-      .def(py::init([](const Scenario& s, const py::object& heading, const py::object& depth) {
+      .def(py::init([](const Scenario& s, const py::object& heading, const py::object& depth,
+                       const py::object& guidance) {
              validate_scenario(s);
              auto autopilot = std::make_unique<Autopilot>(
                  s.autopilot_config(), s.autopilot_vehicle ? *s.autopilot_vehicle : s.vehicle);
-             install_controllers(*autopilot, heading, depth);
+             install_controllers(*autopilot, heading, depth, guidance);
              return autopilot;
            }),
            py::arg("scenario"), py::arg("heading_controller") = py::none(),
-           py::arg("depth_controller") = py::none())
+           py::arg("depth_controller") = py::none(), py::arg("guidance") = py::none())
       .def("update", &Autopilot::update, py::arg("measurement"),
            "One control tick at measurement.time_s: guidance, both laws, fin allocation.")
       .def("reset", &Autopilot::reset, "Back to the state before the first update.")

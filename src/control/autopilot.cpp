@@ -2,8 +2,11 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "auvsim/core/error.hpp"
+#include "auvsim/guidance/schedule_guidance.hpp"
 
 namespace auvsim {
 
@@ -12,16 +15,14 @@ Autopilot::Autopilot(const AutopilotConfig& config, const Vehicle& vehicle)
       allocation_(vehicle),
       heading_(make_heading_controller(config.heading, vehicle)),
       depth_(make_depth_controller(config.depth, vehicle)),
-      heading_prefilter_(config.guidance.heading_prefilter),
-      depth_prefilter_(config.guidance.depth_prefilter) {
+      guidance_(std::make_unique<ScheduleGuidance>(config.guidance)) {
   reset();
 }
 
 void Autopilot::reset() {
   if (heading_) heading_->reset();
   if (depth_) depth_->reset();
-  heading_prefilter_.reset();
-  depth_prefilter_.reset();
+  guidance_->reset();
 }
 
 void Autopilot::set_heading_controller(std::unique_ptr<HeadingController> controller) {
@@ -34,6 +35,18 @@ void Autopilot::set_depth_controller(std::unique_ptr<DepthController> controller
   if (depth_) depth_->reset();
 }
 
+void Autopilot::set_guidance(std::unique_ptr<Guidance> guidance) {
+  if (!guidance) throw std::invalid_argument("Autopilot::set_guidance: no guidance law given");
+  const std::string problem = guidance_log_fields_problem(guidance->log_fields());
+  if (!problem.empty()) {
+    throw std::invalid_argument("Autopilot::set_guidance: guidance '" +
+                                std::string(guidance->name()) + "': " + problem);
+  }
+  guidance_log_count_ = guidance->log_fields().size();
+  guidance_ = std::move(guidance);
+  guidance_->reset();
+}
+
 AutopilotOutput Autopilot::update(const Measurement& m) {
   const double t = m.time_s;
   const double dt = config_.control_period_s;
@@ -41,10 +54,17 @@ AutopilotOutput Autopilot::update(const Measurement& m) {
   const double measured_speed = control::measured_speed_mps(m);
 
   AutopilotOutput out;
-  out.heading_reference = config_.guidance.heading.sample(t);
-  out.depth_reference = config_.guidance.depth.sample(t);
-  const ReferenceSample psi_ref = heading_prefilter_.apply(out.heading_reference, dt);
-  const ReferenceSample z_ref = depth_prefilter_.apply(out.depth_reference, dt);
+  const GuidanceOutput guidance = guidance_->update(m, dt);
+  out.heading_reference = guidance.heading_reported;
+  out.depth_reference = guidance.depth_reported;
+  if (guidance.log.count != guidance_log_count_) {
+    throw std::logic_error("guidance '" + std::string(guidance_->name()) + "' returned " +
+                           std::to_string(guidance.log.count) + " log values for its " +
+                           std::to_string(guidance_log_count_) + " log fields");
+  }
+  out.guidance_log = guidance.log;
+  const ReferenceSample& psi_ref = guidance.heading_tracked;
+  const ReferenceSample& z_ref = guidance.depth_tracked;
 
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   double rudder = config_.heading.fixed_fin_rad;

@@ -241,13 +241,24 @@ class RowWriter {
 
 }  // namespace
 
-const std::string& trace_csv_header() {
+std::string trace_csv_header(std::span<const GuidanceLogField> guidance_fields) {
   static const std::string header =
       "time_s,x_m,y_m,z_m,theta_deg,psi_deg,u_mps,v_mps,w_mps,q_degps,r_degps,u_r_mps,v_r_mps,"
       "w_r_mps,psi_ref_deg,z_ref_m,theta_ref_deg,rudder_cmd_deg,rudder_deg,elevator_cmd_deg,"
       "elevator_deg,thrust_N,current_north_mps,current_east_mps,current_down_mps,"
-      "current_speed_mps\n";
-  return header;
+      "current_speed_mps";
+  std::string out = header;
+  for (const GuidanceLogField& field : guidance_fields) {
+    const std::string column = "," + field.name + ",";
+    if (("," + header + ",").find(column) != std::string::npos) {
+      throw InvalidParameterError({field.name,
+                                   "a guidance log field may not take the name of a "
+                                   "trace column of the loop's own"});
+    }
+    out += "," + field.name;
+  }
+  out.push_back('\n');
+  return out;
 }
 
 void append_trace_csv_row(std::string& out, const LogRecord& s) {
@@ -271,11 +282,16 @@ void append_trace_csv_row(std::string& out, const LogRecord& s) {
     row.general(value);
   }
   row.general(s.current_speed_mps, false);
+  for (double value : s.guidance_log.view()) {
+    out.push_back(',');
+    row.general(value, false);
+  }
   out.push_back('\n');
 }
 
-std::string trace_to_csv(const std::vector<LogRecord>& trace, std::size_t stride) {
-  std::string out = trace_csv_header();
+std::string trace_to_csv(const std::vector<LogRecord>& trace, std::size_t stride,
+                         std::span<const GuidanceLogField> guidance_fields) {
+  std::string out = trace_csv_header(guidance_fields);
   stride = std::max<std::size_t>(stride, 1);
   out.reserve(out.size() + (trace.size() / stride + 1) * 300);
   for (std::size_t k = 0; k < trace.size(); ++k) {
@@ -318,7 +334,7 @@ void write_run_outputs(const std::string& directory, const Scenario& scenario,
   }
   const fs::path dir(directory);
   write_files_together(
-      {{(dir / "trace.csv").string(), trace_to_csv(result.trace)},
+      {{(dir / "trace.csv").string(), trace_to_csv(result.trace, 1, result.guidance_fields)},
        {(dir / "summary.json").string(), summary_to_json(scenario, result.metrics, changes)}});
 }
 
@@ -337,7 +353,12 @@ CsvTraceSink::CsvTraceSink(std::string path, std::size_t stride)
     throw output_error("cannot create", partial_path_, reason);
   }
   state.sink_files.insert(partial_path_);
-  buffer_ = trace_csv_header();
+}
+
+void CsvTraceSink::on_start(const RunStart& run) {
+  if (header_written_) return;
+  buffer_ = trace_csv_header(run.guidance_fields) + buffer_;
+  header_written_ = true;
 }
 
 CsvTraceSink::~CsvTraceSink() {
@@ -359,6 +380,7 @@ void CsvTraceSink::flush_buffer() {
 }
 
 void CsvTraceSink::on_tick(const LogRecord& record) {
+  if (!header_written_) on_start({});
   if (record.tick % stride_ == 0) {
     append_trace_csv_row(buffer_, record);
     last_pending_ = false;
@@ -370,6 +392,7 @@ void CsvTraceSink::on_tick(const LogRecord& record) {
 }
 
 void CsvTraceSink::on_finish() {
+  if (!header_written_) on_start({});
   if (last_pending_) append_trace_csv_row(buffer_, last_);
   flush_buffer();
   const int fd = fd_;

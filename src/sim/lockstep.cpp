@@ -25,8 +25,10 @@ void run_block(std::span<const Scenario> scenarios, std::span<LockstepRun> outco
   std::vector<std::unique_ptr<Lane>> lanes;
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     const Scenario& scenario = scenarios[i];
+    Simulator simulator = make_simulator(scenario);
+    MetricsAccumulator metrics = metrics_accumulator(scenario, simulator.autopilot().guidance());
     lanes.push_back(std::make_unique<Lane>(
-        Lane{make_simulator(scenario), metrics_accumulator(scenario), &scenario, &outcomes[i]}));
+        Lane{std::move(simulator), std::move(metrics), &scenario, &outcomes[i]}));
     lanes.back()->simulator.add_sink(lanes.back()->metrics);
   }
   const Sprite200Constants& constants = lanes.front()->simulator.model().constants();

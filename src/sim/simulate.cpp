@@ -1,30 +1,40 @@
 #include "auvsim/sim/simulate.hpp"
 
 #include "auvsim/core/error.hpp"
+#include "auvsim/guidance/schedule_guidance.hpp"
 #include "auvsim/model/six_dof_model.hpp"
 #include "auvsim/sim/simulator.hpp"
 #include "auvsim/sim/trace_recorder.hpp"
 
 namespace auvsim {
 
-MetricsSpec metrics_spec(const Scenario& s) {
+MetricsSpec metrics_spec(const Scenario& s, const Guidance& guidance) {
   MetricsSpec spec;
   spec.heading_start_s = s.metrics.heading_start_s;
   spec.heading_end_s = s.metrics.heading_end_s;
   spec.depth_start_s = s.metrics.depth_start_s;
   spec.depth_end_s = s.metrics.depth_end_s;
   spec.asse_tail_fraction = s.metrics.asse_tail_fraction;
-  spec.heading_reference_times_s = s.guidance.heading.times_s();
-  spec.depth_reference_times_s = s.guidance.depth.times_s();
-  spec.heading_reference_steps = s.guidance.heading.kind() == ReferenceSchedule::Kind::steps;
-  spec.depth_reference_steps = s.guidance.depth.kind() == ReferenceSchedule::Kind::steps;
+  ReferenceSegments segments = guidance.reference_segments();
+  spec.heading_reference_times_s = std::move(segments.heading_starts_s);
+  spec.depth_reference_times_s = std::move(segments.depth_starts_s);
+  spec.heading_reference_steps = segments.heading_steps;
+  spec.depth_reference_steps = segments.depth_steps;
   spec.fin_max_angle_rad = s.vehicle.servo.max_angle_rad;
   return spec;
 }
 
-MetricsAccumulator metrics_accumulator(const Scenario& s) {
-  return MetricsAccumulator(metrics_spec(s),
+MetricsSpec metrics_spec(const Scenario& s) {
+  return metrics_spec(s, ScheduleGuidance(s.guidance));
+}
+
+MetricsAccumulator metrics_accumulator(const Scenario& s, const Guidance& guidance) {
+  return MetricsAccumulator(metrics_spec(s, guidance),
                             static_cast<double>(s.timing.ticks()) * s.timing.control_period_s);
+}
+
+MetricsAccumulator metrics_accumulator(const Scenario& s) {
+  return metrics_accumulator(s, ScheduleGuidance(s.guidance));
 }
 
 namespace {
@@ -34,7 +44,7 @@ namespace {
 template <class Simulator>
 SimulationResult run_whole(Simulator& simulator, const Scenario& scenario,
                            const SimulationOptions& options, const std::vector<TickSink*>& sinks) {
-  MetricsAccumulator metrics = metrics_accumulator(scenario);
+  MetricsAccumulator metrics = metrics_accumulator(scenario, simulator.autopilot().guidance());
   TraceRecorder trace(scenario.timing.log_stride(), options.keep_trace ? simulator.ticks() + 1 : 0);
   simulator.add_sink(metrics);
   if (options.keep_trace) simulator.add_sink(trace);
@@ -45,7 +55,8 @@ SimulationResult run_whole(Simulator& simulator, const Scenario& scenario,
     // Every caller (run, turn, reproduce, calibrate) then names the scenario file.
     throw error.in_file_if_unnamed(scenario.file);
   }
-  return {trace.take(), metrics.result()};
+  const std::span<const GuidanceLogField> fields = simulator.autopilot().guidance().log_fields();
+  return {trace.take(), metrics.result(), {fields.begin(), fields.end()}};
 }
 
 }  // namespace

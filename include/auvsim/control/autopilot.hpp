@@ -1,7 +1,8 @@
 // The Autopilot: the one object a vehicle's real-time loop calls, and the one the simulator
 // calls. Each control tick (every control_period_s):
-//   guidance:    ψ_d, z_d (and rates) from the reference schedules at m.time_s, through the
-//                optional prefilters (guidance/reference.hpp)
+//   guidance:    ψ_d, z_d (and rates) = guidance.update(m): by default the reference schedules
+//                at m.time_s through the optional prefilters (guidance/schedule_guidance.hpp),
+//                or a law installed with set_guidance (guidance/guidance.hpp)
 //   controllers: τ_r = heading.update(m, ψ_d),  τ_q = depth.update(m, z_d)   [N·m]
 //   allocation:  δ_r,d = sat(τ_r / (½ρ A_r C_L x_r V_m²) / K),  likewise δ_q,d   (FinAllocation)
 //                with V_m = |ν_m| the measured over-ground speed (floored at 0.5 m/s)
@@ -18,6 +19,7 @@
 #include "auvsim/actuators/fin_allocation.hpp"
 #include "auvsim/control/controller.hpp"
 #include "auvsim/control/factory.hpp"
+#include "auvsim/guidance/guidance.hpp"
 #include "auvsim/guidance/reference.hpp"
 #include "auvsim/model/vehicle.hpp"
 #include "auvsim/model/vehicle_model.hpp"
@@ -25,11 +27,11 @@
 namespace auvsim {
 
 struct AutopilotConfig {
-  double control_period_s = 0.01;  ///< dt handed to the controllers and the prefilters
+  double control_period_s = 0.01;  ///< dt handed to guidance and the controllers
   HeadingControlConfig heading;
   DepthControlConfig depth;
-  ReferenceGuidance guidance;
-  double propeller_rpm = 0;  ///< held constant (the paper has no speed controller)
+  ReferenceGuidance guidance;  ///< the schedules the default guidance follows
+  double propeller_rpm = 0;    ///< held constant (the paper has no speed controller)
 };
 
 /// What one tick of the autopilot decided, and why.
@@ -38,9 +40,10 @@ struct AutopilotOutput {
   /// Demanded moments [N·m] (NaN for an axis without a control law).
   double yaw_moment_Nm = 0;
   double pitch_moment_Nm = 0;
-  ReferenceSample heading_reference;  ///< as scheduled, before the prefilter [rad]
-  ReferenceSample depth_reference;    ///< as scheduled, before the prefilter [m]
+  ReferenceSample heading_reference;  ///< as guidance reports it (before a prefilter) [rad]
+  ReferenceSample depth_reference;    ///< as guidance reports it (before a prefilter) [m]
   double theta_reference_rad = 0;     ///< θ_d of the depth controller, NaN without one
+  GuidanceLogValues guidance_log;     ///< the guidance law's own log fields
 };
 
 class Autopilot {
@@ -48,7 +51,7 @@ class Autopilot {
   /// Builds the controllers the config names. Throws InvalidParameterError for invalid gains.
   Autopilot(const AutopilotConfig& config, const Vehicle& vehicle);
 
-  /// Back to the state before the first update (filters, integrals, prefilters).
+  /// Back to the state before the first update (guidance, filters, integrals).
   void reset();
   /// One control tick at m.time_s. Does not allocate. Throws SimulationError when a control
   /// law produces a non-finite fin command (naming the time and the fin).
@@ -61,18 +64,23 @@ class Autopilot {
   void set_heading_controller(std::unique_ptr<HeadingController> controller);
   /// The same for the depth axis.
   void set_depth_controller(std::unique_ptr<DepthController> controller);
+  /// Runs `guidance` in place of the config's schedules (a path follower, a user's own law in
+  /// C++ or Python). It is reset now. Throws std::invalid_argument for nullptr or a law whose
+  /// log fields cannot be trace columns (guidance_log_fields_problem).
+  void set_guidance(std::unique_ptr<Guidance> guidance);
 
   const AutopilotConfig& config() const { return config_; }
   const HeadingController* heading_controller() const { return heading_.get(); }
   const DepthController* depth_controller() const { return depth_.get(); }
+  const Guidance& guidance() const { return *guidance_; }
 
  private:
   AutopilotConfig config_;
   FinAllocation allocation_;
   std::unique_ptr<HeadingController> heading_;
   std::unique_ptr<DepthController> depth_;
-  ReferenceFilter heading_prefilter_;
-  ReferenceFilter depth_prefilter_;
+  std::unique_ptr<Guidance> guidance_;
+  std::size_t guidance_log_count_ = 0;  ///< guidance_->log_fields().size()
 };
 
 }  // namespace auvsim

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -47,13 +48,15 @@ std::string output_file_problem(const std::string& path);
 /// group of files is half written.
 void stop_output_writes();
 
-/// The CSV header row (names with units).
-const std::string& trace_csv_header();
-/// Appends one record as a CSV row (with its newline).
+/// The CSV header row (names with units), then the guidance law's own columns, where it has
+/// any (their names carry their units: "cross_track_m").
+std::string trace_csv_header(std::span<const GuidanceLogField> guidance_fields = {});
+/// Appends one record as a CSV row (with its newline), its guidance log values last.
 void append_trace_csv_row(std::string& out, const LogRecord& record);
 
 /// The trace as CSV text: the header, then every `stride`-th record plus the last.
-std::string trace_to_csv(const std::vector<LogRecord>& trace, std::size_t stride = 1);
+std::string trace_to_csv(const std::vector<LogRecord>& trace, std::size_t stride = 1,
+                         std::span<const GuidanceLogField> guidance_fields = {});
 
 /// A JSON object (as text) with the scenario's identity, timing, gains and the run's metrics;
 /// `changes` (e.g. `auvsim run --set` arguments), where given, as "changes".
@@ -67,20 +70,24 @@ void write_run_outputs(const std::string& directory, const Scenario& scenario,
                        const std::vector<std::string>& changes = {});
 
 /// A sink that streams the trace to a CSV file as the run goes (every `stride`-th tick and
-/// the last), for runs too long to keep in memory. It writes PATH.partial and renames it to
-/// PATH in on_finish; if the run stops first, the destructor removes the partial file, and
-/// stop_output_writes removes it at once. Throws OutputError when a write fails.
+/// the last), for runs too long to keep in memory; the header, with the guidance law's
+/// columns, is written at on_start (or, fed without it, at the first tick without them). It
+/// writes PATH.partial and renames it to PATH in on_finish; if the run stops first, the
+/// destructor removes the partial file, and stop_output_writes removes it at once. Throws
+/// OutputError when a write fails.
 class CsvTraceSink final : public TickSink {
  public:
   CsvTraceSink(std::string path, std::size_t stride = 1);
   ~CsvTraceSink() override;
   CsvTraceSink(const CsvTraceSink&) = delete;
   CsvTraceSink& operator=(const CsvTraceSink&) = delete;
+  void on_start(const RunStart& run) override;
   void on_tick(const LogRecord& record) override;
   void on_finish() override;
 
  private:
   void flush_buffer();
+  bool header_written_ = false;
   std::string path_;
   std::string partial_path_;
   std::size_t stride_;

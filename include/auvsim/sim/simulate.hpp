@@ -6,6 +6,7 @@
 
 #include "auvsim/analysis/metrics.hpp"
 #include "auvsim/core/error.hpp"  // InputError, thrown by the functions below
+#include "auvsim/guidance/guidance.hpp"
 #include "auvsim/model/prestero6dof.hpp"
 #include "auvsim/sim/record.hpp"
 #include "auvsim/sim/scenario.hpp"
@@ -19,11 +20,17 @@ struct SimulationOptions {
 struct SimulationResult {
   std::vector<LogRecord> trace;  ///< every log_period_s from 0, and the last tick
   RunMetrics metrics;
+  /// The guidance law's log fields: the names of each record's guidance_log values.
+  std::vector<GuidanceLogField> guidance_fields;
 };
 
-/// What the metrics of a scenario's run need to know (windows, reference segments, fin limit).
+/// What the metrics of a scenario's run need to know: the scenario's windows and fin limit, and
+/// the reference segments `guidance` reports (the law the run's Autopilot runs).
+MetricsSpec metrics_spec(const Scenario& scenario, const Guidance& guidance);
+/// metrics_spec for the scenario's own guidance, its reference schedules.
 MetricsSpec metrics_spec(const Scenario& scenario);
 /// The streaming metrics of a scenario's run: its metrics_spec, the run ending at its last tick.
+MetricsAccumulator metrics_accumulator(const Scenario& scenario, const Guidance& guidance);
 MetricsAccumulator metrics_accumulator(const Scenario& scenario);
 
 /// Runs a scenario. Throws InputError for an invalid scenario, SimulationError when the state

@@ -1,8 +1,9 @@
 // The Simulator: owns the mutable state of one run (like MuJoCo's mjData or Drake's Context),
 // steps it with fixed-step RK4 and hands every control tick to its sinks. One control tick k
-// at t_k = k · control_period_s:
-//   current v_c(t_k) → model.measure → (sensor errors) → Autopilot.update → LogRecord → every
-//   sink's on_tick
+// at t_k = k · control_period_s (before the first, every sink's on_start with the guidance
+// law's log fields):
+//   current v_c(t_k) → model.measure → (sensor errors) → Autopilot.update (guidance →
+//   controllers → fin allocation) → LogRecord → every sink's on_tick
 //   → RK4 substeps of the model derivative with the command held (current at each stage time;
 //     a substep that contains the current's switch-on is split there, so the current starts
 //     exactly at its start time) → model.project (fin stops) → model.check (throws SimulationError)
@@ -275,6 +276,7 @@ class BasicSimulator {
   LogRecord record_;  ///< reused every tick
   std::size_t tick_ = 0;
   bool done_ = false;
+  bool started_ = false;     ///< the sinks' on_start was called
   bool planned_ = false;     ///< begin_step planned this tick; end_step not yet called
   bool integrated_ = false;  ///< the planned tick was integrated
   std::vector<TickSink*> sinks_;
@@ -295,6 +297,11 @@ template <VehicleModel Model>
 std::optional<typename BasicSimulator<Model>::TickPlan> BasicSimulator<Model>::begin_step() {
   if (done_) throw std::logic_error("Simulator::step: the run is already finished");
   if (planned_) throw std::logic_error("Simulator::begin_step: the planned tick has not ended");
+  if (!started_) {
+    started_ = true;
+    const RunStart start{autopilot_.guidance().log_fields()};
+    for (TickSink* sink : sinks_) sink->on_start(start);
+  }
   const double t = time_s();
   const Vector3 current_I = current_at_(t);
   // A staged model computes the state's shared work (the Sprite 200's attitude sin/cos) once
@@ -324,6 +331,7 @@ std::optional<typename BasicSimulator<Model>::TickPlan> BasicSimulator<Model>::b
   record.thrust_N = input.thrust_N;
   record.current_I = current_I;
   record.current_speed_mps = current_at_.field().speed_mps(t);
+  record.guidance_log = decision.guidance_log;
   for (TickSink* sink : sinks_) sink->on_tick(record);
 
   if (tick_ == ticks_) {
