@@ -12,7 +12,7 @@ option(AUVSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(AUVSIM_BUILD_EXAMPLES "Build the examples" ON)
 option(AUVSIM_WERROR "Treat warnings as errors" ON)
 option(AUVSIM_BUILD_PYTHON "Build the Python module (pybind11; docs/python.md)" OFF)
-option(AUVSIM_FUZZ "Build the libFuzzer harness for the file loaders (Clang; the fuzz preset)" OFF)
+option(AUVSIM_FUZZ "Build the libFuzzer harness for the file loaders (Clang; the asan preset)" OFF)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)

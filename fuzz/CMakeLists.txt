@@ -1,5 +1,6 @@
-# The libFuzzer harness for the file loaders (the `fuzz` preset; docs/dependencies.md) and the
-# check that every build rejects the inputs in regressions/ as bad input.
+# The libFuzzer harness for the file loaders (the asan preset, built alone by the `fuzz` build
+# preset; docs/dependencies.md) and the check that every build rejects the inputs in
+# regressions/ as bad input.
 
 if(AUVSIM_BUILD_TESTS)
   add_test(NAME fuzz.regressions
@@ -10,7 +11,7 @@ endif()
 
 if(AUVSIM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    message(FATAL_ERROR "AUVSIM_FUZZ needs Clang (libFuzzer): configure with the fuzz preset")
+    message(FATAL_ERROR "AUVSIM_FUZZ needs Clang (libFuzzer): configure with the asan preset")
   endif()
   # The library is instrumented by the preset's -fsanitize=fuzzer-no-link; this links libFuzzer.
   add_executable(auvsim_fuzz_loaders loaders_fuzzer.cpp)

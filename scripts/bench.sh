@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The speed targets of docs/performance.md, measured and printed as its table.
 #   scripts/bench.sh [--compare OLD_BUILD_DIR] [--quick] [--instructions]
-# Uses the Release build in build/release (scripts/test.sh or `cmake --preset release &&
-# cmake --build --preset release`). With --compare, every figure is measured for the old build
+# Uses the Release build in build/release (configured by scripts/test.sh or `cmake --preset
+# release`; the benchmarks and the command are built here). With --compare, every figure is measured for the old build
 # too, the two in alternation (timings on a shared VM drift; alternating keeps the comparison
 # fair). --quick takes fewer repetitions. --instructions adds two rows counted by callgrind
 # (valgrind), which unlike timings do not move with the machine's load or the code's layout.
@@ -31,6 +31,8 @@ while [ $# -gt 0 ]; do
     *) echo "usage: scripts/bench.sh [--compare OLD_BUILD_DIR] [--quick] [--instructions]" >&2; exit 2 ;;
   esac
 done
+# The benchmarks are not part of the default build (scripts/test.sh does not need them).
+cmake --build --preset release --target auvsim_cli auvsim_bench auvsim_convergence >/dev/null
 for build in $new $old; do
   for binary in "$build/auvsim" "$build/bench/auvsim_bench"; do
     [ -x "$binary" ] || { echo "bench.sh: $binary is missing (build Release first)" >&2; exit 1; }

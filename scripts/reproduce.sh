@@ -5,5 +5,5 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 cmake --preset release >/dev/null
-cmake --build --preset release
+cmake --build --preset release --target auvsim_cli  # only the command: no tests, no benchmarks
 ./build/release/auvsim reproduce --out results "$@"

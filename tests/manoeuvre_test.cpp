@@ -138,9 +138,13 @@ TEST(ManoeuvreTest, ZigZagMirrorImageIsExact) {
 }
 
 TEST(ManoeuvreTest, ZigZagFiguresConvergeOnHalvingTheStep) {
-  for (const auto& [plane, fin_deg] :
+  for (const auto& [plane_case, fin_case_deg] :
        {std::pair{ZigZagPlane::horizontal, 20.0}, std::pair{ZigZagPlane::horizontal, 10.0},
         std::pair{ZigZagPlane::vertical, 10.0}}) {
+    // Copies: a lambda may not capture a structured binding before Clang 16 (the sanitizer
+    // build's compiler is Clang 14).
+    const ZigZagPlane plane = plane_case;
+    const double fin_deg = fin_case_deg;
     const auto figures = [&](double h) {
       const double angle = deg_to_rad(fin_deg);
       const double duration = plane == ZigZagPlane::horizontal ? 150 : 60;
