@@ -56,6 +56,7 @@ add_library(auvsim
   src/control/factory.cpp
   src/control/autopilot.cpp
   src/sim/scenario.cpp
+  src/sim/plant.cpp
   src/sim/simulator.cpp
   src/sim/trace_recorder.cpp
   src/sim/simulate.cpp

@@ -25,6 +25,7 @@ add_executable(auvsim_tests
   six_dof_reduction_test.cpp
   lockstep_test.cpp
   guidance_test.cpp
+  plant_stepper_test.cpp
 )
 target_link_libraries(auvsim_tests PRIVATE auvsim::auvsim auvsim_warnings GTest::gtest_main Threads::Threads)
 target_compile_definitions(auvsim_tests PRIVATE AUVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -22,16 +22,7 @@ namespace {
 using test::paper_case;
 
 bool same_vehicle(const VehicleLog& a, const VehicleLog& b) {
-  const double av[] = {a.x_m,     a.y_m,     a.z_m,     a.phi_rad,    a.theta_rad,   a.psi_rad,
-                       a.u_mps,   a.v_mps,   a.w_mps,   a.u_r_mps,    a.v_r_mps,     a.w_r_mps,
-                       a.p_radps, a.q_radps, a.r_radps, a.rudder_rad, a.elevator_rad};
-  const double bv[] = {b.x_m,     b.y_m,     b.z_m,     b.phi_rad,    b.theta_rad,   b.psi_rad,
-                       b.u_mps,   b.v_mps,   b.w_mps,   b.u_r_mps,    b.v_r_mps,     b.w_r_mps,
-                       b.p_radps, b.q_radps, b.r_radps, b.rudder_rad, b.elevator_rad};
-  for (std::size_t i = 0; i < std::size(av); ++i) {
-    if (av[i] != bv[i]) return false;
-  }
-  return true;
+  return test::vehicle_log_values(a) == test::vehicle_log_values(b);
 }
 
 bool identical(const std::vector<LogRecord>& a, const std::vector<LogRecord>& b) {

@@ -1,6 +1,7 @@
 // Shared helpers for the tests: paths into the source tree and small scenario builders.
 #pragma once
 
+#include <array>
 #include <string>
 
 #include "auvsim/io/scenario_file.hpp"
@@ -21,6 +22,13 @@ inline Scenario paper_case(int number, const std::string& family) {
   const ControllerType type = *parse_controller_type(family);
   select_controller_family(s, type, type);
   return s;
+}
+
+/// Every number of a vehicle log, in a fixed order (for comparing logs field by field).
+inline std::array<double, 17> vehicle_log_values(const VehicleLog& x) {
+  return {x.x_m,     x.y_m,     x.z_m,     x.phi_rad,    x.theta_rad,   x.psi_rad,
+          x.u_mps,   x.v_mps,   x.w_mps,   x.u_r_mps,    x.v_r_mps,     x.w_r_mps,
+          x.p_radps, x.q_radps, x.r_radps, x.rudder_rad, x.elevator_rad};
 }
 
 /// A scenario with fixed fins and no controllers, built in code (no file).

@@ -304,6 +304,25 @@ class ActuatorCommand:
     rudder_rad: float
     elevator_rad: float
     propeller_rpm: float
+    def __init__(self, rudder_rad: float = ..., elevator_rad: float = ...,
+                 propeller_rpm: float = ...) -> None: ...
+
+class PlantSnapshot:
+    state: npt.NDArray[np.float64]
+    tick: int
+
+class Plant:
+    state: npt.NDArray[np.float64]
+    time_s: float
+    tick: int
+    ticks: int
+    done: bool
+    def __init__(self, scenario: Scenario) -> None: ...
+    def measure(self) -> Measurement: ...
+    def sensed(self, truth: Measurement) -> Measurement: ...
+    def step(self, command: ActuatorCommand) -> None: ...
+    def snapshot(self) -> PlantSnapshot: ...
+    def restore(self, snapshot: PlantSnapshot) -> None: ...
 
 class AutopilotOutput:
     command: ActuatorCommand

@@ -34,6 +34,7 @@
 #include "auvsim/io/six_dof_vehicle_file.hpp"
 #include "auvsim/io/vehicle_file.hpp"
 #include "auvsim/model/six_dof_model.hpp"
+#include "auvsim/sim/plant.hpp"
 #include "auvsim/sim/scenario_parameters.hpp"
 #include "auvsim/sim/simulate.hpp"
 #include "auvsim/sim/simulator.hpp"
@@ -1262,6 +1263,65 @@ PYBIND11_MODULE(_auvsim, m) {
         if (!s.stepped()) return py::none();
         return record_dict(s.last_record(), s.simulator().autopilot().guidance().log_fields());
       });
+  // The plant apart from its autopilot (sim/plant.hpp), for a driver of the user's own.
+  using PlantState = Plant::State;
+  const auto state_array = [](const PlantState& state) {
+    py::array_t<double> out(static_cast<py::ssize_t>(state.size()));
+    std::copy(state.begin(), state.end(), out.mutable_data());
+    return out;
+  };
+  const auto state_from =
+      [](const py::array_t<double, py::array::c_style | py::array::forcecast>& values) {
+        PlantState state{};
+        if (values.ndim() != 1 || static_cast<std::size_t>(values.size()) != state.size()) {
+          throw InputError("", 0, "state",
+                           "a state vector has " + std::to_string(state.size()) +
+                               " entries (state_layout()); got " + std::to_string(values.size()) +
+                               " in " + std::to_string(values.ndim()) + " dimension(s)");
+        }
+        std::copy(values.data(), values.data() + state.size(), state.begin());
+        return state;
+      };
+  py::class_<Plant::Snapshot>(m, "PlantSnapshot",
+                              "Everything that changes while a Plant runs: its state and tick.")
+      .def_property_readonly(
+          "state", [state_array](const Plant::Snapshot& s) { return state_array(s.state); })
+      .def_readonly("tick", &Plant::Snapshot::tick);
+  py::class_<Plant>(m, "Plant",
+                    "A scenario's plant without its autopilot: measure(), sensed(), step(command) "
+                    "one control period, state, snapshot()/restore(). For an autopilot of your "
+                    "own driving the simulated vehicle.")
+      .def(py::init([](const Scenario& s) { return make_plant(s); }), py::arg("scenario"))
+      .def(
+          "measure", [](Plant& p) { return p.measure(); },
+          "The true Measurement at the current tick (over-ground velocities, no current).")
+      .def("sensed", &Plant::sensed, py::arg("truth"),
+           "The measurement as the scenario's sensors report it at the current tick.")
+      .def(
+          "step",
+          [](Plant& p, const ActuatorCommand& command) {
+            py::gil_scoped_release release;
+            p.step(command);
+          },
+          py::arg("command"),
+          "One control period with the command held; raises SimulationError when the state "
+          "leaves the physical region, RuntimeError at the end of the run.")
+      .def_property(
+          "state", [state_array](const Plant& p) { return state_array(p.state()); },
+          [state_from](
+              Plant& p,
+              const py::array_t<double, py::array::c_style | py::array::forcecast>& values) {
+            p.set_state(state_from(values));
+          },
+          "The model's state vector (state_layout()).")
+      .def("snapshot", &Plant::snapshot)
+      .def("restore", &Plant::restore, py::arg("snapshot"),
+           "Back to a snapshot: the same commands then give the same bits.")
+      .def_property_readonly("time_s", &Plant::time_s)
+      .def_property_readonly("tick", &Plant::tick)
+      .def_property_readonly("ticks", &Plant::ticks)
+      .def_property_readonly("done", &Plant::done);
+
   m.def("state_layout", []() {
     py::list out;
     for (const StateVariable& v : Sprite200Model::state_layout()) {
@@ -1272,6 +1332,13 @@ PYBIND11_MODULE(_auvsim, m) {
 
   // The autopilot and the built-in controllers on their own.
   py::class_<ActuatorCommand>(m, "ActuatorCommand", "Fin commands [rad] and propeller [rpm].")
+      .def(py::init([](py::handle rudder, py::handle elevator, py::handle rpm) {
+             return ActuatorCommand{number_from(rudder, "rudder_rad"),
+                                    number_from(elevator, "elevator_rad"),
+                                    number_from(rpm, "propeller_rpm")};
+           }),
+           py::arg("rudder_rad") = 0.0, py::arg("elevator_rad") = 0.0,
+           py::arg("propeller_rpm") = 0.0)
       .def_readonly("rudder_rad", &ActuatorCommand::rudder_rad, "rudder command, saturated [rad]")
       .def_readonly("elevator_rad", &ActuatorCommand::elevator_rad,
                     "elevator command, saturated [rad]")

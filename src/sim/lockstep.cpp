@@ -32,9 +32,9 @@ void run_block(std::span<const Scenario> scenarios, std::span<LockstepRun> outco
     lanes.back()->simulator.add_sink(lanes.back()->metrics);
   }
   const Sprite200Constants& constants = lanes.front()->simulator.model().constants();
-  const double step_s = lanes.front()->simulator.plant_step_s();
+  const double step_s = lanes.front()->simulator.plant().plant_step_s();
   for (auto& lane : lanes) {
-    lane->shares_block_plant = lane->simulator.plant_step_s() == step_s &&
+    lane->shares_block_plant = lane->simulator.plant().plant_step_s() == step_s &&
                                lane->simulator.model().constants().same_bits(constants);
   }
 
@@ -56,12 +56,12 @@ void run_block(std::span<const Scenario> scenarios, std::span<LockstepRun> outco
           lane->outcome->metrics = lane->metrics.result();
           continue;
         }
-        const std::optional<bool> on = sim.plain_step_current_on(*plan);
+        const std::optional<bool> on = sim.plant().plain_step_current_on();
         if (on && lane->shares_block_plant) {
           const double t = plan->start_s;
-          const Vector3 c0 = sim.current_in_step(t, *on);
-          const Vector3 c1 = sim.current_in_step(t + 0.5 * step_s, *on);
-          const Vector3 c2 = sim.current_in_step(t + step_s, *on);
+          const Vector3 c0 = sim.plant().current_in_step(t, *on);
+          const Vector3 c1 = sim.plant().current_in_step(t + 0.5 * step_s, *on);
+          const Vector3 c2 = sim.plant().current_in_step(t + step_s, *on);
           set_plant_lane(block, in_block.size(), sim.state(), plan->input, c0, c1, c2, plan->base);
           in_block.push_back(lane);
         } else {

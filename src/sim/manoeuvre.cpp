@@ -11,6 +11,7 @@
 #include "auvsim/core/error.hpp"
 #include "auvsim/core/numeric.hpp"
 #include "auvsim/core/parameters.hpp"
+#include "auvsim/core/rk4.hpp"
 #include "auvsim/core/text.hpp"
 
 namespace auvsim {
@@ -103,19 +104,8 @@ class ManoeuvreIntegrator {
 
   /// One classical RK4 step of `h` from the current state (not committed).
   AugmentedState trial_step(double h) const {
-    const auto add = [](const AugmentedState& a, const AugmentedState& b, double f) {
-      AugmentedState out;
-      for (int i = 0; i < kAugmentedSize; ++i) out[i] = a[i] + f * b[i];
-      return out;
-    };
-    const AugmentedState k1 = derivative(state_);
-    const AugmentedState k2 = derivative(add(state_, k1, h / 2));
-    const AugmentedState k3 = derivative(add(state_, k2, h / 2));
-    const AugmentedState k4 = derivative(add(state_, k3, h));
-    AugmentedState next;
-    for (int i = 0; i < kAugmentedSize; ++i) {
-      next[i] = state_[i] + h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
-    }
+    AugmentedState next =
+        rk4_combination(state_, h, [&](const AugmentedState& s, int) { return derivative(s); });
     if (settings_.actuation == FinActuation::servo) {
       const double limit = body_.vehicle().servo.max_angle_rad;
       next[kRudderState] = std::clamp(next[kRudderState], -limit, limit);

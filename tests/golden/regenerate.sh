@@ -18,4 +18,5 @@ for p in weak-rudder-0.25 theta-d-rate-zero theta-d-rate-filtered bismc-lyapunov
 done
 cp "$work/main/turn/turn_summary.json" tests/golden/turn_summary.json
 (cd "$work/main" && find runs turn -name '*.csv' | LC_ALL=C sort | xargs sha256sum) > tests/golden/traces.sha256
+(cd "$work/manoeuvres" && find . -type f | LC_ALL=C sort | xargs sha256sum) > tests/golden/manoeuvres.sha256
 echo "golden files written to tests/golden/"

@@ -4,7 +4,7 @@
 // where the processor has it, chosen when the program starts; an AVX-512 body made whole runs
 // slower on the processor measured, docs/performance.md).
 //
-// Bit for bit rk4_step(Sprite200Model, ...) of each lane (sim/simulator.hpp): the same
+// Bit for bit rk4_step(Sprite200Model, ...) of each lane (sim/plant.hpp): the same
 // arithmetic (model/sprite200_kernel.hpp) in the same order, no fused multiply-add, and the
 // stage trigonometry of core/trig.hpp; the sines and cosines at the step's start are given by
 // the caller (each plant's own std::sin and std::cos). docs/performance.md says what it gains.
