@@ -458,6 +458,16 @@ class PythonGuidance final : public Guidance {
     }
     const std::string problem = guidance_log_fields_problem(fields_);
     if (!problem.empty()) throw InputError("", 0, "guidance.log_fields", problem);
+    for (const GuidanceLogField& field : fields_) {
+      for (const TraceColumn& column : trace_columns()) {
+        if (field.name == column.name) {
+          throw InputError("", 0, "guidance.log_fields",
+                           "log field '" + field.name +
+                               "' takes the name of a trace column of "
+                               "the loop's own");
+        }
+      }
+    }
   }
   void reset() override { law_.reset(); }
   GuidanceOutput update(const Measurement& m, double dt_s) override {

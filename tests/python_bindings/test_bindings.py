@@ -480,7 +480,9 @@ def test_a_controller_that_refers_to_its_simulator_is_collected():
 
 def test_one_simulator_is_stepped_by_one_thread_at_a_time():
     s = auvsim.load_scenario(SCENARIOS / "case1.toml")
-    s.set("timing.duration_s", 2000.0)
+    # Far longer than the 50 ms the main thread waits (a 2000 s run took 80 ms on the
+    # developers' machine, too close to it).
+    s.set("timing.duration_s", 20000.0)
     sim = auvsim.Simulator(s, keep_trace=False)
     errors = []
     worker = threading.Thread(target=sim.run)
@@ -564,16 +566,23 @@ def test_ctrl_c_keeps_the_runs_done_and_a_rerun_completes_to_the_same_bits(tmp_p
 def test_a_signal_between_runs_stops_the_campaign_and_keeps_what_ran(tmp_path):
     """Ctrl-C seen by the runner between runs (no progress callback): KeyboardInterrupt after
     the runs in flight are stored."""
-    path = _small_campaign(tmp_path, samples=40)
+    # Sized to last about 2 s on this machine, whatever its speed, with the signal at 0.4 s:
+    # time 20 samples first (60 runs), then scale.
+    start = time.perf_counter()
+    auvsim.run_campaign(_small_campaign(tmp_path, samples=20), tmp_path / "timing.sqlite",
+                        threads=2)
+    seconds_per_sample = (time.perf_counter() - start) / 20
+    samples = max(40, int(2.0 / seconds_per_sample))
+    path = _small_campaign(tmp_path, samples=samples)
     timer = threading.Timer(0.4, lambda: os.kill(os.getpid(), signal.SIGINT))
     timer.start()
     with pytest.raises(KeyboardInterrupt):
         auvsim.run_campaign(path, tmp_path / "cut.sqlite", threads=2)
     timer.join()
     stored = int(np.sum(auvsim.read_store(tmp_path / "cut.sqlite")["status"] == "ok"))
-    assert 0 < stored < 120
+    assert 0 < stored < 3 * samples
     rest = auvsim.run_campaign(path, tmp_path / "cut.sqlite", threads=2)
-    assert rest["ran"] == 120 - stored
+    assert rest["ran"] == 3 * samples - stored
 
 
 def test_a_changed_campaign_is_refused_and_bad_stores_are_clear(tmp_path):

@@ -118,5 +118,7 @@ def test_bad_laws_are_refused_with_what_is_wrong(case):
         auvsim.simulate(s, guidance=Returns(auvsim.GuidanceOutput(0.0, 1.0), ["Cross Track"]))
     with pytest.raises(auvsim.InputError, match="named twice"):
         auvsim.simulate(s, guidance=Returns(auvsim.GuidanceOutput(0.0, 1.0), ["leg", "leg"]))
+    with pytest.raises(auvsim.InputError, match="name of a trace column"):
+        auvsim.simulate(s, guidance=Returns(auvsim.GuidanceOutput(0.0, 1.0), ["psi_rad"]))
     with pytest.raises(ValueError, match="at most 8 log values"):
         auvsim.GuidanceOutput(0.0, 1.0, log=[0.0] * 9)
