@@ -204,7 +204,8 @@ int campaign_export_command(const CampaignExportOptions& o) {
 
 int campaign_report_command(const CampaignReportOptions& o) {
   if (!o.out_dir.empty()) {
-    check_output_folder("--out", o.out_dir, {"report.md", "summary.csv", "paired.csv", "runs.csv"});
+    check_output_folder("--out", o.out_dir,
+                        {"report.md", "report.json", "summary.csv", "paired.csv", "runs.csv"});
   }
   const campaign::CampaignReport report = campaign::analyse(campaign::read_store(o.store_path));
   const std::string command =
@@ -215,12 +216,14 @@ int campaign_report_command(const CampaignReportOptions& o) {
     return 0;
   }
   const std::filesystem::path dir(o.out_dir);
-  write_files_together({{(dir / "report.md").string(), markdown},
-                        {(dir / "summary.csv").string(), campaign::summaries_csv(report)},
-                        {(dir / "paired.csv").string(), campaign::comparisons_csv(report)},
-                        {(dir / "runs.csv").string(), campaign::runs_csv(report.store)}});
+  write_files_together(
+      {{(dir / "report.md").string(), markdown},
+       {(dir / "report.json").string(), campaign::report_json(report, o.store_path)},
+       {(dir / "summary.csv").string(), campaign::summaries_csv(report)},
+       {(dir / "paired.csv").string(), campaign::comparisons_csv(report)},
+       {(dir / "runs.csv").string(), campaign::runs_csv(report.store)}});
   print_line("wrote " + (dir / "report.md").string() +
-             ", summary.csv, paired.csv, runs.csv (figures: /usr/bin/python3 "
+             ", report.json, summary.csv, paired.csv, runs.csv (figures: /usr/bin/python3 "
              "tools/auvsim_campaign_plot.py " +
              o.out_dir + ")");
   return 0;

@@ -5,8 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <numeric>
 
+#include "auvsim/analysis/metrics.hpp"
+#include "auvsim/campaign/campaign.hpp"
 #include "auvsim/campaign/store.hpp"
 #include "auvsim/core/counter_random.hpp"
 #include "sqlite_support.hpp"
@@ -442,6 +445,115 @@ std::string runs_csv(const StoreContents& s) {
     }
   }
   return csv;
+}
+
+namespace {
+
+/// The unit of a store's metric (analysis/metrics.hpp), "" for one this build does not know.
+std::string metric_unit(const std::string& name) {
+  for (const RunMetricField& field : run_metric_fields()) {
+    if (field.name == name) return std::string(field.unit);
+  }
+  return "";
+}
+
+/// A statistic, or null where it does not exist (NaN, no finished run).
+nlohmann::json number_or_null(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+nlohmann::json interval_json(const Interval& interval) {
+  return nlohmann::json::array({number_or_null(interval.low), number_or_null(interval.high)});
+}
+
+}  // namespace
+
+std::string report_json(const CampaignReport& r, const std::string& store_path) {
+  using nlohmann::json;
+  const StoreContents& s = r.store;
+  json out;
+  out["campaign"] = s.name;
+  out["store"] = store_path;
+  out["auvsim_version"] = s.version;
+  out["samples"] = s.samples;
+  out["arms"] = s.arms;
+  json metrics = json::array();
+  for (const std::string& m : s.metrics) metrics.push_back({{"name", m}, {"unit", metric_unit(m)}});
+  out["metrics"] = metrics;
+  json parameters = json::array();
+  for (const std::string& p : s.parameters) {
+    const CampaignParameter* known = find_campaign_parameter(p);
+    parameters.push_back({{"name", p},
+                          {"unit", known ? known->unit : ""},
+                          {"meaning", known ? known->meaning : ""}});
+  }
+  out["parameters"] = parameters;
+  json failures = json::array();
+  for (const FailureRate& f : r.failures) {
+    failures.push_back({{"arm", f.arm},
+                        {"runs", f.runs},
+                        {"diverged", f.diverged},
+                        {"failed", f.failed},
+                        {"missing", f.missing}});
+  }
+  out["failures"] = failures;
+  json summaries = json::array();
+  for (const MetricSummary& m : r.summaries) {
+    const bool any = m.count > 0;  // no finished run: no statistic, never a zero
+    const auto stat = [any](double value) { return any ? number_or_null(value) : json(nullptr); };
+    summaries.push_back({{"arm", m.arm},
+                         {"metric", m.metric},
+                         {"unit", metric_unit(m.metric)},
+                         {"count", m.count},
+                         {"mean", stat(m.mean)},
+                         {"mean_ci95", any ? interval_json(m.mean_ci) : json(nullptr)},
+                         {"std", stat(m.std)},
+                         {"median", stat(m.median)},
+                         {"p5", stat(m.p5)},
+                         {"p95", stat(m.p95)},
+                         {"worst", stat(m.worst)}});
+  }
+  out["summaries"] = summaries;
+  json comparisons = json::array();
+  for (const PairedComparison& c : r.comparisons) {
+    const bool any = c.pairs > 0;
+    const auto stat = [any](double value) { return any ? number_or_null(value) : json(nullptr); };
+    comparisons.push_back(
+        {{"arm_a", c.arm_a},
+         {"arm_b", c.arm_b},
+         {"metric", c.metric},
+         {"unit", metric_unit(c.metric)},
+         {"pairs", c.pairs},
+         {"mean_difference", stat(c.mean_difference)},
+         {"difference_ci95", any ? interval_json(c.difference_ci) : json(nullptr)},
+         {"win_rate_a", stat(c.win_rate_a)},
+         {"wilcoxon_p", stat(c.wilcoxon_p)},
+         {"rank_biserial", stat(c.rank_biserial)}});
+  }
+  out["comparisons"] = comparisons;
+  json worst = json::array();
+  for (const WorstSample& w : r.worst) {
+    json draw = json::object();
+    for (std::size_t i = 0; i < s.parameters.size() && i < w.draw.size(); ++i) {
+      draw[s.parameters[i]] = number_or_null(w.draw[i]);
+    }
+    worst.push_back({{"arm", w.arm},
+                     {"metric", w.metric},
+                     {"unit", metric_unit(w.metric)},
+                     {"sample", w.sample},
+                     {"value", number_or_null(w.value)},
+                     {"draw", draw}});
+  }
+  out["worst"] = worst;
+  json sensitivities = json::array();
+  for (const Sensitivity& x : r.sensitivities) {
+    sensitivities.push_back({{"arm", x.arm},
+                             {"metric", x.metric},
+                             {"parameter", x.parameter},
+                             {"spearman", number_or_null(x.spearman)}});
+  }
+  out["sensitivities"] = sensitivities;
+  return out.dump(2) + "\n";
 }
 
 }  // namespace auvsim::campaign

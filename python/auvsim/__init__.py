@@ -73,6 +73,7 @@ __all__ = [
     "ReferenceSample", "RigidBody", "Scenario", "ServoParams", "SimulationError",
     "SimulationResult", "Simulator", "SixDofVehicle", "SmcDepthGains", "SmcHeadingGains", "StoreError",
     "ThrusterParams", "Trace", "Vehicle", "YawModel", "autopilot_view", "campaign_from_dict",
+    "campaign_report",
     "depth_controller", "heading_controller", "load_campaign", "load_scenario",
     "load_scenario_with_plant", "load_six_dof_vehicle", "load_vehicle", "read_store",
     "read_store_dataframe", "run_campaign", "scenario_from_dict", "scenario_parameters",
@@ -436,6 +437,15 @@ def read_store(store: str) -> Dict[str, Any]:
     status, every varied parameter and every kept metric (NaN where a run diverged, failed or
     is missing)."""
     return _auvsim.store_columns(_os.fspath(store))
+
+
+def campaign_report(store: str) -> Dict[str, Any]:
+    """The statistics of a campaign store as `auvsim campaign report` computes them, as data:
+    the dict of its report.json (docs/campaign-format.md): campaign, arms, metrics with units,
+    parameters, failures, summaries (mean with its bootstrap 95 % interval, std, median, p5,
+    p95, worst), paired comparisons, worst samples, sensitivities; None where a statistic does
+    not exist (an arm with no finished run)."""
+    return _json.loads(_auvsim.campaign_report_json(_os.fspath(store)))
 
 
 def read_store_dataframe(store: str):

@@ -1458,6 +1458,13 @@ PYBIND11_MODULE(_auvsim, m) {
   m.def("load_campaign", &campaign::load_campaign, py::arg("path"));
   m.def("run_campaign", &run_campaign_into, py::arg("campaign"), py::arg("store"),
         py::arg("threads") = 0, py::arg("new") = false, py::arg("progress") = py::none());
+  m.def(
+      "campaign_report_json",
+      [](const std::string& path) {
+        py::gil_scoped_release release;  // the bootstrap takes a while on a large store
+        return campaign::report_json(campaign::analyse(campaign::read_store(path)), path);
+      },
+      py::arg("store"));
   m.def("store_columns", &store_columns, py::arg("path"));
   m.def("campaign_metric_names", &campaign::metric_names);
 }

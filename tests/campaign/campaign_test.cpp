@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <set>
 
@@ -502,6 +503,35 @@ TEST(CampaignReport, SymmetricDifferencesShowNoEffectAndFailuresAreCounted) {
   EXPECT_EQ(r.failures[0].diverged, 1u);
   EXPECT_EQ(r.failures[1].diverged, 0u);
   EXPECT_NE(report_markdown(r, "s.sqlite", "cmd").find("| a | 7 | 1 | 0 | 0 |"), std::string::npos);
+}
+
+TEST(CampaignReport, AsJsonItCarriesEveryTableWithUnitsAndNullsWhereNoRunFinished) {
+  const double nan = std::nan("");
+  // Arm b never finished: its statistics and every comparison with it do not exist.
+  const CampaignReport r = analyse(two_arms({1, 2, 3}, {nan, nan, nan}), 100);
+  const nlohmann::json j = nlohmann::json::parse(report_json(r, "s.sqlite"));
+  EXPECT_EQ(j["campaign"], "stats");
+  EXPECT_EQ(j["store"], "s.sqlite");
+  EXPECT_EQ(j["arms"], (nlohmann::json{"a", "b"}));
+  EXPECT_EQ(j["metrics"][0]["name"], "heading_IAE");
+  EXPECT_EQ(j["metrics"][0]["unit"], "deg·s");
+  ASSERT_EQ(j["summaries"].size(), 2u);
+  const nlohmann::json& a = j["summaries"][0];
+  EXPECT_EQ(a["count"], 3);
+  EXPECT_DOUBLE_EQ(a["mean"].get<double>(), 2.0);
+  EXPECT_EQ(a["mean_ci95"].size(), 2u);
+  const nlohmann::json& b = j["summaries"][1];
+  EXPECT_EQ(b["arm"], "b");
+  EXPECT_EQ(b["count"], 0);
+  for (const char* key : {"mean", "mean_ci95", "std", "median", "p5", "p95", "worst"}) {
+    EXPECT_TRUE(b[key].is_null()) << key << " of an arm with no finished run: " << b[key];
+  }
+  ASSERT_EQ(j["comparisons"].size(), 1u);
+  EXPECT_EQ(j["comparisons"][0]["pairs"], 0);
+  EXPECT_TRUE(j["comparisons"][0]["mean_difference"].is_null());
+  EXPECT_EQ(j["failures"][1]["diverged"], 3);
+  EXPECT_TRUE(j["worst"].is_array());
+  EXPECT_TRUE(j["sensitivities"].is_array());
 }
 
 }  // namespace

@@ -45,11 +45,18 @@ expect_bad "no arm 'smx' in campaign 'case4-seeds'; did you mean 'smc'?" campaig
 expect_bad "must be < 40" campaign rerun "$work/whole.sqlite" 40 --arm smc
 # The report of a store: statistics files, and the markdown on standard output.
 "$auvsim" campaign report "$work/whole.sqlite" --out "$work/report" >/dev/null
-for f in report.md summary.csv paired.csv runs.csv; do
+for f in report.md report.json summary.csv paired.csv runs.csv; do
   [ -s "$work/report/$f" ] || { echo "campaign report wrote no $f"; exit 1; }
 done
 grep -q "| heading_IAE | bc − bismc | 40 |" "$work/report/report.md" ||
   { echo "report lacks the paired heading IAE row"; exit 1; }
+/usr/bin/python3 -c '
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert any(c["arm_a"] == "bc" and c["arm_b"] == "bismc" and c["metric"] == "heading_IAE"
+           and c["pairs"] == 40 for c in r["comparisons"]), "no paired heading IAE row"
+assert {m["name"]: m["unit"] for m in r["metrics"]}["heading_IAE"] == "deg·s"
+' "$work/report/report.json" || { echo "report.json lacks what report.md shows"; exit 1; }
 
 kills=0
 for attempt in 1 2 3 4 5; do

@@ -585,6 +585,25 @@ def test_a_signal_between_runs_stops_the_campaign_and_keeps_what_ran(tmp_path):
     assert rest["ran"] == 3 * samples - stored
 
 
+def test_the_report_of_a_store_is_data(tmp_path):
+    path = _small_campaign(tmp_path, samples=4)
+    auvsim.run_campaign(path, tmp_path / "s.sqlite", threads=2)
+    report = auvsim.campaign_report(tmp_path / "s.sqlite")
+    assert report["arms"] == ["bc", "smc", "bismc"] and report["samples"] == 4
+    units = {m["name"]: m["unit"] for m in report["metrics"]}
+    assert units["heading_IAE"] == "deg·s"
+    table = auvsim.read_store(tmp_path / "s.sqlite")
+    bc = [row for row in report["summaries"]
+          if row["arm"] == "bc" and row["metric"] == "heading_IAE"][0]
+    assert bc["count"] == 4
+    assert bc["mean"] == pytest.approx(table["heading_IAE"][table["arm"] == "bc"].mean(),
+                                       rel=1e-12)
+    low, high = bc["mean_ci95"]
+    assert low <= bc["mean"] <= high
+    with pytest.raises(auvsim.StoreError):
+        auvsim.campaign_report(tmp_path / "missing.sqlite")
+
+
 def test_a_changed_campaign_is_refused_and_bad_stores_are_clear(tmp_path):
     path = _small_campaign(tmp_path, samples=1)
     auvsim.run_campaign(path, tmp_path / "s.sqlite", threads=1)

@@ -84,6 +84,12 @@ CampaignReport analyse(StoreContents store, int bootstrap_resamples = 2000);
 /// The report as markdown; `store_path` and `command` are quoted in its header.
 std::string report_markdown(const CampaignReport& report, const std::string& store_path,
                             const std::string& command);
+/// The report as data: a JSON object (text) with the campaign, its arms, its metrics with their
+/// units, the varied parameters, and every table of the report (failures, summaries, paired
+/// comparisons, worst samples, sensitivities) as arrays of objects whose keys carry their
+/// units where they have one; a statistic that does not exist (no finished run) is null.
+/// docs/campaign-format.md lists the keys.
+std::string report_json(const CampaignReport& report, const std::string& store_path);
 std::string summaries_csv(const CampaignReport& report);
 std::string comparisons_csv(const CampaignReport& report);
 /// Every run with its sample's drawn parameters: sample, arm, status, parameters…, metrics…
