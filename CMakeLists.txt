@@ -64,6 +64,7 @@ add_library(auvsim
   src/sim/turning_test.cpp
   src/sim/scenario_parameters.cpp
   src/sim/manoeuvre.cpp
+  src/sim/manoeuvre_report.cpp
   src/sim/six_dof_closed_loop.cpp
   src/analysis/metrics.cpp
   src/analysis/turning.cpp
@@ -95,7 +96,7 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 target_link_libraries(auvsim
   PUBLIC nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE $<BUILD_INTERFACE:auvsim_warnings> tomlplusplus::tomlplusplus Eigen3::Eigen)
+  PRIVATE $<BUILD_INTERFACE:auvsim_warnings> tomlplusplus::tomlplusplus Eigen3::Eigen fmt::fmt)
 
 # No fused multiply-add anywhere in the library: the lockstep lanes (built without it) must
 # give the scalar plant's bits even where a user builds for a processor that has FMA. The

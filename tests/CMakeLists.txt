@@ -103,7 +103,8 @@ endif()
 # module in this build tree.
 if(TARGET auvsim_python)
   set(AUVSIM_PYTHON_ENV "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "MPLBACKEND=Agg"
-      "AUVSIM_SOURCE_DIR=${CMAKE_SOURCE_DIR}" "PYTHONDONTWRITEBYTECODE=1")
+      "AUVSIM_SOURCE_DIR=${CMAKE_SOURCE_DIR}" "PYTHONDONTWRITEBYTECODE=1"
+      "AUVSIM_CLI=$<TARGET_FILE:auvsim_cli>")
   add_test(NAME python.bindings
            COMMAND ${AUVSIM_PYTHON_INTERPRETER} -m pytest -q -p no:cacheprovider
                    ${CMAKE_SOURCE_DIR}/tests/python_bindings)

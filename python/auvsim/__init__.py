@@ -75,7 +75,8 @@ __all__ = [
     "ThrusterParams", "Trace", "Vehicle", "YawModel", "autopilot_view", "campaign_from_dict",
     "campaign_report",
     "depth_controller", "heading_controller", "load_campaign", "load_scenario",
-    "load_scenario_with_plant", "load_six_dof_vehicle", "load_vehicle", "read_store",
+    "load_scenario_with_plant", "load_six_dof_vehicle", "load_vehicle", "manoeuvre_report",
+    "read_store",
     "read_store_dataframe", "run_campaign", "scenario_from_dict", "scenario_parameters",
     "simulate", "simulate_six_dof", "state_layout", "trace_columns", "vehicle_from_dict",
     "with_six_dof_plant", "wrap_angle",
@@ -446,6 +447,21 @@ def campaign_report(store: str) -> Dict[str, Any]:
     p95, worst), paired comparisons, worst samples, sensitivities; None where a statistic does
     not exist (an arm with no finished run)."""
     return _json.loads(_auvsim.campaign_report_json(_os.fspath(store)))
+
+
+def manoeuvre_report(vehicle: SixDofVehicle, turning_rudders_deg=(10.0, 20.0),
+                     zigzag_angles_deg=(10.0, 20.0), conditions=("reference", "realistic"),
+                     step_s: float = 0.01, depth_gains: Optional[DepthGainSet] = None
+                     ) -> Dict[str, Any]:
+    """The standard manoeuvres of a 6-DOF vehicle, as `auvsim manoeuvre` runs them, as data:
+    {"data": the figures (manoeuvres.json as a dict, units in the keys), "markdown": the tables,
+    "traces": {relative path: CSV text}}. `depth_gains` (a DepthGainSet, e.g. a scenario's
+    depth_gains) for the manoeuvres holding depth; the paper's by default. Raises InputError
+    for a condition other than reference/realistic or a step that does not divide 0.01 s."""
+    data, markdown, traces = _auvsim.manoeuvre_report(
+        vehicle, [float(x) for x in turning_rudders_deg], [float(x) for x in zigzag_angles_deg],
+        list(conditions), float(step_s), depth_gains)
+    return {"data": _json.loads(data), "markdown": markdown, "traces": traces}
 
 
 def read_store_dataframe(store: str):

@@ -34,6 +34,7 @@
 #include "auvsim/io/six_dof_vehicle_file.hpp"
 #include "auvsim/io/vehicle_file.hpp"
 #include "auvsim/model/six_dof_model.hpp"
+#include "auvsim/sim/manoeuvre_report.hpp"
 #include "auvsim/sim/plant.hpp"
 #include "auvsim/sim/scenario_parameters.hpp"
 #include "auvsim/sim/simulate.hpp"
@@ -1233,6 +1234,31 @@ PYBIND11_MODULE(_auvsim, m) {
         py::arg("guidance") = py::none());
   m.def("simulate_six_dof", &simulate_six_dof_plant, py::arg("scenario"), py::arg("plant"),
         py::arg("keep_trace") = true);
+  m.def(
+      "manoeuvre_report",
+      [](const SixDofVehicle& vehicle, const std::vector<double>& rudders,
+         const std::vector<double>& zigzags, const std::vector<std::string>& conditions,
+         double step_s, const py::object& depth_gains) {
+        ManoeuvreReportOptions options;
+        options.turning_rudders_deg = rudders;
+        options.zigzag_angles_deg = zigzags;
+        options.conditions = conditions;
+        options.step_s = step_s;
+        if (!depth_gains.is_none()) {
+          options.depth_gains = depth_gains.cast<DepthGainSet>();
+          options.depth_gains_file = "(given in Python)";
+        }
+        ManoeuvreReport report;
+        {
+          py::gil_scoped_release release;  // every manoeuvre: about a second
+          report = run_manoeuvre_report(vehicle, options);
+        }
+        py::dict traces;
+        for (const auto& [path, csv] : report.traces) traces[py::str(path)] = csv;
+        return py::make_tuple(report.data.dump(), report.markdown, traces);
+      },
+      py::arg("vehicle"), py::arg("turning_rudders_deg"), py::arg("zigzag_angles_deg"),
+      py::arg("conditions"), py::arg("step_s"), py::arg("depth_gains"));
   m.def("with_six_dof_plant", &with_six_dof_plant, py::arg("scenario"), py::arg("plant"));
   m.def(
       "load_scenario_with_plant",
