@@ -17,7 +17,7 @@ using detail::TableReader;
 
 ControllerType controller(TableReader& table, const std::string& key, ControllerType fallback) {
   if (!table.has(key)) return fallback;
-  const std::string name = table.choice(key, {"bc", "smc", "bismc"}, "bismc");
+  const std::string name = table.choice(key, controller_family_names(), "bismc");
   return *parse_controller_type(name);
 }
 
@@ -35,9 +35,9 @@ Arm read_arm(TableReader& table, const Scenario& base) {
   }
   if (!table.has("controller") &&
       !(table.has("heading_controller") && table.has("depth_controller"))) {
-    table.fail("controller",
-               "missing: name the arm's controller family (bc, smc or bismc) with "
-               "controller, or heading_controller and depth_controller");
+    table.fail("controller", "missing: name the arm's controller family (" +
+                                 join(controller_family_names()) +
+                                 ") with controller, or heading_controller and depth_controller");
   }
   arm.heading = controller(table, "heading_controller", both);
   arm.depth = controller(table, "depth_controller", both);

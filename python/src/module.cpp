@@ -27,6 +27,7 @@
 #include "auvsim/campaign/store.hpp"
 #include "auvsim/control/autopilot.hpp"
 #include "auvsim/control/common.hpp"
+#include "auvsim/control/families.hpp"
 #include "auvsim/core/error.hpp"
 #include "auvsim/core/numeric.hpp"
 #include "auvsim/io/json.hpp"
@@ -899,25 +900,22 @@ PYBIND11_MODULE(_auvsim, m) {
   bind_parameter_struct<FinParams>(m, "FinParams", "A fin pair ([fins.rudder], [fins.elevator]).");
   bind_parameter_struct<ServoParams>(m, "ServoParams", "The fin servos ([servo]).");
   bind_parameter_struct<ThrusterParams>(m, "ThrusterParams", "The propeller ([thruster]).");
-  bind_parameter_struct<control::BcHeadingGains>(m, "BcHeadingGains", "Gains of BC heading.");
-  bind_parameter_struct<control::SmcHeadingGains>(m, "SmcHeadingGains", "Gains of SMC heading.");
-  bind_parameter_struct<control::BismcHeadingGains>(m, "BismcHeadingGains",
-                                                    "Gains of BISMC heading.");
-  bind_parameter_struct<control::BcDepthGains>(m, "BcDepthGains", "Gains of BC depth.");
-  bind_parameter_struct<control::SmcDepthGains>(m, "SmcDepthGains", "Gains of SMC depth.");
-  bind_parameter_struct<control::BismcDepthGains>(m, "BismcDepthGains",
-                                                  "Gains of ISMC + BISMC depth (double loop).");
-
-  py::class_<HeadingGainSet>(m, "HeadingGainSet", "The gains of every heading family.")
-      .def(py::init<>())
-      .def_readwrite("bc", &HeadingGainSet::bc)
-      .def_readwrite("smc", &HeadingGainSet::smc)
-      .def_readwrite("bismc", &HeadingGainSet::bismc);
-  py::class_<DepthGainSet>(m, "DepthGainSet", "The gains of every depth family.")
-      .def(py::init<>())
-      .def_readwrite("bc", &DepthGainSet::bc)
-      .def_readwrite("smc", &DepthGainSet::smc)
-      .def_readwrite("bismc", &DepthGainSet::bismc);
+  // The gains of every registered family (control/families.hpp), and the sets that hold them.
+  py::class_<HeadingGainSet> heading_set(m, "HeadingGainSet", "The gains of every heading family.");
+  py::class_<DepthGainSet> depth_set(m, "DepthGainSet", "The gains of every depth family.");
+  heading_set.def(py::init<>());
+  depth_set.def(py::init<>());
+  for_each_controller_family([&](auto family) {
+    using F = decltype(family);
+    bind_parameter_struct<typename F::HeadingGains>(
+        m, (std::string(F::class_stem) + "HeadingGains").c_str(),
+        (std::string("Gains of ") + F::heading_title + ".").c_str());
+    bind_parameter_struct<typename F::DepthGains>(
+        m, (std::string(F::class_stem) + "DepthGains").c_str(),
+        (std::string("Gains of ") + F::depth_title + ".").c_str());
+    heading_set.def_readwrite(F::name, F::heading_gains);
+    depth_set.def_readwrite(F::name, F::depth_gains);
+  });
 
   py::class_<Vehicle>(m, "Vehicle", "A vehicle's parameters (a vehicle file).")
       .def(py::init<>())

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "auvsim/control/families.hpp"
 #include "auvsim/core/error.hpp"
 #include "auvsim/core/text.hpp"
 #include "parameter_reader.hpp"
@@ -53,36 +54,26 @@ void validate_family(const GainTable& table, const Gains& gains) {
   throw InputError(table.file, line, table.table + "." + error->key, error->message);
 }
 
-template <class GainSet>
+template <template <class> class Axis, class GainSet>
 void apply_all(const std::vector<GainTable>& tables, GainSet& set) {
   for (const GainTable& table : tables) {
-    switch (table.family) {
-      case ControllerType::bc:
-        apply_to(table, set.bc);
-        validate_family(table, set.bc);
-        break;
-      case ControllerType::smc:
-        apply_to(table, set.smc);
-        validate_family(table, set.smc);
-        break;
-      case ControllerType::bismc:
-        apply_to(table, set.bismc);
-        validate_family(table, set.bismc);
-        break;
-      case ControllerType::none:
-      case ControllerType::fixed:
-        break;
-    }
+    for_each_controller_family([&](auto family) {
+      using F = decltype(family);
+      if (table.family != F::type) return;
+      auto& gains = set.*Axis<F>::gains;
+      apply_to(table, gains);
+      validate_family(table, gains);
+    });
   }
 }
 
 }  // namespace
 
 void apply_gain_tables(const std::vector<GainTable>& tables, HeadingGainSet& gains) {
-  apply_all(tables, gains);
+  apply_all<HeadingAxis>(tables, gains);
 }
 void apply_gain_tables(const std::vector<GainTable>& tables, DepthGainSet& gains) {
-  apply_all(tables, gains);
+  apply_all<DepthAxis>(tables, gains);
 }
 
 namespace detail {
@@ -105,20 +96,12 @@ std::vector<GainTable> read_gain_tables(TableReader& axis, const std::string& ax
     table.file = axis.file();
     table.table = axis_name + ".gains." + type;
     table.line = family.line();
-    switch (table.family) {
-      case ControllerType::bc:
-        heading ? read_family<control::BcHeadingGains>(family, table)
-                : read_family<control::BcDepthGains>(family, table);
-        break;
-      case ControllerType::smc:
-        heading ? read_family<control::SmcHeadingGains>(family, table)
-                : read_family<control::SmcDepthGains>(family, table);
-        break;
-      default:
-        heading ? read_family<control::BismcHeadingGains>(family, table)
-                : read_family<control::BismcDepthGains>(family, table);
-        break;
-    }
+    for_each_controller_family([&](auto registered) {
+      using F = decltype(registered);
+      if (table.family != F::type) return;
+      heading ? read_family<typename HeadingAxis<F>::Gains>(family, table)
+              : read_family<typename DepthAxis<F>::Gains>(family, table);
+    });
     tables.push_back(std::move(table));
   }
   gains->finish();

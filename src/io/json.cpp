@@ -1,5 +1,7 @@
 #include "auvsim/io/json.hpp"
 
+#include "auvsim/control/families.hpp"
+
 namespace auvsim {
 
 nlohmann::json to_json(const TrackingMetrics& m) {
@@ -19,28 +21,23 @@ nlohmann::json to_json(const RunMetrics& m) {
 }
 
 namespace {
-template <class GainSet>
+/// The gains of the family `type` names (null for none and fixed).
+template <template <class> class Axis, class GainSet>
 nlohmann::json family_json(ControllerType type, const GainSet& gains) {
-  switch (type) {
-    case ControllerType::bc:
-      return parameters_json(gains.bc);
-    case ControllerType::smc:
-      return parameters_json(gains.smc);
-    case ControllerType::bismc:
-      return parameters_json(gains.bismc);
-    case ControllerType::none:
-    case ControllerType::fixed:
-      break;
-  }
-  return nullptr;
+  nlohmann::json out = nullptr;
+  for_each_controller_family([&](auto family) {
+    using F = decltype(family);
+    if (type == F::type) out = parameters_json(gains.*Axis<F>::gains);
+  });
+  return out;
 }
 }  // namespace
 
 nlohmann::json gains_json(ControllerType type, const HeadingGainSet& gains) {
-  return family_json(type, gains);
+  return family_json<HeadingAxis>(type, gains);
 }
 nlohmann::json gains_json(ControllerType type, const DepthGainSet& gains) {
-  return family_json(type, gains);
+  return family_json<DepthAxis>(type, gains);
 }
 
 }  // namespace auvsim

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "auvsim/control/families.hpp"
 #include "auvsim/core/numeric.hpp"
 #include "auvsim/core/text.hpp"
 
@@ -29,6 +30,20 @@ void add_table(std::vector<ScenarioParameter>& out, const std::string& prefix, F
     };
     out.push_back(std::move(s));
   }
+}
+
+/// The gains of every family on one axis (`config`: the scenario's heading or depth control),
+/// under `prefix` + the family's name.
+template <template <class> class Axis, class Config>
+void add_gain_tables(std::vector<ScenarioParameter>& out, const std::string& prefix,
+                     Config Scenario::*config) {
+  for_each_controller_family([&](auto family) {
+    using F = decltype(family);
+    add_table<typename Axis<F>::Gains>(
+        out, prefix + F::name + ".", [config](Scenario & s) -> auto& {
+          return (s.*config).gains.*Axis<F>::gains;
+        });
+  });
 }
 
 /// A real field of the scenario written in `unit` (in degrees and stored in radians where
@@ -139,12 +154,7 @@ std::vector<ScenarioParameter> make_registry() {
   real("heading.reference.prefilter_time_constant_s", "s",
        "time constant of the heading reference prefilter (0: off)",
        AUVSIM_FIELD(guidance.heading_prefilter.time_constant_s));
-  add_table<control::BcHeadingGains>(
-      out, "heading.gains.bc.", [](Scenario & s) -> auto& { return s.heading.gains.bc; });
-  add_table<control::SmcHeadingGains>(
-      out, "heading.gains.smc.", [](Scenario & s) -> auto& { return s.heading.gains.smc; });
-  add_table<control::BismcHeadingGains>(
-      out, "heading.gains.bismc.", [](Scenario & s) -> auto& { return s.heading.gains.bismc; });
+  add_gain_tables<HeadingAxis>(out, "heading.gains.", &Scenario::heading);
   choice(
       "depth.controller", controller_type_names(), "the depth controller",
       [](const Scenario& s) { return static_cast<double>(static_cast<int>(s.depth.type)); },
@@ -156,12 +166,7 @@ std::vector<ScenarioParameter> make_registry() {
   real("depth.reference.prefilter_time_constant_s", "s",
        "time constant of the depth reference prefilter (0: off)",
        AUVSIM_FIELD(guidance.depth_prefilter.time_constant_s));
-  add_table<control::BcDepthGains>(
-      out, "depth.gains.bc.", [](Scenario & s) -> auto& { return s.depth.gains.bc; });
-  add_table<control::SmcDepthGains>(
-      out, "depth.gains.smc.", [](Scenario & s) -> auto& { return s.depth.gains.smc; });
-  add_table<control::BismcDepthGains>(
-      out, "depth.gains.bismc.", [](Scenario & s) -> auto& { return s.depth.gains.bismc; });
+  add_gain_tables<DepthAxis>(out, "depth.gains.", &Scenario::depth);
 
   real("metrics.asse_tail_fraction", "-",
        "ASSE: the steady part of each reference segment is its final fraction",
