@@ -17,6 +17,7 @@
 #include "auvsim/core/text.hpp"
 #include "auvsim/model/sprite200_lanes.hpp"
 #include "auvsim/sim/lockstep.hpp"
+#include "auvsim/sim/scenario_parameters.hpp"
 #include "auvsim/sim/simulate.hpp"
 
 namespace auvsim::campaign {
@@ -119,6 +120,17 @@ std::vector<CampaignParameter> make_parameters() {
           HydroCoefficients& h = plant(s).hydro;
           set_parameter(h, c, get_parameter(h, c) * v);
         });
+  }
+  // Every other number of a scenario by its key (sim/scenario_parameters.hpp): the gains of
+  // every family, the timing, the current's other settings, the references' prefilters, the
+  // metric windows. Not the choices (the arms choose the controllers; a current model needs
+  // its own parameters), and not the vehicle's own keys, which a campaign varies as model
+  // errors of the plant above (the autopilot keeping the nominal vehicle).
+  for (const ScenarioParameter& p : scenario_parameters()) {
+    const bool named = std::any_of(out.begin(), out.end(),
+                                   [&](const CampaignParameter& c) { return c.name == p.name; });
+    if (named || p.is_choice() || p.name.starts_with("vehicle.")) continue;
+    add(p.name, p.unit, p.description, p.set);
   }
   return out;
 }
@@ -303,6 +315,21 @@ std::optional<ParameterError> CampaignSpec::validate() const {
               "', whose model a campaign does not vary yet; vary the current, the "
               "initial state, the sensors or the seed"};
     }
+    // A gain of a family no arm runs on that axis would be drawn and mean nothing.
+    for (const std::string axis : {"heading", "depth"}) {
+      const std::string prefix = axis + ".gains.";
+      if (!v.parameter.starts_with(prefix)) continue;
+      const std::string family =
+          v.parameter.substr(prefix.size(), v.parameter.find('.', prefix.size()) - prefix.size());
+      const bool used = std::any_of(arms.begin(), arms.end(), [&](const Arm& arm) {
+        return to_string(axis == "heading" ? arm.heading : arm.depth) == family;
+      });
+      if (!used) {
+        return ParameterError{key + ".parameter", "'" + v.parameter + "' is a gain of " + family +
+                                                      " on the " + axis +
+                                                      " axis, which no arm runs there"};
+      }
+    }
     if (auto e = with_key_prefix(v.distribution.validate(), key + ".")) return e;
   }
   for (const std::string& m : metrics) {
@@ -326,13 +353,14 @@ SampleDraw draw_sample(const CampaignSpec& spec, std::uint64_t index) {
 
 Scenario sample_scenario(const CampaignSpec& spec, const SampleDraw& draw, std::size_t arm) {
   Scenario s = spec.base;
-  for (std::size_t k = 0; k < spec.variations.size(); ++k) {
-    find_campaign_parameter(spec.variations[k].parameter)->apply(s, draw.values[k]);
-  }
   const Arm& a = spec.arms.at(arm);
   s.heading.gains = a.heading_gains;
   s.depth.gains = a.depth_gains;
   select_controller_family(s, a.heading, a.depth);
+  // After the arm's gains, so that a varied gain is the drawn one.
+  for (std::size_t k = 0; k < spec.variations.size(); ++k) {
+    find_campaign_parameter(spec.variations[k].parameter)->apply(s, draw.values[k]);
+  }
   return s;
 }
 

@@ -15,6 +15,7 @@
 #include "auvsim/campaign/report.hpp"
 #include "auvsim/campaign/store.hpp"
 #include "auvsim/core/error.hpp"
+#include "auvsim/sim/scenario_parameters.hpp"
 
 namespace auvsim::campaign {
 namespace {
@@ -247,6 +248,48 @@ CampaignSpec short_campaign(const std::string& name, std::uint64_t samples) {
   spec.base.metrics.heading_end_s = 40;
   spec.base.metrics.depth_end_s = 40;
   return spec;
+}
+
+TEST(CampaignSpec, AnyNumberOfTheScenarioCanBeVariedByItsKeyAndAGainNoArmRunsIsRefused) {
+  CampaignSpec spec = short_campaign("currents", 3);  // arms bc, smc, bismc
+  Variation gain;
+  gain.parameter = "heading.gains.bismc.k1";
+  gain.distribution.min = 1.0;
+  gain.distribution.max = 3.0;
+  Variation prefilter;
+  prefilter.parameter = "heading.reference.prefilter_time_constant_s";
+  prefilter.distribution.min = 0.5;
+  prefilter.distribution.max = 4.0;
+  spec.variations.push_back(gain);
+  spec.variations.push_back(prefilter);
+  ASSERT_FALSE(spec.validate()) << spec.validate()->key << ": " << spec.validate()->message;
+  const CampaignParameter* k1 = find_campaign_parameter("heading.gains.bismc.k1");
+  ASSERT_NE(k1, nullptr);
+  EXPECT_EQ(k1->unit, find_scenario_parameter("heading.gains.bismc.k1")->unit);
+
+  const SampleDraw draw = draw_sample(spec, 1);
+  const std::size_t bismc_arm = 2;
+  const Scenario s = sample_scenario(spec, draw, bismc_arm);
+  const std::size_t k = spec.variations.size() - 2;
+  EXPECT_EQ(s.heading.gains.bismc.k1, draw.values[k]);  // the drawn gain, not the arm's
+  EXPECT_EQ(s.guidance.heading_prefilter.time_constant_s, draw.values[k + 1]);
+  EXPECT_EQ(s.heading.type, ControllerType::bismc);
+  // The drawn gain is the one that runs: with the arm's own k1 back, the heading differs.
+  Scenario arm_gain = s;
+  set_scenario_parameter(arm_gain, "heading.gains.bismc.k1",
+                         spec.arms[bismc_arm].heading_gains.bismc.k1);
+  ASSERT_NE(arm_gain.heading.gains.bismc.k1, s.heading.gains.bismc.k1);
+  EXPECT_NE(simulate(s).metrics.heading_deg.IAE, simulate(arm_gain).metrics.heading_deg.IAE);
+
+  // No arm runs BISMC on the heading axis: its gain would be drawn for nothing.
+  spec.arms.pop_back();
+  const auto error = spec.validate();
+  ASSERT_TRUE(error);
+  EXPECT_NE(error->message.find("no arm runs there"), std::string::npos) << error->message;
+  // Choices and the vehicle's own keys are not campaign parameters (the arms choose the
+  // controllers; model errors have their own parameters).
+  EXPECT_EQ(find_campaign_parameter("heading.controller"), nullptr);
+  EXPECT_EQ(find_campaign_parameter("vehicle.hydro.N_r"), nullptr);
 }
 
 std::vector<StoredRun> run_into(const std::string& store, const CampaignSpec& spec,
