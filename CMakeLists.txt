@@ -57,6 +57,7 @@ add_library(auvsim
   src/control/autopilot.cpp
   src/sim/scenario.cpp
   src/sim/plant.cpp
+  src/sim/sensor_noise.cpp
   src/sim/simulator.cpp
   src/sim/trace_recorder.cpp
   src/sim/simulate.cpp

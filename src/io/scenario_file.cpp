@@ -11,6 +11,7 @@
 #include "auvsim/io/vehicle_file.hpp"
 #include "auvsim/model/six_dof_model.hpp"
 #include "gain_tables.hpp"
+#include "parameter_reader.hpp"
 #include "toml_reader.hpp"
 
 namespace auvsim {
@@ -163,14 +164,7 @@ Scenario read_scenario(const toml::table& root, const std::string& path,
   }
   if (auto sensors = top.optional_table("sensors")) {
     SensorNoise& n = s.sensors;
-    n.heading_bias_rad = deg_to_rad(sensors->number_or("heading_bias_deg", 0.0));
-    n.heading_white_rad = deg_to_rad(sensors->number_or("heading_white_deg", 0.0));
-    n.pitch_bias_rad = deg_to_rad(sensors->number_or("pitch_bias_deg", 0.0));
-    n.pitch_white_rad = deg_to_rad(sensors->number_or("pitch_white_deg", 0.0));
-    n.depth_bias_m = sensors->number_or("depth_bias_m", 0.0);
-    n.depth_white_m = sensors->number_or("depth_white_m", 0.0);
-    n.velocity_white_mps = sensors->number_or("velocity_white_mps", 0.0);
-    n.rate_white_radps = deg_to_rad(sensors->number_or("rate_white_degps", 0.0));
+    detail::read_parameter_values(*sensors, n);
     if (auto error = n.validate()) sensors->fail(*error);
     sensors->finish();
   }

@@ -100,22 +100,8 @@ std::vector<ScenarioParameter> make_registry() {
   real("initial.z_m", "m", "initial depth (NED, positive down)", AUVSIM_FIELD(initial.z_m));
   real("initial.psi_deg", "deg", "initial heading", AUVSIM_FIELD(initial.psi_rad), true);
   real("initial.theta_deg", "deg", "initial pitch", AUVSIM_FIELD(initial.theta_rad), true);
-  real("sensors.heading_bias_deg", "deg", "bias of the measured heading",
-       AUVSIM_FIELD(sensors.heading_bias_rad), true);
-  real("sensors.heading_white_deg", "deg", "white noise (std per tick) of the measured heading",
-       AUVSIM_FIELD(sensors.heading_white_rad), true);
-  real("sensors.pitch_bias_deg", "deg", "bias of the measured pitch",
-       AUVSIM_FIELD(sensors.pitch_bias_rad), true);
-  real("sensors.pitch_white_deg", "deg", "white noise of the measured pitch",
-       AUVSIM_FIELD(sensors.pitch_white_rad), true);
-  real("sensors.depth_bias_m", "m", "bias of the measured depth",
-       AUVSIM_FIELD(sensors.depth_bias_m));
-  real("sensors.depth_white_m", "m", "white noise of the measured depth",
-       AUVSIM_FIELD(sensors.depth_white_m));
-  real("sensors.velocity_white_mps", "m/s", "white noise of the measured u, v, w",
-       AUVSIM_FIELD(sensors.velocity_white_mps));
-  real("sensors.rate_white_degps", "deg/s", "white noise of the measured q, r",
-       AUVSIM_FIELD(sensors.rate_white_radps), true);
+  add_table<SensorNoise>(
+      out, "sensors.", [](Scenario & s) -> auto& { return s.sensors; });
 
   choice(
       "current.model", current_model_names(), "the current's model",

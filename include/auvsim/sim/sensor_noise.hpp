@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 
 #include "auvsim/core/counter_random.hpp"
@@ -35,29 +36,11 @@ struct SensorNoise {
            pitch_white_rad != 0 || depth_bias_m != 0 || depth_white_m != 0 ||
            velocity_white_mps != 0 || rate_white_radps != 0;
   }
+  /// The fields as the [sensors] table writes them (degrees where the name says so): the file
+  /// reader, validation and the parameters by name all read this one table.
+  static std::span<const Parameter<SensorNoise>> parameters();
   /// White-noise deviations ≥ 0 and every value finite (keys as in the file: "heading_white_deg").
-  std::optional<ParameterError> validate() const {
-    const struct {
-      double value;
-      const char* key;
-      bool deviation;
-    } fields[] = {{heading_bias_rad, "heading_bias_deg", false},
-                  {heading_white_rad, "heading_white_deg", true},
-                  {pitch_bias_rad, "pitch_bias_deg", false},
-                  {pitch_white_rad, "pitch_white_deg", true},
-                  {depth_bias_m, "depth_bias_m", false},
-                  {depth_white_m, "depth_white_m", true},
-                  {velocity_white_mps, "velocity_white_mps", true},
-                  {rate_white_radps, "rate_white_degps", true}};
-    for (const auto& f : fields) {
-      if (!std::isfinite(f.value)) return ParameterError{f.key, "must be a finite number"};
-      if (f.deviation && f.value < 0) {
-        return ParameterError{f.key,
-                              "must be ≥ 0 (a standard deviation), got " + std::to_string(f.value)};
-      }
-    }
-    return std::nullopt;
-  }
+  std::optional<ParameterError> validate() const;
 
   /// The measurement the autopilot sees at `tick` of a run seeded `seed`.
   Measurement apply(const Measurement& truth, std::uint64_t seed, std::uint64_t tick) const {
