@@ -20,7 +20,7 @@ import json as _json
 import os as _os
 from collections.abc import Mapping as _MappingBase
 from types import MappingProxyType as _MappingProxyType
-from typing import Any, Callable, Dict, Iterator, Mapping, Optional
+from typing import Any, Callable, Dict, Iterator, List, Mapping, Optional
 
 from . import _auvsim
 from ._auvsim import (  # noqa: F401  (re-exported)
@@ -68,18 +68,17 @@ __version__ = _auvsim.__version__
 __all__ = [
     "ActuatorCommand", "Autopilot", "AutopilotOutput", "BcDepthGains", "BcHeadingGains",
     "BismcDepthGains", "BismcHeadingGains", "Campaign", "DepthController", "DepthGainSet",
-    "FinParams", "GuidanceOutput", "HeadingController", "HeadingGainSet", "HydroCoefficients", "InputError",
-    "Measurement", "NativeDepthController", "NativeHeadingController", "PitchModel", "Plant", "PlantSnapshot",
-    "ReferenceSample", "RigidBody", "Scenario", "ServoParams", "SimulationError",
-    "SimulationResult", "Simulator", "SixDofVehicle", "SmcDepthGains", "SmcHeadingGains", "StoreError",
-    "ThrusterParams", "Trace", "Vehicle", "YawModel", "autopilot_view", "campaign_from_dict",
-    "campaign_report",
+    "FinParams", "Guidance", "GuidanceOutput", "HeadingController", "HeadingGainSet",
+    "HydroCoefficients", "InputError", "Measurement", "NativeDepthController",
+    "NativeHeadingController", "PitchModel", "Plant", "PlantSnapshot", "ReferenceSample",
+    "RigidBody", "Scenario", "ServoParams", "SimulationError", "SimulationResult", "Simulator",
+    "SixDofVehicle", "SmcDepthGains", "SmcHeadingGains", "StoreError", "ThrusterParams", "Trace",
+    "Vehicle", "YawModel", "autopilot_view", "campaign_from_dict", "campaign_report",
     "depth_controller", "heading_controller", "load_campaign", "load_scenario",
     "load_scenario_with_plant", "load_six_dof_vehicle", "load_vehicle", "manoeuvre_report",
-    "read_store",
-    "read_store_dataframe", "run_campaign", "scenario_from_dict", "scenario_parameters",
-    "simulate", "simulate_six_dof", "state_layout", "trace_columns", "vehicle_from_dict",
-    "with_six_dof_plant", "wrap_angle",
+    "read_store", "read_store_dataframe", "run_campaign", "scenario_from_dict",
+    "scenario_parameters", "simulate", "simulate_six_dof", "state_layout", "trace_columns",
+    "vehicle_from_dict", "with_six_dof_plant", "wrap_angle",
 ]
 
 
@@ -406,6 +405,24 @@ class HeadingController:
 
     def update(self, measurement: Measurement, reference: ReferenceSample,
                dt_s: float) -> float:
+        raise NotImplementedError
+
+
+class Guidance:
+    """Base for a guidance law written in Python (subclassing is optional: any object with
+    update() works). update() gets the Measurement (time, position in {I} NED, attitude,
+    over-ground velocities) and the control period [s] and returns a GuidanceOutput: ψ_d [rad]
+    and z_d [m, NED] the controllers track, optionally the references the run is measured
+    against, and one value per entry of `log_fields` (names with their units,
+    "cross_track_m", or (name, unit, description) tuples), which become trace columns.
+    reference_segments() may say where the references change, for the metrics' ASSE."""
+
+    log_fields: List[Any] = []
+
+    def reset(self) -> None:
+        """Back to the state before the first update."""
+
+    def update(self, measurement: Measurement, dt_s: float) -> GuidanceOutput:
         raise NotImplementedError
 
 

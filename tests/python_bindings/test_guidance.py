@@ -9,7 +9,7 @@ import auvsim
 from conftest import short
 
 
-class HeadForPoint:
+class HeadForPoint(auvsim.Guidance):
     """Head for a point in the horizontal plane at a fixed depth (a toy law of this test)."""
     log_fields = [("distance_m", "m", "distance to the point"), "leg"]
 
@@ -122,3 +122,12 @@ def test_bad_laws_are_refused_with_what_is_wrong(case):
         auvsim.simulate(s, guidance=Returns(auvsim.GuidanceOutput(0.0, 1.0), ["psi_rad"]))
     with pytest.raises(ValueError, match="at most 8 log values"):
         auvsim.GuidanceOutput(0.0, 1.0, log=[0.0] * 9)
+
+
+def test_the_base_class_documents_the_contract(case):
+    class Unfinished(auvsim.Guidance):
+        pass
+
+    assert Unfinished.log_fields == []
+    with pytest.raises(NotImplementedError):
+        auvsim.simulate(short(case(1), 1.0), guidance=Unfinished())
