@@ -466,6 +466,18 @@ nlohmann::json interval_json(const Interval& interval) {
   return nlohmann::json::array({number_or_null(interval.low), number_or_null(interval.high)});
 }
 
+/// The statistics of a row over its finished runs (or pairs): null, never a zero, where there
+/// are none.
+struct RowStatistics {
+  bool any;
+  nlohmann::json operator()(double value) const {
+    return any ? number_or_null(value) : nlohmann::json(nullptr);
+  }
+  nlohmann::json interval(const Interval& value) const {
+    return any ? interval_json(value) : nlohmann::json(nullptr);
+  }
+};
+
 }  // namespace
 
 std::string report_json(const CampaignReport& r, const std::string& store_path) {
@@ -499,14 +511,13 @@ std::string report_json(const CampaignReport& r, const std::string& store_path) 
   out["failures"] = failures;
   json summaries = json::array();
   for (const MetricSummary& m : r.summaries) {
-    const bool any = m.count > 0;  // no finished run: no statistic, never a zero
-    const auto stat = [any](double value) { return any ? number_or_null(value) : json(nullptr); };
+    const RowStatistics stat{m.count > 0};
     summaries.push_back({{"arm", m.arm},
                          {"metric", m.metric},
                          {"unit", metric_unit(m.metric)},
                          {"count", m.count},
                          {"mean", stat(m.mean)},
-                         {"mean_ci95", any ? interval_json(m.mean_ci) : json(nullptr)},
+                         {"mean_ci95", stat.interval(m.mean_ci)},
                          {"std", stat(m.std)},
                          {"median", stat(m.median)},
                          {"p5", stat(m.p5)},
@@ -516,19 +527,17 @@ std::string report_json(const CampaignReport& r, const std::string& store_path) 
   out["summaries"] = summaries;
   json comparisons = json::array();
   for (const PairedComparison& c : r.comparisons) {
-    const bool any = c.pairs > 0;
-    const auto stat = [any](double value) { return any ? number_or_null(value) : json(nullptr); };
-    comparisons.push_back(
-        {{"arm_a", c.arm_a},
-         {"arm_b", c.arm_b},
-         {"metric", c.metric},
-         {"unit", metric_unit(c.metric)},
-         {"pairs", c.pairs},
-         {"mean_difference", stat(c.mean_difference)},
-         {"difference_ci95", any ? interval_json(c.difference_ci) : json(nullptr)},
-         {"win_rate_a", stat(c.win_rate_a)},
-         {"wilcoxon_p", stat(c.wilcoxon_p)},
-         {"rank_biserial", stat(c.rank_biserial)}});
+    const RowStatistics stat{c.pairs > 0};
+    comparisons.push_back({{"arm_a", c.arm_a},
+                           {"arm_b", c.arm_b},
+                           {"metric", c.metric},
+                           {"unit", metric_unit(c.metric)},
+                           {"pairs", c.pairs},
+                           {"mean_difference", stat(c.mean_difference)},
+                           {"difference_ci95", stat.interval(c.difference_ci)},
+                           {"win_rate_a", stat(c.win_rate_a)},
+                           {"wilcoxon_p", stat(c.wilcoxon_p)},
+                           {"rank_biserial", stat(c.rank_biserial)}});
   }
   out["comparisons"] = comparisons;
   json worst = json::array();

@@ -356,8 +356,8 @@ CsvTraceSink::CsvTraceSink(std::string path, std::size_t stride)
 }
 
 void CsvTraceSink::on_start(const RunStart& run) {
-  if (header_written_) return;
-  buffer_ = trace_csv_header(run.guidance_fields) + buffer_;
+  if (header_written_) return;  // every row is written after the header: the buffer is empty
+  buffer_ = trace_csv_header(run.guidance_fields);
   header_written_ = true;
 }
 
