@@ -39,6 +39,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 add_library(auvsim
   src/core/frames.cpp
   src/core/text.cpp
+  src/core/parameter_block.cpp
   src/model/vehicle.cpp
   src/model/sprite200.cpp
   src/model/sprite200_lanes.cpp
@@ -49,10 +50,12 @@ add_library(auvsim
   src/guidance/reference.cpp
   src/guidance/guidance.cpp
   src/guidance/schedule_guidance.cpp
+  src/guidance/guidance_registry.cpp
   src/control/common.cpp
   src/control/bc.cpp
   src/control/smc.cpp
   src/control/bismc.cpp
+  src/control/family_registry.cpp
   src/control/factory.cpp
   src/control/autopilot.cpp
   src/sim/scenario.cpp

@@ -71,6 +71,16 @@ if(TARGET auvsim_cli_mpi)
   set_tests_properties(cli.campaign_mpi PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 RUN_SERIAL ON)
 endif()
 
+# A controller family and a guidance law defined in the test's own files only
+# (extension/toy_extension.cpp), linked into a copy of the command: a scenario file, --set and
+# a campaign reach them with no edit of the library.
+add_executable(auvsim_toy_cli extension/toy_extension.cpp ${CMAKE_SOURCE_DIR}/apps/auvsim/mpi_runner.cpp)
+target_link_libraries(auvsim_toy_cli PRIVATE auvsim_cli_objects auvsim_warnings)
+add_test(NAME cli.toy_extension
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/extension/toy_extension_test.sh
+                 $<TARGET_FILE:auvsim_toy_cli>)
+set_tests_properties(cli.toy_extension PROPERTIES TIMEOUT 300)
+
 # A run of 1e6 s with a sparse log under a memory cap (address-space limits and the sanitizers'
 # shadow memory do not mix: skipped there).
 add_test(NAME cli.long_sparse_log

@@ -596,14 +596,17 @@ TEST_F(ScenarioFileTest, GoodGainsAreKept) {
   const std::string path =
       variant("case1", "\n[depth]\n", with_gains("[heading.gains.bc]", "k1 = 2.5"));
   const Scenario s = load_scenario(path);
-  EXPECT_DOUBLE_EQ(s.heading.gains.bc.k1, 2.5);
-  EXPECT_DOUBLE_EQ(s.heading.gains.bc.k2, control::BcHeadingGains{}.k2);  // the rest: Table 2
+  EXPECT_DOUBLE_EQ(s.heading.gains.of<control::BcHeadingGains>().k1, 2.5);
+  EXPECT_DOUBLE_EQ(s.heading.gains.of<control::BcHeadingGains>().k2,
+                   control::BcHeadingGains{}.k2);  // the rest: Table 2
   Scenario switched = s;
   select_controller_family(switched, ControllerType::bc, ControllerType::smc);
   EXPECT_EQ(switched.heading.type, ControllerType::bc);
-  EXPECT_DOUBLE_EQ(switched.heading.gains.bc.k1, 2.5);  // the override travels with the family
+  EXPECT_DOUBLE_EQ(switched.heading.gains.of<control::BcHeadingGains>().k1,
+                   2.5);  // the override travels with the family
   EXPECT_EQ(switched.depth.type, ControllerType::smc);
-  EXPECT_DOUBLE_EQ(switched.depth.gains.smc.c1, control::SmcDepthGains{}.c1);
+  EXPECT_DOUBLE_EQ(switched.depth.gains.of<control::SmcDepthGains>().c1,
+                   control::SmcDepthGains{}.c1);
 }
 
 // --- other limits --------------------------------------------------------------------------------
@@ -676,6 +679,7 @@ TEST(ScenarioParametersTest, EveryParameterRoundTripsAndReachesItsField) {
   std::set<std::string> names;
   for (const ScenarioParameter& p : scenario_parameters()) {
     EXPECT_TRUE(names.insert(p.name).second) << "duplicate " << p.name;
+    if (p.is_choice() && p.choices.size() < 2) continue;  // nothing else to choose
     Scenario s = base;
     const double before = get_scenario_parameter(s, p.name);
     // A choice moves to another index, a real number to another value.
@@ -701,7 +705,7 @@ TEST(ScenarioParametersTest, NamesFollowTheFilesAndUnitsConvert) {
   set_scenario_parameter(s, "current.heading_deg", 90.0);
   EXPECT_DOUBLE_EQ(s.current.heading_rad, std::numbers::pi / 2);
   set_scenario_parameter(s, "heading.gains.bismc.k1", 3.5);
-  EXPECT_EQ(s.heading.gains.bismc.k1, 3.5);
+  EXPECT_EQ(s.heading.gains.of<control::BismcHeadingGains>().k1, 3.5);
   set_scenario_parameter(s, "vehicle.hydro.X_udot", -1.25);
   EXPECT_EQ(s.vehicle.hydro.X_udot, -1.25);
   set_scenario_parameter(s, "heading.controller",

@@ -247,8 +247,8 @@ double Distribution::draw(CounterRandom& random, std::uint64_t sample) const {
 }
 
 const std::vector<CampaignParameter>& campaign_parameters() {
-  static const std::vector<CampaignParameter> parameters = make_parameters();
-  return parameters;
+  // Rebuilt when a family or a guidance law is registered (their keys are scenario keys).
+  return list_of_registered<CampaignParameter, &make_parameters>();
 }
 
 const CampaignParameter* find_campaign_parameter(std::string_view name) {

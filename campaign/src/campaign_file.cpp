@@ -15,9 +15,11 @@ namespace {
 
 using detail::TableReader;
 
-ControllerType controller(TableReader& table, const std::string& key, ControllerType fallback) {
+/// The family `key` names among `families` (those with a law on the axes it sets).
+ControllerType controller(TableReader& table, const std::string& key,
+                          const std::vector<std::string>& families, ControllerType fallback) {
   if (!table.has(key)) return fallback;
-  const std::string name = table.choice(key, controller_family_names(), "bismc");
+  const std::string name = table.choice(key, families, "bismc");
   return *parse_controller_type(name);
 }
 
@@ -26,7 +28,8 @@ Arm read_arm(TableReader& table, const Scenario& base) {
   table.expect(
       {"name", "controller", "heading_controller", "depth_controller", "heading", "depth"});
   arm.name = table.string("name");
-  const ControllerType both = controller(table, "controller", ControllerType::bismc);
+  const ControllerType both =
+      controller(table, "controller", controller_family_names(), ControllerType::bismc);
   if (table.has("controller") &&
       (table.has("heading_controller") || table.has("depth_controller"))) {
     table.fail("controller",
@@ -39,8 +42,10 @@ Arm read_arm(TableReader& table, const Scenario& base) {
                                  join(controller_family_names()) +
                                  ") with controller, or heading_controller and depth_controller");
   }
-  arm.heading = controller(table, "heading_controller", both);
-  arm.depth = controller(table, "depth_controller", both);
+  arm.heading =
+      controller(table, "heading_controller", controller_family_names(ControlAxis::heading), both);
+  arm.depth =
+      controller(table, "depth_controller", controller_family_names(ControlAxis::depth), both);
   arm.heading_gains = base.heading.gains;
   arm.depth_gains = base.depth.gains;
   if (auto heading = table.optional_table("heading")) {

@@ -14,7 +14,11 @@ namespace auvsim::paper {
 
 namespace fs = std::filesystem;
 
-const std::vector<std::string>& families() { return controller_family_names(); }
+const std::vector<std::string>& families() {
+  // The paper's three, whatever else is registered.
+  static const std::vector<std::string> names{"bc", "smc", "bismc"};
+  return names;
+}
 
 std::string display_name(const std::string& family) {
   if (family == "bc") return "BC";

@@ -74,12 +74,55 @@ __all__ = [
     "RigidBody", "Scenario", "ServoParams", "SimulationError", "SimulationResult", "Simulator",
     "SixDofVehicle", "SmcDepthGains", "SmcHeadingGains", "StoreError", "ThrusterParams", "Trace",
     "Vehicle", "YawModel", "autopilot_view", "campaign_from_dict", "campaign_report",
-    "depth_controller", "heading_controller", "load_campaign", "load_scenario",
+    "controller_families", "depth_controller", "guidance_laws", "heading_controller", "load_campaign", "load_scenario",
     "load_scenario_with_plant", "load_six_dof_vehicle", "load_vehicle", "manoeuvre_report",
-    "read_store", "read_store_dataframe", "run_campaign", "scenario_from_dict",
+    "read_store", "read_store_dataframe", "register_controller_family",
+    "register_guidance_law", "run_campaign", "scenario_from_dict",
     "scenario_parameters", "simulate", "simulate_six_dof", "state_layout", "trace_columns",
     "vehicle_from_dict", "with_six_dof_plant", "wrap_angle",
 ]
+
+
+# --- registering families and laws ----------------------------------------------------------
+
+def register_controller_family(name: str, *, heading: Optional[Callable[..., Any]] = None,
+                               heading_gains: Optional[Mapping[str, Any]] = None,
+                               depth: Optional[Callable[..., Any]] = None,
+                               depth_gains: Optional[Mapping[str, Any]] = None) -> None:
+    """Registers a controller family written in Python under `name`, so that scenario files
+    ([heading] controller = "<name>", [heading.gains.<name>]), Scenario.set/get
+    ("heading.gains.<name>.<gain>"), campaigns and simulate() take it as they take bc, smc and
+    bismc. `heading` / `depth`: factory(vehicle, gains) -> a controller (an object with
+    update(measurement, reference, dt_s) -> moment [N·m] and optionally reset(), as
+    auvsim.HeadingController); `gains` is a dict of the axis's gains by name. `*_gains`:
+    {name: default} or {name: {"default", "unit", "description", "min", "max"}} (closed
+    bounds). Raises InputError for a name taken or not a lower-case identifier."""
+    _auvsim.register_controller_family(
+        name, heading_gains=None if heading_gains is None else dict(heading_gains),
+        heading=heading, depth_gains=None if depth_gains is None else dict(depth_gains),
+        depth=depth)
+
+
+def register_guidance_law(name: str, parameters: Mapping[str, Any],
+                          factory: Callable[[Dict[str, float]], Any],
+                          description: str = "") -> None:
+    """Registers a guidance law written in Python under `name`: scenario files ([guidance]
+    law = "<name>", [guidance.<name>]), Scenario.set/get ("guidance.law",
+    "guidance.<name>.<key>") and campaigns then take it. `factory(parameters)` returns a
+    guidance law (update(measurement, dt_s) -> GuidanceOutput, as auvsim.Guidance);
+    `parameters` as register_controller_family's gains."""
+    _auvsim.register_guidance_law(name, dict(parameters), factory, description)
+
+
+def controller_families() -> list:
+    """The registered controller families: dicts of name and the title of its heading and
+    depth law (None where it has none), built-in ones first."""
+    return _auvsim.controller_families()
+
+
+def guidance_laws() -> list:
+    """The registered guidance laws: dicts of name, description and parameter names."""
+    return _auvsim.guidance_laws()
 
 
 # --- scenarios --------------------------------------------------------------------------------

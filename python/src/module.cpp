@@ -28,8 +28,10 @@
 #include "auvsim/control/autopilot.hpp"
 #include "auvsim/control/common.hpp"
 #include "auvsim/control/families.hpp"
+#include "auvsim/control/family_registry.hpp"
 #include "auvsim/core/error.hpp"
 #include "auvsim/core/numeric.hpp"
+#include "auvsim/guidance/guidance_registry.hpp"
 #include "auvsim/io/json.hpp"
 #include "auvsim/io/scenario_file.hpp"
 #include "auvsim/io/six_dof_vehicle_file.hpp"
@@ -735,6 +737,115 @@ double time_native_simulate(const Scenario& scenario, bool keep_trace, int repea
 // ---------------------------------------------------------------------------------------------
 // Campaigns.
 
+// Controller families and guidance laws registered from Python (auvsim.register_*): their
+// parameters are plain numbers (a number block), their factories Python callables that return
+// an object with update() — a controller or a guidance law as above. The registry keeps the
+// callables for the life of the program; they are never released (the interpreter may be gone
+// when the registry is), so each is held by a reference that is never dropped.
+
+/// A callable kept for the life of the program, called with the GIL taken.
+std::shared_ptr<py::object> keep_forever(py::object callable) {
+  if (!PyCallable_Check(callable.ptr())) {
+    throw py::type_error("a factory must be callable, got " + std::string(py::repr(callable)));
+  }
+  return std::shared_ptr<py::object>(new py::object(std::move(callable)), [](py::object*) {});
+}
+
+/// The specs of a number block from {name: default} or {name: {"default", "unit",
+/// "description", "min", "max"}} (min and max closed bounds, both optional).
+std::vector<NumberSpec> number_specs(const py::dict& parameters) {
+  std::vector<NumberSpec> specs;
+  for (const auto& [key, value] : parameters) {
+    NumberSpec spec;
+    spec.name = key.cast<std::string>();
+    if (py::isinstance<py::dict>(value)) {
+      const py::dict d = value.cast<py::dict>();
+      for (const auto& [field, unused] : d) {
+        const std::string f = field.cast<std::string>();
+        if (f != "default" && f != "unit" && f != "description" && f != "min" && f != "max") {
+          throw InputError(
+              "", 0, spec.name,
+              "unknown field '" + f + "'; a parameter takes default, unit, description, min, max");
+        }
+      }
+      spec.default_value = d.contains("default") ? d["default"].cast<double>() : 0.0;
+      spec.unit = d.contains("unit") ? d["unit"].cast<std::string>() : "-";
+      spec.description = d.contains("description") ? d["description"].cast<std::string>() : "";
+      const bool lo = d.contains("min"), hi = d.contains("max");
+      spec.range = Range{lo ? d["min"].cast<double>() : -std::numeric_limits<double>::infinity(),
+                         hi ? d["max"].cast<double>() : std::numeric_limits<double>::infinity(),
+                         lo ? Range::Bound::closed : Range::Bound::none,
+                         hi ? Range::Bound::closed : Range::Bound::none};
+    } else {
+      spec.default_value = value.cast<double>();
+      spec.unit = "-";
+    }
+    specs.push_back(std::move(spec));
+  }
+  return specs;
+}
+
+/// The values of a number block as {name: value}, for a factory.
+py::dict number_dict(const BlockKind& kind, const std::any& values) {
+  py::dict out;
+  for (const BlockParameter& p : kind.parameters) out[py::str(p.name)] = p.get(values);
+  return out;
+}
+
+/// A Python law on one axis: gains from `gains`, built by factory(vehicle, gains_dict).
+template <class Law>
+LawRegistration<Law> python_law(const std::string& family, const char* axis, const py::dict& gains,
+                                py::object factory) {
+  LawRegistration<Law> law;
+  law.title = family + " " + axis + " (Python)";
+  law.gains = number_block_kind(number_specs(gains));
+  law.make = [kind = law.gains, factory = keep_forever(std::move(factory))](
+                 const Vehicle& vehicle, const std::any& values) -> std::unique_ptr<Law> {
+    py::gil_scoped_acquire gil;
+    py::object controller = (*factory)(vehicle, number_dict(kind, values));
+    return std::make_unique<PythonLaw<Law>>(std::move(controller));
+  };
+  return law;
+}
+
+void register_python_family(const std::string& name, std::optional<py::dict> heading_gains,
+                            py::object heading_factory, std::optional<py::dict> depth_gains,
+                            py::object depth_factory) {
+  ControllerFamily family;
+  family.name = name;
+  if (!heading_factory.is_none()) {
+    family.heading = python_law<HeadingController>(
+        name, "heading", heading_gains.value_or(py::dict()), std::move(heading_factory));
+  }
+  if (!depth_factory.is_none()) {
+    family.depth = python_law<DepthController>(name, "depth", depth_gains.value_or(py::dict()),
+                                               std::move(depth_factory));
+  }
+  try {
+    register_controller_family(std::move(family));
+  } catch (const std::invalid_argument& e) {
+    throw InputError("", 0, name, e.what());
+  }
+}
+
+void register_python_guidance(const std::string& name, const py::dict& parameters,
+                              py::object factory, const std::string& description) {
+  GuidanceLaw law;
+  law.name = name;
+  law.description = description;
+  law.parameters = number_block_kind(number_specs(parameters));
+  law.make = [kind = law.parameters, factory = keep_forever(std::move(factory))](
+                 const ReferenceGuidance&, const std::any& values) -> std::unique_ptr<Guidance> {
+    py::gil_scoped_acquire gil;
+    return std::make_unique<PythonGuidance>((*factory)(number_dict(kind, values)));
+  };
+  try {
+    register_guidance_law(std::move(law));
+  } catch (const std::invalid_argument& e) {
+    throw InputError("", 0, name, e.what());
+  }
+}
+
 /// How a campaign run from Python stops: a Ctrl-C seen between runs, or an exception raised
 /// by the progress callback (a KeyboardInterrupt there too). Either is kept, with the error
 /// indicator cleared, until the runs in flight are stored; then it is raised.
@@ -913,8 +1024,16 @@ PYBIND11_MODULE(_auvsim, m) {
     bind_parameter_struct<typename F::DepthGains>(
         m, (std::string(F::class_stem) + "DepthGains").c_str(),
         (std::string("Gains of ") + F::depth_title + ".").c_str());
-    heading_set.def_readwrite(F::name, F::heading_gains);
-    depth_set.def_readwrite(F::name, F::depth_gains);
+    using HG = typename F::HeadingGains;
+    using DG = typename F::DepthGains;
+    heading_set.def_property(
+        F::name, [](HeadingGainSet& set) -> HG& { return set.of<HG>(); },
+        [](HeadingGainSet& set, const HG& gains) { set.of<HG>() = gains; },
+        py::return_value_policy::reference_internal);
+    depth_set.def_property(
+        F::name, [](DepthGainSet& set) -> DG& { return set.of<DG>(); },
+        [](DepthGainSet& set, const DG& gains) { set.of<DG>() = gains; },
+        py::return_value_policy::reference_internal);
   });
 
   py::class_<Vehicle>(m, "Vehicle", "A vehicle's parameters (a vehicle file).")
@@ -1181,6 +1300,35 @@ PYBIND11_MODULE(_auvsim, m) {
       .def("__repr__", [](const Scenario& s) {
         return "<auvsim.Scenario '" + s.name + "' from '" + s.file + "'>";
       });
+  m.def("register_controller_family", &register_python_family, py::arg("name"), py::kw_only(),
+        py::arg("heading_gains") = py::none(), py::arg("heading") = py::none(),
+        py::arg("depth_gains") = py::none(), py::arg("depth") = py::none(),
+        "Registers a controller family written in Python (see auvsim.register_controller_family).");
+  m.def("register_guidance_law", &register_python_guidance, py::arg("name"), py::arg("parameters"),
+        py::arg("factory"), py::arg("description") = "",
+        "Registers a guidance law written in Python (see auvsim.register_guidance_law).");
+  m.def("controller_families", []() {
+    py::list out;
+    for (const ControllerFamily* f : controller_families()) {
+      py::dict row;
+      row["name"] = f->name;
+      row["heading"] = f->heading ? py::object(py::str(f->heading->title)) : py::object(py::none());
+      row["depth"] = f->depth ? py::object(py::str(f->depth->title)) : py::object(py::none());
+      out.append(row);
+    }
+    return out;
+  });
+  m.def("guidance_laws", []() {
+    py::list out;
+    for (const GuidanceLaw* law : guidance_laws()) {
+      py::dict row;
+      row["name"] = law->name;
+      row["description"] = law->description;
+      row["parameters"] = law->parameters.names();
+      out.append(row);
+    }
+    return out;
+  });
   m.def("scenario_parameters", []() {
     py::list out;
     for (const ScenarioParameter& p : scenario_parameters()) {

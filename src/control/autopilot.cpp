@@ -5,8 +5,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "auvsim/control/common.hpp"
 #include "auvsim/core/error.hpp"
-#include "auvsim/guidance/schedule_guidance.hpp"
+#include "auvsim/guidance/guidance_registry.hpp"
 
 namespace auvsim {
 
@@ -14,8 +15,8 @@ Autopilot::Autopilot(const AutopilotConfig& config, const Vehicle& vehicle)
     : config_(config),
       allocation_(vehicle),
       heading_(make_heading_controller(config.heading, vehicle)),
-      depth_(make_depth_controller(config.depth, vehicle)),
-      guidance_(std::make_unique<ScheduleGuidance>(config.guidance)) {
+      depth_(make_depth_controller(config.depth, vehicle)) {
+  set_guidance(make_guidance(config.guidance));  // checks the law's log fields
   reset();
 }
 

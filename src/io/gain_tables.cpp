@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "auvsim/control/families.hpp"
+#include "auvsim/control/family_registry.hpp"
 #include "auvsim/core/error.hpp"
 #include "auvsim/core/text.hpp"
 #include "parameter_reader.hpp"
@@ -11,41 +11,22 @@ namespace auvsim {
 
 namespace {
 
-template <class Gains>
-void read_family(detail::TableReader& family, GainTable& out) {
-  const std::vector<std::string> names = parameter_names<Gains>();
+void read_family(detail::TableReader& family, const BlockKind& kind, GainTable& out) {
+  const std::vector<std::string> names = kind.names();
   for (const std::string& key : family.unread_keys()) {
-    const Parameter<Gains>* p = find_parameter<Gains>(key);
+    const BlockParameter* p = kind.find(key);
     if (p == nullptr) {
       family.fail(key, "unknown gain for controller type '" + std::string(to_string(out.family)) +
                            "'; " + suggestion(key, names));
     }
-    double value = 0;
-    if (p->is_choice()) {
-      const std::vector<std::string> choices(p->choices.begin(), p->choices.end());
-      const toml::node* node = family.node().get(key);
-      if (node != nullptr && !node->is_string()) {
-        family.fail(key, "expected one of the names " + join(choices) + " (a string)");
-      }
-      const std::string name = family.choice(key, choices, choices.front());
-      value =
-          static_cast<double>(std::find(choices.begin(), choices.end(), name) - choices.begin());
-    } else {
-      value = family.number(key);
-    }
+    const double value = detail::read_block_value(family, *p);
     out.gains.push_back({key, value, family.line_of(key)});
   }
   family.finish();
 }
 
-template <class Gains>
-void apply_to(const GainTable& table, Gains& gains) {
-  for (const GainOverride& gain : table.gains) set_parameter(gains, gain.key, gain.value);
-}
-
-template <class Gains>
-void validate_family(const GainTable& table, const Gains& gains) {
-  const auto error = gains.validate();
+void validate_family(const GainTable& table, const BlockKind& kind, const std::any& gains) {
+  const auto error = kind.validate(gains);
   if (!error) return;
   int line = table.line;
   for (const GainOverride& gain : table.gains) {
@@ -54,26 +35,24 @@ void validate_family(const GainTable& table, const Gains& gains) {
   throw InputError(table.file, line, table.table + "." + error->key, error->message);
 }
 
-template <template <class> class Axis, class GainSet>
+template <class GainSet>
 void apply_all(const std::vector<GainTable>& tables, GainSet& set) {
   for (const GainTable& table : tables) {
-    for_each_controller_family([&](auto family) {
-      using F = decltype(family);
-      if (table.family != F::type) return;
-      auto& gains = set.*Axis<F>::gains;
-      apply_to(table, gains);
-      validate_family(table, gains);
-    });
+    const std::string family(table.family.name());
+    const BlockKind& kind = set.kind(family);
+    std::any& gains = set.of(family);
+    for (const GainOverride& gain : table.gains) kind.set(gains, gain.key, gain.value);
+    validate_family(table, kind, gains);
   }
 }
 
 }  // namespace
 
 void apply_gain_tables(const std::vector<GainTable>& tables, HeadingGainSet& gains) {
-  apply_all<HeadingAxis>(tables, gains);
+  apply_all(tables, gains);
 }
 void apply_gain_tables(const std::vector<GainTable>& tables, DepthGainSet& gains) {
-  apply_all<DepthAxis>(tables, gains);
+  apply_all(tables, gains);
 }
 
 namespace detail {
@@ -82,9 +61,12 @@ std::vector<GainTable> read_gain_tables(TableReader& axis, const std::string& ax
   std::vector<GainTable> tables;
   auto gains = axis.optional_table("gains");
   if (!gains) return tables;
-  const bool heading = axis_name == "heading";
-  // Gains only make sense for the families with a control law.
-  const std::vector<std::string>& families = controller_family_names();
+  // "heading", or a campaign arm's "arms[0].heading"
+  const bool heading =
+      axis_name.size() >= 7 && axis_name.compare(axis_name.size() - 7, 7, "heading") == 0;
+  const ControlAxis axis_kind = heading ? ControlAxis::heading : ControlAxis::depth;
+  // Gains only make sense for the families with a control law on this axis.
+  const std::vector<std::string> families = controller_family_names(axis_kind);
   for (const std::string& type : gains->unread_keys()) {
     if (std::find(families.begin(), families.end(), type) == families.end()) {
       gains->fail(type, "unknown controller family '" + type + "' for a gain table; " +
@@ -96,12 +78,7 @@ std::vector<GainTable> read_gain_tables(TableReader& axis, const std::string& ax
     table.file = axis.file();
     table.table = axis_name + ".gains." + type;
     table.line = family.line();
-    for_each_controller_family([&](auto registered) {
-      using F = decltype(registered);
-      if (table.family != F::type) return;
-      heading ? read_family<typename HeadingAxis<F>::Gains>(family, table)
-              : read_family<typename DepthAxis<F>::Gains>(family, table);
-    });
+    read_family(family, *find_controller_family(type)->gains(axis_kind), table);
     tables.push_back(std::move(table));
   }
   gains->finish();

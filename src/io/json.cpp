@@ -1,6 +1,6 @@
 #include "auvsim/io/json.hpp"
 
-#include "auvsim/control/families.hpp"
+#include <cmath>
 
 namespace auvsim {
 
@@ -20,24 +20,38 @@ nlohmann::json to_json(const RunMetrics& m) {
           {"fins", {{"rudder", to_json(m.rudder)}, {"elevator", to_json(m.elevator)}}}};
 }
 
+nlohmann::json parameters_json(const BlockKind& kind, const std::any& values) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const BlockParameter& p : kind.parameters) {
+    const double value = p.get(values);
+    if (p.is_choice()) {
+      const bool named = value >= 0 && value < static_cast<double>(p.choices.size());
+      out[p.name] =
+          named ? nlohmann::json(p.choices[static_cast<std::size_t>(value)]) : nlohmann::json();
+    } else if (std::isfinite(value)) {
+      out[p.name] = value;
+    } else {
+      out[p.name] = nullptr;
+    }
+  }
+  return out;
+}
+
 namespace {
 /// The gains of the family `type` names (null for none and fixed).
-template <template <class> class Axis, class GainSet>
+template <class GainSet>
 nlohmann::json family_json(ControllerType type, const GainSet& gains) {
-  nlohmann::json out = nullptr;
-  for_each_controller_family([&](auto family) {
-    using F = decltype(family);
-    if (type == F::type) out = parameters_json(gains.*Axis<F>::gains);
-  });
-  return out;
+  if (!type.is_family()) return nullptr;
+  const std::string family(type.name());
+  return parameters_json(gains.kind(family), gains.of(family));
 }
 }  // namespace
 
 nlohmann::json gains_json(ControllerType type, const HeadingGainSet& gains) {
-  return family_json<HeadingAxis>(type, gains);
+  return family_json(type, gains);
 }
 nlohmann::json gains_json(ControllerType type, const DepthGainSet& gains) {
-  return family_json<DepthAxis>(type, gains);
+  return family_json(type, gains);
 }
 
 }  // namespace auvsim

@@ -315,6 +315,9 @@ std::string summary_to_json(const Scenario& s, const RunMetrics& metrics,
   j["depth_controller"] = to_string(s.depth.type);
   j["heading_gains"] = gains_json(s.heading.type, s.heading.gains);
   j["depth_gains"] = gains_json(s.depth.type, s.depth.gains);
+  j["guidance"] = {{"law", s.guidance.law},
+                   {"parameters", parameters_json(s.guidance.law_parameters.kind(s.guidance.law),
+                                                  s.guidance.law_parameters.at(s.guidance.law))}};
   j["timing"] = {{"plant_step_s", s.timing.plant_step_s},
                  {"control_period_s", s.timing.control_period_s},
                  {"duration_s", s.timing.duration_s}};

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "auvsim/core/parameter_block.hpp"
 #include "auvsim/core/parameters.hpp"
 #include "auvsim/core/text.hpp"
 #include "toml_reader.hpp"
@@ -55,6 +56,34 @@ void read_parameters(TableReader& table, P& object, const std::vector<std::strin
   read_parameter_values(table, object, required);
   table.finish();
   if (auto error = object.validate()) table.fail(*error);
+}
+
+/// The value the table writes for `p` of a parameter block (present in the table), as
+/// read_parameter_value.
+inline double read_block_value(TableReader& table, const BlockParameter& p) {
+  if (!p.is_choice()) return table.number(p.name);
+  const toml::node* node = table.node().get(p.name);
+  if (node != nullptr && !node->is_string()) {
+    table.fail(p.name, "expected one of the names " + join(p.choices) + " (a string)");
+  }
+  const std::string value = table.choice(p.name, p.choices, p.choices.front());
+  return static_cast<double>(std::find(p.choices.begin(), p.choices.end(), value) -
+                             p.choices.begin());
+}
+
+/// Sets every parameter of `kind` the table writes into `values`, then finish() (unknown keys)
+/// and the kind's validation, reported at the line of the offending key.
+inline void read_block(TableReader& table, const BlockKind& kind, std::any& values) {
+  table.expect(kind.names());
+  for (const BlockParameter& p : kind.parameters) {
+    if (!table.has(p.name)) {
+      table.allow(p.name);
+      continue;
+    }
+    p.set(values, read_block_value(table, p));
+  }
+  table.finish();
+  if (auto error = kind.validate(values)) table.fail(*error);
 }
 
 }  // namespace auvsim::detail

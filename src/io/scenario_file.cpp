@@ -7,6 +7,7 @@
 #include "auvsim/core/error.hpp"
 #include "auvsim/core/numeric.hpp"
 #include "auvsim/core/text.hpp"
+#include "auvsim/guidance/guidance_registry.hpp"
 #include "auvsim/io/six_dof_vehicle_file.hpp"
 #include "auvsim/io/vehicle_file.hpp"
 #include "auvsim/model/six_dof_model.hpp"
@@ -80,7 +81,11 @@ void read_axis(TableReader& top, const char* axis_name, const char* values_key, 
                ReferenceSchedule& reference_out, ReferencePrefilter& prefilter,
                ControlConfig& config) {
   TableReader axis = top.table(axis_name);
-  const std::string type = axis.choice("controller", controller_type_names(), "none");
+  const std::string type = axis.choice(
+      "controller",
+      controller_type_names(std::string_view(axis_name) == "heading" ? ControlAxis::heading
+                                                                     : ControlAxis::depth),
+      "none");
   config.type = *parse_controller_type(type);
   if (config.type == ControllerType::fixed) {
     // Its range (the servo limit) is checked with the rest by Scenario::validate.
@@ -93,6 +98,23 @@ void read_axis(TableReader& top, const char* axis_name, const char* values_key, 
   // Every gain table is checked now, so a typo in a family not selected still fails early.
   apply_gain_tables(detail::read_gain_tables(axis, axis_name), config.gains);
   axis.finish();
+}
+
+/// [guidance]: law = "<name>" (default "schedule") and a [guidance.<law>] table of parameters
+/// for any registered law (every one is checked, as the gain tables are).
+void read_guidance(TableReader& table, ReferenceGuidance& guidance) {
+  const std::vector<std::string> laws = guidance_law_names();
+  guidance.law = table.choice("law", laws, "schedule");
+  for (const std::string& key : table.unread_keys()) {
+    if (std::find(laws.begin(), laws.end(), key) == laws.end()) {
+      table.fail(key, "unknown key: neither law nor a registered guidance law's table; " +
+                          suggestion(key, laws, true));
+    }
+    TableReader parameters = table.table(key);
+    detail::read_block(parameters, guidance.law_parameters.kind(key),
+                       guidance.law_parameters.at(key));
+  }
+  table.finish();
 }
 
 std::string vehicle_path(TableReader& top, const std::string& scenario_path) {
@@ -118,7 +140,7 @@ Scenario read_scenario(const toml::table& root, const std::string& path,
                        std::optional<SixDofVehicle>* six_dof_plant) {
   TableReader top(root, path, "");
   top.expect({"name", "description", "vehicle", "seed", "timing", "propulsion", "initial",
-              "sensors", "current", "heading", "depth", "metrics", "kind"});
+              "sensors", "current", "heading", "depth", "guidance", "metrics", "kind"});
   Scenario s;
   s.file = path;
   s.name = top.string("name");
@@ -179,6 +201,7 @@ Scenario read_scenario(const toml::table& root, const std::string& path,
   read_axis(top, "heading", "values_deg", deg_to_rad(1.0), s.guidance.heading,
             s.guidance.heading_prefilter, s.heading);
   read_axis(top, "depth", "values_m", 1.0, s.guidance.depth, s.guidance.depth_prefilter, s.depth);
+  if (auto guidance = top.optional_table("guidance")) read_guidance(*guidance, s.guidance);
   if (auto metrics = top.optional_table("metrics")) {
     for (auto [key, start, end] :
          {std::tuple{"heading_window_s", &s.metrics.heading_start_s, &s.metrics.heading_end_s},

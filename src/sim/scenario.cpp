@@ -5,6 +5,7 @@
 #include "auvsim/core/error.hpp"
 #include "auvsim/core/numeric.hpp"
 #include "auvsim/core/text.hpp"
+#include "auvsim/guidance/guidance_registry.hpp"
 
 namespace auvsim {
 
@@ -110,6 +111,21 @@ std::optional<ParameterError> Scenario::validate() const {
   if (auto e = with_key_prefix(sensors.validate(), "sensors.")) return e;
   if (auto e = with_key_prefix(heading.gains.validate(), "heading.gains.")) return e;
   if (auto e = with_key_prefix(depth.gains.validate(), "depth.gains.")) return e;
+  for (auto [type, axis, key] :
+       {std::tuple{heading.type, ControlAxis::heading, "heading.controller"},
+        std::tuple{depth.type, ControlAxis::depth, "depth.controller"}}) {
+    const std::vector<std::string> names = controller_type_names(axis);
+    if (std::find(names.begin(), names.end(), type.name()) == names.end()) {
+      return ParameterError{key, "no such controller on this axis (got '" +
+                                     std::string(type.name()) + "'); must be one of " +
+                                     join(names)};
+    }
+  }
+  if (find_guidance_law(guidance.law) == nullptr) {
+    return ParameterError{"guidance.law", "no guidance law '" + guidance.law +
+                                              "'; must be one of " + join(guidance_law_names())};
+  }
+  if (auto e = with_key_prefix(guidance.law_parameters.validate(), "guidance.")) return e;
   if (auto e =
           check_fixed_fin(heading.type, heading.fixed_fin_rad, vehicle, "heading.fixed_fin_deg")) {
     return e;

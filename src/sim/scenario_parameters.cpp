@@ -3,9 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "auvsim/control/families.hpp"
+#include "auvsim/control/family_registry.hpp"
 #include "auvsim/core/numeric.hpp"
 #include "auvsim/core/text.hpp"
+#include "auvsim/guidance/guidance_registry.hpp"
 
 namespace auvsim {
 
@@ -32,18 +33,89 @@ void add_table(std::vector<ScenarioParameter>& out, const std::string& prefix, F
   }
 }
 
-/// The gains of every family on one axis (`config`: the scenario's heading or depth control),
-/// under `prefix` + the family's name.
-template <template <class> class Axis, class Config>
-void add_gain_tables(std::vector<ScenarioParameter>& out, const std::string& prefix,
-                     Config Scenario::*config) {
-  for_each_controller_family([&](auto family) {
-    using F = decltype(family);
-    add_table<typename Axis<F>::Gains>(
-        out, prefix + F::name + ".", [config](Scenario & s) -> auto& {
-          return (s.*config).gains.*Axis<F>::gains;
-        });
-  });
+/// The gains of every registered family on one axis (`config`: the scenario's heading or
+/// depth control), under `prefix` + the family's name, from the family's own table.
+template <class Config>
+void add_gain_tables(std::vector<ScenarioParameter>& out, ControlAxis axis,
+                     const std::string& prefix, Config Scenario::*config) {
+  for (const ControllerFamily* family : controller_families()) {
+    const BlockKind* kind = family->gains(axis);
+    if (kind == nullptr) continue;
+    const std::string name = family->name;
+    for (const BlockParameter& p : kind->parameters) {
+      const BlockParameter* entry = &p;  // registry entries never move
+      ScenarioParameter s;
+      s.name = prefix + name + "." + p.name;
+      s.unit = p.unit;
+      s.description = p.description;
+      s.choices = p.choices;
+      s.get = [entry, config, name](const Scenario& scenario) {
+        return entry->get((scenario.*config).gains.of(name));
+      };
+      s.set = [entry, config, name](Scenario& scenario, double value) {
+        entry->set((scenario.*config).gains.of(name), value);
+      };
+      out.push_back(std::move(s));
+    }
+  }
+}
+
+/// The controller of one axis: none, fixed or a family with a law there (by the index of its
+/// name among them).
+template <class Config>
+ScenarioParameter controller_choice(ControlAxis axis, std::string name, std::string description,
+                                    Config Scenario::*config) {
+  std::vector<std::string> names = controller_type_names(axis);
+  ScenarioParameter s;
+  s.name = std::move(name);
+  s.unit = "-";
+  s.description = std::move(description);
+  s.choices = names;
+  s.get = [names, config](const Scenario& scenario) {
+    const auto it = std::find(names.begin(), names.end(), (scenario.*config).type.name());
+    return static_cast<double>(it - names.begin());
+  };
+  s.set = [names, config](Scenario& scenario, double value) {
+    (scenario.*config).type = *parse_controller_type(names.at(static_cast<std::size_t>(value)));
+  };
+  return s;
+}
+
+/// The guidance law by name and the parameters of every registered law
+/// ("guidance.<law>.<key>").
+void add_guidance_laws(std::vector<ScenarioParameter>& out) {
+  const std::vector<std::string> names = guidance_law_names();
+  ScenarioParameter law;
+  law.name = "guidance.law";
+  law.unit = "-";
+  law.description = "the guidance law (guidance/guidance_registry.hpp)";
+  law.choices = names;
+  law.get = [names](const Scenario& scenario) {
+    const auto it = std::find(names.begin(), names.end(), scenario.guidance.law);
+    return static_cast<double>(it - names.begin());
+  };
+  law.set = [names](Scenario& scenario, double value) {
+    scenario.guidance.law = names.at(static_cast<std::size_t>(value));
+  };
+  out.push_back(std::move(law));
+  for (const GuidanceLaw* registered : guidance_laws()) {
+    const std::string name = registered->name;
+    for (const BlockParameter& p : registered->parameters.parameters) {
+      const BlockParameter* entry = &p;  // registry entries never move
+      ScenarioParameter s;
+      s.name = "guidance." + name + "." + p.name;
+      s.unit = p.unit;
+      s.description = p.description;
+      s.choices = p.choices;
+      s.get = [entry, name](const Scenario& scenario) {
+        return entry->get(scenario.guidance.law_parameters.at(name));
+      };
+      s.set = [entry, name](Scenario& scenario, double value) {
+        entry->set(scenario.guidance.law_parameters.at(name), value);
+      };
+      out.push_back(std::move(s));
+    }
+  }
 }
 
 /// A real field of the scenario written in `unit` (in degrees and stored in radians where
@@ -129,30 +201,23 @@ std::vector<ScenarioParameter> make_registry() {
   real("current.sample_period_s", "s", "grid of the random current speed",
        AUVSIM_FIELD(current.sample_period_s));
 
-  choice(
-      "heading.controller", controller_type_names(), "the heading controller",
-      [](const Scenario& s) { return static_cast<double>(static_cast<int>(s.heading.type)); },
-      [](Scenario& s, double v) {
-        s.heading.type = static_cast<ControllerType>(static_cast<int>(v));
-      });
+  out.push_back(controller_choice(ControlAxis::heading, "heading.controller",
+                                  "the heading controller", &Scenario::heading));
   real("heading.fixed_fin_deg", "deg", "rudder command of controller \"fixed\"",
        AUVSIM_FIELD(heading.fixed_fin_rad), true);
   real("heading.reference.prefilter_time_constant_s", "s",
        "time constant of the heading reference prefilter (0: off)",
        AUVSIM_FIELD(guidance.heading_prefilter.time_constant_s));
-  add_gain_tables<HeadingAxis>(out, "heading.gains.", &Scenario::heading);
-  choice(
-      "depth.controller", controller_type_names(), "the depth controller",
-      [](const Scenario& s) { return static_cast<double>(static_cast<int>(s.depth.type)); },
-      [](Scenario& s, double v) {
-        s.depth.type = static_cast<ControllerType>(static_cast<int>(v));
-      });
+  add_gain_tables(out, ControlAxis::heading, "heading.gains.", &Scenario::heading);
+  out.push_back(controller_choice(ControlAxis::depth, "depth.controller", "the depth controller",
+                                  &Scenario::depth));
   real("depth.fixed_fin_deg", "deg", "elevator command of controller \"fixed\"",
        AUVSIM_FIELD(depth.fixed_fin_rad), true);
   real("depth.reference.prefilter_time_constant_s", "s",
        "time constant of the depth reference prefilter (0: off)",
        AUVSIM_FIELD(guidance.depth_prefilter.time_constant_s));
-  add_gain_tables<DepthAxis>(out, "depth.gains.", &Scenario::depth);
+  add_gain_tables(out, ControlAxis::depth, "depth.gains.", &Scenario::depth);
+  add_guidance_laws(out);
 
   real("metrics.asse_tail_fraction", "-",
        "ASSE: the steady part of each reference segment is its final fraction",
@@ -206,8 +271,8 @@ const ScenarioParameter& require(std::string_view name) {
 }  // namespace
 
 const std::vector<ScenarioParameter>& scenario_parameters() {
-  static const std::vector<ScenarioParameter> registry = make_registry();
-  return registry;
+  // Rebuilt when a family or a guidance law is registered.
+  return list_of_registered<ScenarioParameter, &make_registry>();
 }
 
 const ScenarioParameter* find_scenario_parameter(std::string_view name) {

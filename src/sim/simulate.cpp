@@ -1,7 +1,7 @@
 #include "auvsim/sim/simulate.hpp"
 
 #include "auvsim/core/error.hpp"
-#include "auvsim/guidance/schedule_guidance.hpp"
+#include "auvsim/guidance/guidance_registry.hpp"
 #include "auvsim/model/six_dof_model.hpp"
 #include "auvsim/sim/simulator.hpp"
 #include "auvsim/sim/trace_recorder.hpp"
@@ -24,9 +24,7 @@ MetricsSpec metrics_spec(const Scenario& s, const Guidance& guidance) {
   return spec;
 }
 
-MetricsSpec metrics_spec(const Scenario& s) {
-  return metrics_spec(s, ScheduleGuidance(s.guidance));
-}
+MetricsSpec metrics_spec(const Scenario& s) { return metrics_spec(s, *make_guidance(s.guidance)); }
 
 MetricsAccumulator metrics_accumulator(const Scenario& s, const Guidance& guidance) {
   return MetricsAccumulator(metrics_spec(s, guidance),
@@ -34,7 +32,7 @@ MetricsAccumulator metrics_accumulator(const Scenario& s, const Guidance& guidan
 }
 
 MetricsAccumulator metrics_accumulator(const Scenario& s) {
-  return metrics_accumulator(s, ScheduleGuidance(s.guidance));
+  return metrics_accumulator(s, *make_guidance(s.guidance));
 }
 
 namespace {

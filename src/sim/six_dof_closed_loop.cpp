@@ -32,10 +32,11 @@ Scenario holding_depth_scenario(const SixDofVehicle& vehicle, double rudder_rad,
                                 const DepthControlConfig& depth,
                                 const ManoeuvreSettings& settings) {
   settings.validate();
-  if (depth.type != ControllerType::bc && depth.type != ControllerType::smc &&
-      depth.type != ControllerType::bismc) {
-    throw InvalidParameterError({"depth.controller", "must be bc, smc or bismc, got " +
-                                                         std::string(to_string(depth.type))});
+  if (!depth.type.is_family()) {
+    throw InvalidParameterError(
+        {"depth.controller", "must be a family with a depth law (" +
+                                 join(controller_family_names(ControlAxis::depth)) + "), got " +
+                                 std::string(to_string(depth.type))});
   }
   Scenario scenario;
   scenario.name = "manoeuvre holding depth";

@@ -209,6 +209,18 @@ TEST(CampaignFile, BadInputNamesFileLineAndKey) {
   expect_input_error(campaign_file(dir, "", "", "0"), "samples", 3, "≥ 1");
 }
 
+TEST(CampaignFile, AnArmsHeadingGainsAreHeadingGains) {
+  // An arm's [arms.heading.gains.<family>] is read with the heading table (it was once read
+  // with the depth one, as the axis name is "arms[0].heading" there).
+  const TempDir dir;
+  const CampaignSpec spec =
+      load_campaign(campaign_file(dir, "[arms.heading.gains.bismc]\nk1 = 3.5\ntau = 0.05\n"));
+  EXPECT_EQ(spec.arms[0].heading_gains.of<control::BismcHeadingGains>().k1, 3.5);
+  EXPECT_EQ(spec.arms[0].heading_gains.of<control::BismcHeadingGains>().tau, 0.05);
+  expect_input_error(campaign_file(dir, "[arms.heading.gains.bismc]\ninner_k1 = 1\n"),
+                     "arms[0].heading.gains.bismc.inner_k1", 9, "unknown gain");
+}
+
 TEST(CampaignFile, ShippedCampaignsLoad) {
   for (const char* name : {"case4-seeds", "currents", "model-error", "remus100-currents"}) {
     SCOPED_TRACE(name);
@@ -271,14 +283,16 @@ TEST(CampaignSpec, AnyNumberOfTheScenarioCanBeVariedByItsKeyAndAGainNoArmRunsIsR
   const std::size_t bismc_arm = 2;
   const Scenario s = sample_scenario(spec, draw, bismc_arm);
   const std::size_t k = spec.variations.size() - 2;
-  EXPECT_EQ(s.heading.gains.bismc.k1, draw.values[k]);  // the drawn gain, not the arm's
+  EXPECT_EQ(s.heading.gains.of<control::BismcHeadingGains>().k1,
+            draw.values[k]);  // the drawn gain, not the arm's
   EXPECT_EQ(s.guidance.heading_prefilter.time_constant_s, draw.values[k + 1]);
   EXPECT_EQ(s.heading.type, ControllerType::bismc);
   // The drawn gain is the one that runs: with the arm's own k1 back, the heading differs.
   Scenario arm_gain = s;
   set_scenario_parameter(arm_gain, "heading.gains.bismc.k1",
-                         spec.arms[bismc_arm].heading_gains.bismc.k1);
-  ASSERT_NE(arm_gain.heading.gains.bismc.k1, s.heading.gains.bismc.k1);
+                         spec.arms[bismc_arm].heading_gains.of<control::BismcHeadingGains>().k1);
+  ASSERT_NE(arm_gain.heading.gains.of<control::BismcHeadingGains>().k1,
+            s.heading.gains.of<control::BismcHeadingGains>().k1);
   EXPECT_NE(simulate(s).metrics.heading_deg.IAE, simulate(arm_gain).metrics.heading_deg.IAE);
 
   // No arm runs BISMC on the heading axis: its gain would be drawn for nothing.

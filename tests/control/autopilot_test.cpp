@@ -118,7 +118,7 @@ TEST(AutopilotTest, ResetReturnsToTheFirstUpdate) {
 
 TEST(AutopilotTest, InvalidGainsAreRefusedAtConstruction) {
   AutopilotConfig config = heading_only(ControllerType::bc);
-  config.heading.gains.bc.k1 = -1;
+  config.heading.gains.of<control::BcHeadingGains>().k1 = -1;
   EXPECT_THROW(Autopilot(config, test::sprite200()), InvalidParameterError);
 }
 

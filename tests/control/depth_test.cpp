@@ -375,7 +375,7 @@ TEST(BismcLoopAntiWindup, CutsCase4ElevatorSaturationWithoutWorseDepthTracking) 
   SimulationOptions metrics_only;
   metrics_only.keep_trace = false;
   const RunMetrics paper = simulate(s, metrics_only).metrics;
-  s.depth.gains.bismc.inner_anti_windup = AntiWindup::conditional;
+  s.depth.gains.of<control::BismcDepthGains>().inner_anti_windup = AntiWindup::conditional;
   const RunMetrics guarded = simulate(s, metrics_only).metrics;
   EXPECT_LT(guarded.elevator.saturated_fraction, 0.5 * paper.elevator.saturated_fraction);
   EXPECT_LE(guarded.depth_m.IAE, paper.depth_m.IAE);

@@ -12,6 +12,7 @@
 #include "../test_support.hpp"
 #include "auvsim/control/bc.hpp"
 #include "auvsim/control/bismc.hpp"
+#include "auvsim/control/family_registry.hpp"
 #include "auvsim/control/smc.hpp"
 #include "auvsim/core/error.hpp"
 #include "auvsim/io/scenario_file.hpp"
@@ -49,10 +50,54 @@ InputError load_error(const std::string& extra, int& first_line, std::string& pa
 }
 
 TEST(ControllerFactory, TypeNamesRoundTrip) {
-  const auto& names = controller_type_names();
-  EXPECT_EQ(names, (std::vector<std::string>{"none", "fixed", "bc", "smc", "bismc"}));
+  for (const ControlAxis axis : {ControlAxis::heading, ControlAxis::depth}) {
+    // The built-in ones first, in this order; families registered by other tests may follow.
+    const std::vector<std::string> names = controller_type_names(axis);
+    ASSERT_GE(names.size(), 5U);
+    EXPECT_EQ(std::vector<std::string>(names.begin(), names.begin() + 5),
+              (std::vector<std::string>{"none", "fixed", "bc", "smc", "bismc"}));
+  }
+  const std::vector<std::string> names = controller_type_names(ControlAxis::heading);
   for (const std::string& name : names) EXPECT_EQ(to_string(*parse_controller_type(name)), name);
   EXPECT_FALSE(parse_controller_type("BISMC").has_value());
+}
+
+TEST(ControllerFactory, TheRegistryRefusesWhatCannotBeNamed) {
+  // (Registrations that succeed are the toy extension's: tests/extension/.)
+  const auto refused = [](std::string name, bool with_law, const char* words) {
+    ControllerFamily family;
+    family.name = std::move(name);
+    if (with_law) {
+      family.heading =
+          typed_law<HeadingController, control::BcHeadingController, control::BcHeadingGains>(
+              "copy of BC");
+    }
+    try {
+      register_controller_family(std::move(family));
+      ADD_FAILURE() << "registered";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    }
+  };
+  refused("bc", true, "registered already");
+  refused("none", true, "of its own");
+  refused("fixed", true, "of its own");
+  refused("Toy", true, "lower-case identifier");
+  refused("", true, "lower-case identifier");
+  refused("lawless", false, "registers no law");
+  EXPECT_EQ(find_controller_family("lawless"), nullptr);
+  EXPECT_THROW(number_block_kind({{"k", "-", "", Range::positive(), 0.0}}), std::invalid_argument);
+  EXPECT_THROW(
+      number_block_kind({{"k", "-", "", Range::any(), 1.0}, {"k", "-", "", Range::any(), 1.0}}),
+      std::invalid_argument);
+  // A gain set refuses a family it does not know, naming the ones it does.
+  HeadingGainSet gains;
+  try {
+    (void)gains.of("bismcc");
+    ADD_FAILURE() << "no error";
+  } catch (const InvalidParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find("bismc"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ControllerFactory, NoneAndFixedGiveNoControllerTheOthersTheirName) {
@@ -119,12 +164,13 @@ TEST(ControllerFactory, FileOverridesApplyAndTheRestStayAtTheTables) {
       load_scenario(case1_with("[heading.gains.bismc]\nk1 = 3\ntau = 0.05\nform = \"lyapunov\"\n"
                                "[depth.gains.bismc]\ntheta_d_rate = \"filtered\"\n",
                                line));
-  EXPECT_EQ(s.heading.gains.bismc.k1, 3);
-  EXPECT_EQ(s.heading.gains.bismc.tau, 0.05);
-  EXPECT_EQ(s.heading.gains.bismc.c1, 0.5);
-  EXPECT_EQ(s.heading.gains.bismc.form, control::BismcForm::lyapunov);
-  EXPECT_EQ(s.depth.gains.bismc.theta_d_rate, control::PitchRateMethod::filtered);
-  EXPECT_EQ(s.depth.gains.bismc.outer_E, 10);
+  EXPECT_EQ(s.heading.gains.of<control::BismcHeadingGains>().k1, 3);
+  EXPECT_EQ(s.heading.gains.of<control::BismcHeadingGains>().tau, 0.05);
+  EXPECT_EQ(s.heading.gains.of<control::BismcHeadingGains>().c1, 0.5);
+  EXPECT_EQ(s.heading.gains.of<control::BismcHeadingGains>().form, control::BismcForm::lyapunov);
+  EXPECT_EQ(s.depth.gains.of<control::BismcDepthGains>().theta_d_rate,
+            control::PitchRateMethod::filtered);
+  EXPECT_EQ(s.depth.gains.of<control::BismcDepthGains>().outer_E, 10);
   HeadingControlConfig config = s.heading;
   auto h = make_heading_controller(config, s.vehicle);
   const auto* b = dynamic_cast<const control::BismcHeadingController*>(h.get());

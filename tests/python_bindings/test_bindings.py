@@ -34,6 +34,8 @@ def test_every_scenario_parameter_round_trips_by_name(case):
     for info in auvsim.scenario_parameters():
         s = base.copy()
         name, before = info["name"], base.get(info["name"])
+        if info["choices"] and len(info["choices"]) < 2:
+            continue  # nothing else to choose
         if info["choices"]:
             value = next(c for c in info["choices"] if c != before)
         elif name == "seed":

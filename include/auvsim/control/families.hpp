@@ -1,10 +1,9 @@
-// The controller families, registered: each family is its own files (control/<name>.hpp/.cpp:
-// its laws, its gains with their parameters() table) plus one entry here, which names it, gives
-// its ControllerType, and for each axis its gains, where HeadingGainSet / DepthGainSet keep
-// them, and its law. Everything that handles gains by family iterates this list with
-// for_each_controller_family — the gain tables of files, the summary JSON, the parameters by
-// name (run --set, Python, campaigns), validation, the factories, the Python classes — so none
-// of them names a family, and a family missing from one of them cannot be.
+// The built-in controller families as types: each is its own files (control/<name>.hpp/.cpp:
+// its laws, its gains with their parameters() table) plus one entry here, which names it and
+// gives for each axis its gains and its law. The registry (control/family_registry.hpp)
+// registers these first; every consumer asks the registry, not this list. Only what needs the
+// C++ types iterates it with for_each_controller_family: the registration itself, the typed
+// Python classes of the gains (BismcHeadingGains, ...) and typed tests.
 #pragma once
 
 #include <string_view>
@@ -12,7 +11,6 @@
 
 #include "auvsim/control/bc.hpp"
 #include "auvsim/control/bismc.hpp"
-#include "auvsim/control/factory.hpp"
 #include "auvsim/control/smc.hpp"
 
 namespace auvsim {
@@ -25,8 +23,6 @@ struct BcFamily {
   using DepthGains = control::BcDepthGains;
   using HeadingLaw = control::BcHeadingController;
   using DepthLaw = control::BcDepthController;
-  static constexpr auto heading_gains = &HeadingGainSet::bc;
-  static constexpr auto depth_gains = &DepthGainSet::bc;
   /// Python: the gains classes' name stem ("BcHeadingGains") and what each axis's law is.
   static constexpr const char* class_stem = "Bc";
   static constexpr const char* heading_title = "BC heading";
@@ -41,8 +37,6 @@ struct SmcFamily {
   using DepthGains = control::SmcDepthGains;
   using HeadingLaw = control::SmcHeadingController;
   using DepthLaw = control::SmcDepthController;
-  static constexpr auto heading_gains = &HeadingGainSet::smc;
-  static constexpr auto depth_gains = &DepthGainSet::smc;
   /// Python: the gains classes' name stem ("SmcHeadingGains") and what each axis's law is.
   static constexpr const char* class_stem = "Smc";
   static constexpr const char* heading_title = "SMC heading";
@@ -57,8 +51,6 @@ struct BismcFamily {
   using DepthGains = control::BismcDepthGains;
   using HeadingLaw = control::BismcHeadingController;
   using DepthLaw = control::BismcDepthController;
-  static constexpr auto heading_gains = &HeadingGainSet::bismc;
-  static constexpr auto depth_gains = &DepthGainSet::bismc;
   /// Python: the gains classes' name stem ("BismcHeadingGains") and what each axis's law is.
   static constexpr const char* class_stem = "Bismc";
   static constexpr const char* heading_title = "BISMC heading";
@@ -75,21 +67,5 @@ void for_each_controller_family(F&& f) {
     (f(Families{}), ...);
   }(static_cast<ControllerFamilies*>(nullptr));
 }
-
-/// Per axis: the gains struct, the law and where a gain set keeps the gains of `Family`.
-template <class Family>
-struct HeadingAxis {
-  using Gains = typename Family::HeadingGains;
-  using Law = typename Family::HeadingLaw;
-  using GainSet = HeadingGainSet;
-  static constexpr auto gains = Family::heading_gains;
-};
-template <class Family>
-struct DepthAxis {
-  using Gains = typename Family::DepthGains;
-  using Law = typename Family::DepthLaw;
-  using GainSet = DepthGainSet;
-  static constexpr auto gains = Family::depth_gains;
-};
 
 }  // namespace auvsim

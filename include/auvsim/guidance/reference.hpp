@@ -4,9 +4,11 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "auvsim/core/filters.hpp"
+#include "auvsim/core/parameter_block.hpp"
 #include "auvsim/core/parameters.hpp"
 
 namespace auvsim {
@@ -74,13 +76,24 @@ class ReferenceFilter {
   FirstOrderFilter filter_;
 };
 
-/// Heading and depth references over time: the schedules and their prefilters. The guidance
-/// stage of the Autopilot (control/autopilot.hpp).
+/// The parameters of every registered guidance law, by law name (guidance/guidance_registry.hpp);
+/// a law never written holds its registered defaults.
+class GuidanceLawParameters : public NamedBlocks {
+ public:
+  GuidanceLawParameters();
+};
+
+/// What the guidance stage of the Autopilot (control/autopilot.hpp) runs: the law by name
+/// (guidance/guidance_registry.hpp; "schedule", the paper's, by default) with its parameters,
+/// and the heading and depth schedules with their prefilters, which the schedule law follows
+/// and another law may use or ignore.
 struct ReferenceGuidance {
   ReferenceSchedule heading;  ///< ψ_d [rad]
   ReferenceSchedule depth;    ///< z_d [m, NED]
   ReferencePrefilter heading_prefilter;
   ReferencePrefilter depth_prefilter;
+  std::string law = "schedule";
+  GuidanceLawParameters law_parameters;
 };
 
 }  // namespace auvsim

@@ -6,6 +6,7 @@
 
 #include "auvsim/analysis/metrics.hpp"
 #include "auvsim/control/factory.hpp"
+#include "auvsim/core/parameter_block.hpp"
 #include "auvsim/core/parameters.hpp"
 
 namespace auvsim {
@@ -15,24 +16,14 @@ nlohmann::json to_json(const FinMetrics& metrics);
 /// {"heading": …, "depth": …, "fins": {"rudder": …, "elevator": …}}
 nlohmann::json to_json(const RunMetrics& metrics);
 
-/// Every parameter of a struct by name, as files write them (choices by name; NaN as null).
+/// The values of a parameter block as {name: value}, as files write them (choices by name;
+/// NaN as null).
+nlohmann::json parameters_json(const BlockKind& kind, const std::any& values);
+
+/// Every parameter of a struct by name, the same way.
 template <class P>
 nlohmann::json parameters_json(const P& object) {
-  nlohmann::json out = nlohmann::json::object();
-  for (const Parameter<P>& p : P::parameters()) {
-    const double value = p.get(object);
-    if (p.is_choice()) {
-      const bool named = value >= 0 && value < static_cast<double>(p.choices.size());
-      out[std::string(p.name)] =
-          named ? nlohmann::json(std::string(p.choices[static_cast<std::size_t>(value)]))
-                : nlohmann::json();
-    } else if (std::isfinite(value)) {
-      out[std::string(p.name)] = value;
-    } else {
-      out[std::string(p.name)] = nullptr;
-    }
-  }
-  return out;
+  return parameters_json(block_kind_of<P>(), std::any(object));
 }
 
 /// The gains of the family `type` from a gain set (null for none and fixed).

@@ -9,6 +9,7 @@
 
 #include "auvsim/control/autopilot.hpp"
 #include "auvsim/control/factory.hpp"
+#include "auvsim/control/families.hpp"  // the built-in families' gains, for of<Gains>()
 #include "auvsim/core/error.hpp"
 #include "auvsim/core/parameters.hpp"
 #include "auvsim/environment/current.hpp"
