@@ -33,88 +33,68 @@ void add_table(std::vector<ScenarioParameter>& out, const std::string& prefix, F
   }
 }
 
-/// The gains of every registered family on one axis (`config`: the scenario's heading or
-/// depth control), under `prefix` + the family's name, from the family's own table.
-template <class Config>
-void add_gain_tables(std::vector<ScenarioParameter>& out, ControlAxis axis,
-                     const std::string& prefix, Config Scenario::*config) {
-  for (const ControllerFamily* family : controller_families()) {
-    const BlockKind* kind = family->gains(axis);
-    if (kind == nullptr) continue;
-    const std::string name = family->name;
-    for (const BlockParameter& p : kind->parameters) {
-      const BlockParameter* entry = &p;  // registry entries never move
-      ScenarioParameter s;
-      s.name = prefix + name + "." + p.name;
-      s.unit = p.unit;
-      s.description = p.description;
-      s.choices = p.choices;
-      s.get = [entry, config, name](const Scenario& scenario) {
-        return entry->get((scenario.*config).gains.of(name));
-      };
-      s.set = [entry, config, name](Scenario& scenario, double value) {
-        entry->set((scenario.*config).gains.of(name), value);
-      };
-      out.push_back(std::move(s));
-    }
+/// The entries of the block `name` of a scenario's named blocks (a family's gains, a law's
+/// parameters; `blocks` picks them), under `prefix` + name + ".".
+void add_block(std::vector<ScenarioParameter>& out, const std::string& prefix,
+               const std::string& name, const BlockKind& kind, NamedBlocks& (*blocks)(Scenario&)) {
+  for (const BlockParameter& p : kind.parameters) {
+    const BlockParameter* entry = &p;  // registry entries never move
+    ScenarioParameter s;
+    s.name = prefix + name + "." + p.name;
+    s.unit = p.unit;
+    s.description = p.description;
+    s.choices = p.choices;
+    s.get = [entry, blocks, name](const Scenario& scenario) {
+      return entry->get(blocks(const_cast<Scenario&>(scenario)).at(name));
+    };
+    s.set = [entry, blocks, name](Scenario& scenario, double value) {
+      entry->set(blocks(scenario).at(name), value);
+    };
+    out.push_back(std::move(s));
   }
 }
 
-/// The controller of one axis: none, fixed or a family with a law there (by the index of its
-/// name among them).
-template <class Config>
-ScenarioParameter controller_choice(ControlAxis axis, std::string name, std::string description,
-                                    Config Scenario::*config) {
-  std::vector<std::string> names = controller_type_names(axis);
+/// A choice among registered names (a controller type, a guidance law), by the index of the
+/// name among `names`; `get` and `set` read and write the name in a scenario.
+ScenarioParameter name_choice(std::string key, std::string description,
+                              std::vector<std::string> names,
+                              std::string_view (*get)(const Scenario&),
+                              void (*set)(Scenario&, const std::string&)) {
   ScenarioParameter s;
-  s.name = std::move(name);
+  s.name = std::move(key);
   s.unit = "-";
   s.description = std::move(description);
   s.choices = names;
-  s.get = [names, config](const Scenario& scenario) {
-    const auto it = std::find(names.begin(), names.end(), (scenario.*config).type.name());
-    return static_cast<double>(it - names.begin());
+  s.get = [names, get](const Scenario& scenario) {
+    return static_cast<double>(std::find(names.begin(), names.end(), get(scenario)) -
+                               names.begin());
   };
-  s.set = [names, config](Scenario& scenario, double value) {
-    (scenario.*config).type = *parse_controller_type(names.at(static_cast<std::size_t>(value)));
+  s.set = [names, set](Scenario& scenario, double value) {
+    set(scenario, names.at(static_cast<std::size_t>(value)));
   };
   return s;
+}
+
+/// The gains of every registered family with a law on `axis`, under `prefix` + its name.
+void add_gain_tables(std::vector<ScenarioParameter>& out, ControlAxis axis,
+                     const std::string& prefix, NamedBlocks& (*gains)(Scenario&)) {
+  for (const ControllerFamily* family : controller_families()) {
+    if (const BlockKind* kind = family->gains(axis)) {
+      add_block(out, prefix, family->name, *kind, gains);
+    }
+  }
 }
 
 /// The guidance law by name and the parameters of every registered law
 /// ("guidance.<law>.<key>").
 void add_guidance_laws(std::vector<ScenarioParameter>& out) {
-  const std::vector<std::string> names = guidance_law_names();
-  ScenarioParameter law;
-  law.name = "guidance.law";
-  law.unit = "-";
-  law.description = "the guidance law (guidance/guidance_registry.hpp)";
-  law.choices = names;
-  law.get = [names](const Scenario& scenario) {
-    const auto it = std::find(names.begin(), names.end(), scenario.guidance.law);
-    return static_cast<double>(it - names.begin());
-  };
-  law.set = [names](Scenario& scenario, double value) {
-    scenario.guidance.law = names.at(static_cast<std::size_t>(value));
-  };
-  out.push_back(std::move(law));
-  for (const GuidanceLaw* registered : guidance_laws()) {
-    const std::string name = registered->name;
-    for (const BlockParameter& p : registered->parameters.parameters) {
-      const BlockParameter* entry = &p;  // registry entries never move
-      ScenarioParameter s;
-      s.name = "guidance." + name + "." + p.name;
-      s.unit = p.unit;
-      s.description = p.description;
-      s.choices = p.choices;
-      s.get = [entry, name](const Scenario& scenario) {
-        return entry->get(scenario.guidance.law_parameters.at(name));
-      };
-      s.set = [entry, name](Scenario& scenario, double value) {
-        entry->set(scenario.guidance.law_parameters.at(name), value);
-      };
-      out.push_back(std::move(s));
-    }
+  out.push_back(name_choice(
+      "guidance.law", "the guidance law (guidance/guidance_registry.hpp)", guidance_law_names(),
+      [](const Scenario& s) { return std::string_view(s.guidance.law); },
+      [](Scenario& s, const std::string& name) { s.guidance.law = name; }));
+  for (const GuidanceLaw* law : guidance_laws()) {
+    add_block(out, "guidance.", law->name, law->parameters,
+              [](Scenario& s) -> NamedBlocks& { return s.guidance.law_parameters; });
   }
 }
 
@@ -201,22 +181,28 @@ std::vector<ScenarioParameter> make_registry() {
   real("current.sample_period_s", "s", "grid of the random current speed",
        AUVSIM_FIELD(current.sample_period_s));
 
-  out.push_back(controller_choice(ControlAxis::heading, "heading.controller",
-                                  "the heading controller", &Scenario::heading));
+  out.push_back(name_choice(
+      "heading.controller", "the heading controller", controller_type_names(ControlAxis::heading),
+      [](const Scenario& s) { return s.heading.type.name(); },
+      [](Scenario& s, const std::string& name) { s.heading.type = *parse_controller_type(name); }));
   real("heading.fixed_fin_deg", "deg", "rudder command of controller \"fixed\"",
        AUVSIM_FIELD(heading.fixed_fin_rad), true);
   real("heading.reference.prefilter_time_constant_s", "s",
        "time constant of the heading reference prefilter (0: off)",
        AUVSIM_FIELD(guidance.heading_prefilter.time_constant_s));
-  add_gain_tables(out, ControlAxis::heading, "heading.gains.", &Scenario::heading);
-  out.push_back(controller_choice(ControlAxis::depth, "depth.controller", "the depth controller",
-                                  &Scenario::depth));
+  add_gain_tables(out, ControlAxis::heading, "heading.gains.",
+                  [](Scenario& s) -> NamedBlocks& { return s.heading.gains.blocks(); });
+  out.push_back(name_choice(
+      "depth.controller", "the depth controller", controller_type_names(ControlAxis::depth),
+      [](const Scenario& s) { return s.depth.type.name(); },
+      [](Scenario& s, const std::string& name) { s.depth.type = *parse_controller_type(name); }));
   real("depth.fixed_fin_deg", "deg", "elevator command of controller \"fixed\"",
        AUVSIM_FIELD(depth.fixed_fin_rad), true);
   real("depth.reference.prefilter_time_constant_s", "s",
        "time constant of the depth reference prefilter (0: off)",
        AUVSIM_FIELD(guidance.depth_prefilter.time_constant_s));
-  add_gain_tables(out, ControlAxis::depth, "depth.gains.", &Scenario::depth);
+  add_gain_tables(out, ControlAxis::depth, "depth.gains.",
+                  [](Scenario& s) -> NamedBlocks& { return s.depth.gains.blocks(); });
   add_guidance_laws(out);
 
   real("metrics.asse_tail_fraction", "-",

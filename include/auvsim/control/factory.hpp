@@ -79,6 +79,8 @@ class AxisGainSet {
   /// The table of `family`'s gains.
   const BlockKind& kind(std::string_view family) const { return blocks_.kind(family); }
   /// Every family's gains (keys "<family>.<gain>", e.g. "bismc.k1").
+  /// The gains as named blocks (the parameter registry's view).
+  NamedBlocks& blocks() { return blocks_; }
   std::optional<ParameterError> validate() const { return blocks_.validate(); }
 
  private:
