@@ -178,11 +178,11 @@ TEST(SixDofControlTest, TheRemus100GainsEndThePitchLimitCycleInEveryCase) {
   for (int case_number = 1; case_number <= 4; ++case_number) {
     const std::string file =
         source_path("data/scenarios/remus100/case" + std::to_string(case_number) + ".toml");
-    const ScenarioWithPlant loaded = load_scenario_with_plant(file);
+    const Scenario loaded = load_scenario_with_plant(file);
     ASSERT_TRUE(loaded.six_dof_plant.has_value()) << file;
     for (const char* family : {"bc", "smc", "bismc"}) {
       SCOPED_TRACE(file + " " + family);
-      Scenario scenario = loaded.scenario;
+      Scenario scenario = loaded;
       scenario.heading.type = scenario.depth.type = *parse_controller_type(family);
       const SimulationResult run = simulate_six_dof(scenario, *loaded.six_dof_plant);
       const auto [lo, hi] = pitch_range(run.trace, 180);
@@ -281,19 +281,19 @@ TEST(SixDofControlTest, ASpiralHoldingDepthMatchesTheDriversSpiral) {
 
 TEST(SixDofControlTest, AScenarioFileNamingA6DofVehicleGivesThePlantAndItsView) {
   const std::string file = source_path("data/scenarios/remus100/case1.toml");
-  const ScenarioWithPlant loaded = load_scenario_with_plant(file);
+  const Scenario loaded = load_scenario_with_plant(file);
   ASSERT_TRUE(loaded.six_dof_plant.has_value());
   const SixDofVehicle remus = load_six_dof_vehicle(source_path("data/vehicles/remus100.toml"));
   EXPECT_EQ(loaded.six_dof_plant->name, remus.name);
   // The autopilot reads the plant's 5-DOF view at the scenario's rpm.
-  const Vehicle view = autopilot_view(remus, loaded.scenario.propeller_rpm);
-  EXPECT_EQ(loaded.scenario.vehicle.name, view.name);
-  EXPECT_EQ(loaded.scenario.vehicle.servo.max_angle_rad, remus.servo.max_angle_rad);
-  EXPECT_EQ(loaded.scenario.vehicle.body.mass_kg, view.body.mass_kg);
+  const Vehicle view = autopilot_view(remus, loaded.propeller_rpm);
+  EXPECT_EQ(loaded.vehicle.name, view.name);
+  EXPECT_EQ(loaded.vehicle.servo.max_angle_rad, remus.servo.max_angle_rad);
+  EXPECT_EQ(loaded.vehicle.body.mass_kg, view.body.mass_kg);
   // The same file through the paper's case and --vehicle gives the same run: one path.
   Scenario paper = load_scenario(source_path("data/scenarios/case1.toml"));
   paper = with_six_dof_plant(paper, remus);
-  Scenario shipped = loaded.scenario;
+  Scenario shipped = loaded;
   paper.heading = shipped.heading;
   paper.depth = shipped.depth;
   const SimulationResult a = simulate_six_dof(shipped, *loaded.six_dof_plant);
@@ -301,6 +301,8 @@ TEST(SixDofControlTest, AScenarioFileNamingA6DofVehicleGivesThePlantAndItsView) 
   EXPECT_EQ(run_metric_values(a.metrics), run_metric_values(b.metrics));
   // A Sprite 200 scenario has no 6-DOF plant; load_scenario refuses a 6-DOF one, saying why.
   EXPECT_FALSE(load_scenario_with_plant(source_path("data/scenarios/case1.toml")).six_dof_plant);
+  // One value: the loaded scenario runs on its plant through simulate() alone.
+  EXPECT_EQ(run_metric_values(simulate(shipped).metrics), run_metric_values(a.metrics));
   try {
     (void)load_scenario(file);
     ADD_FAILURE() << "load_scenario took a 6-DOF vehicle";

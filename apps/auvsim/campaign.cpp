@@ -254,7 +254,7 @@ int campaign_rerun_command(const CampaignRerunOptions& o) {
   const campaign::SampleDraw draw = campaign::draw_sample(spec, o.sample);
   const Scenario scenario =
       campaign::sample_scenario(spec, draw, static_cast<std::size_t>(arm - arms.begin()));
-  const SimulationResult result = campaign::simulate_sample(spec, scenario);
+  const SimulationResult result = simulate(scenario);
   write_run_outputs(o.out_dir, scenario, result);
   std::string drawn;
   for (std::size_t k = 0; k < draw.values.size(); ++k) {

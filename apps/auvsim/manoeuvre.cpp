@@ -66,7 +66,7 @@ int manoeuvre_command(const ManoeuvreOptions& o) {
   report.changes_text = changes;
   report.changes = o.sets;
   if (!o.depth_gains_path.empty()) {
-    report.depth_gains = load_scenario_with_plant(o.depth_gains_path).scenario.depth.gains;
+    report.depth_gains = load_scenario_with_plant(o.depth_gains_path).depth.gains;
     report.depth_gains_file = o.depth_gains_path;
   }
   const ManoeuvreReport result = run_manoeuvre_report(vehicle, report);

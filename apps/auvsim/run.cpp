@@ -1,7 +1,7 @@
 // auvsim run SCENARIO [--vehicle FILE] --out DIR: one scenario, its trace and summary. The
 // scenario's vehicle, or a --vehicle that replaces it, may be a 6-DOF one
 // (dynamics = "prestero-6dof"): it becomes the plant, its 5-DOF view what the autopilot reads
-// (io/scenario_file.hpp load_scenario_with_plant, sim/simulate.hpp simulate_six_dof).
+// (io/scenario_file.hpp load_scenario_with_plant; sim/simulate.hpp simulate runs either).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -72,9 +72,10 @@ void apply_changes(const std::vector<std::string>& sets, Scenario& scenario,
 
 int run_command(const RunOptions& o) {
   check_output_folder("--out", o.out_dir, {"trace.csv", "summary.json"});
-  ScenarioWithPlant loaded = load_scenario_with_plant(o.scenario_path);
-  Scenario scenario = std::move(loaded.scenario);
-  std::optional<SixDofVehicle> six_dof = std::move(loaded.six_dof_plant);
+  Scenario scenario = load_scenario_with_plant(o.scenario_path);
+  // Changed apart (--vehicle, --set vehicle.*), then put back with its view.
+  std::optional<SixDofVehicle> six_dof = std::move(scenario.six_dof_plant);
+  scenario.six_dof_plant.reset();
   if (!o.vehicle_path.empty()) {
     six_dof.reset();
     if (is_six_dof_vehicle_file(o.vehicle_path)) {
@@ -109,8 +110,7 @@ int run_command(const RunOptions& o) {
   }
   const auto start = std::chrono::steady_clock::now();
   // A divergence names the scenario file.
-  const SimulationResult result =
-      six_dof ? simulate_six_dof(scenario, *six_dof) : simulate(scenario);
+  const SimulationResult result = simulate(scenario);
   const double elapsed_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   write_run_outputs(o.out_dir, scenario, result, o.sets);

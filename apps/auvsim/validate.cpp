@@ -25,10 +25,9 @@ int validate_command(const ValidateOptions& options) {
       break;
     }
     case FileKind::scenario: {
-      const ScenarioWithPlant loaded = load_scenario_with_plant(path);
-      const Scenario& scenario = loaded.scenario;
-      const std::string vehicle = loaded.six_dof_plant
-                                      ? "6-DOF vehicle '" + loaded.six_dof_plant->name + "'"
+      const Scenario scenario = load_scenario_with_plant(path);
+      const std::string vehicle = scenario.six_dof_plant
+                                      ? "6-DOF vehicle '" + scenario.six_dof_plant->name + "'"
                                       : "vehicle '" + scenario.vehicle.name + "'";
       fmt::print("{}: valid scenario '{}' ({}, current '{}', heading '{}', depth '{}')\n", path,
                  scenario.name, vehicle, to_string(scenario.current.model),

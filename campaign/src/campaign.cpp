@@ -308,13 +308,13 @@ std::optional<ParameterError> CampaignSpec::validate() const {
     if (!varied.insert(v.parameter).second) {
       return ParameterError{key + ".parameter", "'" + v.parameter + "' is varied twice"};
     }
-    if (six_dof_plant && v.parameter.starts_with("vehicle.")) {
+    if (base.six_dof_plant && v.parameter.starts_with("vehicle.")) {
       return ParameterError{
           key + ".parameter",
           "'" + v.parameter +
               "' varies the Sprite 200 model, but the base "
               "scenario's plant is the 6-DOF '" +
-              six_dof_plant->name +
+              base.six_dof_plant->name +
               "', whose model a campaign does not vary yet; vary the current, the "
               "initial state, the sensors or the seed"};
     }
@@ -367,12 +367,6 @@ Scenario sample_scenario(const CampaignSpec& spec, const SampleDraw& draw, std::
   return s;
 }
 
-SimulationResult simulate_sample(const CampaignSpec& spec, const Scenario& scenario,
-                                 const SimulationOptions& options) {
-  return spec.six_dof_plant ? simulate_six_dof(scenario, *spec.six_dof_plant, options)
-                            : simulate(scenario, options);
-}
-
 const char* to_string(RunStatus status) {
   switch (status) {
     case RunStatus::ok:
@@ -412,7 +406,7 @@ RunRecord run_one(const CampaignSpec& spec, const SampleDraw& draw, std::size_t 
   try {
     SimulationOptions metrics_only;
     metrics_only.keep_trace = false;
-    record.metrics = simulate_sample(spec, sample_scenario(spec, draw, arm), metrics_only).metrics;
+    record.metrics = simulate(sample_scenario(spec, draw, arm), metrics_only).metrics;
   } catch (const SimulationError& e) {
     record_divergence(record, e);
   } catch (const std::exception& e) {
@@ -434,7 +428,7 @@ std::vector<RunRecord> run_block(const CampaignSpec& spec, std::span<const Sampl
       records.push_back(run_one(spec, draws[i], arms[i]));
     return records;
   };
-  if (spec.six_dof_plant) return run_each();
+  if (spec.base.six_dof_plant) return run_each();  // the lanes are the Sprite 200's
   const auto start = std::chrono::steady_clock::now();
   std::vector<RunRecord> records(draws.size());
   std::vector<Scenario> scenarios;

@@ -113,9 +113,7 @@ CampaignSpec read_campaign(const toml::table& root, const std::string& path,
              "file), got ''");
   }
   const std::filesystem::path scenario_path = std::filesystem::path(path).parent_path() / scenario;
-  ScenarioWithPlant base = load_scenario_with_plant(scenario_path.string());
-  spec.base = std::move(base.scenario);
-  spec.six_dof_plant = std::move(base.six_dof_plant);
+  spec.base = load_scenario_with_plant(scenario_path.string());
 
   const std::int64_t samples = top.integer_or("samples", 0);
   if (samples < 1) {

@@ -179,8 +179,9 @@ def load_six_dof_vehicle(path: str) -> SixDofVehicle:
 
 def load_scenario_with_plant(path: str):
     """Reads a scenario file whose vehicle may be either kind: returns (scenario, plant), where
-    plant is the SixDofVehicle a 6-DOF scenario names (scenario.vehicle is then its 5-DOF view,
-    what the autopilot reads) or None for a Sprite 200 one. Run it with simulate_six_dof."""
+    plant is the SixDofVehicle a 6-DOF scenario names — also scenario.six_dof_plant;
+    scenario.vehicle is then its 5-DOF view, what the autopilot reads — or None for a Sprite
+    200 one. simulate(scenario) runs either."""
     return _auvsim.load_scenario_with_plant(_os.fspath(path))
 
 
@@ -369,7 +370,13 @@ def simulate(scenario: Scenario, keep_trace: bool = True,
     controllers track what it returns, the metrics and psi_ref/z_ref are taken against its
     reported references, and its log values become trace columns. Raises InputError for an
     invalid scenario, SimulationError when the run leaves the physical region (its `trace` attribute holds the
-    rows logged up to then)."""
+    rows logged up to then). A scenario whose plant is 6-DOF (scenario.six_dof_plant, as
+    load_scenario_with_plant gives) runs on that plant, with the scenario's own laws."""
+    if scenario.six_dof_plant is not None:
+        if heading_controller is not None or depth_controller is not None or guidance is not None:
+            raise InputError("a scenario on a 6-DOF plant runs with its own laws only: "
+                             "Python controllers and guidance run on the Sprite 200 plant")
+        return simulate_six_dof(scenario, scenario.six_dof_plant, keep_trace)
     try:
         columns, metrics, fields = _auvsim.simulate(scenario, keep_trace, heading_controller,
                                                     depth_controller, guidance)

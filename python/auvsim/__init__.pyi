@@ -200,6 +200,7 @@ def autopilot_view(vehicle: SixDofVehicle, propeller_rpm: float) -> Vehicle: ...
 def vehicle_from_dict(data: Mapping[str, Any], base_dir: _Path = ...) -> Vehicle: ...
 
 class Scenario:
+    six_dof_plant: Optional[SixDofVehicle]
     name: str
     description: str
     file: str

@@ -1247,6 +1247,20 @@ PYBIND11_MODULE(_auvsim, m) {
           "the vehicle the autopilot assumes (a copy; None: the plant's). Set it to the nominal "
           "vehicle and change `vehicle` to study a model error.")
       .def_property(
+          "six_dof_plant",
+          [](const Scenario& s) {
+            return s.six_dof_plant ? py::cast(*s.six_dof_plant) : py::object(py::none());
+          },
+          [](Scenario& s, const py::object& v) {
+            if (v.is_none()) {
+              s.six_dof_plant.reset();
+            } else {
+              s = with_six_dof_plant(std::move(s), v.cast<SixDofVehicle>());
+            }
+          },
+          "the 6-DOF plant (a copy), or None for the Sprite 200 model of `vehicle`; setting one "
+          "also sets `vehicle` to its 5-DOF view (with_six_dof_plant)")
+      .def_property(
           "heading_gains", [](Scenario& s) -> HeadingGainSet& { return s.heading.gains; },
           [](Scenario& s, const HeadingGainSet& g) { s.heading.gains = g; },
           py::return_value_policy::reference_internal)
@@ -1409,10 +1423,9 @@ PYBIND11_MODULE(_auvsim, m) {
   m.def(
       "load_scenario_with_plant",
       [](const std::string& path) {
-        ScenarioWithPlant loaded = load_scenario_with_plant(path);
-        return py::make_tuple(loaded.scenario, loaded.six_dof_plant
-                                                   ? py::cast(*loaded.six_dof_plant)
-                                                   : py::object(py::none()));
+        Scenario loaded = load_scenario_with_plant(path);
+        return py::make_tuple(loaded, loaded.six_dof_plant ? py::cast(*loaded.six_dof_plant)
+                                                           : py::object(py::none()));
       },
       py::arg("path"));
   m.def("time_native_simulate", &time_native_simulate, py::arg("scenario"),

@@ -135,9 +135,8 @@ std::string vehicle_path(TableReader& top, const std::string& scenario_path) {
   return path.lexically_normal().string();
 }
 
-// `six_dof_plant`: where a 6-DOF vehicle file's plant goes; null refuses such a file.
-Scenario read_scenario(const toml::table& root, const std::string& path,
-                       std::optional<SixDofVehicle>* six_dof_plant) {
+// `allow_six_dof`: a 6-DOF vehicle file becomes the scenario's six_dof_plant; false refuses one.
+Scenario read_scenario(const toml::table& root, const std::string& path, bool allow_six_dof) {
   TableReader top(root, path, "");
   top.expect({"name", "description", "vehicle", "seed", "timing", "propulsion", "initial",
               "sensors", "current", "heading", "depth", "guidance", "metrics", "kind"});
@@ -148,7 +147,7 @@ Scenario read_scenario(const toml::table& root, const std::string& path,
   top.choice("kind", {"scenario"}, "scenario");
   const std::string vehicle_file = vehicle_path(top, path);
   const bool six_dof = is_six_dof_vehicle_file(vehicle_file);
-  if (six_dof && six_dof_plant == nullptr) {
+  if (six_dof && !allow_six_dof) {
     top.fail("vehicle", "names a 6-DOF vehicle file ('" + vehicle_file + "', dynamics = \"" +
                             std::string(kSixDofDynamics) +
                             "\"), which this reader does not take (the turning test and "
@@ -156,7 +155,7 @@ Scenario read_scenario(const toml::table& root, const std::string& path,
                             "campaigns and load_scenario_with_plant take both");
   }
   if (six_dof) {
-    *six_dof_plant = load_six_dof_vehicle(vehicle_file);
+    s.six_dof_plant = load_six_dof_vehicle(vehicle_file);
   } else {
     s.vehicle = load_vehicle(vehicle_file);
   }
@@ -178,7 +177,7 @@ Scenario read_scenario(const toml::table& root, const std::string& path,
   if (six_dof) {
     // What the autopilot reads: the plant's 5-DOF view at the scenario's rpm.
     try {
-      s.vehicle = autopilot_view(**six_dof_plant, s.propeller_rpm);
+      s.vehicle = autopilot_view(*s.six_dof_plant, s.propeller_rpm);
     } catch (const InvalidParameterError& error) {
       top.fail("vehicle", "6-DOF vehicle '" + vehicle_file + "': " + error.error().key + ": " +
                               error.error().message);
@@ -232,24 +231,19 @@ Scenario read_scenario(const toml::table& root, const std::string& path,
 }  // namespace
 
 Scenario load_scenario(const std::string& path) {
-  return read_scenario(detail::parse_toml_file(path), path, nullptr);
+  return read_scenario(detail::parse_toml_file(path), path, false);
 }
 
 Scenario load_scenario_from_text(std::string_view text, const std::string& path) {
-  return read_scenario(detail::parse_toml_text(text, path), path, nullptr);
+  return read_scenario(detail::parse_toml_text(text, path), path, false);
 }
 
-ScenarioWithPlant load_scenario_with_plant(const std::string& path) {
-  ScenarioWithPlant result;
-  result.scenario = read_scenario(detail::parse_toml_file(path), path, &result.six_dof_plant);
-  return result;
+Scenario load_scenario_with_plant(const std::string& path) {
+  return read_scenario(detail::parse_toml_file(path), path, true);
 }
 
-ScenarioWithPlant load_scenario_with_plant_from_text(std::string_view text,
-                                                     const std::string& path) {
-  ScenarioWithPlant result;
-  result.scenario = read_scenario(detail::parse_toml_text(text, path), path, &result.six_dof_plant);
-  return result;
+Scenario load_scenario_with_plant_from_text(std::string_view text, const std::string& path) {
+  return read_scenario(detail::parse_toml_text(text, path), path, true);
 }
 
 }  // namespace auvsim

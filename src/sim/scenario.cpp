@@ -103,6 +103,9 @@ std::optional<ParameterError> check_fixed_fin(ControllerType type, double fixed_
 
 std::optional<ParameterError> Scenario::validate() const {
   if (auto e = with_key_prefix(vehicle.validate(), "vehicle: ")) return e;
+  if (six_dof_plant) {
+    if (auto e = with_key_prefix(six_dof_plant->validate(), "6-DOF vehicle: ")) return e;
+  }
   if (autopilot_vehicle) {
     if (auto e = with_key_prefix(autopilot_vehicle->validate(), "autopilot vehicle: ")) return e;
   }

@@ -61,24 +61,31 @@ SimulationResult run_whole(Simulator& simulator, const Scenario& scenario,
 
 SimulationResult simulate(const Scenario& scenario, const SimulationOptions& options,
                           const std::vector<TickSink*>& sinks) {
+  // The one place a run chooses its plant.
+  if (scenario.six_dof_plant) {
+    validate_scenario(scenario);
+    BasicSimulator<SixDofModel> simulator(
+        SixDofModel(*scenario.six_dof_plant, scenario.vehicle), scenario.current, scenario.seed,
+        scenario.autopilot_config(), scenario.timing, scenario.initial,
+        scenario.autopilot_vehicle ? &*scenario.autopilot_vehicle : nullptr, scenario.sensors);
+    return run_whole(simulator, scenario, options, sinks);
+  }
   Simulator simulator = make_simulator(scenario);
   return run_whole(simulator, scenario, options, sinks);
 }
 
 Scenario with_six_dof_plant(Scenario scenario, const SixDofVehicle& plant) {
   scenario.vehicle = autopilot_view(plant, scenario.propeller_rpm);
+  scenario.six_dof_plant = plant;
   return scenario;
 }
 
 SimulationResult simulate_six_dof(const Scenario& scenario, const SixDofVehicle& plant,
                                   const SimulationOptions& options,
                                   const std::vector<TickSink*>& sinks) {
-  validate_scenario(scenario);
-  BasicSimulator<SixDofModel> simulator(
-      SixDofModel(plant, scenario.vehicle), scenario.current, scenario.seed,
-      scenario.autopilot_config(), scenario.timing, scenario.initial,
-      scenario.autopilot_vehicle ? &*scenario.autopilot_vehicle : nullptr, scenario.sensors);
-  return run_whole(simulator, scenario, options, sinks);
+  Scenario on_plant = scenario;
+  on_plant.six_dof_plant = plant;
+  return simulate(on_plant, options, sinks);
 }
 
 }  // namespace auvsim

@@ -409,12 +409,12 @@ TEST(CampaignStore, OneAndTwoThreadsStoreTheSameBits) {
 }
 
 TEST(CampaignStore, ASixDofPlantRunsItsSamplesAsARunOfItsOwn) {
-  // remus100-currents: the base scenario names REMUS-100, so every run is simulate_six_dof on
-  // the plant with the sample's current; one and two threads store the same bits, and a stored
-  // run equals the sample's scenario run on its own.
+  // remus100-currents: the base scenario names REMUS-100, so every run is on that plant (the
+  // sample's scenario holds it) with the sample's current; one and two threads store the same bits,
+  // and a stored run equals the sample's scenario run on its own.
   TempDir dir;
   const CampaignSpec spec = short_campaign("remus100-currents", 4);
-  ASSERT_TRUE(spec.six_dof_plant.has_value());
+  ASSERT_TRUE(spec.base.six_dof_plant.has_value());
   const auto one = run_into(dir.file("one.sqlite"), spec, 1);
   const auto two = run_into(dir.file("two.sqlite"), spec, 2);
   EXPECT_EQ(one.size(), 12u);
@@ -422,9 +422,10 @@ TEST(CampaignStore, ASixDofPlantRunsItsSamplesAsARunOfItsOwn) {
   const Scenario sample = sample_scenario(spec, draw_sample(spec, 2), 1);
   SimulationOptions metrics_only;
   metrics_only.keep_trace = false;
-  const std::vector<double> alone =
-      metric_values(simulate_six_dof(sample, *spec.six_dof_plant, metrics_only).metrics);
-  const std::vector<double> sprite = metric_values(simulate(sample, metrics_only).metrics);
+  const std::vector<double> alone = metric_values(simulate(sample, metrics_only).metrics);
+  Scenario on_sprite = sample;  // the 5-DOF view as the plant
+  on_sprite.six_dof_plant.reset();
+  const std::vector<double> sprite = metric_values(simulate(on_sprite, metrics_only).metrics);
   std::vector<std::string> columns;
   for (const StoredRun& r : CampaignStore::read_runs(dir.file("one.sqlite"), &columns)) {
     if (r.sample != 2 || r.arm != "smc") continue;

@@ -641,6 +641,14 @@ def test_a_six_dof_plant_runs_from_python_as_from_the_command_line(tmp_path):
     result = auvsim.simulate_six_dof(scenario, plant)
     assert result.trace.rows == 4001
     assert np.max(np.abs(result.trace["phi_rad"])) > 1e-5, "the 6-DOF plant rolls"
+    # The plant is part of the scenario: simulate() alone runs it, the same bits.
+    assert scenario.six_dof_plant is not None and scenario.six_dof_plant.name == plant.name
+    assert auvsim.simulate(scenario).metrics == result.metrics
+    with pytest.raises(auvsim.InputError):
+        auvsim.simulate(scenario, heading_controller=lambda *a: 0.0)
+    on_sprite = scenario.copy()
+    on_sprite.six_dof_plant = None
+    assert auvsim.simulate(on_sprite).metrics != result.metrics
     binary = SOURCE / "build" / "release" / "auvsim"
     if binary.exists():
         out = tmp_path / "cli"

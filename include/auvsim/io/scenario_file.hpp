@@ -21,22 +21,15 @@ Scenario load_scenario(const std::string& path);
 /// disk; `path` itself is not read).
 Scenario load_scenario_from_text(std::string_view text, const std::string& path);
 
-/// A scenario with the plant its file names. For a Sprite-class vehicle file `six_dof_plant` is
-/// empty and `scenario` is what load_scenario gives. For a 6-DOF vehicle file
+/// Reads a scenario file that may name either kind of vehicle, the plant in the scenario: for
+/// a Sprite-class vehicle file what load_scenario gives; for a 6-DOF vehicle file
 /// (`dynamics = "prestero-6dof"`, io/six_dof_vehicle_file.hpp) `six_dof_plant` is that vehicle
-/// and `scenario.vehicle` its 5-DOF view at the scenario's rpm (autopilot_view): what the
-/// autopilot reads; run it with simulate_six_dof(scenario, *six_dof_plant).
-struct ScenarioWithPlant {
-  Scenario scenario;
-  std::optional<SixDofVehicle> six_dof_plant;
-};
-
-/// Reads a scenario file that may name either kind of vehicle. Throws InputError as
-/// load_scenario does, and for a 6-DOF vehicle file as load_six_dof_vehicle does.
-ScenarioWithPlant load_scenario_with_plant(const std::string& path);
+/// and `vehicle` its 5-DOF view at the scenario's rpm (autopilot_view), what the autopilot
+/// reads. simulate() runs either. Throws InputError as load_scenario does, and for a 6-DOF
+/// vehicle file as load_six_dof_vehicle does.
+Scenario load_scenario_with_plant(const std::string& path);
 
 /// The same from TOML text (`path` names it in messages; the vehicle path is relative to it).
-ScenarioWithPlant load_scenario_with_plant_from_text(std::string_view text,
-                                                     const std::string& path);
+Scenario load_scenario_with_plant_from_text(std::string_view text, const std::string& path);
 
 }  // namespace auvsim

@@ -14,6 +14,7 @@
 #include "auvsim/core/parameters.hpp"
 #include "auvsim/environment/current.hpp"
 #include "auvsim/guidance/reference.hpp"
+#include "auvsim/model/prestero6dof.hpp"
 #include "auvsim/model/vehicle.hpp"
 #include "auvsim/model/vehicle_model.hpp"
 #include "auvsim/sim/sensor_noise.hpp"
@@ -51,7 +52,13 @@ struct Scenario {
   std::string description;
   std::string file;  ///< where it was loaded from ("" when built in code)
 
-  Vehicle vehicle;  ///< the plant
+  /// The Sprite 200 plant's parameters; with a 6-DOF plant, that plant's 5-DOF view
+  /// (autopilot_view at the scenario's rpm): what the autopilot reads.
+  Vehicle vehicle;
+  /// The plant, where it is a 6-DOF rigid body (model/six_dof_model.hpp); unset: the Sprite 200
+  /// 5-DOF model of `vehicle`. Every run (simulate, campaigns, Python) dispatches on it in
+  /// simulate() alone.
+  std::optional<SixDofVehicle> six_dof_plant;
   /// The vehicle the autopilot assumes (its model-based laws and fin allocation); unset: the
   /// plant's. Campaigns set it to the nominal vehicle when they vary the plant (model error).
   std::optional<Vehicle> autopilot_vehicle;

@@ -33,22 +33,22 @@ MetricsSpec metrics_spec(const Scenario& scenario);
 MetricsAccumulator metrics_accumulator(const Scenario& scenario, const Guidance& guidance);
 MetricsAccumulator metrics_accumulator(const Scenario& scenario);
 
-/// Runs a scenario. Throws InputError for an invalid scenario, SimulationError when the state
-/// becomes non-finite or leaves the physical bounds (naming the time and the variable).
+/// Runs a scenario on its plant (the Sprite 200 model of scenario.vehicle, or
+/// scenario.six_dof_plant). Throws InputError for an invalid scenario, SimulationError when the
+/// state becomes non-finite or leaves the physical bounds (naming the time and the variable).
 /// `sinks` are called at every tick beside the trace recorder and the metrics.
 SimulationResult simulate(const Scenario& scenario, const SimulationOptions& options = {},
                           const std::vector<TickSink*>& sinks = {});
 
-/// The scenario with its vehicle replaced by the 5-DOF view of a 6-DOF plant
-/// (model/six_dof_model.hpp, autopilot_view at the scenario's propeller rpm): what the
-/// Autopilot reads, its fin limit for the metrics. Throws InvalidParameterError as
+/// The scenario on a 6-DOF plant (model/six_dof_model.hpp): six_dof_plant set and its vehicle
+/// replaced by the plant's 5-DOF view (autopilot_view at the scenario's propeller rpm), what
+/// the Autopilot reads, its fin limit for the metrics. Throws InvalidParameterError as
 /// autopilot_view does.
 Scenario with_six_dof_plant(Scenario scenario, const SixDofVehicle& plant);
 
-/// Runs a scenario on a 6-DOF plant (model/six_dof_model.hpp) instead of the Sprite 200 plant:
-/// the same current, guidance, controllers, timing, sensors and metrics; the Autopilot reads
-/// scenario.vehicle (with_six_dof_plant gives the plant's view) or autopilot_vehicle where set.
-/// Throws as simulate() does.
+/// simulate() of the scenario with `plant` as its six_dof_plant: the same current, guidance,
+/// controllers, timing, sensors and metrics; the Autopilot reads scenario.vehicle
+/// (with_six_dof_plant gives the plant's view) or autopilot_vehicle where set.
 SimulationResult simulate_six_dof(const Scenario& scenario, const SixDofVehicle& plant,
                                   const SimulationOptions& options = {},
                                   const std::vector<TickSink*>& sinks = {});

@@ -4,8 +4,8 @@
 // comes from counter-based random numbers keyed by (campaign seed, sample, variation), so it
 // does not depend on threads, processes, order or resuming (counter_random.hpp).
 //
-// Data flow: CampaignSpec ─▶ draw_sample(i) ─▶ sample_scenario(draw, arm) ─▶ simulate_sample
-// (simulate, or simulate_six_dof on a 6-DOF plant; metrics only) ─▶ RunRecord ─▶ a
+// Data flow: CampaignSpec ─▶ draw_sample(i) ─▶ sample_scenario(draw, arm) ─▶ simulate
+// (on the scenario's plant, Sprite 200 or 6-DOF; metrics only) ─▶ RunRecord ─▶ a
 // CampaignSink (the SQLite store of store.hpp, or the caller's own).
 #pragma once
 
@@ -99,11 +99,9 @@ struct CampaignSpec {
   /// What identifies the campaign for resuming: the campaign file's text and the texts of the
   /// files it loads (see load_campaign); a store refuses a spec with another fingerprint.
   std::string fingerprint_text;
+  /// The base scenario, its plant in it (base.six_dof_plant where it names a 6-DOF vehicle,
+  /// whose own model, "vehicle.*" variations, a campaign does not vary yet).
   Scenario base;
-  /// The plant where the base scenario names a 6-DOF vehicle (base.vehicle is then its 5-DOF
-  /// view, what the autopilot reads); empty for the Sprite 200 plant. Runs then go through
-  /// simulate_six_dof; the plant's own model ("vehicle.*" variations) is not varied yet.
-  std::optional<SixDofVehicle> six_dof_plant;
   std::vector<Arm> arms;
   std::vector<Variation> variations;
   std::uint64_t samples = 0;
@@ -124,11 +122,6 @@ SampleDraw draw_sample(const CampaignSpec& spec, std::uint64_t index);
 
 /// The scenario of one run: the base with the draw applied and the arm's controllers.
 Scenario sample_scenario(const CampaignSpec& spec, const SampleDraw& draw, std::size_t arm);
-
-/// Runs one sample's scenario on the campaign's plant (simulate, or simulate_six_dof where
-/// the spec has a 6-DOF plant). Throws as those do.
-SimulationResult simulate_sample(const CampaignSpec& spec, const Scenario& scenario,
-                                 const SimulationOptions& options = {});
 
 enum class RunStatus { ok, diverged, failed };
 const char* to_string(RunStatus status);
