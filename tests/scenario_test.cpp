@@ -699,6 +699,27 @@ TEST(ScenarioParametersTest, EveryParameterRoundTripsAndReachesItsField) {
   EXPECT_GT(names.size(), 100u);
 }
 
+TEST(ScenarioParametersTest, EveryEntryHasItsDefaultWithinItsRange) {
+  const Scenario defaults;
+  for (const ScenarioParameter& p : scenario_parameters()) {
+    if (p.name.starts_with("vehicle.")) {
+      EXPECT_TRUE(std::isnan(p.default_value)) << p.name << ": a vehicle has no defaults";
+      continue;
+    }
+    EXPECT_TRUE(p.default_value == p.get(defaults) ||
+                (std::isnan(p.default_value) && std::isnan(p.get(defaults))))
+        << p.name;
+    if (!p.is_choice() && !std::isnan(p.default_value)) {
+      EXPECT_TRUE(p.range.contains(p.default_value)) << p.name << " " << p.range.describe();
+    }
+  }
+  const ScenarioParameter* k1 = find_scenario_parameter("heading.gains.bismc.k1");
+  ASSERT_NE(k1, nullptr);
+  EXPECT_EQ(k1->default_value, 2);      // Table 2
+  EXPECT_FALSE(k1->range.contains(0));  // > 0, as its table says
+  EXPECT_EQ(find_scenario_parameter("timing.plant_step_s")->default_value, 0.01);
+}
+
 TEST(ScenarioParametersTest, NamesFollowTheFilesAndUnitsConvert) {
   Scenario s = load_scenario(test::source_path("data/scenarios/case2.toml"));
   EXPECT_DOUBLE_EQ(get_scenario_parameter(s, "current.heading_deg"), 45.0);

@@ -129,7 +129,8 @@ def guidance_laws() -> list:
 
 def scenario_parameters() -> list:
     """Every parameter a Scenario can get and set by name: dicts of name, unit, description,
-    choices (names of an enum's values; empty for a number)."""
+    choices (names of an enum's values; empty for a number), default (a default Scenario's
+    value) and valid (its range on its own, "a finite number" where other fields decide)."""
     return _auvsim.scenario_parameters()
 
 

@@ -10,7 +10,7 @@ import numpy.typing as npt
 
 _Path = Union[str, PathLike[str]]
 _Choice = str
-_ParameterRow = Dict[str, Any]  # name, unit, description, choices
+_ParameterRow = Dict[str, Any]  # name, unit, description, choices (default, valid: registry)
 
 __version__: str
 

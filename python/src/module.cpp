@@ -1350,6 +1350,8 @@ PYBIND11_MODULE(_auvsim, m) {
       row["name"] = p.name;
       row["unit"] = p.unit;
       row["description"] = p.description;
+      row["default"] = p.default_value;
+      row["valid"] = p.is_choice() ? std::string("one of the choices") : p.range.describe();
       if (p.name == "vehicle.model.include_net_buoyancy") {  // a bool in Python
         row["choices"] = py::make_tuple(false, true);
       } else {

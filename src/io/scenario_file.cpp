@@ -11,6 +11,7 @@
 #include "auvsim/io/six_dof_vehicle_file.hpp"
 #include "auvsim/io/vehicle_file.hpp"
 #include "auvsim/model/six_dof_model.hpp"
+#include "auvsim/sim/scenario_parameters.hpp"
 #include "gain_tables.hpp"
 #include "parameter_reader.hpp"
 #include "toml_reader.hpp"
@@ -100,6 +101,26 @@ void read_axis(TableReader& top, const char* axis_name, const char* values_key, 
   axis.finish();
 }
 
+/// A table whose keys are the parameter registry's entries under `prefix` (sim/
+/// scenario_parameters.hpp: their units, their conversion from degrees): each number given is
+/// set through its entry, a key not there is refused with the valid ones; absent keys keep the
+/// scenario's defaults.
+void read_registry_keys(TableReader& table, const std::string& prefix, Scenario& s) {
+  std::vector<std::string> keys;
+  for (const ScenarioParameter& p : scenario_parameters()) {
+    if (p.name.starts_with(prefix) && !p.is_choice()) keys.push_back(p.name.substr(prefix.size()));
+  }
+  table.expect(keys);
+  for (const std::string& key : keys) {
+    if (!table.has(key)) {
+      table.allow(key);
+      continue;
+    }
+    set_scenario_parameter(s, prefix + key, table.number(key));
+  }
+  table.finish();
+}
+
 /// [guidance]: law = "<name>" (default "schedule") and a [guidance.<law>] table of parameters
 /// for any registered law (every one is checked, as the gain tables are).
 void read_guidance(TableReader& table, ReferenceGuidance& guidance) {
@@ -171,8 +192,7 @@ Scenario read_scenario(const toml::table& root, const std::string& path, bool al
     timing->finish();
   }
   if (auto propulsion = top.optional_table("propulsion")) {
-    s.propeller_rpm = propulsion->number_or("rpm", s.propeller_rpm);
-    propulsion->finish();
+    read_registry_keys(*propulsion, "propulsion.", s);
   }
   if (six_dof) {
     // What the autopilot reads: the plant's 5-DOF view at the scenario's rpm.
@@ -189,13 +209,7 @@ Scenario read_scenario(const toml::table& root, const std::string& path, bool al
     if (auto error = n.validate()) sensors->fail(*error);
     sensors->finish();
   }
-  if (auto initial = top.optional_table("initial")) {
-    s.initial.u_r_mps = initial->number_or("u_r_mps", 0.0);
-    s.initial.z_m = initial->number_or("z_m", 0.0);
-    s.initial.psi_rad = deg_to_rad(initial->number_or("psi_deg", 0.0));
-    s.initial.theta_rad = deg_to_rad(initial->number_or("theta_deg", 0.0));
-    initial->finish();
-  }
+  if (auto initial = top.optional_table("initial")) read_registry_keys(*initial, "initial.", s);
   if (auto current = top.optional_table("current")) s.current = read_current(*current);
   read_axis(top, "heading", "values_deg", deg_to_rad(1.0), s.guidance.heading,
             s.guidance.heading_prefilter, s.heading);

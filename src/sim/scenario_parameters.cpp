@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "auvsim/control/family_registry.hpp"
 #include "auvsim/core/numeric.hpp"
@@ -23,6 +24,7 @@ void add_table(std::vector<ScenarioParameter>& out, const std::string& prefix, F
     s.unit = std::string(p.unit);
     s.description = std::string(p.description);
     s.choices.assign(p.choices.begin(), p.choices.end());
+    s.range = p.range;
     s.get = [entry, field](const Scenario& scenario) {
       return entry->get(field(const_cast<Scenario&>(scenario)));
     };
@@ -44,6 +46,7 @@ void add_block(std::vector<ScenarioParameter>& out, const std::string& prefix,
     s.unit = p.unit;
     s.description = p.description;
     s.choices = p.choices;
+    s.range = p.range;
     s.get = [entry, blocks, name](const Scenario& scenario) {
       return entry->get(blocks(const_cast<Scenario&>(scenario)).at(name));
     };
@@ -234,6 +237,12 @@ std::vector<ScenarioParameter> make_registry() {
       "add the net weight W − B along the body axes (docs/model.md, A2)",
       [](const Scenario& s) { return s.vehicle.model.include_net_buoyancy ? 1.0 : 0.0; },
       [](Scenario& s, double v) { s.vehicle.model.include_net_buoyancy = v != 0; });
+  // A vehicle has no defaults: its file gives every value.
+  const Scenario defaults;
+  for (ScenarioParameter& p : out) {
+    p.default_value =
+        p.name.starts_with("vehicle.") ? std::numeric_limits<double>::quiet_NaN() : p.get(defaults);
+  }
   return out;
 }
 

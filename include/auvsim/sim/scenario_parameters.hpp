@@ -28,6 +28,14 @@ struct ScenarioParameter {
   std::vector<std::string> choices;  ///< for an enum: its names, the value is the index
   std::function<double(const Scenario&)> get;
   std::function<void(Scenario&, double)> set;
+  /// The valid values on their own, where a table declares them (gains, vehicle, sensors, a
+  /// registered law's numbers); Range::any() where validity depends on other fields (timing,
+  /// windows, the current: Scenario::validate() checks those). Ignored for choices.
+  Range range = Range::any();
+  /// The value of a default-constructed Scenario (the paper's gains and settings); NaN for the
+  /// vehicle's entries, which have no default (the vehicle file gives every one), and where
+  /// the default is "derived".
+  double default_value = 0;
 
   bool is_choice() const { return !choices.empty(); }
 };
