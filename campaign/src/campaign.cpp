@@ -58,7 +58,7 @@ std::vector<CampaignParameter> make_parameters() {
   std::vector<CampaignParameter> out;
   const auto add = [&](std::string name, std::string unit, std::string meaning,
                        std::function<void(Scenario&, double)> apply) {
-    out.push_back({std::move(name), std::move(unit), std::move(meaning), std::move(apply)});
+    out.push_back({std::move(name), std::move(unit), std::move(meaning), std::move(apply), {}});
   };
   const auto add_keyed = [&](const std::string& name,
                              std::function<void(Scenario&, double)> apply) {
@@ -67,6 +67,7 @@ std::vector<CampaignParameter> make_parameters() {
       throw std::logic_error("campaign parameter '" + name + "' is not a scenario key");
     }
     add(name, key->unit, key->description, std::move(apply));
+    out.back().value = key->get;
   };
   // The parameters that are also the scenario's own keys: named, united and described by the
   // registry (sim/scenario_parameters.hpp); applied here in the campaign's own arithmetic
@@ -129,11 +130,22 @@ std::vector<CampaignParameter> make_parameters() {
   // metric windows. Not the choices (the arms choose the controllers; a current model needs
   // its own parameters), and not the vehicle's own keys, which a campaign varies as model
   // errors of the plant above (the autopilot keeping the nominal vehicle).
+  // The vehicle's own keys vary the plant only (a model error; the autopilot keeps the
+  // nominal vehicle): vehicle.hydro.X_uu with mode = "scale" is vehicle.hydro.X_uu_scale.
   for (const ScenarioParameter& p : scenario_parameters()) {
     const bool named = std::any_of(out.begin(), out.end(),
                                    [&](const CampaignParameter& c) { return c.name == p.name; });
-    if (named || p.is_choice() || p.name.starts_with("vehicle.")) continue;
-    add(p.name, p.unit, p.description, p.set);
+    if (named || p.is_choice()) continue;
+    if (p.name.starts_with("vehicle.")) {
+      add(p.name, p.unit, "plant " + p.description + " (the autopilot keeps the nominal)",
+          [set = p.set](Scenario& s, double v) {
+            (void)plant(s);  // keeps the nominal vehicle for the autopilot first
+            set(s, v);
+          });
+    } else {
+      add(p.name, p.unit, p.description, p.set);
+    }
+    out.back().value = p.get;
   }
   return out;
 }
@@ -246,6 +258,11 @@ double Distribution::draw(CounterRandom& random, std::uint64_t sample) const {
   return 0;
 }
 
+const std::vector<std::string>& variation_mode_names() {
+  static const std::vector<std::string> names{"set", "scale", "offset"};
+  return names;
+}
+
 const std::vector<CampaignParameter>& campaign_parameters() {
   // Rebuilt when a family or a guidance law is registered (their keys are scenario keys).
   return list_of_registered<CampaignParameter, &make_parameters>();
@@ -305,6 +322,12 @@ std::optional<ParameterError> CampaignSpec::validate() const {
       return ParameterError{key + ".parameter", "unknown parameter '" + v.parameter + "'; " +
                                                     suggestion(v.parameter, names)};
     }
+    if (v.mode != VariationMode::set && !find_campaign_parameter(v.parameter)->value) {
+      return ParameterError{key + ".mode",
+                            "'" + v.parameter +
+                                "' is a scale of its own, which has no value to scale or "
+                                "offset; give mode = \"set\" (the default)"};
+    }
     if (!varied.insert(v.parameter).second) {
       return ParameterError{key + ".parameter", "'" + v.parameter + "' is varied twice"};
     }
@@ -362,7 +385,20 @@ Scenario sample_scenario(const CampaignSpec& spec, const SampleDraw& draw, std::
   select_controller_family(s, a.heading, a.depth);
   // After the arm's gains, so that a varied gain is the drawn one.
   for (std::size_t k = 0; k < spec.variations.size(); ++k) {
-    find_campaign_parameter(spec.variations[k].parameter)->apply(s, draw.values[k]);
+    const Variation& v = spec.variations[k];
+    const CampaignParameter* p = find_campaign_parameter(v.parameter);
+    const double x = draw.values[k];
+    switch (v.mode) {
+      case VariationMode::set:
+        p->apply(s, x);
+        break;
+      case VariationMode::scale:
+        p->apply(s, p->value(s) * x);
+        break;
+      case VariationMode::offset:
+        p->apply(s, p->value(s) + x);
+        break;
+    }
   }
   return s;
 }

@@ -163,8 +163,8 @@ CampaignSpec read_campaign(const toml::table& root, const std::string& path,
       const toml::table* table = (*list)[i].as_table();
       if (table == nullptr) top.fail("vary", "expected [[vary]] tables");
       TableReader v(*table, path, "vary[" + std::to_string(i) + "]");
-      v.expect({"parameter", "distribution", "min", "max", "mean", "std", "values", "weights",
-                "start", "step"});
+      v.expect({"parameter", "mode", "distribution", "min", "max", "mean", "std", "values",
+                "weights", "start", "step"});
       Variation variation;
       variation.parameter = v.string("parameter");
       if (find_campaign_parameter(variation.parameter) == nullptr) {
@@ -173,6 +173,10 @@ CampaignSpec read_campaign(const toml::table& root, const std::string& path,
         v.fail("parameter", "unknown parameter '" + variation.parameter + "'; " +
                                 suggestion(variation.parameter, names));
       }
+      const std::string mode = v.choice("mode", variation_mode_names(), "set");
+      variation.mode = static_cast<VariationMode>(
+          std::find(variation_mode_names().begin(), variation_mode_names().end(), mode) -
+          variation_mode_names().begin());
       variation.distribution = read_distribution(v);
       v.finish();
       spec.variations.push_back(std::move(variation));

@@ -209,6 +209,35 @@ TEST(CampaignFile, BadInputNamesFileLineAndKey) {
   expect_input_error(campaign_file(dir, "", "", "0"), "samples", 3, "≥ 1");
 }
 
+TEST(CampaignFile, AVariationScalesOrOffsetsItsParameter) {
+  // mode = "scale" on a vehicle key is the model error of the coefficient's own _scale entry,
+  // bit for bit, the autopilot keeping the nominal; "offset" adds to the arm's gain.
+  const TempDir dir;
+  const auto vary = [](const char* parameter, const char* mode, const char* value) {
+    return std::string("[[vary]]\nparameter = \"") + parameter + "\"\n" +
+           (mode[0] != 0 ? std::string("mode = \"") + mode + "\"\n" : "") +
+           "distribution = \"list\"\nvalues = [" + value + "]\n";
+  };
+  const CampaignSpec by_mode =
+      load_campaign(campaign_file(dir, vary("vehicle.hydro.M_uw", "scale", "1.3") +
+                                           vary("heading.gains.bismc.k1", "offset", "0.25")));
+  const Scenario a = sample_scenario(by_mode, draw_sample(by_mode, 0), 0);
+  const CampaignSpec by_name =
+      load_campaign(campaign_file(dir, vary("vehicle.hydro.M_uw_scale", "", "1.3")));
+  const Scenario b = sample_scenario(by_name, draw_sample(by_name, 0), 0);
+  EXPECT_EQ(a.vehicle.hydro.M_uw, b.vehicle.hydro.M_uw);
+  EXPECT_NE(a.vehicle.hydro.M_uw, by_mode.base.vehicle.hydro.M_uw);
+  ASSERT_TRUE(a.autopilot_vehicle.has_value());
+  EXPECT_EQ(a.autopilot_vehicle->hydro.M_uw, by_mode.base.vehicle.hydro.M_uw);
+  EXPECT_EQ(a.heading.gains.of<control::BismcHeadingGains>().k1,
+            by_mode.arms[0].heading_gains.of<control::BismcHeadingGains>().k1 + 0.25);
+  // A scale of its own has nothing to scale; a mode that is not one is refused by name.
+  expect_input_error(campaign_file(dir, vary("vehicle.mass_scale", "scale", "1.1")), "vary[0].mode",
+                     0, "set");
+  expect_input_error(campaign_file(dir, vary("current.speed_mps", "multiply", "1.1")),
+                     "vary[0].mode", 0, "offset");
+}
+
 TEST(CampaignFile, AnArmsHeadingGainsAreHeadingGains) {
   // An arm's [arms.heading.gains.<family>] is read with the heading table (it was once read
   // with the depth one, as the axis name is "arms[0].heading" there).

@@ -65,14 +65,24 @@ struct CampaignParameter {
   std::string unit;
   std::string meaning;
   std::function<void(Scenario&, double)> apply;
+  /// The parameter's value in a scenario (in `unit`), for a variation that scales or offsets
+  /// it; empty for the campaign's own scales (a mass scale has no value of its own).
+  std::function<double(const Scenario&)> value;
 };
 /// Every parameter a campaign can vary, in a fixed order.
 const std::vector<CampaignParameter>& campaign_parameters();
 const CampaignParameter* find_campaign_parameter(std::string_view name);
 
+/// How a drawn value x changes its parameter p: set p = x (the default), scale p = p₀ · x, or
+/// offset p = p₀ + x, p₀ being the value in the sample's scenario before (the base's, with the
+/// arm's gains).
+enum class VariationMode { set, scale, offset };
+const std::vector<std::string>& variation_mode_names();
+
 struct Variation {
   std::string parameter;  ///< a name of campaign_parameters()
   Distribution distribution;
+  VariationMode mode = VariationMode::set;
 };
 
 /// One arm: the controller families of both axes and their gains (the base scenario's gains
