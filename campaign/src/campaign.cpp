@@ -6,7 +6,6 @@
 #include <condition_variable>
 #include <deque>
 #include <mutex>
-#include <numbers>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -23,8 +22,6 @@
 namespace auvsim::campaign {
 
 namespace {
-
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 /// The nominal vehicle for the autopilot, kept before the first change to the plant.
 Vehicle& plant(Scenario& s) {
@@ -60,48 +57,6 @@ std::vector<CampaignParameter> make_parameters() {
                        std::function<void(Scenario&, double)> apply) {
     out.push_back({std::move(name), std::move(unit), std::move(meaning), std::move(apply), {}});
   };
-  const auto add_keyed = [&](const std::string& name,
-                             std::function<void(Scenario&, double)> apply) {
-    const ScenarioParameter* key = find_scenario_parameter(name);
-    if (key == nullptr) {
-      throw std::logic_error("campaign parameter '" + name + "' is not a scenario key");
-    }
-    add(name, key->unit, key->description, std::move(apply));
-    out.back().value = key->get;
-  };
-  // The parameters that are also the scenario's own keys: named, united and described by the
-  // registry (sim/scenario_parameters.hpp); applied here in the campaign's own arithmetic
-  // (degrees as v · (π/180), the registry's v · π/180 differing in the last bit), with which
-  // the stored campaigns were made.
-  add_keyed("current.speed_mps", [](Scenario& s, double v) { s.current.speed_mps = v; });
-  add_keyed("current.heading_deg",
-            [](Scenario& s, double v) { s.current.heading_rad = v * kDegToRad; });
-  add_keyed("current.elevation_deg",
-            [](Scenario& s, double v) { s.current.elevation_rad = v * kDegToRad; });
-  add_keyed("current.speed_std_mps", [](Scenario& s, double v) { s.current.speed_std_mps = v; });
-  add_keyed("current.correlation_time_s",
-            [](Scenario& s, double v) { s.current.correlation_time_s = v; });
-  add_keyed("current.start_s", [](Scenario& s, double v) { s.current.start_s = v; });
-  add_keyed("seed", [](Scenario& s, double v) { s.seed = static_cast<std::uint64_t>(v); });
-  add_keyed("initial.psi_deg", [](Scenario& s, double v) { s.initial.psi_rad = v * kDegToRad; });
-  add_keyed("initial.theta_deg",
-            [](Scenario& s, double v) { s.initial.theta_rad = v * kDegToRad; });
-  add_keyed("initial.z_m", [](Scenario& s, double v) { s.initial.z_m = v; });
-  add_keyed("initial.u_r_mps", [](Scenario& s, double v) { s.initial.u_r_mps = v; });
-  add_keyed("sensors.heading_bias_deg",
-            [](Scenario& s, double v) { s.sensors.heading_bias_rad = v * kDegToRad; });
-  add_keyed("sensors.heading_white_deg",
-            [](Scenario& s, double v) { s.sensors.heading_white_rad = v * kDegToRad; });
-  add_keyed("sensors.pitch_bias_deg",
-            [](Scenario& s, double v) { s.sensors.pitch_bias_rad = v * kDegToRad; });
-  add_keyed("sensors.pitch_white_deg",
-            [](Scenario& s, double v) { s.sensors.pitch_white_rad = v * kDegToRad; });
-  add_keyed("sensors.depth_bias_m", [](Scenario& s, double v) { s.sensors.depth_bias_m = v; });
-  add_keyed("sensors.depth_white_m", [](Scenario& s, double v) { s.sensors.depth_white_m = v; });
-  add_keyed("sensors.velocity_white_mps",
-            [](Scenario& s, double v) { s.sensors.velocity_white_mps = v; });
-  add_keyed("sensors.rate_white_degps",
-            [](Scenario& s, double v) { s.sensors.rate_white_radps = v * kDegToRad; });
   add("vehicle.mass_scale", "—", "plant mass and weight × value (the autopilot keeps nominal)",
       [](Scenario& s, double v) {
         Vehicle& p = plant(s);
