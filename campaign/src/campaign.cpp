@@ -277,6 +277,15 @@ std::optional<ParameterError> CampaignSpec::validate() const {
       return ParameterError{key + ".parameter", "unknown parameter '" + v.parameter + "'; " +
                                                     suggestion(v.parameter, names)};
     }
+    if (v.parameter == "seed" && (v.distribution.kind == DistributionKind::uniform ||
+                                  v.distribution.kind == DistributionKind::normal ||
+                                  v.distribution.kind == DistributionKind::log_uniform)) {
+      return ParameterError{
+          key + ".distribution",
+          "a seed is a whole number ≥ 0: draw it with sequence, list or choice "
+          "(of whole numbers), not " +
+              distribution_kind_names()[static_cast<std::size_t>(v.distribution.kind)]};
+    }
     if (v.mode != VariationMode::set && !find_campaign_parameter(v.parameter)->value) {
       return ParameterError{key + ".mode",
                             "'" + v.parameter +

@@ -231,6 +231,11 @@ TEST(CampaignFile, AVariationScalesOrOffsetsItsParameter) {
   EXPECT_EQ(a.autopilot_vehicle->hydro.M_uw, by_mode.base.vehicle.hydro.M_uw);
   EXPECT_EQ(a.heading.gains.of<control::BismcHeadingGains>().k1,
             by_mode.arms[0].heading_gains.of<control::BismcHeadingGains>().k1 + 0.25);
+  // A seed is drawn whole (it went through a cast once; the registry refuses a fraction).
+  expect_input_error(campaign_file(dir,
+                                   "[[vary]]\nparameter = \"seed\"\ndistribution = "
+                                   "\"uniform\"\nmin = 0\nmax = 9\n"),
+                     "vary[0].distribution", 0, "whole number");
   // A scale of its own has nothing to scale; a mode that is not one is refused by name.
   expect_input_error(campaign_file(dir, vary("vehicle.mass_scale", "scale", "1.1")), "vary[0].mode",
                      0, "set");
