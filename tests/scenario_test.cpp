@@ -285,7 +285,8 @@ TEST_F(ScenarioFileTest, PlantStepMustBePositive) {
   for (const char* value : {"0.0", "-0.005", "0"}) {
     SCOPED_TRACE(value);
     const std::string path = edit("case1", {{"plant_step_s", value}});
-    EXPECT_TRUE(Rejects(path, "plant_step_s", "timing.plant_step_s", {"must be > 0"}));
+    EXPECT_TRUE(
+        Rejects(path, "plant_step_s", "timing.plant_step_s", {"must be a finite number > 0"}));
   }
 }
 
@@ -645,7 +646,8 @@ TEST_F(ScenarioFileTest, MessageFormatIsFileLineKeyWhat) {
     ADD_FAILURE() << "did not throw";
   } catch (const InputError& error) {
     EXPECT_EQ(std::string(error.what()),
-              path + ":" + std::to_string(line) + ": key 'timing.duration_s': must be > 0, got -1");
+              path + ":" + std::to_string(line) +
+                  ": key 'timing.duration_s': must be a finite number > 0, got -1");
   }
 }
 

@@ -185,11 +185,11 @@ Scenario read_scenario(const toml::table& root, const std::string& path, bool al
   s.seed = static_cast<std::uint64_t>(seed);
 
   if (auto timing = top.optional_table("timing")) {
-    s.timing.plant_step_s = timing->positive_or("plant_step_s", s.timing.plant_step_s);
-    s.timing.control_period_s = timing->positive_or("control_period_s", s.timing.control_period_s);
-    s.timing.duration_s = timing->positive_or("duration_s", s.timing.duration_s);
-    s.timing.log_period_s = timing->positive_or("log_period_s", s.timing.control_period_s);
-    timing->finish();
+    // Their ranges and relations are checked with the rest by Scenario::validate (at the line
+    // of the key); a log period not given is the control period.
+    const bool log_period_given = timing->has("log_period_s");
+    read_registry_keys(*timing, "timing.", s);
+    if (!log_period_given) s.timing.log_period_s = s.timing.control_period_s;
   }
   if (auto propulsion = top.optional_table("propulsion")) {
     read_registry_keys(*propulsion, "propulsion.", s);

@@ -45,7 +45,7 @@ expect_bad unknown timing.duraton_s "duraton_s" "did you mean 'duration_s'?"
 make_case type 's/^seed *=.*/seed = "one"/'
 expect_bad type seed "seed =" "expected an integer"
 make_case step 's/^plant_step_s *=.*/plant_step_s = -0.01/'
-expect_bad step timing.plant_step_s "plant_step_s" "must be > 0"
+expect_bad step timing.plant_step_s "plant_step_s" "must be a finite number > 0"
 make_case servo 's/^plant_step_s *=.*/plant_step_s = 0.02/' 's/^control_period_s *=.*/control_period_s = 0.02/' \
   's/^log_period_s *=.*/log_period_s = 0.02/'
 expect_bad servo timing.plant_step_s "plant_step_s" "servo.time_constant_s" "≤ 0.01 s"
