@@ -48,7 +48,10 @@ void add_block(std::vector<ScenarioParameter>& out, const std::string& prefix,
     s.choices = p.choices;
     s.range = p.range;
     s.get = [entry, blocks, name](const Scenario& scenario) {
-      return entry->get(blocks(const_cast<Scenario&>(scenario)).at(name));
+      // Read through the const view: a block never written reads as its defaults, and the
+      // scenario, which may be const, is not written (the non-const at() would insert them).
+      const NamedBlocks& view = blocks(const_cast<Scenario&>(scenario));
+      return entry->get(view.at(name));
     };
     s.set = [entry, blocks, name](Scenario& scenario, double value) {
       entry->set(blocks(scenario).at(name), value);
