@@ -49,12 +49,14 @@ Arm read_arm(TableReader& table, const Scenario& base) {
   arm.heading_gains = base.heading.gains;
   arm.depth_gains = base.depth.gains;
   if (auto heading = table.optional_table("heading")) {
-    apply_gain_tables(detail::read_gain_tables(*heading, table.dotted("heading")),
-                      arm.heading_gains);
+    apply_gain_tables(
+        detail::read_gain_tables(*heading, ControlAxis::heading, table.dotted("heading")),
+        arm.heading_gains);
     heading->finish();
   }
   if (auto depth = table.optional_table("depth")) {
-    apply_gain_tables(detail::read_gain_tables(*depth, table.dotted("depth")), arm.depth_gains);
+    apply_gain_tables(detail::read_gain_tables(*depth, ControlAxis::depth, table.dotted("depth")),
+                      arm.depth_gains);
     depth->finish();
   }
   table.finish();

@@ -57,16 +57,13 @@ void apply_gain_tables(const std::vector<GainTable>& tables, DepthGainSet& gains
 
 namespace detail {
 
-std::vector<GainTable> read_gain_tables(TableReader& axis, const std::string& axis_name) {
+std::vector<GainTable> read_gain_tables(TableReader& axis, ControlAxis which,
+                                        const std::string& axis_name) {
   std::vector<GainTable> tables;
   auto gains = axis.optional_table("gains");
   if (!gains) return tables;
-  // "heading", or a campaign arm's "arms[0].heading"
-  const bool heading =
-      axis_name.size() >= 7 && axis_name.compare(axis_name.size() - 7, 7, "heading") == 0;
-  const ControlAxis axis_kind = heading ? ControlAxis::heading : ControlAxis::depth;
   // Gains only make sense for the families with a control law on this axis.
-  const std::vector<std::string> families = controller_family_names(axis_kind);
+  const std::vector<std::string> families = controller_family_names(which);
   for (const std::string& type : gains->unread_keys()) {
     if (std::find(families.begin(), families.end(), type) == families.end()) {
       gains->fail(type, "unknown controller family '" + type + "' for a gain table; " +
@@ -78,7 +75,7 @@ std::vector<GainTable> read_gain_tables(TableReader& axis, const std::string& ax
     table.file = axis.file();
     table.table = axis_name + ".gains." + type;
     table.line = family.line();
-    read_family(family, *find_controller_family(type)->gains(axis_kind), table);
+    read_family(family, *find_controller_family(type)->gains(which), table);
     tables.push_back(std::move(table));
   }
   gains->finish();

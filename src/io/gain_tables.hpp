@@ -9,9 +9,11 @@
 
 namespace auvsim::detail {
 
-/// The gain tables under `axis` (e.g. the [heading] table). Each key must be a gain of its
+/// The gain tables under `axis`, the table of the axis `which` (the [heading] table, or a
+/// campaign arm's; `axis_name` its dotted name for messages). Each key must be a gain of its
 /// family (else a "did you mean"), a number, or one of the names of a choice. Ranges are
 /// checked when the tables are applied (apply_gain_tables).
-std::vector<GainTable> read_gain_tables(TableReader& axis, const std::string& axis_name);
+std::vector<GainTable> read_gain_tables(TableReader& axis, ControlAxis which,
+                                        const std::string& axis_name);
 
 }  // namespace auvsim::detail

@@ -11,10 +11,11 @@
 namespace auvsim {
 
 namespace {
-std::vector<GainTable> read_profile_gains(detail::TableReader& top, const char* axis) {
-  auto axis_table = top.optional_table(axis);
+std::vector<GainTable> read_profile_gains(detail::TableReader& top, ControlAxis axis) {
+  const std::string name(to_string(axis));
+  auto axis_table = top.optional_table(name);
   if (!axis_table) return {};
-  std::vector<GainTable> tables = detail::read_gain_tables(*axis_table, axis);
+  std::vector<GainTable> tables = detail::read_gain_tables(*axis_table, axis, name);
   axis_table->finish();
   return tables;
 }
@@ -45,8 +46,8 @@ Profile read_profile(const toml::table& root, const std::string& path) {
   }
   p.rudder_area_scale = top.positive_or("rudder_area_scale", 1.0);
   p.elevator_area_scale = top.positive_or("elevator_area_scale", 1.0);
-  p.heading_gains = read_profile_gains(top, "heading");
-  p.depth_gains = read_profile_gains(top, "depth");
+  p.heading_gains = read_profile_gains(top, ControlAxis::heading);
+  p.depth_gains = read_profile_gains(top, ControlAxis::depth);
   top.finish();
   // The overrides on their own, on the paper's defaults: a bad value names this file's line.
   HeadingGainSet heading;

@@ -78,15 +78,12 @@ ReferenceSchedule read_reference(TableReader& table, const char* values_key, dou
 }
 
 template <class ControlConfig>
-void read_axis(TableReader& top, const char* axis_name, const char* values_key, double to_internal,
+void read_axis(TableReader& top, ControlAxis which, const char* values_key, double to_internal,
                ReferenceSchedule& reference_out, ReferencePrefilter& prefilter,
                ControlConfig& config) {
+  const std::string axis_name(to_string(which));
   TableReader axis = top.table(axis_name);
-  const std::string type = axis.choice(
-      "controller",
-      controller_type_names(std::string_view(axis_name) == "heading" ? ControlAxis::heading
-                                                                     : ControlAxis::depth),
-      "none");
+  const std::string type = axis.choice("controller", controller_type_names(which), "none");
   config.type = *parse_controller_type(type);
   if (config.type == ControllerType::fixed) {
     // Its range (the servo limit) is checked with the rest by Scenario::validate.
@@ -97,7 +94,7 @@ void read_axis(TableReader& top, const char* axis_name, const char* values_key, 
   TableReader reference = axis.table("reference");
   reference_out = read_reference(reference, values_key, to_internal, prefilter);
   // Every gain table is checked now, so a typo in a family not selected still fails early.
-  apply_gain_tables(detail::read_gain_tables(axis, axis_name), config.gains);
+  apply_gain_tables(detail::read_gain_tables(axis, which, axis_name), config.gains);
   axis.finish();
 }
 
@@ -211,9 +208,10 @@ Scenario read_scenario(const toml::table& root, const std::string& path, bool al
   }
   if (auto initial = top.optional_table("initial")) read_registry_keys(*initial, "initial.", s);
   if (auto current = top.optional_table("current")) s.current = read_current(*current);
-  read_axis(top, "heading", "values_deg", deg_to_rad(1.0), s.guidance.heading,
+  read_axis(top, ControlAxis::heading, "values_deg", deg_to_rad(1.0), s.guidance.heading,
             s.guidance.heading_prefilter, s.heading);
-  read_axis(top, "depth", "values_m", 1.0, s.guidance.depth, s.guidance.depth_prefilter, s.depth);
+  read_axis(top, ControlAxis::depth, "values_m", 1.0, s.guidance.depth, s.guidance.depth_prefilter,
+            s.depth);
   if (auto guidance = top.optional_table("guidance")) read_guidance(*guidance, s.guidance);
   if (auto metrics = top.optional_table("metrics")) {
     for (auto [key, start, end] :

@@ -18,6 +18,10 @@ namespace auvsim {
 
 /// The axis a law controls.
 enum class ControlAxis { heading, depth };
+/// "heading" or "depth", as files name the axis's table.
+constexpr std::string_view to_string(ControlAxis axis) {
+  return axis == ControlAxis::heading ? "heading" : "depth";
+}
 
 /// Which controller runs on an axis: "none" (fins held at zero), "fixed" (fins held at a fixed
 /// command, the turning test) or the name of a registered controller family

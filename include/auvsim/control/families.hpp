@@ -17,7 +17,6 @@ namespace auvsim {
 
 /// Backstepping (control/bc.hpp).
 struct BcFamily {
-  static constexpr ControllerType type = ControllerType::bc;
   static constexpr const char* name = "bc";
   using HeadingGains = control::BcHeadingGains;
   using DepthGains = control::BcDepthGains;
@@ -31,7 +30,6 @@ struct BcFamily {
 
 /// Sliding mode (control/smc.hpp).
 struct SmcFamily {
-  static constexpr ControllerType type = ControllerType::smc;
   static constexpr const char* name = "smc";
   using HeadingGains = control::SmcHeadingGains;
   using DepthGains = control::SmcDepthGains;
@@ -45,7 +43,6 @@ struct SmcFamily {
 
 /// Backstepping integral sliding mode, the paper's (control/bismc.hpp).
 struct BismcFamily {
-  static constexpr ControllerType type = ControllerType::bismc;
   static constexpr const char* name = "bismc";
   using HeadingGains = control::BismcHeadingGains;
   using DepthGains = control::BismcDepthGains;
