@@ -126,7 +126,7 @@ class BcDepthGains(_ParameterStruct):
     k1: float  # depth-error gain (step 1, virtual pitch) [1/s]
     k2: float  # pitch-error gain (step 2, virtual pitch rate) [1/s]
     k3: float  # pitch-rate-error gain (step 3, moment) [1/s]
-    theta_limit_deg: float  # pitch limit shared by all depth controllers [deg]
+    theta_limit_deg: float  # |θ_d| limit shared by all depth controllers [deg]
 
 class SmcDepthGains(_ParameterStruct):
     """Gains of SMC depth ([depth.gains.smc])."""
@@ -134,7 +134,7 @@ class SmcDepthGains(_ParameterStruct):
     c2: float  # depth-rate weight of the sliding surface [1/s]
     E: float  # switching gain of the reaching law [m/s³]
     P: float  # proportional gain of the reaching law [1/s]
-    theta_limit_deg: float  # pitch limit shared by all depth controllers [deg]
+    theta_limit_deg: float  # |θ_d| limit shared by all depth controllers [deg]
 
 class BismcDepthGains(_ParameterStruct):
     """Gains of ISMC + BISMC depth ([depth.gains.bismc])."""

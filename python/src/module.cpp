@@ -1019,19 +1019,19 @@ PYBIND11_MODULE(_auvsim, m) {
   for_each_controller_family([&](auto family) {
     using F = decltype(family);
     bind_parameter_struct<typename F::HeadingGains>(
-        m, (std::string(F::class_stem) + "HeadingGains").c_str(),
-        (std::string("Gains of ") + F::heading_title + ".").c_str());
+        m, (std::string(F::names.class_stem) + "HeadingGains").c_str(),
+        (std::string("Gains of ") + F::names.heading_title + ".").c_str());
     bind_parameter_struct<typename F::DepthGains>(
-        m, (std::string(F::class_stem) + "DepthGains").c_str(),
-        (std::string("Gains of ") + F::depth_title + ".").c_str());
+        m, (std::string(F::names.class_stem) + "DepthGains").c_str(),
+        (std::string("Gains of ") + F::names.depth_title + ".").c_str());
     using HG = typename F::HeadingGains;
     using DG = typename F::DepthGains;
     heading_set.def_property(
-        F::name, [](HeadingGainSet& set) -> HG& { return set.of<HG>(); },
+        F::names.name, [](HeadingGainSet& set) -> HG& { return set.of<HG>(); },
         [](HeadingGainSet& set, const HG& gains) { set.of<HG>() = gains; },
         py::return_value_policy::reference_internal);
     depth_set.def_property(
-        F::name, [](DepthGainSet& set) -> DG& { return set.of<DG>(); },
+        F::names.name, [](DepthGainSet& set) -> DG& { return set.of<DG>(); },
         [](DepthGainSet& set, const DG& gains) { set.of<DG>() = gains; },
         py::return_value_policy::reference_internal);
   });

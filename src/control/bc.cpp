@@ -11,11 +11,9 @@ namespace auvsim::control {
 namespace {
 using R = Range;
 constexpr std::array kHeadingParameters{
-    real_parameter<&BcHeadingGains::k1>("k1", "1/s", R::positive(),
-                                        "heading-error gain of the virtual rate a1"),
+    real_parameter<&BcHeadingGains::k1>("k1", "1/s", R::positive(), gain_meaning::virtual_rate),
     real_parameter<&BcHeadingGains::k2>("k2", "1/s", R::positive(), "rate-error gain"),
-    choice_parameter<&BcHeadingGains::heading_rate>(
-        "heading_rate", kHeadingRateRuleNames, "yaw-angle rate: r (eqs. 8-9) or r / cos(theta)"),
+    heading_rate_parameter<&BcHeadingGains::heading_rate>(),
 };
 constexpr std::array kDepthParameters{
     real_parameter<&BcDepthGains::k1>("k1", "1/s", R::positive(),
@@ -24,8 +22,7 @@ constexpr std::array kDepthParameters{
                                       "pitch-error gain (step 2, virtual pitch rate)"),
     real_parameter<&BcDepthGains::k3>("k3", "1/s", R::positive(),
                                       "pitch-rate-error gain (step 3, moment)"),
-    real_parameter<&BcDepthGains::theta_limit_deg>("theta_limit_deg", "deg", R::open(0, 90),
-                                                   "pitch limit shared by all depth controllers"),
+    theta_limit_parameter<&BcDepthGains::theta_limit_deg>(),
 };
 }  // namespace
 

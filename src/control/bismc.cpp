@@ -15,12 +15,11 @@ using R = Range;
 using HG = BismcHeadingGains;
 using DG = BismcDepthGains;
 constexpr std::array kHeadingParameters{
-    real_parameter<&HG::k1>("k1", "1/s", R::positive(),
-                            "heading-error gain of the virtual rate a1"),
-    real_parameter<&HG::tau>("tau", "s", R::positive(), "dynamic-surface filter time constant"),
+    real_parameter<&HG::k1>("k1", "1/s", R::positive(), gain_meaning::virtual_rate),
+    real_parameter<&HG::tau>("tau", "s", R::positive(), gain_meaning::filter_tau),
     real_parameter<&HG::c1>("c1", "1/s", R::positive(), "integral weight of the sliding surface"),
     real_parameter<&HG::E>("E", "rad/s²", R::positive(), "switching gain (through sat(s/M))"),
-    real_parameter<&HG::P>("P", "1/s", R::positive(), "proportional gain of the reaching law"),
+    real_parameter<&HG::P>("P", "1/s", R::positive(), gain_meaning::proportional),
     real_parameter<&HG::M>("M", "rad/s", R::positive(), "boundary layer of sat(s/M)"),
     choice_parameter<&HG::form>("form", kBismcFormNames, "law of eq. (19), or with −λ∫r_e"),
     derivable_parameter<&HG::lambda>("lambda", "1/s²", R::any(),
@@ -32,8 +31,7 @@ constexpr std::array kDepthParameters{
     real_parameter<&DG::outer_P>("outer_P", "1/s", R::positive(), "P1, proportional gain"),
     real_parameter<&DG::outer_M>("outer_M", "m", R::positive(), "M1, boundary layer"),
     real_parameter<&DG::inner_k1>("inner_k1", "1/s", R::positive(), "k1 of a2 = −k1 θ_e + θ̇_d"),
-    real_parameter<&DG::inner_tau>("inner_tau", "s", R::positive(),
-                                   "dynamic-surface filter time constant"),
+    real_parameter<&DG::inner_tau>("inner_tau", "s", R::positive(), gain_meaning::filter_tau),
     real_parameter<&DG::inner_c2>("inner_c2", "1/s", R::positive(), "c2 of s_θ = q_e + c2∫q_e"),
     real_parameter<&DG::inner_E>("inner_E", "rad/s²", R::positive(), "E2, switching gain"),
     real_parameter<&DG::inner_P>("inner_P", "1/s", R::positive(), "P2, proportional gain"),
@@ -45,8 +43,7 @@ constexpr std::array kDepthParameters{
     choice_parameter<&DG::inner_anti_windup>(
         "inner_anti_windup", kAntiWindupNames,
         "freeze ∫q_e while the elevator saturates against it (\"conditional\") or not"),
-    real_parameter<&DG::theta_limit_deg>("theta_limit_deg", "deg", R::open(0, 90),
-                                         "|θ_d| limit shared by all depth controllers"),
+    theta_limit_parameter<&DG::theta_limit_deg>(),
     choice_parameter<&DG::theta_d_rate>("theta_d_rate", kPitchRateMethodNames,
                                         "how θ̇_d is obtained for the inner loop"),
     real_parameter<&DG::theta_d_rate_tau>("theta_d_rate_tau", "s", R::positive(),

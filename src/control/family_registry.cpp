@@ -12,11 +12,11 @@ namespace {
 template <class F>
 ControllerFamily builtin_family() {
   ControllerFamily family;
-  family.name = F::name;
+  family.name = F::names.name;
   family.heading = typed_law<HeadingController, typename F::HeadingLaw, typename F::HeadingGains>(
-      F::heading_title);
-  family.depth =
-      typed_law<DepthController, typename F::DepthLaw, typename F::DepthGains>(F::depth_title);
+      F::names.heading_title);
+  family.depth = typed_law<DepthController, typename F::DepthLaw, typename F::DepthGains>(
+      F::names.depth_title);
   return family;
 }
 

@@ -13,24 +13,18 @@ using R = Range;
 constexpr std::array kHeadingParameters{
     real_parameter<&SmcHeadingGains::c1>("c1", "1/s", R::positive(),
                                          "slope of the sliding surface"),
-    real_parameter<&SmcHeadingGains::E>("E", "1/s²", R::positive(),
-                                        "switching gain of the reaching law"),
-    real_parameter<&SmcHeadingGains::P>("P", "1/s", R::positive(),
-                                        "proportional gain of the reaching law"),
-    choice_parameter<&SmcHeadingGains::heading_rate>(
-        "heading_rate", kHeadingRateRuleNames, "yaw-angle rate: r (eqs. 8-9) or r / cos(theta)"),
+    real_parameter<&SmcHeadingGains::E>("E", "1/s²", R::positive(), gain_meaning::switching),
+    real_parameter<&SmcHeadingGains::P>("P", "1/s", R::positive(), gain_meaning::proportional),
+    heading_rate_parameter<&SmcHeadingGains::heading_rate>(),
 };
 constexpr std::array kDepthParameters{
     real_parameter<&SmcDepthGains::c1>("c1", "1/s²", R::positive(),
                                        "depth-error weight of the sliding surface"),
     real_parameter<&SmcDepthGains::c2>("c2", "1/s", R::positive(),
                                        "depth-rate weight of the sliding surface"),
-    real_parameter<&SmcDepthGains::E>("E", "m/s³", R::positive(),
-                                      "switching gain of the reaching law"),
-    real_parameter<&SmcDepthGains::P>("P", "1/s", R::positive(),
-                                      "proportional gain of the reaching law"),
-    real_parameter<&SmcDepthGains::theta_limit_deg>("theta_limit_deg", "deg", R::open(0, 90),
-                                                    "pitch limit shared by all depth controllers"),
+    real_parameter<&SmcDepthGains::E>("E", "m/s³", R::positive(), gain_meaning::switching),
+    real_parameter<&SmcDepthGains::P>("P", "1/s", R::positive(), gain_meaning::proportional),
+    theta_limit_parameter<&SmcDepthGains::theta_limit_deg>(),
 };
 }  // namespace
 

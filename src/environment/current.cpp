@@ -9,17 +9,9 @@
 namespace auvsim {
 
 const char* to_string(CurrentModel model) {
-  switch (model) {
-    case CurrentModel::none:
-      return "none";
-    case CurrentModel::constant:
-      return "constant";
-    case CurrentModel::varying_direction:
-      return "varying_direction";
-    case CurrentModel::random_speed:
-      return "random_speed";
-  }
-  return "unknown";
+  const auto& names = current_model_names();
+  const auto index = static_cast<std::size_t>(model);
+  return index < names.size() ? names[index].c_str() : "unknown";
 }
 
 CurrentField::CurrentField(const CurrentConfig& config, std::uint64_t seed, double duration_s)
@@ -53,22 +45,23 @@ double CurrentField::speed_mps(double t_s) const {
   return std::max(0.0, value);
 }
 
-double CurrentField::heading_rad(double t_s) const {
-  if (config_.model == CurrentModel::varying_direction ||
-      config_.model == CurrentModel::random_speed) {
-    return config_.heading_rad +
-           config_.heading_amplitude_rad * std::sin(config_.angular_frequency_radps * t_s);
+namespace {
+/// A direction angle at t: its mean, plus amplitude·sin(ω t) in the models whose direction
+/// varies (cases 3 and 4).
+double direction_angle(const CurrentConfig& c, double mean_rad, double amplitude_rad, double t_s) {
+  if (c.model == CurrentModel::varying_direction || c.model == CurrentModel::random_speed) {
+    return mean_rad + amplitude_rad * std::sin(c.angular_frequency_radps * t_s);
   }
-  return config_.heading_rad;
+  return mean_rad;
+}
+}  // namespace
+
+double CurrentField::heading_rad(double t_s) const {
+  return direction_angle(config_, config_.heading_rad, config_.heading_amplitude_rad, t_s);
 }
 
 double CurrentField::elevation_rad(double t_s) const {
-  if (config_.model == CurrentModel::varying_direction ||
-      config_.model == CurrentModel::random_speed) {
-    return config_.elevation_rad +
-           config_.elevation_amplitude_rad * std::sin(config_.angular_frequency_radps * t_s);
-  }
-  return config_.elevation_rad;
+  return direction_angle(config_, config_.elevation_rad, config_.elevation_amplitude_rad, t_s);
 }
 
 double CurrentField::switch_on_s() const {
@@ -94,6 +87,7 @@ Vector3 CurrentField::velocity_I(double t_s) const {
 }
 
 const std::vector<std::string>& current_model_names() {
+  // In the order of CurrentModel's values.
   static const std::vector<std::string> names{"none", "constant", "varying_direction",
                                               "random_speed"};
   return names;

@@ -1,30 +1,32 @@
 #include "auvsim/io/file_kind.hpp"
 
+#include <string>
+#include <vector>
+
 #include "auvsim/core/error.hpp"
 #include "auvsim/core/text.hpp"
 #include "toml_reader.hpp"
 
 namespace auvsim {
 
+namespace {
+/// In the order of FileKind's values.
+const std::vector<std::string>& file_kind_names() {
+  static const std::vector<std::string> names{"vehicle", "scenario", "profile", "campaign"};
+  return names;
+}
+}  // namespace
+
 const char* to_string(FileKind kind) {
-  switch (kind) {
-    case FileKind::vehicle:
-      return "vehicle";
-    case FileKind::scenario:
-      return "scenario";
-    case FileKind::profile:
-      return "profile";
-    case FileKind::campaign:
-      return "campaign";
-  }
-  return "unknown";
+  const auto index = static_cast<std::size_t>(kind);
+  return index < file_kind_names().size() ? file_kind_names()[index].c_str() : "unknown";
 }
 
 namespace {
 
 FileKind kind_of(const toml::table& root, const std::string& path) {
   if (const toml::node* kind = root.get("kind")) {
-    const std::vector<std::string> kinds{"vehicle", "scenario", "profile", "campaign"};
+    const std::vector<std::string>& kinds = file_kind_names();
     const auto name = kind->value_exact<std::string>();
     for (std::size_t i = 0; name && i < kinds.size(); ++i) {
       if (*name == kinds[i]) return static_cast<FileKind>(i);

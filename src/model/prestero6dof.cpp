@@ -10,6 +10,7 @@
 #include "auvsim/core/error.hpp"
 #include "auvsim/core/numeric.hpp"
 #include "auvsim/core/text.hpp"
+#include "body_parameters.hpp"
 
 namespace auvsim {
 
@@ -23,24 +24,17 @@ constexpr auto coefficient(std::string_view name, std::string_view unit,
 }
 
 using Bd = SixDofBody;
-constexpr std::array kBody{
-    real_parameter<&Bd::mass_kg>("mass_kg", "kg", R::positive(), "m"),
-    real_parameter<&Bd::length_m>("length_m", "m", R::positive(), "overall length"),
-    real_parameter<&Bd::weight_N>("weight_N", "N", R::positive(), "W"),
-    real_parameter<&Bd::buoyancy_N>("buoyancy_N", "N", R::positive(), "B"),
-    real_parameter<&Bd::Ixx_kg_m2>("Ixx_kg_m2", "kg·m²", R::positive(),
-                                   "roll inertia about the origin"),
-    real_parameter<&Bd::Iyy_kg_m2>("Iyy_kg_m2", "kg·m²", R::positive(),
-                                   "pitch inertia about the origin"),
-    real_parameter<&Bd::Izz_kg_m2>("Izz_kg_m2", "kg·m²", R::positive(),
-                                   "yaw inertia about the origin"),
-    coefficient<&Bd::x_g_m>("x_g_m", "m", "centre of gravity, forward of the origin"),
-    coefficient<&Bd::y_g_m>("y_g_m", "m", "centre of gravity, starboard of the origin"),
-    coefficient<&Bd::z_g_m>("z_g_m", "m", "centre of gravity, below the origin"),
-    coefficient<&Bd::x_b_m>("x_b_m", "m", "centre of buoyancy, forward of the origin"),
-    coefficient<&Bd::y_b_m>("y_b_m", "m", "centre of buoyancy, starboard of the origin"),
-    coefficient<&Bd::z_b_m>("z_b_m", "m", "centre of buoyancy, below the origin"),
-};
+constexpr auto kBody = body_rows::joined(
+    body_rows::shared<Bd>({"roll inertia about the origin", "pitch inertia about the origin",
+                           "yaw inertia about the origin"}),
+    std::array{
+        coefficient<&Bd::x_g_m>("x_g_m", "m", "centre of gravity, forward of the origin"),
+        coefficient<&Bd::y_g_m>("y_g_m", "m", "centre of gravity, starboard of the origin"),
+        coefficient<&Bd::z_g_m>("z_g_m", "m", "centre of gravity, below the origin"),
+        coefficient<&Bd::x_b_m>("x_b_m", "m", "centre of buoyancy, forward of the origin"),
+        coefficient<&Bd::y_b_m>("y_b_m", "m", "centre of buoyancy, starboard of the origin"),
+        coefficient<&Bd::z_b_m>("z_b_m", "m", "centre of buoyancy, below the origin"),
+    });
 
 using H = SixDofHydro;
 constexpr std::string_view kAdded = "added mass";

@@ -113,25 +113,8 @@ Measurement SixDofModel::measure(const State& s, const Vector3& current_I, doubl
 }
 
 VehicleLog SixDofModel::log(const State& s, const Measurement& truth) const {
-  VehicleLog out;
-  out.x_m = s[k6X];
-  out.y_m = s[k6Y];
-  out.z_m = s[k6Z];
-  out.phi_rad = s[k6Phi];
-  out.theta_rad = s[k6Theta];
-  out.psi_rad = s[k6Psi];
-  out.u_mps = truth.u_mps;
-  out.v_mps = truth.v_mps;
-  out.w_mps = truth.w_mps;
-  out.u_r_mps = s[k6U];
-  out.v_r_mps = s[k6V];
-  out.w_r_mps = s[k6W];
-  out.p_radps = s[k6P];
-  out.q_radps = s[k6Q];
-  out.r_radps = s[k6R];
-  out.rudder_rad = s[kSixDofRudder];
-  out.elevator_rad = s[kSixDofStern];
-  return out;
+  return vehicle_log_from(truth, s[k6Psi], {s[k6U], s[k6V], s[k6W]}, s[kSixDofRudder],
+                          s[kSixDofStern]);
 }
 
 Vehicle autopilot_view(const SixDofVehicle& v, double propeller_rpm) {

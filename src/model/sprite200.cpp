@@ -153,23 +153,7 @@ Measurement Sprite200Model::measure(const PlantState& s, const Vector3& current_
 }
 
 VehicleLog Sprite200Model::log(const PlantState& s, const Measurement& truth) const {
-  VehicleLog out;
-  out.x_m = s[kX];
-  out.y_m = s[kY];
-  out.z_m = s[kZ];
-  out.theta_rad = s[kTheta];
-  out.psi_rad = s[kPsi];
-  out.u_mps = truth.u_mps;
-  out.v_mps = truth.v_mps;
-  out.w_mps = truth.w_mps;
-  out.u_r_mps = s[kUr];
-  out.v_r_mps = s[kVr];
-  out.w_r_mps = s[kWr];
-  out.q_radps = s[kQ];
-  out.r_radps = s[kR];
-  out.rudder_rad = s[kRudder];
-  out.elevator_rad = s[kElevator];
-  return out;
+  return vehicle_log_from(truth, s[kPsi], {s[kUr], s[kVr], s[kWr]}, s[kRudder], s[kElevator]);
 }
 
 }  // namespace auvsim

@@ -3,6 +3,8 @@
 #include <array>
 #include <cmath>
 
+#include "body_parameters.hpp"
+
 namespace auvsim {
 
 namespace {
@@ -42,19 +44,14 @@ constexpr std::array kHydro{
 };
 
 using B = RigidBody;
-constexpr std::array kBody{
-    real_parameter<&B::water_density_kg_m3>("water_density_kg_m3", "kg/m³", R::positive(), "ρ"),
-    real_parameter<&B::mass_kg>("mass_kg", "kg", R::positive(), "m"),
-    real_parameter<&B::length_m>("length_m", "m", R::positive(), "overall length"),
-    real_parameter<&B::weight_N>("weight_N", "N", R::positive(), "W"),
-    real_parameter<&B::buoyancy_N>("buoyancy_N", "N", R::positive(), "B"),
-    real_parameter<&B::Ixx_kg_m2>("Ixx_kg_m2", "kg·m²", R::positive(), "roll inertia"),
-    real_parameter<&B::Iyy_kg_m2>("Iyy_kg_m2", "kg·m²", R::positive(), "pitch inertia"),
-    real_parameter<&B::Izz_kg_m2>("Izz_kg_m2", "kg·m²", R::positive(), "yaw inertia"),
-    real_parameter<&B::z_B_m>("z_B_m", "m", R::non_negative(),
-                              "centre of buoyancy above the centre of gravity (the sign of the "
-                              "restoring moment is model.pitch_restoring_sign)"),
-};
+constexpr auto kBody = body_rows::joined(
+    std::array{real_parameter<&B::water_density_kg_m3>("water_density_kg_m3", "kg/m³",
+                                                       R::positive(), "ρ")},
+    body_rows::shared<B>({"roll inertia", "pitch inertia", "yaw inertia"}),
+    std::array{real_parameter<&B::z_B_m>(
+        "z_B_m", "m", R::non_negative(),
+        "centre of buoyancy above the centre of gravity (the sign of the restoring moment is "
+        "model.pitch_restoring_sign)")});
 
 using F = FinParams;
 constexpr std::array kFin{

@@ -122,6 +122,26 @@ void add_real(std::vector<ScenarioParameter>& out, std::string name, std::string
   out.push_back(std::move(s));
 }
 
+/// One control axis's keys: "<axis>.controller", "<axis>.fixed_fin_deg" (the `fin`'s command
+/// of controller "fixed"), the prefilter's time constant and the gains of every family.
+template <auto Axis, auto Prefilter>
+void add_axis(std::vector<ScenarioParameter>& out, ControlAxis axis, std::string_view fin) {
+  const std::string name(to_string(axis));
+  out.push_back(name_choice(
+      name + ".controller", "the " + name + " controller", controller_type_names(axis),
+      [](const Scenario& s) { return (s.*Axis).type.name(); },
+      [](Scenario& s, const std::string& type) { (s.*Axis).type = *parse_controller_type(type); }));
+  add_real(
+      out, name + ".fixed_fin_deg", "deg", std::string(fin) + " command of controller \"fixed\"",
+      [](Scenario& s) -> double& { return (s.*Axis).fixed_fin_rad; }, true);
+  add_real(
+      out, name + ".reference.prefilter_time_constant_s", "s",
+      "time constant of the " + name + " reference prefilter (0: off)",
+      [](Scenario& s) -> double& { return (s.guidance.*Prefilter).time_constant_s; }, false);
+  add_gain_tables(out, axis, name + ".gains.",
+                  [](Scenario& s) -> NamedBlocks& { return (s.*Axis).gains.blocks(); });
+}
+
 #define AUVSIM_FIELD(expr) [](Scenario& s) -> double& { return s.expr; }
 
 std::vector<ScenarioParameter> make_registry() {
@@ -187,28 +207,10 @@ std::vector<ScenarioParameter> make_registry() {
   real("current.sample_period_s", "s", "grid of the random current speed",
        AUVSIM_FIELD(current.sample_period_s));
 
-  out.push_back(name_choice(
-      "heading.controller", "the heading controller", controller_type_names(ControlAxis::heading),
-      [](const Scenario& s) { return s.heading.type.name(); },
-      [](Scenario& s, const std::string& name) { s.heading.type = *parse_controller_type(name); }));
-  real("heading.fixed_fin_deg", "deg", "rudder command of controller \"fixed\"",
-       AUVSIM_FIELD(heading.fixed_fin_rad), true);
-  real("heading.reference.prefilter_time_constant_s", "s",
-       "time constant of the heading reference prefilter (0: off)",
-       AUVSIM_FIELD(guidance.heading_prefilter.time_constant_s));
-  add_gain_tables(out, ControlAxis::heading, "heading.gains.",
-                  [](Scenario& s) -> NamedBlocks& { return s.heading.gains.blocks(); });
-  out.push_back(name_choice(
-      "depth.controller", "the depth controller", controller_type_names(ControlAxis::depth),
-      [](const Scenario& s) { return s.depth.type.name(); },
-      [](Scenario& s, const std::string& name) { s.depth.type = *parse_controller_type(name); }));
-  real("depth.fixed_fin_deg", "deg", "elevator command of controller \"fixed\"",
-       AUVSIM_FIELD(depth.fixed_fin_rad), true);
-  real("depth.reference.prefilter_time_constant_s", "s",
-       "time constant of the depth reference prefilter (0: off)",
-       AUVSIM_FIELD(guidance.depth_prefilter.time_constant_s));
-  add_gain_tables(out, ControlAxis::depth, "depth.gains.",
-                  [](Scenario& s) -> NamedBlocks& { return s.depth.gains.blocks(); });
+  add_axis<&Scenario::heading, &ReferenceGuidance::heading_prefilter>(out, ControlAxis::heading,
+                                                                      "rudder");
+  add_axis<&Scenario::depth, &ReferenceGuidance::depth_prefilter>(out, ControlAxis::depth,
+                                                                  "elevator");
   add_guidance_laws(out);
 
   real("metrics.asse_tail_fraction", "-",

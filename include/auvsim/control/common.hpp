@@ -50,6 +50,26 @@ enum class HeadingRateRule {
 /// The names of HeadingRateRule's values as files write them.
 inline constexpr std::array<std::string_view, 2> kHeadingRateRuleNames{"r", "r_over_cos_theta"};
 
+/// The gain-table rows several families share, each described once.
+template <auto Member>
+constexpr auto heading_rate_parameter() {
+  return choice_parameter<Member>("heading_rate", kHeadingRateRuleNames,
+                                  "yaw-angle rate: r (eqs. 8-9) or r / cos(theta)");
+}
+/// "theta_limit_deg": the |θ_d| limit every depth family takes, (0, 90) degrees.
+template <auto Member>
+constexpr auto theta_limit_parameter() {
+  return real_parameter<Member>("theta_limit_deg", "deg", Range::open(0, 90),
+                                "|θ_d| limit shared by all depth controllers");
+}
+/// Descriptions of the gains that recur across families and axes.
+namespace gain_meaning {
+inline constexpr std::string_view switching = "switching gain of the reaching law";
+inline constexpr std::string_view proportional = "proportional gain of the reaching law";
+inline constexpr std::string_view virtual_rate = "heading-error gain of the virtual rate a1";
+inline constexpr std::string_view filter_tau = "dynamic-surface filter time constant";
+}  // namespace gain_meaning
+
 /// ψ̇ by the rule: r, or r / cos θ (yaw_angle_rate).
 inline double heading_rate(HeadingRateRule rule, double r_radps, double theta_rad) {
   return rule == HeadingRateRule::yaw_rate ? r_radps : yaw_angle_rate(r_radps, theta_rad);

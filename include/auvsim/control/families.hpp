@@ -8,6 +8,8 @@
 
 #include <string_view>
 #include <tuple>
+#include <type_traits>
+#include <utility>
 
 #include "auvsim/control/bc.hpp"
 #include "auvsim/control/bismc.hpp"
@@ -15,43 +17,38 @@
 
 namespace auvsim {
 
+/// What names a family: its key in files ("bc"), the stem of its Python gains classes ("Bc" for
+/// BcHeadingGains) and the title of each axis's law.
+struct FamilyNames {
+  const char* name;
+  const char* class_stem;
+  const char* heading_title;
+  const char* depth_title;
+};
+
+/// A family's two laws; the gains of each are the type its gains() returns.
+template <class HeadingLawT, class DepthLawT>
+struct FamilyLaws {
+  using HeadingLaw = HeadingLawT;
+  using DepthLaw = DepthLawT;
+  using HeadingGains = std::remove_cvref_t<decltype(std::declval<const HeadingLaw&>().gains())>;
+  using DepthGains = std::remove_cvref_t<decltype(std::declval<const DepthLaw&>().gains())>;
+};
+
 /// Backstepping (control/bc.hpp).
-struct BcFamily {
-  static constexpr const char* name = "bc";
-  using HeadingGains = control::BcHeadingGains;
-  using DepthGains = control::BcDepthGains;
-  using HeadingLaw = control::BcHeadingController;
-  using DepthLaw = control::BcDepthController;
-  /// Python: the gains classes' name stem ("BcHeadingGains") and what each axis's law is.
-  static constexpr const char* class_stem = "Bc";
-  static constexpr const char* heading_title = "BC heading";
-  static constexpr const char* depth_title = "BC depth";
+struct BcFamily : FamilyLaws<control::BcHeadingController, control::BcDepthController> {
+  static constexpr FamilyNames names{"bc", "Bc", "BC heading", "BC depth"};
 };
 
 /// Sliding mode (control/smc.hpp).
-struct SmcFamily {
-  static constexpr const char* name = "smc";
-  using HeadingGains = control::SmcHeadingGains;
-  using DepthGains = control::SmcDepthGains;
-  using HeadingLaw = control::SmcHeadingController;
-  using DepthLaw = control::SmcDepthController;
-  /// Python: the gains classes' name stem ("SmcHeadingGains") and what each axis's law is.
-  static constexpr const char* class_stem = "Smc";
-  static constexpr const char* heading_title = "SMC heading";
-  static constexpr const char* depth_title = "SMC depth";
+struct SmcFamily : FamilyLaws<control::SmcHeadingController, control::SmcDepthController> {
+  static constexpr FamilyNames names{"smc", "Smc", "SMC heading", "SMC depth"};
 };
 
 /// Backstepping integral sliding mode, the paper's (control/bismc.hpp).
-struct BismcFamily {
-  static constexpr const char* name = "bismc";
-  using HeadingGains = control::BismcHeadingGains;
-  using DepthGains = control::BismcDepthGains;
-  using HeadingLaw = control::BismcHeadingController;
-  using DepthLaw = control::BismcDepthController;
-  /// Python: the gains classes' name stem ("BismcHeadingGains") and what each axis's law is.
-  static constexpr const char* class_stem = "Bismc";
-  static constexpr const char* heading_title = "BISMC heading";
-  static constexpr const char* depth_title = "ISMC + BISMC depth (double loop)";
+struct BismcFamily : FamilyLaws<control::BismcHeadingController, control::BismcDepthController> {
+  static constexpr FamilyNames names{"bismc", "Bismc", "BISMC heading",
+                                     "ISMC + BISMC depth (double loop)"};
 };
 
 /// Every family, in the order files, tables and listings show them.

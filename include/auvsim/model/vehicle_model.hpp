@@ -58,6 +58,30 @@ struct VehicleLog {
   double rudder_rad = 0, elevator_rad = 0;  ///< fin angles reached by the servos
 };
 
+/// The log row of a state from its truth measurement `truth` (pose, over-ground velocity and
+/// rates), with ψ continuous, the velocity through the water {B} and the fin angles reached.
+inline VehicleLog vehicle_log_from(const Measurement& truth, double psi_continuous_rad,
+                                   const Vector3& velocity_through_water_B, double rudder_rad,
+                                   double elevator_rad) {
+  return {.x_m = truth.x_m,
+          .y_m = truth.y_m,
+          .z_m = truth.z_m,
+          .phi_rad = truth.phi_rad,
+          .theta_rad = truth.theta_rad,
+          .psi_rad = psi_continuous_rad,
+          .u_mps = truth.u_mps,
+          .v_mps = truth.v_mps,
+          .w_mps = truth.w_mps,
+          .u_r_mps = velocity_through_water_B.x,
+          .v_r_mps = velocity_through_water_B.y,
+          .w_r_mps = velocity_through_water_B.z,
+          .p_radps = truth.p_radps,
+          .q_radps = truth.q_radps,
+          .r_radps = truth.r_radps,
+          .rudder_rad = rudder_rad,
+          .elevator_rad = elevator_rad};
+}
+
 /// Initial condition of a run as a scenario gives it (the rest of the state starts at zero).
 struct InitialCondition {
   double u_r_mps = 0;  ///< surge through the water
