@@ -203,6 +203,8 @@ CampaignReport analyse(StoreContents store, int bootstrap_resamples) {
             if (x != 0) nonzero.push_back(x);
           }
           c.win_rate_a = wins / static_cast<double>(d.size());
+          c.wilcoxon_p = 1;  // every pair tied: no evidence either way
+          c.rank_biserial = 0;
           if (!nonzero.empty()) {
             std::vector<double> magnitude(nonzero.size());
             for (std::size_t k = 0; k < nonzero.size(); ++k) magnitude[k] = std::abs(nonzero[k]);
@@ -270,7 +272,7 @@ CampaignReport analyse(StoreContents store, int bootstrap_resamples) {
 namespace {
 
 std::string number(double x) {
-  if (!std::isfinite(x)) return "–";
+  if (!std::isfinite(x)) return "—";
   const double a = std::abs(x);
   if (a != 0 && (a >= 1e5 || a < 1e-3)) return fmt::format("{:.3e}", x);
   return fmt::format("{:.4g}", x);
@@ -312,6 +314,7 @@ std::string report_markdown(const CampaignReport& r, const std::string& store_pa
     std::sort(order.begin(), order.end(),
               [](const MetricSummary* x, const MetricSummary* y) { return x->mean < y->mean; });
     std::string line = "- `" + metric + "`: ";
+    if (order.empty()) line += "no arm has a finished run";
     for (std::size_t k = 0; k < order.size(); ++k) {
       line += order[k]->arm + " (" + number(order[k]->mean) + ")";
       if (k + 1 == order.size()) break;
@@ -320,6 +323,10 @@ std::string report_markdown(const CampaignReport& r, const std::string& store_pa
         const bool forward = c.arm_a == order[k]->arm && c.arm_b == order[k + 1]->arm;
         const bool backward = c.arm_b == order[k]->arm && c.arm_a == order[k + 1]->arm;
         if (!forward && !backward) continue;
+        if (c.pairs == 0) {
+          line += " < [no sample where both finished] ";
+          continue;
+        }
         const double wins = forward ? c.win_rate_a : 1 - c.win_rate_a;
         line += fmt::format(" < [{:.0f} %, p = {}] ", 100 * wins, number(c.wilcoxon_p));
       }
@@ -353,10 +360,13 @@ std::string report_markdown(const CampaignReport& r, const std::string& store_pa
     if (!headline(metric)) continue;
     for (const PairedComparison& c : r.comparisons) {
       if (c.metric != metric) continue;
-      md += fmt::format("| {} | {} − {} | {} | {} [{}, {}] | {:.1f} % | {} | {:+.2f} |\n", c.metric,
-                        c.arm_a, c.arm_b, c.pairs, number(c.mean_difference),
-                        number(c.difference_ci.low), number(c.difference_ci.high),
-                        100 * c.win_rate_a, number(c.wilcoxon_p), c.rank_biserial);
+      md +=
+          fmt::format("| {} | {} − {} | {} | {} [{}, {}] | {} | {} | {} |\n", c.metric, c.arm_a,
+                      c.arm_b, c.pairs, number(c.mean_difference), number(c.difference_ci.low),
+                      number(c.difference_ci.high),
+                      std::isnan(c.win_rate_a) ? "—" : fmt::format("{:.1f} %", 100 * c.win_rate_a),
+                      number(c.wilcoxon_p),
+                      std::isnan(c.rank_biserial) ? "—" : fmt::format("{:+.2f}", c.rank_biserial));
     }
   }
   if (!r.worst.empty()) {
@@ -398,11 +408,18 @@ std::string report_markdown(const CampaignReport& r, const std::string& store_pa
   return md;
 }
 
+namespace {
+/// A CSV cell: the number as fmt writes it (round-trips exactly), empty for no value.
+std::string csv_number(double x) { return std::isnan(x) ? std::string() : fmt::format("{}", x); }
+}  // namespace
+
 std::string summaries_csv(const CampaignReport& r) {
   std::string csv = "arm,metric,count,mean,mean_ci_low,mean_ci_high,std,median,p5,p95,worst\n";
   for (const MetricSummary& m : r.summaries) {
-    csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", m.arm, m.metric, m.count, m.mean,
-                       m.mean_ci.low, m.mean_ci.high, m.std, m.median, m.p5, m.p95, m.worst);
+    csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", m.arm, m.metric, m.count,
+                       csv_number(m.mean), csv_number(m.mean_ci.low), csv_number(m.mean_ci.high),
+                       csv_number(m.std), csv_number(m.median), csv_number(m.p5), csv_number(m.p95),
+                       csv_number(m.worst));
   }
   return csv;
 }
@@ -413,8 +430,9 @@ std::string comparisons_csv(const CampaignReport& r) {
       "rank_biserial\n";
   for (const PairedComparison& c : r.comparisons) {
     csv += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", c.arm_a, c.arm_b, c.metric, c.pairs,
-                       c.mean_difference, c.difference_ci.low, c.difference_ci.high, c.win_rate_a,
-                       c.wilcoxon_p, c.rank_biserial);
+                       csv_number(c.mean_difference), csv_number(c.difference_ci.low),
+                       csv_number(c.difference_ci.high), csv_number(c.win_rate_a),
+                       csv_number(c.wilcoxon_p), csv_number(c.rank_biserial));
   }
   return csv;
 }

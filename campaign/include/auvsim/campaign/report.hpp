@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -29,27 +30,34 @@ struct StoreContents {
 /// Throws StoreError for a file that is not a campaign store.
 StoreContents read_store(const std::string& path);
 
+/// The value of a statistic with no data (no finished run, no pair): NaN.
+inline constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
+
 struct Interval {
-  double low = 0;
-  double high = 0;
+  double low = kNoValue;
+  double high = kNoValue;
 };
 
 struct MetricSummary {
   std::string arm;
   std::string metric;
   std::size_t count = 0;  ///< finished runs
-  double mean = 0, std = 0, median = 0, p5 = 0, p95 = 0, worst = 0;
+  /// NaN (shown as "—", empty in CSV, null in JSON) where no run finished: never a zero that
+  /// would read as a perfect score.
+  double mean = kNoValue, std = kNoValue, median = kNoValue, p5 = kNoValue, p95 = kNoValue,
+         worst = kNoValue;
   Interval mean_ci;  ///< bootstrap 95 %
 };
 
 struct PairedComparison {
   std::string arm_a, arm_b, metric;
-  std::size_t pairs = 0;       ///< samples where both finished
-  double mean_difference = 0;  ///< mean of a − b (negative: a is better)
-  Interval difference_ci;      ///< bootstrap 95 %
-  double win_rate_a = 0;       ///< share of pairs with a < b (ties count half)
-  double wilcoxon_p = 1;       ///< two-sided, normal approximation with tie correction
-  double rank_biserial = 0;    ///< (W₊ − W₋)/(W₊ + W₋) of b − a: +1 when a always wins
+  std::size_t pairs = 0;  ///< samples where both finished
+  // NaN where there are no pairs.
+  double mean_difference = kNoValue;  ///< mean of a − b (negative: a is better)
+  Interval difference_ci;             ///< bootstrap 95 %
+  double win_rate_a = kNoValue;       ///< share of pairs with a < b (ties count half)
+  double wilcoxon_p = kNoValue;       ///< two-sided, normal approximation with tie correction
+  double rank_biserial = kNoValue;  ///< (W₊ − W₋)/(W₊ + W₋) of b − a: +1 when a always wins
 };
 
 struct FailureRate {
