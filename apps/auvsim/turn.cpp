@@ -113,7 +113,7 @@ int turn_command(const TurnOptions& o) {
   const std::size_t traces = files.size();
   files.push_back({(out_dir / "turn_summary.json").string(), summary.dump(2) + "\n"});
   write_files_together(files);  // the traces and their summary, or none
-  fmt::print("wrote {} traces and {}\n", traces, files.back().path);
+  fmt::print("wrote {} and {}\n", counted(traces, "trace"), files.back().path);
   return 0;
 }
 

@@ -2,6 +2,7 @@
 // Every error message of the library and the command line composes its suggestions here.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -11,6 +12,10 @@ namespace auvsim {
 /// A number for messages: shortest readable form ("0.005", "-11", "1e+06"), not to_string's
 /// six fixed decimals.
 std::string number_text(double value);
+
+/// "1 thread", "2 threads": the count and the noun, in the plural unless the count is 1
+/// (`plural` where the noun does not take an s).
+std::string counted(std::size_t count, std::string_view noun, std::string_view plural = {});
 
 /// The names joined by ", ".
 std::string join(const std::vector<std::string>& names);
