@@ -130,6 +130,7 @@ find_package(SQLite3 REQUIRED)
 add_library(auvsim_campaign STATIC
   campaign/src/campaign.cpp
   campaign/src/campaign_file.cpp
+  campaign/src/sqlite_support.cpp
   campaign/src/store.cpp
   campaign/src/report.cpp
 )

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <system_error>
 #include <thread>
 
 #include "auvsim/campaign/campaign_file.hpp"
@@ -80,6 +81,36 @@ class ProgressSink final : public campaign::CampaignSink {
 
 namespace {
 
+/// `--store` must name a file: an empty name would make SQLite use a temporary database that
+/// vanishes with the process.
+void check_store_path(const std::string& path) {
+  if (path.empty()) {
+    throw InputError("command line", 0, "--store",
+                     "the file name is empty; name the store's file, e.g. --store "
+                     "results/campaign.sqlite (its folder is made if missing)");
+  }
+}
+
+/// An output of a command that reads `store` must not be the store itself or its campaign
+/// file (another store is refused for every output: io/outputs.cpp).
+void check_not_the_store(const std::string& option, const std::string& out_path,
+                         const std::string& store) {
+  std::error_code ec;
+  if (std::filesystem::equivalent(out_path, store, ec)) {
+    throw InputError("command line", 0, option,
+                     "'" + out_path + "' is the store being read; name another file");
+  }
+  const std::string campaign_file = campaign::CampaignStore::campaign_identity(store).first;
+  if (!campaign_file.empty() && std::filesystem::equivalent(out_path, campaign_file, ec)) {
+    throw InputError("command line", 0, option,
+                     "'" + out_path + "' is the campaign file of the store; name another file");
+  }
+}
+
+}  // namespace
+
+namespace {
+
 /// The part of `campaign run` the threaded and the MPI runner share: the header line, the
 /// progress, `execute(progress)` (which runs `todo` into it), the store's end, and the summary
 /// or the interrupted message. Returns the exit status.
@@ -148,6 +179,7 @@ int campaign_run_mpi(const CampaignRunOptions& o) {
 }  // namespace
 
 int campaign_run_command(const CampaignRunOptions& o) {
+  check_store_path(o.store_path);
   if (campaign::mpi_launched()) {
     if (!campaign::mpi_built()) {
       throw InputError("command line", 0, "",
@@ -163,7 +195,7 @@ int campaign_run_command(const CampaignRunOptions& o) {
   const unsigned threads =
       o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
   enable_graceful_stop();
-  return run_into_store(o, spec, store, todo, fmt::format("{} threads", threads),
+  return run_into_store(o, spec, store, todo, counted(threads, "thread"),
                         [&](ProgressSink& progress) {
                           campaign::CampaignRunOptions run;
                           run.threads = threads;
@@ -174,6 +206,11 @@ int campaign_run_command(const CampaignRunOptions& o) {
 }
 
 int campaign_export_command(const CampaignExportOptions& o) {
+  const bool to_file = !o.out_path.empty() && o.out_path != "-";
+  if (to_file) {
+    check_not_the_store("--out", o.out_path, o.store_path);
+    check_output_file("--out", o.out_path);
+  }
   std::vector<std::string> metrics;
   const std::vector<campaign::StoredRun> runs =
       campaign::CampaignStore::read_runs(o.store_path, &metrics);
@@ -193,11 +230,10 @@ int campaign_export_command(const CampaignExportOptions& o) {
     }
     csv += '\n';
   }
-  if (o.out_path.empty() || o.out_path == "-") {
-    std::fwrite(csv.data(), 1, csv.size(), stdout);
-  } else {
-    check_output_file("--out", o.out_path);
+  if (to_file) {
     write_file_atomically(o.out_path, csv);
+  } else {
+    std::fwrite(csv.data(), 1, csv.size(), stdout);
   }
   return 0;
 }

@@ -189,13 +189,15 @@ CampaignSpec read_campaign(const toml::table& root, const std::string& path,
   if (auto error = spec.validate()) {
     throw InputError(path, detail::line_of_path(root, error->key), error->key, error->message);
   }
-  // The fingerprint: this file, the base scenario and its vehicle, as they are now.
+  // The fingerprint: the content of this file, the base scenario and its vehicle, as they are
+  // now, under fixed labels: not their paths, so that the same campaign typed from another
+  // folder, with ./ or as an absolute path is the same campaign (the store keeps the paths
+  // apart, as information).
   spec.fingerprint_text = std::string(text);
-  spec.fingerprint_text +=
-      "\n--- " + spec.base.file + "\n" + detail::read_text_file(spec.base.file);
+  spec.fingerprint_text += "\n--- base scenario\n" + detail::read_text_file(spec.base.file);
   if (!spec.base.vehicle.source_file.empty()) {
-    spec.fingerprint_text += "\n--- " + spec.base.vehicle.source_file + "\n" +
-                             detail::read_text_file(spec.base.vehicle.source_file);
+    spec.fingerprint_text +=
+        "\n--- vehicle\n" + detail::read_text_file(spec.base.vehicle.source_file);
   }
   return spec;
 }

@@ -57,22 +57,28 @@ inline std::uint64_t fnv1a64(std::string_view text) {
   return hash;
 }
 
-/// A store opened read-only, closed on scope exit. Throws StoreError naming the file.
+/// "ok", or what `PRAGMA quick_check` found wrong (its first lines, joined), or why it could not
+/// run. The check reads every page once (docs/campaign-format.md gives its cost) and finds
+/// torn or overwritten pages, which a query could otherwise skip without an error.
+std::string integrity_problem(sqlite3* db);
+
+/// The message of a store found damaged by `integrity_problem`.
+std::string damaged_message(const std::string& path, const std::string& problem);
+
+/// A store opened read-only, closed on scope exit, its integrity checked on open. Throws
+/// StoreError naming the file. It needs no write access: a store in a folder the user cannot
+/// write (a shared results folder) is read as it is, unless a writer was killed before it
+/// closed the store and left its journal (-wal) behind, which only a writer can fold in.
 class ReadOnlyDatabase {
  public:
-  explicit ReadOnlyDatabase(const std::string& path) : path_(path) {
-    if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
-      const std::string message = db_ ? sqlite3_errmsg(db_) : "out of memory";
-      sqlite3_close(db_);
-      throw StoreError(path + ": could not be opened: " + message);
-    }
-  }
+  explicit ReadOnlyDatabase(const std::string& path);
   ~ReadOnlyDatabase() { sqlite3_close(db_); }
   ReadOnlyDatabase(const ReadOnlyDatabase&) = delete;
   ReadOnlyDatabase& operator=(const ReadOnlyDatabase&) = delete;
 
   /// Runs `sql` and calls `row(statement)` for every row. A statement that does not prepare
-  /// (a table or column missing) means the file is not a campaign store.
+  /// (a table or column missing) means the file is not a campaign store; a step that fails
+  /// part way (a damaged page) is an error, never the end of the rows.
   template <class Row>
   void query(const std::string& sql, Row row) const {
     sqlite3_stmt* statement = nullptr;
@@ -80,13 +86,15 @@ class ReadOnlyDatabase {
       const std::string message = sqlite3_errmsg(db_);
       throw StoreError(path_ + ": is not an auvsim campaign store (" + message + ")");
     }
+    int rc = SQLITE_ROW;
     try {
-      while (sqlite3_step(statement) == SQLITE_ROW) row(statement);
+      while ((rc = sqlite3_step(statement)) == SQLITE_ROW) row(statement);
     } catch (...) {
       sqlite3_finalize(statement);
       throw;
     }
     sqlite3_finalize(statement);
+    if (rc != SQLITE_DONE) throw StoreError(damaged_message(path_, sqlite3_errstr(rc)));
   }
 
  private:

@@ -1,6 +1,8 @@
 #include "auvsim/campaign/store.hpp"
 
+#include <fcntl.h>
 #include <sqlite3.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -9,6 +11,7 @@
 #include <ctime>
 #include <filesystem>
 #include <set>
+#include <system_error>
 #include <utility>
 
 #include "sqlite_support.hpp"
@@ -24,6 +27,17 @@ using detail::quoted;
 /// PRAGMA application_id of an auvsim campaign store ("AUVC").
 constexpr int kApplicationId = 0x41555643;
 
+/// How the fingerprint is made: 2 hashes the content of the campaign, base scenario and
+/// vehicle files under fixed labels (campaign_file.cpp); stores without the row hashed the
+/// paths as typed too.
+constexpr const char* kFingerprintVersion = "2";
+
+/// The byte of the store file whose open-file-description lock (fcntl F_OFD_SETLK) marks its
+/// one writer. SQLite locks bytes from 2^30 to 2^30 + 511 of the database file (and the
+/// -shm file in WAL mode); this byte is far from them, so the two never meet. The lock is
+/// the kernel's: it goes with the process, also when the process is killed.
+constexpr off_t kWriterLockByte = off_t{1} << 40;
+
 std::string utc_now() {
   const std::time_t now = std::time(nullptr);
   std::tm tm{};
@@ -31,6 +45,13 @@ std::string utc_now() {
   char text[32];
   std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &tm);
   return text;
+}
+
+/// Who writes: "process PID on HOST since UTC".
+std::string writer_text() {
+  char host[256] = "?";
+  gethostname(host, sizeof host - 1);
+  return "process " + std::to_string(::getpid()) + " on " + host + " since " + utc_now();
 }
 
 /// A prepared statement, finalised on scope exit.
@@ -92,9 +113,44 @@ void CampaignStore::execute(const std::string& sql) const {
   }
 }
 
+namespace {
+
+/// Why `campaign run` cannot write `path` ("" if it can): the store, or for a new store its
+/// folder, must be writable (SQLite also writes its journal beside the store).
+std::string write_access_problem(const std::filesystem::path& path) {
+  const std::filesystem::path folder =
+      path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
+  std::error_code ec;
+  const bool exists = std::filesystem::exists(path, ec);
+  if (exists && ::access(path.c_str(), W_OK) != 0) return "the store file is read-only";
+  if (::access(folder.c_str(), W_OK | X_OK) != 0) {
+    return "its folder " + folder.string() + " is read-only";
+  }
+  return "";
+}
+
+}  // namespace
+
 CampaignStore::CampaignStore(const std::string& path, const CampaignSpec& spec, bool start_new,
                              std::string version)
     : path_(path), spec_(&spec) {
+  if (path.empty()) {
+    throw StoreError(
+        "the store's file name is empty (SQLite would use a temporary database "
+        "that vanishes): name a file, e.g. results/campaign.sqlite");
+  }
+  {
+    // A missing parent folder is made, as for every output.
+    const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+    std::error_code ec;
+    if (!folder.empty()) std::filesystem::create_directories(folder, ec);
+    if (ec) throw StoreError(path + ": could not make its folder: " + ec.message());
+  }
+  if (const std::string problem = write_access_problem(path); !problem.empty()) {
+    throw StoreError(path + ": cannot be written (" + problem +
+                     "): running a campaign needs write access to the store and its folder; "
+                     "campaign report and export only read it");
+  }
   if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) !=
       SQLITE_OK) {
     const std::string message = db_ ? sqlite3_errmsg(db_) : "out of memory";
@@ -104,6 +160,7 @@ CampaignStore::CampaignStore(const std::string& path, const CampaignSpec& spec, 
   }
   try {
     sqlite3_busy_timeout(db_, 5000);
+    take_writer_lock();
     // Is it empty, an auvsim store, or something else?
     int tables = 0, application = 0;
     {
@@ -121,29 +178,48 @@ CampaignStore::CampaignStore(const std::string& path, const CampaignSpec& spec, 
                        ": is not an auvsim campaign store (an SQLite database with other "
                        "tables); name a new file for the store");
     }
+    if (tables > 0) {
+      if (const std::string problem = detail::integrity_problem(db_); problem != "ok") {
+        throw StoreError(detail::damaged_message(path, problem));
+      }
+    }
     execute("PRAGMA journal_mode=WAL");
     execute("PRAGMA synchronous=NORMAL");
     const std::string hash = text_hash(spec.fingerprint_text);
-    if (tables > 0 && start_new) {
-      execute(
-          "DROP TABLE IF EXISTS runs; DROP TABLE IF EXISTS samples; "
-          "DROP TABLE IF EXISTS campaign;");
-      tables = 0;
-    }
-    if (tables > 0) {
-      Statement read(db_, "SELECT value FROM campaign WHERE key = 'fingerprint_hash'", path);
-      std::string stored;
-      if (sqlite3_step(read.get()) == SQLITE_ROW) stored = column_text(read.get(), 0);
+    const bool empty_first = tables > 0 && start_new;
+    if (tables > 0 && !start_new) {
+      std::string stored, stored_version;
+      {
+        Statement read(db_, "SELECT key, value FROM campaign", path);
+        while (sqlite3_step(read.get()) == SQLITE_ROW) {
+          const std::string key = column_text(read.get(), 0);
+          if (key == "fingerprint_hash") stored = column_text(read.get(), 1);
+          if (key == "fingerprint_version") stored_version = column_text(read.get(), 1);
+        }
+      }
+      if (stored_version != kFingerprintVersion) {
+        throw StoreError(path +
+                         ": was made by an earlier auvsim, whose fingerprint also held the "
+                         "files' paths as typed, so this campaign cannot be matched to it. "
+                         "Rerun with --new to start the store anew, or name another store");
+      }
       if (stored != hash) {
         throw StoreError(path + ": holds another campaign (fingerprint " + stored + ", this one " +
                          hash +
                          "): the campaign file, its base scenario or vehicle changed. Rerun "
                          "with --new to start the store anew, or name another store");
       }
+      mark_writer();
       return;
     }
     execute("PRAGMA application_id = " + std::to_string(kApplicationId));
+    // Emptied and made anew in one transaction: a kill in between leaves the old store.
     execute("BEGIN IMMEDIATE");
+    if (empty_first) {
+      execute(
+          "DROP TABLE IF EXISTS runs; DROP TABLE IF EXISTS samples; "
+          "DROP TABLE IF EXISTS campaign;");
+    }
     execute("CREATE TABLE campaign (key TEXT PRIMARY KEY, value TEXT)");
     std::string samples = "CREATE TABLE samples (sample INTEGER PRIMARY KEY";
     for (const std::string& c : sample_columns(spec)) samples += ", " + quoted(c) + " REAL";
@@ -164,6 +240,7 @@ CampaignStore::CampaignStore(const std::string& path, const CampaignSpec& spec, 
         {"name", spec.name},
         {"file", spec.file.empty() ? "" : std::filesystem::absolute(spec.file).string()},
         {"fingerprint_hash", hash},
+        {"fingerprint_version", kFingerprintVersion},
         {"fingerprint_text", spec.fingerprint_text},
         {"auvsim_version", std::move(version)},
         {"started_utc", utc_now()},
@@ -177,16 +254,65 @@ CampaignStore::CampaignStore(const std::string& path, const CampaignSpec& spec, 
       if (put.run() != SQLITE_DONE) throw StoreError(path + ": " + sqlite3_errmsg(db_));
     }
     execute("COMMIT");
+    mark_writer();
   } catch (...) {
-    sqlite3_close(db_);
-    db_ = nullptr;
+    close();
     throw;
   }
 }
 
-CampaignStore::~CampaignStore() {
-  if (db_ != nullptr) sqlite3_close(db_);
+void CampaignStore::take_writer_lock() {
+  lock_fd_ = ::open(path_.c_str(), O_RDWR | O_CLOEXEC);
+  if (lock_fd_ < 0) {
+    throw StoreError(path_ + ": could not be opened for writing: " +
+                     std::error_code(errno, std::generic_category()).message());
+  }
+  struct flock lock {};
+  lock.l_type = F_WRLCK;
+  lock.l_whence = SEEK_SET;
+  lock.l_start = kWriterLockByte;
+  lock.l_len = 1;
+  if (::fcntl(lock_fd_, F_OFD_SETLK, &lock) == 0) return;
+  const int error = errno;
+  if (error != EAGAIN && error != EACCES) {
+    throw StoreError(path_ + ": could not take the writer's lock: " +
+                     std::error_code(error, std::generic_category()).message());
+  }
+  // The writer names itself in the campaign table (mark_writer); read it if it is there.
+  std::string writer = "another process";
+  sqlite3_stmt* read = nullptr;
+  if (sqlite3_prepare_v2(db_, "SELECT value FROM campaign WHERE key = 'writer'", -1, &read,
+                         nullptr) == SQLITE_OK &&
+      sqlite3_step(read) == SQLITE_ROW) {
+    writer = column_text(read, 0);
+  }
+  sqlite3_finalize(read);
+  throw StoreError(path_ + ": is being written by " + writer +
+                   "; one campaign run writes a store at a time. Wait for it to end (or stop "
+                   "it), then run again: the store resumes where it stopped");
 }
+
+void CampaignStore::mark_writer() {
+  Statement put(db_, "INSERT OR REPLACE INTO campaign (key, value) VALUES ('writer', ?1)", path_);
+  put.bind(1, writer_text());
+  if (put.run() != SQLITE_DONE) throw StoreError(path_ + ": " + sqlite3_errmsg(db_));
+}
+
+void CampaignStore::close() {
+  if (db_ != nullptr) {
+    if (lock_fd_ >= 0) {
+      sqlite3_exec(db_, "DELETE FROM campaign WHERE key = 'writer'", nullptr, nullptr, nullptr);
+    }
+    sqlite3_close(db_);
+    db_ = nullptr;
+  }
+  // Closed after SQLite's connection: closing a descriptor of the file would drop the POSIX
+  // locks SQLite holds on it (the OFD lock itself goes only with this descriptor).
+  if (lock_fd_ >= 0) ::close(lock_fd_);
+  lock_fd_ = -1;
+}
+
+CampaignStore::~CampaignStore() { close(); }
 
 std::vector<RunKey> CampaignStore::missing_runs() const {
   std::set<std::pair<std::uint64_t, std::string>> done;

@@ -6,11 +6,13 @@
 #include <cerrno>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <shared_mutex>
 #include <stdexcept>
+#include <string_view>
 
 #include "auvsim/core/error.hpp"
 #include "auvsim/core/numeric.hpp"
@@ -151,6 +153,16 @@ void write_file_atomically(const std::string& path, const std::string& content) 
   write_files_together({{path, content}});
 }
 
+namespace {
+/// Whether `path` is a file that starts as an SQLite database does ("SQLite format 3\0").
+bool is_sqlite_database(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  char header[16] = {};
+  return in.read(header, sizeof header) &&
+         std::string_view(header, sizeof header) == std::string_view("SQLite format 3\0", 16);
+}
+}  // namespace
+
 std::string output_folder_problem(const std::string& directory,
                                   const std::vector<std::string>& names) {
   if (directory.empty()) return "the folder name is empty; give a folder ('.' for the current one)";
@@ -174,6 +186,11 @@ std::string output_folder_problem(const std::string& directory,
     for (const std::string& name : names) {
       if (fs::is_directory(dir / name, ec)) {
         return quoted(dir / name) + " is a folder, where a file of that name is to be written";
+      }
+      if (is_sqlite_database(dir / name)) {
+        return quoted(dir / name) +
+               " is an SQLite database (a campaign store?), which no output replaces; name "
+               "another file";
       }
     }
     return writable(dir, "write");

@@ -3,7 +3,10 @@
 // the error of a diverged run). Results are committed in batches, each one transaction, so a
 // process killed at any moment leaves every committed run and no partial one; opening the store
 // again with the same campaign resumes with the runs it lacks (missing_runs). A store made by
-// another campaign (another fingerprint) is refused unless it is started anew.
+// another campaign (another fingerprint: the content of the campaign, base scenario and
+// vehicle files, not their paths) is refused unless it is started anew. One process writes a
+// store at a time (a kernel lock on the file, which a killed process releases); readers need
+// no write access. A damaged store (PRAGMA quick_check) is refused by writers and readers.
 #pragma once
 
 #include <cstdint>
@@ -39,8 +42,10 @@ struct StoredRun {
 
 class CampaignStore final : public CampaignSink {
  public:
-  /// Opens `path` for `spec`, creating it if absent. An existing store must hold the same
-  /// campaign (fingerprint); with `start_new` an existing store is emptied first.
+  /// Opens `path` for `spec`, creating it (and its folder) if absent. An existing store must
+  /// hold the same campaign (fingerprint); with `start_new` an existing store is emptied
+  /// first. Throws StoreError for an empty path, a store that cannot be written, one another
+  /// process is writing (named), a damaged one, or one of another campaign.
   CampaignStore(const std::string& path, const CampaignSpec& spec, bool start_new,
                 std::string version);
   ~CampaignStore() override;
@@ -65,7 +70,13 @@ class CampaignStore final : public CampaignSink {
 
  private:
   void execute(const std::string& sql) const;
+  /// Takes the store's writer lock, or throws naming the process that holds it.
+  void take_writer_lock();
+  /// Records this process as the writer (campaign row 'writer', removed on close).
+  void mark_writer();
+  void close();
   sqlite3* db_ = nullptr;
+  int lock_fd_ = -1;  ///< holds the writer's lock (store.cpp, kWriterLockByte)
   std::string path_;
   const CampaignSpec* spec_;
   struct Pending {
