@@ -180,6 +180,13 @@ int campaign_run_mpi(const CampaignRunOptions& o) {
 
 int campaign_run_command(const CampaignRunOptions& o) {
   check_store_path(o.store_path);
+  if (o.threads > campaign::kMaxCampaignThreads) {
+    throw InputError("command line", 0, "--threads",
+                     "must be at most " + std::to_string(campaign::kMaxCampaignThreads) +
+                         " (this machine has " +
+                         std::to_string(std::thread::hardware_concurrency()) + " cores), got " +
+                         std::to_string(o.threads));
+  }
   if (campaign::mpi_launched()) {
     if (!campaign::mpi_built()) {
       throw InputError("command line", 0, "",

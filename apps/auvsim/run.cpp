@@ -8,8 +8,11 @@
 #include <chrono>
 #include <filesystem>
 #include <optional>
+#include <string>
 #include <string_view>
+#include <vector>
 
+#include "auvsim/control/factory.hpp"
 #include "auvsim/core/error.hpp"
 #include "auvsim/core/text.hpp"
 #include "auvsim/io/outputs.hpp"
@@ -24,12 +27,60 @@ namespace auvsim::cli {
 
 namespace {
 
+/// After every --set: each key set must be one the changed scenario reads (the file loader's
+/// rule, unused_parameter; and, for this one run, a family's gains only where the axis runs
+/// that family), and a choice changed (current.model, AXIS.controller) must come with the
+/// parameters its new value reads that have no default.
+void check_changes_used(const std::vector<std::string>& sets, const Scenario& scenario,
+                        const std::vector<std::string>& required_before, bool six_dof) {
+  std::vector<std::string> keys;
+  for (const std::string& set : sets) {
+    const std::string key = parse_key_value(set, "--set", "heading.controller=smc").key;
+    keys.push_back(key);
+    if (six_dof && key.starts_with("vehicle.")) continue;
+    if (auto unused = unused_parameter(scenario, key)) {
+      throw InputError("command line", 0, "--set", "'" + set + "': " + key + " " + unused->message);
+    }
+    for (const ControlAxis axis : {ControlAxis::heading, ControlAxis::depth}) {
+      const std::string gains = std::string(to_string(axis)) + ".gains.";
+      if (!key.starts_with(gains)) continue;
+      const std::string family =
+          key.substr(gains.size(), key.find('.', gains.size()) - gains.size());
+      const ControllerType type =
+          axis == ControlAxis::heading ? scenario.heading.type : scenario.depth.type;
+      if (family != type.name()) {
+        throw InputError("command line", 0, "--set",
+                         "'" + set + "': nothing in this run reads " + key + ": " +
+                             std::string(to_string(axis)) + ".controller is '" +
+                             std::string(type.name()) + "' (add --set " +
+                             std::string(to_string(axis)) + ".controller=" + family +
+                             " to run it)");
+      }
+    }
+  }
+  std::vector<std::string> missing;
+  for (const std::string& key : keys_without_default(scenario)) {
+    const bool before =
+        std::find(required_before.begin(), required_before.end(), key) != required_before.end();
+    const bool given = std::find(keys.begin(), keys.end(), key) != keys.end();
+    if (!before && !given) missing.push_back(key);
+  }
+  if (!missing.empty()) {
+    throw InputError("command line", 0, "--set",
+                     "the changed choices read " + join(missing) +
+                         ", which neither the scenario file nor --set gives: add --set " +
+                         missing.front() + "=VALUE" +
+                         (missing.size() > 1 ? " and the others" : ""));
+  }
+}
+
 /// Applies the --set changes in order: "vehicle.KEY" to the 6-DOF plant where there is one
 /// (KEY as in its file: vehicle.hydro.Y_vv), every other key to the scenario by name
 /// (sim/scenario_parameters.hpp; a choice by its name: heading.controller=smc).
 void apply_changes(const std::vector<std::string>& sets, Scenario& scenario,
                    std::optional<SixDofVehicle>& six_dof) {
   constexpr std::string_view kVehicle = "vehicle.";
+  const std::vector<std::string> required_before = keys_without_default(scenario);
   for (const std::string& set : sets) {
     const auto [key, text, value] = parse_key_value(set, "--set", "heading.controller=smc");
     try {
@@ -66,6 +117,7 @@ void apply_changes(const std::vector<std::string>& sets, Scenario& scenario,
       throw InputError("command line", 0, "--set", "'" + set + "': " + error.what());
     }
   }
+  check_changes_used(sets, scenario, required_before, six_dof.has_value());
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "auvsim/campaign/campaign.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -252,9 +254,73 @@ RunMetrics metrics_from_values(const std::vector<double>& v) {
   return m;
 }
 
+namespace {
+
+/// A variation of a whole-number parameter (a seed) must draw whole numbers in its range, so
+/// that the value stored is the value run: a discrete distribution of whole values, or a
+/// sequence whose start, step and last value are whole and in range; set mode only.
+std::optional<ParameterError> check_whole_number_draws(const Variation& v,
+                                                       const ScenarioParameter& entry,
+                                                       std::uint64_t samples,
+                                                       const std::string& key) {
+  const auto whole = [&](double x) {
+    return std::isfinite(x) && x == std::floor(x) && entry.range.contains(x);
+  };
+  const auto whole_text = [](double x) { return fmt::format("{:.0f}", x); };
+  const std::string what = "'" + v.parameter + "' takes whole numbers in [" +
+                           whole_text(entry.range.lo) + ", " + whole_text(entry.range.hi) + "]";
+  const Distribution& d = v.distribution;
+  if (v.mode != VariationMode::set) {
+    return ParameterError{key + ".mode", what + ": give mode = \"set\" (the default)"};
+  }
+  switch (d.kind) {
+    case DistributionKind::uniform:
+    case DistributionKind::normal:
+    case DistributionKind::log_uniform:
+      return ParameterError{key + ".distribution",
+                            what +
+                                ": draw it with sequence, list or choice (of whole numbers), not " +
+                                distribution_kind_names()[static_cast<std::size_t>(d.kind)]};
+    case DistributionKind::choice:
+    case DistributionKind::list:
+      for (std::size_t k = 0; k < d.values.size(); ++k) {
+        if (!whole(d.values[k])) {
+          return ParameterError{key + ".values", what + "; values[" + std::to_string(k) + "] is " +
+                                                     number_text(d.values[k])};
+        }
+      }
+      return std::nullopt;
+    case DistributionKind::sequence: {
+      const double last = d.start + d.step * static_cast<double>(samples - 1);
+      if (!whole(d.start)) {
+        return ParameterError{key + ".start", what + "; got " + number_text(d.start)};
+      }
+      if (!std::isfinite(d.step) || d.step != std::floor(d.step)) {
+        return ParameterError{key + ".step",
+                              what + ", so the step is one too; got " + number_text(d.step)};
+      }
+      if (!whole(last)) {
+        return ParameterError{key + ".step", what + "; the last sample (" +
+                                                 std::to_string(samples - 1) + ") would draw " +
+                                                 number_text(last)};
+      }
+      return std::nullopt;
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 std::optional<ParameterError> CampaignSpec::validate() const {
   if (samples < 1) return ParameterError{"samples", "must be ≥ 1, got 0"};
   if (arms.empty()) return ParameterError{"arms", "must list at least one arm"};
+  if (samples > kMaxCampaignRuns / arms.size()) {
+    return ParameterError{
+        "samples", "must be at most " + std::to_string(kMaxCampaignRuns / arms.size()) + " with " +
+                       std::to_string(arms.size()) + " arms (a campaign holds at most " +
+                       std::to_string(kMaxCampaignRuns) + " runs), got " + std::to_string(samples)};
+  }
   std::set<std::string> arm_names;
   for (std::size_t i = 0; i < arms.size(); ++i) {
     const std::string key = "arms[" + std::to_string(i) + "]";
@@ -277,14 +343,9 @@ std::optional<ParameterError> CampaignSpec::validate() const {
       return ParameterError{key + ".parameter", "unknown parameter '" + v.parameter + "'; " +
                                                     suggestion(v.parameter, names)};
     }
-    if (v.parameter == "seed" && (v.distribution.kind == DistributionKind::uniform ||
-                                  v.distribution.kind == DistributionKind::normal ||
-                                  v.distribution.kind == DistributionKind::log_uniform)) {
-      return ParameterError{
-          key + ".distribution",
-          "a seed is a whole number ≥ 0: draw it with sequence, list or choice "
-          "(of whole numbers), not " +
-              distribution_kind_names()[static_cast<std::size_t>(v.distribution.kind)]};
+    if (const ScenarioParameter* entry = find_scenario_parameter(v.parameter);
+        entry != nullptr && entry->whole_number) {
+      if (auto e = check_whole_number_draws(v, *entry, samples, key)) return e;
     }
     if (v.mode != VariationMode::set && !find_campaign_parameter(v.parameter)->value) {
       return ParameterError{key + ".mode",
@@ -304,6 +365,23 @@ std::optional<ParameterError> CampaignSpec::validate() const {
               base.six_dof_plant->name +
               "', whose model a campaign does not vary yet; vary the current, the "
               "initial state, the sensors or the seed"};
+    }
+    // A parameter the arms' scenarios leave unread (the file loader's rule: a current
+    // parameter of another model, a fixed fin command) would be drawn and mean nothing.
+    {
+      std::optional<ParameterError> unused;
+      bool read_by_an_arm = false;
+      for (const Arm& arm : arms) {
+        Scenario as_run = base;
+        as_run.heading.type = arm.heading;
+        as_run.depth.type = arm.depth;
+        auto e = unused_parameter(as_run, v.parameter);
+        if (!e) read_by_an_arm = true;
+        if (e && !unused) unused = e;
+      }
+      if (!read_by_an_arm && unused) {
+        return ParameterError{key + ".parameter", "'" + v.parameter + "' " + unused->message};
+      }
     }
     // A gain of a family no arm runs on that axis would be drawn and mean nothing.
     for (const std::string axis : {"heading", "depth"}) {
@@ -484,6 +562,12 @@ std::size_t run_campaign(const CampaignSpec& spec, const std::vector<RunKey>& to
   std::deque<Done> queue;
   std::size_t next = 0, finished_workers = 0;
   bool stop = false;
+  if (options.threads > kMaxCampaignThreads) {
+    throw InvalidParameterError(
+        {"threads", "must be at most " + std::to_string(kMaxCampaignThreads) + ", got " +
+                        std::to_string(options.threads) + " (this machine has " +
+                        std::to_string(std::thread::hardware_concurrency()) + " cores)"});
+  }
   const unsigned workers = std::max(1u, options.threads);
 
   const std::size_t block = options.lockstep ? kPlantLanes : 1;

@@ -31,6 +31,7 @@
 #include "auvsim/control/family_registry.hpp"
 #include "auvsim/core/error.hpp"
 #include "auvsim/core/numeric.hpp"
+#include "auvsim/core/text.hpp"
 #include "auvsim/guidance/guidance_registry.hpp"
 #include "auvsim/io/json.hpp"
 #include "auvsim/io/scenario_file.hpp"
@@ -185,6 +186,9 @@ py::object scenario_value(const Scenario& s, const std::string& name) {
 void set_scenario_value(Scenario& s, const std::string& name, py::handle value) {
   const ScenarioParameter* p = find_scenario_parameter(name);
   if (p == nullptr) (void)get_scenario_parameter(s, name);  // throws with a suggestion
+  // A key the scenario's choices leave unread means nothing (the file loader's rule): choose the
+  // model or controller that reads it first.
+  if (auto unused = unused_parameter(s, name)) throw InvalidParameterError(*unused);
   if (name == "seed") {  // a 64-bit integer: not through a double
     if (!py::isinstance<py::int_>(value) || py::isinstance<py::bool_>(value)) {
       throw InvalidParameterError(
@@ -1271,7 +1275,9 @@ PYBIND11_MODULE(_auvsim, m) {
       .def("get", &scenario_value, py::arg("name"), "A parameter by dotted name, in file units.")
       .def("set", &set_scenario_value, py::arg("name"), py::arg("value"),
            "Sets a parameter by dotted name (a choice by its name). Raises InputError for an "
-           "unknown name; ranges are checked by validate() and before a run.")
+           "unknown name, and for one the scenario's choices leave unread (current.speed_std_mps "
+           "on a constant current, heading.fixed_fin_deg unless heading.controller is "
+           "'fixed'): set the choice first. Ranges are checked by validate() and before a run.")
       .def(
           "reference",
           [](const Scenario& s, const std::string& axis) {
@@ -1618,9 +1624,22 @@ PYBIND11_MODULE(_auvsim, m) {
       .def_readonly("name", &campaign::CampaignSpec::name, "the campaign's name")
       .def_readonly("description", &campaign::CampaignSpec::description)
       .def_readonly("file", &campaign::CampaignSpec::file, "where it was loaded from")
-      .def_readwrite("samples", &campaign::CampaignSpec::samples,
-                     "the number of samples; changing it grows or shrinks the campaign (a "
-                     "sample's draw depends only on its index), and a store keeps its runs")
+      .def_property(
+          "samples", [](const campaign::CampaignSpec& c) { return c.samples; },
+          [](campaign::CampaignSpec& c, const py::int_& value) {
+            // Checked as a Python int first: 2**70 does not fit the count.
+            const double approx = value.cast<double>();
+            const double most = static_cast<double>(campaign::kMaxCampaignRuns / c.arms.size());
+            if (!(approx >= 1) || approx > most) {
+              throw InvalidParameterError(
+                  {"samples", "must be an integer in [1, " + number_text(most) + "] with " +
+                                  std::to_string(c.arms.size()) + " arms, got " +
+                                  std::string(py::repr(value))});
+            }
+            c.samples = value.cast<std::uint64_t>();
+          },
+          "the number of samples; changing it grows or shrinks the campaign (a sample's draw "
+          "depends only on its index), and a store keeps its runs")
       .def_readonly("seed", &campaign::CampaignSpec::seed,
                     "read-only: a store knows its campaign by its file text")
       .def_property_readonly(

@@ -142,6 +142,9 @@ void add_axis(std::vector<ScenarioParameter>& out, ControlAxis axis, std::string
                   [](Scenario& s) -> NamedBlocks& { return (s.*Axis).gains.blocks(); });
 }
 
+/// 2^53: every whole number up to it is a double exactly.
+constexpr double kLargestSeed = 9007199254740992.0;
+
 #define AUVSIM_FIELD(expr) [](Scenario& s) -> double& { return s.expr; }
 
 std::vector<ScenarioParameter> make_registry() {
@@ -157,18 +160,26 @@ std::vector<ScenarioParameter> make_registry() {
                    std::move(set)});
   };
 
-  out.push_back({"seed",
-                 "-",
-                 "seed of the random current (an integer ≥ 0)",
-                 {},
-                 [](const Scenario& s) { return static_cast<double>(s.seed); },
-                 [](Scenario& s, double v) {
-                   if (!(v >= 0) || v != std::floor(v) || v > 9007199254740992.0) {
-                     throw InvalidParameterError(
-                         {"seed", "must be an integer ≥ 0 (got " + number_text(v) + ")"});
-                   }
-                   s.seed = static_cast<std::uint64_t>(v);
-                 }});
+  {
+    // Whole numbers up to 2^53, the largest range a double (a store's REAL column, a drawn
+    // value) holds exactly.
+    ScenarioParameter seed{
+        "seed",
+        "-",
+        "seed of the random current (an integer ≥ 0)",
+        {},
+        [](const Scenario& s) { return static_cast<double>(s.seed); },
+        [](Scenario& s, double v) {
+          if (!(v >= 0) || v != std::floor(v) || v > kLargestSeed) {
+            throw InvalidParameterError(
+                {"seed", "must be an integer in [0, 2^53] (got " + number_text(v) + ")"});
+          }
+          s.seed = static_cast<std::uint64_t>(v);
+        }};
+    seed.range = Range::closed(0, kLargestSeed);
+    seed.whole_number = true;
+    out.push_back(std::move(seed));
+  }
   real("timing.plant_step_s", "s", "RK4 step", AUVSIM_FIELD(timing.plant_step_s));
   real("timing.control_period_s", "s", "autopilot period", AUVSIM_FIELD(timing.control_period_s));
   real("timing.duration_s", "s", "length of the run", AUVSIM_FIELD(timing.duration_s));
@@ -305,6 +316,47 @@ double scenario_parameter_choice(std::string_view name, std::string_view choice)
                                                         suggestion(choice, p.choices)});
   }
   return static_cast<double>(it - p.choices.begin());
+}
+
+std::optional<ParameterError> unused_parameter(const Scenario& scenario, std::string_view name) {
+  const std::string key(name);
+  const auto unused = [&](std::string message) {
+    return std::optional<ParameterError>(ParameterError{key, std::move(message)});
+  };
+  if (key.starts_with("current.") && key != "current.model") {
+    const std::vector<std::string> reads = CurrentConfig::keys_of(scenario.current.model);
+    const std::string field = key.substr(std::string_view("current.").size());
+    if (std::find(reads.begin(), reads.end(), field) == reads.end()) {
+      std::vector<std::string> used;
+      for (const std::string& k : reads) {
+        if (k != "model") used.push_back("current." + k);
+      }
+      return unused("is not used by current model '" +
+                    std::string(to_string(scenario.current.model)) + "' (it reads " + join(used) +
+                    "); choose a model that uses it (current.model) first");
+    }
+    return std::nullopt;
+  }
+  for (const ControlAxis axis : {ControlAxis::heading, ControlAxis::depth}) {
+    const std::string prefix(to_string(axis));
+    const ControllerType type =
+        axis == ControlAxis::heading ? scenario.heading.type : scenario.depth.type;
+    if (key == prefix + ".fixed_fin_deg" && type != ControllerType::fixed) {
+      return unused("is the fin command of controller \"fixed\", but " + prefix +
+                    ".controller is '" + std::string(type.name()) + "'");
+    }
+  }
+  return std::nullopt;
+}
+
+std::vector<std::string> keys_without_default(const Scenario& scenario) {
+  std::vector<std::string> out;
+  for (const std::string& k : CurrentConfig::keys_of(scenario.current.model)) {
+    if (k != "model" && k != "start_s" && k != "sample_period_s") out.push_back("current." + k);
+  }
+  if (scenario.heading.type == ControllerType::fixed) out.push_back("heading.fixed_fin_deg");
+  if (scenario.depth.type == ControllerType::fixed) out.push_back("depth.fixed_fin_deg");
+  return out;
 }
 
 }  // namespace auvsim

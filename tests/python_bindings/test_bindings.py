@@ -42,6 +42,11 @@ def test_every_scenario_parameter_round_trips_by_name(case):
             value = before + 7
         else:
             value = 0.25 if (before == 0 or math.isnan(before)) else before * 1.5
+        if name.endswith(".fixed_fin_deg"):
+            # Read only by controller "fixed": refused until the axis runs it.
+            with pytest.raises(auvsim.InputError, match='controller "fixed"'):
+                s.set(name, value)
+            continue
         s.set(name, value)
         assert s.get(name) == pytest.approx(value, rel=1e-12), name
         assert base.get(name) == before or (math.isnan(before) and math.isnan(base.get(name)))
@@ -99,6 +104,9 @@ def test_gains_validate_with_the_key():
 
 def test_values_are_checked_for_their_kind(case):
     s = case(1)
+    with pytest.raises(auvsim.InputError, match="not used by current model 'none'"):
+        s.set("current.speed_mps", 0.25)
+    s.set("current.model", "constant")
     for bad in (True, np.bool_(True), "1.0"):
         with pytest.raises(auvsim.InputError):
             s.set("current.speed_mps", bad)
@@ -515,6 +523,9 @@ def test_a_campaign_runs_resumes_and_reads_back(tmp_path):
     path = _small_campaign(tmp_path)
     campaign = auvsim.load_campaign(str(path))
     assert campaign.arms == ["bc", "smc", "bismc"] and campaign.parameters == ["seed"]
+    for too_many in (0, 2**70, 10**7):  # 10**7 samples x 3 arms is over the 10**7 runs
+        with pytest.raises(auvsim.InputError, match="samples"):
+            campaign.samples = too_many
     campaign.samples = 2
     seen = []
     first = auvsim.run_campaign(campaign, tmp_path / "s.sqlite", threads=2,

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -36,6 +37,10 @@ struct ScenarioParameter {
   /// vehicle's entries, which have no default (the vehicle file gives every one), and where
   /// the default is "derived".
   double default_value = 0;
+  /// A count or a seed: valid values are the whole numbers in `range` (campaigns refuse a
+  /// continuous distribution, a fractional or out-of-range value or step, and a scale or offset
+  /// of it).
+  bool whole_number = false;
 
   bool is_choice() const { return !choices.empty(); }
 };
@@ -59,5 +64,21 @@ void set_scenario_parameter(Scenario& scenario, std::string_view name, double va
 /// The index of `choice` among the choices of `name`; throws InvalidParameterError naming the
 /// valid ones.
 double scenario_parameter_choice(std::string_view name, std::string_view choice);
+
+/// Why `name` means nothing in `scenario`, or nullopt where the scenario uses it: a parameter
+/// its choices leave unread, the rule scenario files apply (io/scenario_file.cpp), for every
+/// entry point that sets or varies a key (run --set, campaigns, Python):
+///  - current.KEY that the current's model does not read (CurrentConfig::keys_of);
+///  - AXIS.fixed_fin_deg while AXIS.controller is not "fixed".
+/// The gains of a family the axis does not run, and the parameters of a guidance law that does
+/// not guide, are used: a scenario carries them for whoever chooses that family or law (campaign
+/// arms, --set AXIS.controller=...), as its files may. The error's key is `name`; its message
+/// says what would use it.
+std::optional<ParameterError> unused_parameter(const Scenario& scenario, std::string_view name);
+
+/// The keys the scenario's choices read that have no default, so that whoever changes a choice
+/// must give them: the current model's (current.speed_mps, …; not start_s and sample_period_s)
+/// and AXIS.fixed_fin_deg for a "fixed" controller.
+std::vector<std::string> keys_without_default(const Scenario& scenario);
 
 }  // namespace auvsim

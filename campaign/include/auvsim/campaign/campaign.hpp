@@ -102,6 +102,11 @@ std::vector<double> metric_values(const RunMetrics& metrics);
 /// The inverse of metric_values.
 RunMetrics metrics_from_values(const std::vector<double>& values);
 
+/// The most runs (samples × arms) a campaign may have: its report holds every run's metrics in
+/// memory (about 100 bytes a run with the default metrics), and at the 1000 runs/s of a 2-core
+/// machine 10 million runs take three hours.
+inline constexpr std::uint64_t kMaxCampaignRuns = 10'000'000;
+
 struct CampaignSpec {
   std::string name;
   std::string description;
@@ -119,7 +124,8 @@ struct CampaignSpec {
   std::vector<std::string> metrics;  ///< kept metrics, a subset of metric_names()
 
   /// Arms (at least one, unique names), variations (known parameters, each at most once, valid
-  /// distributions), samples ≥ 1 and kept metrics; keys as in the campaign file.
+  /// distributions), 1 ≤ samples with samples × arms ≤ kMaxCampaignRuns, and kept metrics;
+  /// keys as in the campaign file.
   std::optional<ParameterError> validate() const;
 };
 
@@ -171,8 +177,12 @@ struct RunKey {
   std::size_t arm = 0;
 };
 
+/// The most worker threads a campaign starts: more than a few per core only costs memory and
+/// switching, and the system's limit on threads is reached long before a run would gain.
+inline constexpr unsigned kMaxCampaignThreads = 1024;
+
 struct CampaignRunOptions {
-  unsigned threads = 1;
+  unsigned threads = 1;  ///< 1 … kMaxCampaignThreads (run_campaign refuses more)
   /// Hand each thread kPlantLanes runs at a time for run_block (the same results as one at a
   /// time with run_one; about 10 % faster through `auvsim campaign run`, docs/performance.md).
   bool lockstep = true;
