@@ -41,8 +41,8 @@ struct TurnOptions {
 };
 int turn_command(const TurnOptions& options);  // turn.cpp
 
-/// A comma-separated list of non-zero angles within ±90° [deg] given to `option`; throws
-/// InputError naming the option (turn.cpp).
+/// A comma-separated list of distinct non-zero angles within ±90° [deg] given to `option`;
+/// throws InputError naming the option (turn.cpp), also for an angle listed twice.
 std::vector<double> parse_angle_list(const std::string& text, const std::string& option);
 
 /// One --set argument, KEY=VALUE, split: `value` is the number VALUE is, or empty where VALUE is

@@ -60,6 +60,15 @@ std::vector<double> parse_angle_list(const std::string& text, const std::string&
       throw InputError("command line", 0, option,
                        fmt::format("angles must be non-zero and within ±90°, got {:g}", value));
     }
+    // Outputs are named by the angle as {:g} writes it (turn_10deg.csv): two entries that
+    // write alike would be one run twice, or one file written twice.
+    for (double earlier : angles) {
+      if (fmt::format("{:g}", earlier) == fmt::format("{:g}", value)) {
+        throw InputError("command line", 0, option,
+                         fmt::format("{:g}° is listed twice{}; list each angle once", value,
+                                     earlier == value ? "" : fmt::format(" (as {:g})", earlier)));
+      }
+    }
     angles.push_back(value);
   }
   if (angles.empty()) throw InputError("command line", 0, option, "give at least one angle");

@@ -39,17 +39,17 @@ FileKind kind_of(const toml::table& root, const std::string& path) {
   if (root.contains("arms") || (root.contains("scenario") && root.contains("samples"))) {
     return FileKind::campaign;
   }
-  if (root.contains("vehicle")) {
-    for (const char* axis : {"heading", "depth"}) {
-      if (const toml::table* table = root.get_as<toml::table>(axis)) {
-        if (table->contains("controller") || table->contains("reference")) {
-          return FileKind::scenario;
-        }
-      }
+  // A table only a scenario has makes it a scenario, also when a required key (vehicle) is
+  // missing: the scenario reader then names what is missing. A profile has only gains, the
+  // prefilters' time constants and perhaps a vehicle.
+  for (const char* axis : {"heading", "depth"}) {
+    if (const toml::table* table = root.get_as<toml::table>(axis)) {
+      if (table->contains("controller") || table->contains("reference")) return FileKind::scenario;
     }
-    for (const char* key : {"seed", "timing", "propulsion", "initial", "current", "metrics"}) {
-      if (root.contains(key)) return FileKind::scenario;
-    }
+  }
+  for (const char* key :
+       {"seed", "timing", "propulsion", "initial", "current", "metrics", "sensors", "guidance"}) {
+    if (root.contains(key)) return FileKind::scenario;
   }
   return FileKind::profile;
 }

@@ -64,6 +64,12 @@ expect_bad model current.model "model =" "did you mean 'constant'?"
 make_case vehicle 's#^vehicle *=.*#vehicle = "no/such/vehicle.toml"#'
 expect_bad vehicle vehicle "vehicle =" "no/such/vehicle.toml" "not found"
 
+# A scenario without its vehicle is read as a scenario (its tables say so), not as a profile.
+make_case novehicle '/^vehicle *=/d'
+rc=0; err=$("$bin" validate "$tmp/novehicle.toml" 2>&1 >/dev/null) || rc=$?
+[[ $rc -eq 2 ]] || fail "novehicle: exit $rc"
+grep -qF "key 'vehicle': missing required key" <<<"$err" || fail "novehicle: $err"
+
 # A TOML syntax error: file:line, no key.
 make_case syntax 's/^seed *=.*/seed = = 1/'
 line=$(line_of syntax "seed = = 1")

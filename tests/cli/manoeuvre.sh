@@ -105,6 +105,8 @@ for key in ("turning_circles_depth_held", "zigzags_depth_held", "spiral_depth_he
 PY
 expect_bad "no-such.toml" "$src/data/vehicles/remus100.toml" --depth-gains "$tmp/no-such.toml"
 expect_bad "did you mean 'hydro.Y_vv'" "$src/data/vehicles/remus100.toml" --set hydro.Y_vw=1
+expect_bad "10° is listed twice; list each angle once" --rudder 10,10
+expect_bad "listed twice" --zigzag 20,20
 expect_bad "must be symmetric" "$src/data/vehicles/remus100.toml" --set hydro.N_vdot=5
 expect_bad "KEY=VALUE" "$src/data/vehicles/remus100.toml" --set hydro.Y_vv
 expect_bad "--conditions" "$src/data/vehicles/remus100.toml" --conditions sometimes

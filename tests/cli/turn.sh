@@ -35,7 +35,7 @@ assert runs[0]["turning_radius_m"] > runs[1]["turning_radius_m"] > runs[2]["turn
 [[ "$(head -n1 "$tmp/run/trace.csv")" == "$(head -n1 "$tmp/turn/turn_10deg.csv")" ]] ||
   fail "turn CSV columns differ from trace.csv"
 
-for bad in abc 10,,20 "" 10,abc 0 95 40; do
+for bad in abc 10,,20 "" 10,abc 0 95 40 10,10 10,20,10.0000001; do
   rc=0
   err=$("$bin" turn --rudder "$bad" --scenario "$tmp/turning.toml" --out "$tmp/bad" 2>&1 >/dev/null) || rc=$?
   [[ $rc -eq 2 ]] || fail "--rudder '$bad': exit $rc, expected 2: $err"
