@@ -148,8 +148,11 @@ int run_command(const RunOptions& o) {
     try {
       scenario = with_six_dof_plant(std::move(scenario), *six_dof);
     } catch (const InvalidParameterError& error) {
+      // A value derived for the autopilot's 5-DOF view: say what the user wrote, then why.
+      const std::string given = o.sets.empty() ? std::string() : "'" + join(o.sets) + "': ";
       throw InputError(culprit, 0, culprit_key.empty() ? error.error().key : culprit_key,
-                       error.error().message);
+                       given + "the autopilot's 5-DOF view of the vehicle is invalid: " +
+                           error.error().key + " " + error.error().message);
     }
   }
   if (!o.sets.empty()) {

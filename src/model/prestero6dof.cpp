@@ -98,7 +98,10 @@ constexpr std::array kFins{
 
 using Pr = SixDofPropulsion;
 constexpr std::array kPropulsion{
-    coefficient<&Pr::thrust_N>("thrust_N", "N", "constant thrust X_T along x_B"),
+    // ≥ 0: the hydrodynamic model is a forward-speed one (0 for coasting tests); the autopilot's
+    // view derives its thrust coefficient from it.
+    real_parameter<&Pr::thrust_N>("thrust_N", "N", R::non_negative(),
+                                  "constant thrust X_T along x_B"),
     coefficient<&Pr::roll_torque_Nm>("roll_torque_Nm", "N·m", "propeller roll torque K_T"),
 };
 

@@ -157,9 +157,11 @@ std::optional<ParameterError> ManoeuvreReportOptions::validate() const {
   return std::nullopt;
 }
 
-ManoeuvreReport run_manoeuvre_report(const SixDofVehicle& vehicle,
-                                     const ManoeuvreReportOptions& o) {
-  throw_if_invalid(o.validate());
+namespace {
+
+/// The report; `doing` names the manoeuvre being run, for a divergence's message.
+ManoeuvreReport manoeuvre_report(const SixDofVehicle& vehicle, const ManoeuvreReportOptions& o,
+                                 std::string& doing) {
   std::vector<ConditionsRun> conditions;
   for (const std::string& name : o.conditions) {
     conditions.push_back({name, name == "reference" ? ManoeuvreSettings::reference()
@@ -235,6 +237,7 @@ ManoeuvreReport run_manoeuvre_report(const SixDofVehicle& vehicle,
         kSteadyFrom_s, kTurnDuration_s);
     entry["turning_circles"] = nlohmann::json::array();
     for (double rudder : rudders_deg) {
+      doing = fmt::format("turning circle, rudder {:g}°, {} conditions", rudder, c.name);
       const ManoeuvreRun run =
           run_turning_circle(body, -deg_to_rad(std::abs(rudder)), kTurnDuration_s, c.settings);
       TurningCircleFigures f = turning_circle_figures(run.trace, kSteadyFrom_s, kTurnDuration_s);
@@ -273,6 +276,8 @@ ManoeuvreReport run_manoeuvre_report(const SixDofVehicle& vehicle,
       for (const ControllerType family : kDepthHoldingFamilies) {
         for (double rudder : rudders_deg) {
           const DepthControlConfig depth = holding(family);
+          doing = fmt::format("turning circle, rudder {:g}°, depth held by {}, {} conditions",
+                              rudder, family.name(), c.name);
           const ManoeuvreRun run = run_turning_circle_holding_depth(
               vehicle, -deg_to_rad(std::abs(rudder)), kTurnDuration_s, depth, c.settings);
           TurningCircleFigures f =
@@ -319,6 +324,7 @@ ManoeuvreReport run_manoeuvre_report(const SixDofVehicle& vehicle,
     const auto add_zigzag = [&](double fin_deg, ZigZagPlane plane, double duration_s,
                                 const std::string& label, const std::string& file) {
       const double angle = deg_to_rad(fin_deg);
+      doing = label + ", " + c.name + " conditions";
       const ManoeuvreRun run = run_zigzag(body, angle, angle, plane, duration_s, c.settings);
       const ZigZagFigures z = zigzag_figures(run.trace, run.switch_times_s, angle, plane);
       files.push_back({dir + file, trace_csv(run)});
@@ -363,6 +369,8 @@ ManoeuvreReport run_manoeuvre_report(const SixDofVehicle& vehicle,
         for (double fin : zigzags_deg) {
           const double a = std::abs(fin);
           const DepthControlConfig depth = holding(family);
+          doing = fmt::format("zig-zag {:g}/{:g}, depth held by {}, {} conditions", a, a,
+                              family.name(), c.name);
           const ManoeuvreRun run = run_zigzag_holding_depth(vehicle, deg_to_rad(a), deg_to_rad(a),
                                                             kZigZagDuration_s, depth, c.settings);
           const ZigZagFigures z =
@@ -387,6 +395,7 @@ ManoeuvreReport run_manoeuvre_report(const SixDofVehicle& vehicle,
 
     // Depth change.
     const DepthChangeSettings depth;
+    doing = "depth change, " + c.name + " conditions";
     const ManoeuvreRun dive = run_depth_change(body, depth, c.settings);
     const DepthChangeFigures d = depth_change_figures(dive.trace, depth.target_depth_m);
     files.push_back({dir + "depth_change.csv", trace_csv(dive)});
@@ -420,6 +429,7 @@ ManoeuvreReport run_manoeuvre_report(const SixDofVehicle& vehicle,
       rudders.push_back(deg_to_rad(*it));
     }
     const int steps = static_cast<int>(2 * (kSpiralRudders_deg.size() - 1));  // index of −20°
+    doing = "spiral, " + c.name + " conditions";
     const std::vector<SpiralPoint> spiral =
         run_spiral(body, rudders, kSpiralHold_s, kSpiralAverage_s, c.settings);
     std::string spiral_csv = "order,direction,rudder_deg,yaw_rate_degps,heading_rate_degps\n";
@@ -462,6 +472,7 @@ ManoeuvreReport run_manoeuvre_report(const SixDofVehicle& vehicle,
       for (const ControllerType family : kDepthHoldingFamilies) {
         const DepthControlConfig depth = holding(family);
         double deviation = 0;
+        doing = fmt::format("spiral, depth held by {}, {} conditions", family.name(), c.name);
         held.push_back(run_spiral_holding_depth(vehicle, rudders, kSpiralHold_s, kSpiralAverage_s,
                                                 depth, c.settings, deviation));
         deviations.push_back(deviation);
@@ -498,6 +509,22 @@ ManoeuvreReport run_manoeuvre_report(const SixDofVehicle& vehicle,
   }
 
   return {std::move(summary), std::move(md), std::move(files)};
+}
+
+}  // namespace
+
+ManoeuvreReport run_manoeuvre_report(const SixDofVehicle& vehicle,
+                                     const ManoeuvreReportOptions& o) {
+  throw_if_invalid(o.validate());
+  std::string doing;
+  try {
+    return manoeuvre_report(vehicle, o, doing);
+  } catch (const SimulationError& error) {
+    // Named as run names its scenario: the vehicle file (or the vehicle) and the manoeuvre.
+    const std::string vehicle_text =
+        vehicle.source_file.empty() ? "vehicle '" + vehicle.name + "'" : vehicle.source_file;
+    throw error.in_file(vehicle_text + " (" + doing + ")");
+  }
 }
 
 }  // namespace auvsim

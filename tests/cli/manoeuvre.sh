@@ -105,6 +105,14 @@ for key in ("turning_circles_depth_held", "zigzags_depth_held", "spiral_depth_he
 PY
 expect_bad "no-such.toml" "$src/data/vehicles/remus100.toml" --depth-gains "$tmp/no-such.toml"
 expect_bad "did you mean 'hydro.Y_vv'" "$src/data/vehicles/remus100.toml" --set hydro.Y_vw=1
+# A diverging manoeuvre names the vehicle file and the manoeuvre, as run names its scenario.
+rc=0
+err=$("$bin" manoeuvre "$src/data/vehicles/remus100.toml" --conditions reference --rudder 10 \
+  --zigzag 10 --set hydro.M_uw=500 --out "$tmp/diverged" 2>&1 >/dev/null) || rc=$?
+[[ $rc -eq 3 ]] || fail "a diverging manoeuvre exited $rc, expected 3: $err"
+grep -qF "remus100.toml (vertical 10/10 (stern planes, θ), reference conditions): simulation stopped" \
+  <<<"$err" || fail "a diverging manoeuvre does not name the vehicle file and manoeuvre: $err"
+[[ ! -e "$tmp/diverged" ]] || fail "a diverging manoeuvre wrote outputs"
 expect_bad "10° is listed twice; list each angle once" --rudder 10,10
 expect_bad "listed twice" --zigzag 20,20
 expect_bad "must be symmetric" "$src/data/vehicles/remus100.toml" --set hydro.N_vdot=5

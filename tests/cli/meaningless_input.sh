@@ -118,4 +118,11 @@ refused "key 'vary[0].parameter': 'current.speed_std_mps' is not used by current
 sed -i 's/current.speed_std_mps/depth.fixed_fin_deg/' v.toml
 refused "'depth.fixed_fin_deg' is the fin command of controller" "$auvsim" validate v.toml
 
+# Messages name the key and value the user wrote, not a value derived from it.
+remus=$src/data/scenarios/remus100/case1.toml
+refused "propulsion.thrust_N: must be a finite number ≥ 0 N (got -20)" \
+  "$auvsim" run "$remus" --set vehicle.propulsion.thrust_N=-20 --out o
+refused "'propulsion.rpm=-5': the autopilot's 5-DOF view of the vehicle is invalid" \
+  "$auvsim" run "$remus" --set propulsion.rpm=-5 --out o
+
 echo "meaningless input: ok"
