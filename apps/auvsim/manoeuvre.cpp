@@ -4,6 +4,8 @@
 // library's report (sim/manoeuvre_report.hpp, docs/remus100.md).
 #include <fmt/format.h>
 
+#include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <utility>
@@ -69,6 +71,19 @@ int manoeuvre_command(const ManoeuvreOptions& o) {
     report.depth_gains = load_scenario_with_plant(o.depth_gains_path).depth.gains;
     report.depth_gains_file = o.depth_gains_path;
   }
+  // Progress on standard error once the work has taken more than 2 s (a fine --step), one line
+  // as each manoeuvre starts.
+  const auto started = std::chrono::steady_clock::now();
+  std::size_t index = 0;
+  report.on_manoeuvre = [&](const std::string& manoeuvre) {
+    ++index;
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    if (elapsed > 2) {
+      fmt::print(stderr, "{:.0f} s: manoeuvre {}: {}\n", elapsed, index, manoeuvre);
+      std::fflush(stderr);
+    }
+  };
   const ManoeuvreReport result = run_manoeuvre_report(vehicle, report);
 
   const std::filesystem::path out_dir(o.out_dir);

@@ -154,6 +154,16 @@ std::optional<ParameterError> ManoeuvreReportOptions::validate() const {
                                                 "0.005, 0.0025, ...), got {:g} s",
                                                 step_s)};
   }
+  if (kTurnDuration_s / step_s > kMaxTraceSamples) {
+    const double finest = 0.01 / std::floor(0.01 * kMaxTraceSamples / kTurnDuration_s);
+    return ParameterError{
+        "step_s",
+        fmt::format("{:g} s would record {:.3g} samples ({:.3g} GB) in the {:g} s turning circle; "
+                    "a trace holds at most {:.3g} samples, so the finest step is {:.3g} s",
+                    step_s, kTurnDuration_s / step_s,
+                    kTurnDuration_s / step_s * sizeof(ManoeuvreSample) / 1e9, kTurnDuration_s,
+                    kMaxTraceSamples, finest)};
+  }
   return std::nullopt;
 }
 
@@ -162,6 +172,10 @@ namespace {
 /// The report; `doing` names the manoeuvre being run, for a divergence's message.
 ManoeuvreReport manoeuvre_report(const SixDofVehicle& vehicle, const ManoeuvreReportOptions& o,
                                  std::string& doing) {
+  const auto start = [&](std::string manoeuvre) {
+    doing = std::move(manoeuvre);
+    if (o.on_manoeuvre) o.on_manoeuvre(doing);
+  };
   std::vector<ConditionsRun> conditions;
   for (const std::string& name : o.conditions) {
     conditions.push_back({name, name == "reference" ? ManoeuvreSettings::reference()
@@ -237,7 +251,7 @@ ManoeuvreReport manoeuvre_report(const SixDofVehicle& vehicle, const ManoeuvreRe
         kSteadyFrom_s, kTurnDuration_s);
     entry["turning_circles"] = nlohmann::json::array();
     for (double rudder : rudders_deg) {
-      doing = fmt::format("turning circle, rudder {:g}°, {} conditions", rudder, c.name);
+      start(fmt::format("turning circle, rudder {:g}°, {} conditions", rudder, c.name));
       const ManoeuvreRun run =
           run_turning_circle(body, -deg_to_rad(std::abs(rudder)), kTurnDuration_s, c.settings);
       TurningCircleFigures f = turning_circle_figures(run.trace, kSteadyFrom_s, kTurnDuration_s);
@@ -276,8 +290,8 @@ ManoeuvreReport manoeuvre_report(const SixDofVehicle& vehicle, const ManoeuvreRe
       for (const ControllerType family : kDepthHoldingFamilies) {
         for (double rudder : rudders_deg) {
           const DepthControlConfig depth = holding(family);
-          doing = fmt::format("turning circle, rudder {:g}°, depth held by {}, {} conditions",
-                              rudder, family.name(), c.name);
+          start(fmt::format("turning circle, rudder {:g}°, depth held by {}, {} conditions", rudder,
+                            family.name(), c.name));
           const ManoeuvreRun run = run_turning_circle_holding_depth(
               vehicle, -deg_to_rad(std::abs(rudder)), kTurnDuration_s, depth, c.settings);
           TurningCircleFigures f =
@@ -324,7 +338,7 @@ ManoeuvreReport manoeuvre_report(const SixDofVehicle& vehicle, const ManoeuvreRe
     const auto add_zigzag = [&](double fin_deg, ZigZagPlane plane, double duration_s,
                                 const std::string& label, const std::string& file) {
       const double angle = deg_to_rad(fin_deg);
-      doing = label + ", " + c.name + " conditions";
+      start(label + ", " + c.name + " conditions");
       const ManoeuvreRun run = run_zigzag(body, angle, angle, plane, duration_s, c.settings);
       const ZigZagFigures z = zigzag_figures(run.trace, run.switch_times_s, angle, plane);
       files.push_back({dir + file, trace_csv(run)});
@@ -369,8 +383,8 @@ ManoeuvreReport manoeuvre_report(const SixDofVehicle& vehicle, const ManoeuvreRe
         for (double fin : zigzags_deg) {
           const double a = std::abs(fin);
           const DepthControlConfig depth = holding(family);
-          doing = fmt::format("zig-zag {:g}/{:g}, depth held by {}, {} conditions", a, a,
-                              family.name(), c.name);
+          start(fmt::format("zig-zag {:g}/{:g}, depth held by {}, {} conditions", a, a,
+                            family.name(), c.name));
           const ManoeuvreRun run = run_zigzag_holding_depth(vehicle, deg_to_rad(a), deg_to_rad(a),
                                                             kZigZagDuration_s, depth, c.settings);
           const ZigZagFigures z =
@@ -395,7 +409,7 @@ ManoeuvreReport manoeuvre_report(const SixDofVehicle& vehicle, const ManoeuvreRe
 
     // Depth change.
     const DepthChangeSettings depth;
-    doing = "depth change, " + c.name + " conditions";
+    start("depth change, " + c.name + " conditions");
     const ManoeuvreRun dive = run_depth_change(body, depth, c.settings);
     const DepthChangeFigures d = depth_change_figures(dive.trace, depth.target_depth_m);
     files.push_back({dir + "depth_change.csv", trace_csv(dive)});
@@ -429,7 +443,7 @@ ManoeuvreReport manoeuvre_report(const SixDofVehicle& vehicle, const ManoeuvreRe
       rudders.push_back(deg_to_rad(*it));
     }
     const int steps = static_cast<int>(2 * (kSpiralRudders_deg.size() - 1));  // index of −20°
-    doing = "spiral, " + c.name + " conditions";
+    start("spiral, " + c.name + " conditions");
     const std::vector<SpiralPoint> spiral =
         run_spiral(body, rudders, kSpiralHold_s, kSpiralAverage_s, c.settings);
     std::string spiral_csv = "order,direction,rudder_deg,yaw_rate_degps,heading_rate_degps\n";
@@ -472,7 +486,7 @@ ManoeuvreReport manoeuvre_report(const SixDofVehicle& vehicle, const ManoeuvreRe
       for (const ControllerType family : kDepthHoldingFamilies) {
         const DepthControlConfig depth = holding(family);
         double deviation = 0;
-        doing = fmt::format("spiral, depth held by {}, {} conditions", family.name(), c.name);
+        start(fmt::format("spiral, depth held by {}, {} conditions", family.name(), c.name));
         held.push_back(run_spiral_holding_depth(vehicle, rudders, kSpiralHold_s, kSpiralAverage_s,
                                                 depth, c.settings, deviation));
         deviations.push_back(deviation);

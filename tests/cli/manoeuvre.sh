@@ -115,6 +115,7 @@ grep -qF "remus100.toml (vertical 10/10 (stern planes, θ), reference conditions
 [[ ! -e "$tmp/diverged" ]] || fail "a diverging manoeuvre wrote outputs"
 expect_bad "10° is listed twice; list each angle once" --rudder 10,10
 expect_bad "listed twice" --zigzag 20,20
+expect_bad "a trace holds at most 4e+06 samples, so the finest step is 7.52e-05 s" --step 1e-9
 expect_bad "must be symmetric" "$src/data/vehicles/remus100.toml" --set hydro.N_vdot=5
 expect_bad "KEY=VALUE" "$src/data/vehicles/remus100.toml" --set hydro.Y_vv
 expect_bad "--conditions" "$src/data/vehicles/remus100.toml" --conditions sometimes

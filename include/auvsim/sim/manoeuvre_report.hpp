@@ -8,6 +8,7 @@
 // CSV traces by their path relative to the output folder. docs/remus100.md defines the figures.
 #pragma once
 
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -33,8 +34,16 @@ struct ManoeuvreReportOptions {
   /// as the KEY=VALUE list that made them (kept in `data`).
   std::string changes_text;
   std::vector<std::string> changes;
+  /// Called as each manoeuvre starts, with its name ("turning circle, rudder 10°, reference
+  /// conditions"), for progress on long work; may be empty.
+  std::function<void(const std::string& manoeuvre)> on_manoeuvre;
 
-  /// Keys "conditions" (each reference or realistic) and "step_s" (divides 0.01 s).
+  /// The most samples one manoeuvre's trace may hold (every RK4 step is a sample, 152 bytes):
+  /// the 300 s turning circle at step_s = 0.01/133 s, about 0.6 GB.
+  static constexpr double kMaxTraceSamples = 4e6;
+
+  /// Keys "conditions" (each reference or realistic) and "step_s" (divides 0.01 s, and leaves
+  /// the longest trace within kMaxTraceSamples).
   std::optional<ParameterError> validate() const;
 };
 
