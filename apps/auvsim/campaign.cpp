@@ -153,8 +153,10 @@ int run_into_store(const CampaignRunOptions& o, const campaign::CampaignSpec& sp
 /// on any rank ends all of them (MPI_Abort) after its message.
 int campaign_run_mpi(const CampaignRunOptions& o) {
   campaign::MpiSession mpi;
+  bool loaded = false;
   try {
     const campaign::CampaignSpec spec = campaign::load_campaign(o.campaign_path);
+    loaded = true;
     enable_graceful_stop();
     if (mpi.rank() != 0) {
       campaign::run_campaign_mpi(spec, {}, nullptr, {});
@@ -162,17 +164,30 @@ int campaign_run_mpi(const CampaignRunOptions& o) {
     }
     campaign::CampaignStore store(o.store_path, spec, o.start_new, AUVSIM_VERSION);
     const std::vector<campaign::RunKey> todo = store.missing_runs();
+    // After `kill -9` of mpirun the ranks are orphaned (their parent changes): the writer then
+    // stops handing out runs, stores those in flight and ends, so that no rank goes on writing.
+    const pid_t parent = getppid();
     return run_into_store(o, spec, store, todo,
                           fmt::format("{} MPI ranks ({} computing)", mpi.size(), mpi.size() - 1),
                           [&](ProgressSink& progress) {
-                            campaign::run_campaign_mpi(spec, todo, &progress, [] {
-                              return graceful_stop_requested() != 0;
+                            campaign::run_campaign_mpi(spec, todo, &progress, [parent] {
+                              return graceful_stop_requested() != 0 || getppid() != parent;
                             });
                           });
   } catch (const std::exception& error) {
-    fmt::print(stderr, "error: rank {}: {}\n", mpi.rank(), error.what());
-    std::fflush(stderr);
-    campaign::MpiSession::abort(error.what()[0] ? kExitInput : 1);
+    const ErrorReport report = report_of(error);
+    if (mpi.rank() != 0 && !loaded) {
+      // Every rank reads the same campaign file and fails alike: rank 0 reports it once and
+      // ends them all; this rank waits for that, quietly.
+      end_quietly_on_signal();
+      std::this_thread::sleep_for(std::chrono::seconds(10));
+    } else {
+      fmt::print(stderr, "error: {}{}\n",
+                 mpi.rank() == 0 ? std::string() : fmt::format("rank {}: ", mpi.rank()),
+                 report.message);
+      std::fflush(stderr);
+    }
+    campaign::MpiSession::abort(report.status);
   }
 }
 

@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "auvsim/core/error.hpp"
+#include "auvsim/core/parameters.hpp"
 #include "auvsim/io/outputs.hpp"
 
 namespace auvsim::cli {
@@ -49,6 +50,9 @@ const char* signal_name(int signal) {
   }
 }
 
+/// Set by end_quietly_on_signal: the interruption's message is another process's to give.
+std::atomic<bool> quiet_interruption{false};
+
 [[noreturn]] void end_on(int signal) {
   interruption_started = true;  // from now on main leaves the ending to this thread
   stop_output_writes();
@@ -60,11 +64,13 @@ const char* signal_name(int signal) {
     if (waitpid(child, nullptr, WNOHANG) == 0) kill(child, SIGKILL);
   }
   std::fflush(stdout);
-  std::fprintf(stderr,
-               "error: interrupted by %s; every output file written is complete, the rest were "
-               "not written\n",
-               signal_name(signal));
-  std::fflush(stderr);
+  if (!quiet_interruption) {
+    std::fprintf(stderr,
+                 "error: interrupted by %s; every output file written is complete, the rest were "
+                 "not written\n",
+                 signal_name(signal));
+    std::fflush(stderr);
+  }
   std::_Exit(128 + signal);
 }
 
@@ -99,6 +105,11 @@ void set_child_process(pid_t child) { child_process.store(child); }
 
 void enable_graceful_stop() { graceful_stop_enabled = true; }
 
+void end_quietly_on_signal() {
+  quiet_interruption = true;
+  graceful_stop_enabled = false;
+}
+
 int graceful_stop_requested() { return graceful_stop_signal.load(); }
 
 std::string signal_text(int signal) { return signal_name(signal); }
@@ -113,6 +124,18 @@ void check_output_folder(const std::string& option, const std::string& directory
                          const std::vector<std::string>& names) {
   const std::string problem = output_folder_problem(directory, names);
   if (!problem.empty()) throw InputError("command line", 0, option, problem);
+}
+
+ErrorReport report_of(const std::exception& error) {
+  if (dynamic_cast<const InputError*>(&error) ||
+      dynamic_cast<const InvalidParameterError*>(&error)) {
+    return {kExitInput, error.what()};
+  }
+  if (const auto* simulation = dynamic_cast<const SimulationError*>(&error)) {
+    return {kExitSimulation, (simulation->file().empty() ? "" : simulation->file() + ": ") +
+                                 "simulation stopped " + simulation->situation()};
+  }
+  return {1, error.what()};
 }
 
 void check_output_file(const std::string& option, const std::string& path) {

@@ -21,6 +21,15 @@ namespace auvsim::cli {
 inline constexpr int kExitInput = 2;
 inline constexpr int kExitSimulation = 3;
 
+/// The exit status and the message of an error that ends a command: bad input (InputError,
+/// InvalidParameterError) 2, a run that left its physical bounds (SimulationError) 3, any other
+/// 1. main and every MPI rank report errors through it, so both exit alike.
+struct ErrorReport {
+  int status = 1;
+  std::string message;
+};
+ErrorReport report_of(const std::exception& error);
+
 /// A shipped file: from the working directory (a checkout) if there, else from the source
 /// tree the binary was built from.
 std::string data_path(const std::string& relative);
@@ -149,6 +158,9 @@ void handle_interruptions();
 /// are stored): the first SIGINT/SIGTERM/SIGHUP/SIGQUIT only sets graceful_stop_requested(),
 /// which the command polls; a second signal ends the program as handle_interruptions says.
 void enable_graceful_stop();
+/// From now on a signal ends the program at once and without a message (an MPI rank waiting
+/// for rank 0, which reports the error, to end every rank).
+void end_quietly_on_signal();
 /// The signal number of a graceful stop request, 0 if none came.
 int graceful_stop_requested();
 /// "SIGINT", "SIGTERM", ... for messages.

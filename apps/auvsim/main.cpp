@@ -22,19 +22,10 @@ int main(int argc, char** argv) {
   std::string message;
   try {
     status = command_line.run();
-  } catch (const InputError& error) {
-    message = error.what();
-    status = cli::kExitInput;
-  } catch (const InvalidParameterError& error) {
-    message = error.what();
-    status = cli::kExitInput;
-  } catch (const SimulationError& error) {
-    message = (error.file().empty() ? "" : error.file() + ": ") + "simulation stopped " +
-              error.situation();
-    status = cli::kExitSimulation;
   } catch (const std::exception& error) {
-    message = error.what();
-    status = 1;
+    const cli::ErrorReport report = cli::report_of(error);
+    status = report.status;
+    message = report.message;
   }
   cli::wait_if_interrupted();
   if (!message.empty()) fmt::print(stderr, "error: {}\n", message);

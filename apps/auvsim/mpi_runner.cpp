@@ -1,5 +1,7 @@
 #include "mpi_runner.hpp"
 
+#include <unistd.h>
+
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
@@ -151,9 +153,15 @@ MpiSession::MpiSession() {
   MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
+  parent_ = getppid();
 }
 
-MpiSession::~MpiSession() { MPI_Finalize(); }
+MpiSession::~MpiSession() {
+  // Orphaned (mpirun was killed): the runtime MPI_Finalize talks to is gone, and would wait
+  // for it for ever.
+  if (getppid() != parent_) std::_Exit(0);
+  MPI_Finalize();
+}
 
 void MpiSession::abort(int status) {
   MPI_Abort(MPI_COMM_WORLD, status);

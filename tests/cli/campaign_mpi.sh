@@ -48,4 +48,50 @@ pkill -9 -f "campaign run $work/c.toml --store $work/part.sqlite" 2>/dev/null ||
 mpirun --oversubscribe -n 3 "$auvsim_mpi" campaign run "$work/c.toml" --store "$work/part.sqlite" --quiet
 "$auvsim" campaign export "$work/part.sqlite" --out "$work/part.csv"
 cmp "$work/one.csv" "$work/part.csv" || { echo "a killed and resumed MPI campaign differs"; exit 1; }
+
+# MPI behaves like threads. A changed campaign exits 1 as under threads, reported once.
+sed 's/^samples = 12/samples = 13/' "$work/c.toml" > "$work/changed.toml"
+"$auvsim" campaign run "$work/c.toml" --store "$work/threads.sqlite" --threads 1 --quiet
+set +e
+threads_out=$("$auvsim" campaign run "$work/changed.toml" --store "$work/threads.sqlite" --quiet 2>&1)
+threads_status=$?
+out=$(mpirun --oversubscribe -n 3 "$auvsim_mpi" campaign run "$work/changed.toml" --store "$work/mpi.sqlite" --quiet 2>&1)
+status=$?
+set -e
+[ "$status" -eq "$threads_status" ] && [ "$status" -eq 1 ] ||
+  { echo "a changed campaign exits $status under MPI, $threads_status under threads: $out"; exit 1; }
+[ "$(grep -c "holds another campaign" <<<"$out")" -eq 1 ] || { echo "not reported once: $out"; exit 1; }
+# A bad campaign file: exit 2, reported once (every rank reads it; rank 0 speaks).
+echo 'samples = 0' >"$work/bad.toml"
+cat "$work/c.toml" >>"$work/bad.toml"
+set +e
+out=$(mpirun --oversubscribe -n 3 "$auvsim_mpi" campaign run "$work/bad.toml" --store "$work/bad.sqlite" --quiet 2>&1)
+status=$?
+set -e
+[ "$status" -eq 2 ] || { echo "a bad campaign under MPI exits $status: $out"; exit 1; }
+[ "$(grep -c "^error:" <<<"$out")" -eq 1 ] || { echo "a bad campaign reported per rank: $out"; exit 1; }
+# SIGTERM to mpirun: rank 0 stops handing out runs, stores those in flight and says so; the
+# store resumes to the same bits. (mpirun itself exits 1 whenever it is signalled.)
+sed -e 's/^samples = .*/samples = 400/' -e "s|^scenario = .*|scenario = \"$src/data/scenarios/case4.toml\"|" \
+  "$src/data/campaigns/case4-seeds.toml" > "$work/long.toml"
+mpirun --oversubscribe -n 3 "$auvsim_mpi" campaign run "$work/long.toml" --store "$work/long.sqlite" \
+  --quiet 2>"$work/term.err" &
+pid=$!
+sleep 3
+kill -TERM "$pid"
+wait "$pid" || true
+grep -q "interrupted by SIGTERM: .* runs stored in this call" "$work/term.err" ||
+  { echo "SIGTERM under MPI: $(cat "$work/term.err")"; exit 1; }
+# kill -9 of mpirun: within seconds no rank is left (none goes on writing the store).
+mpirun --oversubscribe -n 3 "$auvsim_mpi" campaign run "$work/long.toml" --store "$work/long.sqlite" \
+  --quiet 2>/dev/null &
+pid=$!
+sleep 2
+kill -9 "$pid"
+wait "$pid" 2>/dev/null || true
+for _ in $(seq 50); do
+  pgrep -f "campaign run $work/long.toml" >/dev/null || break
+  sleep 0.1
+done
+! pgrep -f "campaign run $work/long.toml" >/dev/null || { echo "ranks outlived mpirun -9"; exit 1; }
 echo "cli.campaign_mpi: ok (1 thread = 2 threads = 3 ranks, bit for bit)"
