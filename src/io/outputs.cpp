@@ -258,16 +258,17 @@ class RowWriter {
 
 }  // namespace
 
-std::string trace_csv_header(std::span<const GuidanceLogField> guidance_fields) {
+std::string trace_csv_header(std::span<const GuidanceLogField> guidance_fields, bool roll) {
   static const std::string header =
       "time_s,x_m,y_m,z_m,theta_deg,psi_deg,u_mps,v_mps,w_mps,q_degps,r_degps,u_r_mps,v_r_mps,"
       "w_r_mps,psi_ref_deg,z_ref_m,theta_ref_deg,rudder_cmd_deg,rudder_deg,elevator_cmd_deg,"
       "elevator_deg,thrust_N,current_north_mps,current_east_mps,current_down_mps,"
       "current_speed_mps";
   std::string out = header;
+  if (roll) out += ",phi_deg,p_degps";
   for (const GuidanceLogField& field : guidance_fields) {
     const std::string column = "," + field.name + ",";
-    if (("," + header + ",").find(column) != std::string::npos) {
+    if (("," + header + ",phi_deg,p_degps,").find(column) != std::string::npos) {
       throw InvalidParameterError({field.name,
                                    "a guidance log field may not take the name of a "
                                    "trace column of the loop's own"});
@@ -278,7 +279,7 @@ std::string trace_csv_header(std::span<const GuidanceLogField> guidance_fields) 
   return out;
 }
 
-void append_trace_csv_row(std::string& out, const LogRecord& s) {
+void append_trace_csv_row(std::string& out, const LogRecord& s, bool roll) {
   RowWriter row(out);
   const VehicleLog& x = s.vehicle;
   row.fixed4(s.time_s);
@@ -299,6 +300,12 @@ void append_trace_csv_row(std::string& out, const LogRecord& s) {
     row.general(value);
   }
   row.general(s.current_speed_mps, false);
+  if (roll) {
+    for (double value : {rad_to_deg(x.phi_rad), rad_to_deg(x.p_radps)}) {
+      out.push_back(',');
+      row.general(value, false);
+    }
+  }
   for (double value : s.guidance_log.view()) {
     out.push_back(',');
     row.general(value, false);
@@ -307,13 +314,13 @@ void append_trace_csv_row(std::string& out, const LogRecord& s) {
 }
 
 std::string trace_to_csv(const std::vector<LogRecord>& trace, std::size_t stride,
-                         std::span<const GuidanceLogField> guidance_fields) {
-  std::string out = trace_csv_header(guidance_fields);
+                         std::span<const GuidanceLogField> guidance_fields, bool roll) {
+  std::string out = trace_csv_header(guidance_fields, roll);
   stride = std::max<std::size_t>(stride, 1);
   out.reserve(out.size() + (trace.size() / stride + 1) * 300);
   for (std::size_t k = 0; k < trace.size(); ++k) {
     if (k % stride != 0 && k + 1 != trace.size()) continue;
-    append_trace_csv_row(out, trace[k]);
+    append_trace_csv_row(out, trace[k], roll);
   }
   return out;
 }
@@ -354,7 +361,8 @@ void write_run_outputs(const std::string& directory, const Scenario& scenario,
   }
   const fs::path dir(directory);
   write_files_together(
-      {{(dir / "trace.csv").string(), trace_to_csv(result.trace, 1, result.guidance_fields)},
+      {{(dir / "trace.csv").string(),
+        trace_to_csv(result.trace, 1, result.guidance_fields, scenario.six_dof_plant.has_value())},
        {(dir / "summary.json").string(), summary_to_json(scenario, result.metrics, changes)}});
 }
 
@@ -377,7 +385,8 @@ CsvTraceSink::CsvTraceSink(std::string path, std::size_t stride)
 
 void CsvTraceSink::on_start(const RunStart& run) {
   if (header_written_) return;  // every row is written after the header: the buffer is empty
-  buffer_ = trace_csv_header(run.guidance_fields);
+  buffer_ = trace_csv_header(run.guidance_fields, run.roll);
+  roll_ = run.roll;
   header_written_ = true;
 }
 
@@ -402,7 +411,7 @@ void CsvTraceSink::flush_buffer() {
 void CsvTraceSink::on_tick(const LogRecord& record) {
   if (!header_written_) on_start({});
   if (record.tick % stride_ == 0) {
-    append_trace_csv_row(buffer_, record);
+    append_trace_csv_row(buffer_, record, roll_);
     last_pending_ = false;
   } else {
     last_ = record;
@@ -413,7 +422,7 @@ void CsvTraceSink::on_tick(const LogRecord& record) {
 
 void CsvTraceSink::on_finish() {
   if (!header_written_) on_start({});
-  if (last_pending_) append_trace_csv_row(buffer_, last_);
+  if (last_pending_) append_trace_csv_row(buffer_, last_, roll_);
   flush_buffer();
   const int fd = fd_;
   fd_ = -1;

@@ -14,14 +14,15 @@ make_case() {  # name log_period
     "$src/data/scenarios/case2.toml" >"$tmp/$1.toml"
 }
 
-# The documented columns: the backticked names in the first cell of the trace.csv table.
+# The documented columns: the backticked names in the first cell of the trace.csv table (but
+# the 6-DOF plant's roll columns, checked at the end).
 expected=$(python3 - "$src/docs/output-format.md" <<'PY'
 import re, sys
 text = open(sys.argv[1], encoding="utf-8").read()
 section = text.split("## `auvsim run", 1)[1].split("DIR/summary.json", 1)[0]
 names = []
 for line in section.splitlines():
-    if line.startswith("| `"):
+    if line.startswith("| `") and "only where the plant is a 6-DOF" not in line:
         names += re.findall(r"`([^`]+)`", line.split("|")[1])
 print(",".join(names))
 PY
@@ -67,4 +68,16 @@ check_run coarse 0.1 201        # 20 s / 0.1 s + 1
 # Running again into the same folder replaces the files whole.
 "$bin" run "$tmp/coarse.toml" --out "$tmp/out_coarse" >/dev/null || fail "second run exited $?"
 [[ $(($(wc -l <"$tmp/out_coarse/trace.csv") - 1)) -eq 201 ]] || fail "rerun changed the row count"
+
+# A 6-DOF plant's trace also carries roll and roll rate (docs/output-format.md); a 5-DOF one not.
+head -1 "$tmp/out_coarse/trace.csv" | grep -q "phi_deg" && fail "a 5-DOF trace has roll columns"
+"$bin" run "$src/data/scenarios/remus100/case2.toml" --out "$tmp/out_6dof" >/dev/null ||
+  fail "6-DOF run exited $?"
+/usr/bin/python3 - "$tmp/out_6dof/trace.csv" <<'PY' || fail "6-DOF trace lacks roll"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+names = list(rows[0].keys())
+assert names[names.index("current_speed_mps") + 1:][:2] == ["phi_deg", "p_degps"], names
+assert max(abs(float(r["phi_deg"])) for r in rows) > 0.01, "the vehicle never rolled"
+PY
 echo "ok"

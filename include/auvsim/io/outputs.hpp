@@ -48,15 +48,18 @@ std::string output_file_problem(const std::string& path);
 /// group of files is half written.
 void stop_output_writes();
 
-/// The CSV header row (names with units), then the guidance law's own columns, where it has
-/// any (their names carry their units: "cross_track_m").
-std::string trace_csv_header(std::span<const GuidanceLogField> guidance_fields = {});
-/// Appends one record as a CSV row (with its newline), its guidance log values last.
-void append_trace_csv_row(std::string& out, const LogRecord& record);
+/// The CSV header row (names with units), then `phi_deg,p_degps` for a plant that rolls
+/// (`roll`: a 6-DOF one), then the guidance law's own columns, where it has any (their names
+/// carry their units: "cross_track_m").
+std::string trace_csv_header(std::span<const GuidanceLogField> guidance_fields = {},
+                             bool roll = false);
+/// Appends one record as a CSV row (with its newline), its roll columns where `roll`, its
+/// guidance log values last.
+void append_trace_csv_row(std::string& out, const LogRecord& record, bool roll = false);
 
 /// The trace as CSV text: the header, then every `stride`-th record plus the last.
 std::string trace_to_csv(const std::vector<LogRecord>& trace, std::size_t stride = 1,
-                         std::span<const GuidanceLogField> guidance_fields = {});
+                         std::span<const GuidanceLogField> guidance_fields = {}, bool roll = false);
 
 /// A JSON object (as text) with the scenario's identity, timing, gains and the run's metrics;
 /// `changes` (e.g. `auvsim run --set` arguments), where given, as "changes".
@@ -88,6 +91,7 @@ class CsvTraceSink final : public TickSink {
  private:
   void flush_buffer();
   bool header_written_ = false;
+  bool roll_ = false;  ///< the run's plant rolls: roll columns (RunStart::roll)
   std::string path_;
   std::string partial_path_;
   std::size_t stride_;

@@ -40,6 +40,7 @@ class SixDofModel {
   using State = std::array<double, kSixDofModelStateSize>;
   using Input = PlantInput;  ///< fin commands in the autopilot's convention, thrust [N]
 
+  static constexpr bool kHasRoll = true;  ///< φ and p are states (RunStart::roll)
   static constexpr double kMaxSpeedThroughWater_mps = 20;
   static constexpr double kMaxDepthMagnitude_m = 1e4;
 

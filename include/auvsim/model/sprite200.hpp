@@ -100,6 +100,7 @@ class Sprite200Model {
   using Input = PlantInput;
 
   /// Physical bounds of a run: beyond them the state is reported as diverged.
+  static constexpr bool kHasRoll = false;      ///< 5-DOF: φ = p = 0 (RunStart::roll)
   static constexpr double kMaxPitch_deg = 85;  ///< the 5-DOF kinematics are singular at ±90°
   static constexpr double kMaxSpeedThroughWater_mps = 20;
   static constexpr double kMaxDepthMagnitude_m = 1e4;

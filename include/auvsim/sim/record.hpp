@@ -37,6 +37,8 @@ struct RunStart {
   /// The names, units and meanings of LogRecord::guidance_log's values; valid during
   /// on_start only (copy what is kept).
   std::span<const GuidanceLogField> guidance_fields;
+  /// Whether the plant rolls (a 6-DOF one): its roll and roll rate are then worth logging.
+  bool roll = false;
 };
 
 /// An observer of a run. on_start is called once before the first tick, on_tick at every

@@ -138,7 +138,9 @@ std::optional<typename BasicSimulator<Model>::TickPlan> BasicSimulator<Model>::b
   if (planned_) throw std::logic_error("Simulator::begin_step: the planned tick has not ended");
   if (!started_) {
     started_ = true;
-    const RunStart start{autopilot_.guidance().log_fields()};
+    bool roll = false;  // a model that says it rolls (Model::kHasRoll)
+    if constexpr (requires { Model::kHasRoll; }) roll = Model::kHasRoll;
+    const RunStart start{autopilot_.guidance().log_fields(), roll};
     for (TickSink* sink : sinks_) sink->on_start(start);
   }
   const double t = time_s();
