@@ -6,7 +6,12 @@ against the paper's BISMC on the four current cases.
 
 The law, on the heading model I_r ṙ = f_N(u, v, r) + τ_r (paper eq. 8):
     τ_r = I_r (ψ̈_d − kp ψ_e − kd (r − ψ̇_d)) − f_N(u, v, r),   ψ_e = wrap(ψ − ψ_d)
-It has no integral term, so a current leaves a steady heading error: the ranking shows it.
+Under a current it keeps a steady heading error, and the ranking shows it. Not because the
+current turns the vehicle: in this model (velocity synthesis) a uniform current puts no yaw
+moment on it. The error comes from the model term f_N, which the law evaluates with the
+measured over-ground velocities, while the hull feels the velocities through the water; the
+difference is a constant moment the law does not cancel, and with no integral term nothing
+removes it (BISMC's integral does; docs/controllers.md, C1).
 """
 import argparse
 import pathlib
