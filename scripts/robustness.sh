@@ -46,8 +46,12 @@ doc=docs/robustness.md
   echo
   echo "## Which of the paper's claims survive"
   echo
-  echo "A claim holds when BISMC has the lowest mean of the metric and beats each other"
-  echo "controller on most samples with a Wilcoxon p < 0.01 (\`scripts/robustness_claims.py\`)."
+  echo "A claim holds when BISMC has the lowest mean of the metric and, against each other"
+  echo "controller, wins on most samples with a Wilcoxon p < 0.01 and an effect of the same sign"
+  echo "(rank-biserial r > 0 and a negative mean paired difference). Beside each p stand the effect"
+  echo "sizes: r, labelled negligible (|r| < 0.1), small (< 0.3), medium (< 0.5) or large, and the"
+  echo "mean paired difference relative to the other controller's mean"
+  echo "(\`scripts/robustness_claims.py\`)."
   echo
   /usr/bin/python3 scripts/robustness_claims.py "${campaigns[@]/#/$out/}"
   echo
