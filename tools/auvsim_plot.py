@@ -54,6 +54,11 @@ CONTROLLER_LABELS = {"bc": "BC", "smc": "SMC", "bismc": "BISMC"}
 CONTROLLER_COLORS = {"bc": "#0072B2", "smc": "#D55E00", "bismc": "#009E73"}
 # SMC, whose fins chatter, is drawn underneath so that it does not hide the other two.
 CONTROLLER_ZORDER = {"smc": 2.0, "bc": 2.1, "bismc": 2.2}
+# Trajectory figures: where the paths overlap, the wide solid, dashed and dotted lines still
+# show all three.
+CONTROLLER_PATH_STYLE = {"bc": {"linestyle": "-", "linewidth": 3.0, "alpha": 0.55},
+                         "smc": {"linestyle": "--", "linewidth": 1.6},
+                         "bismc": {"linestyle": ":", "linewidth": 1.8}}
 REFERENCE_STYLE = {"color": "black", "linestyle": "--", "linewidth": 1.2, "zorder": 2.5}
 # Turning-test angles get colours no controller uses.
 TURN_COLORS = ("#CC79A7", "#E69F00", "#56B4E9", "#000000", "#999999", "#F0E442")
@@ -227,6 +232,16 @@ class Results:
     def traces(self, case: int, columns: Sequence[str]) -> Dict[str, Dict[str, np.ndarray]]:
         return {c: self.trace(case, c, columns) for c in CONTROLLERS}
 
+    def fin_limit_deg(self, case: int) -> Optional[float]:
+        """The fins' angle limit of the case's runs (summary.json `fin_limit_deg`), or None
+        where the summaries do not give one."""
+        path = self.trace_path(case, CONTROLLERS[0]).with_name("summary.json")
+        try:
+            value = _read_json(path).get("fin_limit_deg")
+        except InputError:
+            return None
+        return float(value) if isinstance(value, (int, float)) and math.isfinite(value) else None
+
     def turn(self) -> Tuple[float, List[TurnRun]]:
         """(vehicle length L [m], one TurnRun per rudder angle listed in turn_summary.json)."""
         if self._turn is None:
@@ -379,12 +394,21 @@ def _add_zoom_insets(ax, traces, ycol, windows, notes):
         ylo, yhi = _data_range(ys) if ys else (lo, hi)
         pad = 0.08 * (yhi - ylo)
         ins.set_xlim(t0, t1)
-        ins.set_ylim(ylo - pad, yhi + pad)
+        # Within the main axes' data band, so that the box marking the window stays inside
+        # the frame.
+        ins.set_ylim(max(ylo - pad, lo - 0.035 * span), min(yhi + pad, hi + 0.035 * span))
         ins.tick_params(labelsize=7, pad=1.5)
         ins.grid(True, alpha=0.3)
-        ins.set_title(f"zoom {t0:g}–{t1:g} s [deg]", fontsize=7.5, pad=2)
+        ins.set_title(f"{k + 1}: zoom {t0:g}–{t1:g} s [deg]", fontsize=7.5, pad=2)
         ins.set_facecolor("white")
-        ax.indicate_inset_zoom(ins, edgecolor="0.35", alpha=0.9)
+        # The window is marked by a numbered box; no connector lines, which would cross the
+        # data and the axis.
+        _, connectors = ax.indicate_inset_zoom(ins, edgecolor="0.35", alpha=0.9)
+        for line in connectors:
+            line.set_visible(False)
+        y_top = ins.get_ylim()[1]
+        ax.annotate(f"{k + 1}", (t0, y_top), xytext=(1, 1), textcoords="offset points",
+                    fontsize=7.5, color="0.25", va="bottom", ha="left")
         insets.append(ins)
     return insets
 
@@ -432,8 +456,9 @@ def _draw_turning(d: dict, notes: List[str]):
     ax.set_aspect("equal", adjustable="datalim")
     ax.set_xlabel("Y/L: east y (NED) / L [–]")
     ax.set_ylabel("X/L: north x (NED) / L [–]")
-    ax.set_title(f"Turning test at fixed rudder angles (L = {L:g} m)")
-    ax.legend(loc="best", framealpha=0.9)
+    ax.set_title(f"Turning test at fixed rudder angles (L = {L:g} m)", pad=48)
+    # Above the axes: inside it would cover a circle.
+    _legend_above(ax, ncol=2)
     return fig
 
 
@@ -502,7 +527,7 @@ def _draw_tracking(d: dict, notes: List[str]):
 def _load_fin(case: int, column: str, windows):
     cols = ("time_s", column)
     return lambda res: {"case": case, "column": column, "windows": windows,
-                        "traces": res.traces(case, cols)}
+                        "traces": res.traces(case, cols), "limit_deg": res.fin_limit_deg(case)}
 
 
 def _fin_figure(name_word: str, label: str):
@@ -510,11 +535,19 @@ def _fin_figure(name_word: str, label: str):
         fig, ax = _new_figure(SIZE_FIN)
         gid = "rudder" if d["column"] == "rudder_deg" else "elevator"
         _plot_controllers(ax, d["traces"], d["column"], gid)
+        limit = d.get("limit_deg")
+        if limit is not None:
+            for sign in (1, -1):
+                ax.axhline(sign * limit, color="0.45", linestyle=":", linewidth=1.0, zorder=1.5,
+                           gid=f"saturation:{'+' if sign > 0 else '-'}",
+                           label=f"saturation ±{limit:g}°" if sign > 0 else None)
+        else:
+            notes.append("no fin_limit_deg in the runs' summary.json: no saturation lines")
         if d["windows"]:
             _add_zoom_insets(ax, d["traces"], d["column"], d["windows"], notes)
         ax.set_xlabel(LABEL_TIME)
         ax.set_ylabel(label)
-        _legend_above(ax, ncol=3)
+        _legend_above(ax, ncol=4)
         _set_case_title(fig, d["case"], name_word)
         return fig
 
@@ -531,8 +564,9 @@ def _draw_trajectory(d: dict, notes: List[str]):
     tr = d["traces"]
     for c in CONTROLLERS:
         t = tr[c]
+        # Line styles as well as colours: the three paths often lie on one another.
         style = {"color": CONTROLLER_COLORS[c], "label": CONTROLLER_LABELS[c],
-                 "zorder": CONTROLLER_ZORDER[c]}
+                 "zorder": CONTROLLER_ZORDER[c], **CONTROLLER_PATH_STYLE[c]}
         ax_p.plot(t["y_m"], t["x_m"], gid=f"plan:{c}", **style)
         ax_s.plot(t["x_m"], t["z_m"], gid=f"side:{c}", **style)
     start = tr[CONTROLLERS[0]]

@@ -333,6 +333,7 @@ std::string summary_to_json(const Scenario& s, const RunMetrics& metrics,
   if (!changes.empty()) j["changes"] = changes;
   j["vehicle"] = s.vehicle.name;
   j["vehicle_file"] = s.vehicle.source_file;
+  j["fin_limit_deg"] = rad_to_deg(s.vehicle.servo.max_angle_rad);
   j["seed"] = s.seed;
   j["current_model"] = to_string(s.current.model);
   j["heading_controller"] = to_string(s.heading.type);

@@ -204,7 +204,8 @@ def make_fixture(root, duration=200.0, dt=0.1, turn_duration=60.0):
                 "fins": {},
             }
             (run_dir / "summary.json").write_text(json.dumps({
-                "scenario": f"case{case}_{c}", "vehicle": "sprite200", "seed": 7,
+                "scenario": f"case{case}_{c}", "vehicle": "sprite200", "fin_limit_deg": 30.0,
+                "seed": 7,
                 "timing": {"duration_s": duration, "log_dt_s": dt}, "metrics": m,
             }, indent=1))
             metrics["cases"][f"case{case}"][c.upper()] = {"ours": m, "paper": {}}

@@ -400,6 +400,12 @@ class PlottedDataTest(unittest.TestCase):
         for name, case, column, _ in FIN_FIGURES:
             lines = lines_by_gid(self.s.figures[name])
             gid = column.split("_")[0]
+            # The servo's angle limit, from the runs' summary.json, as two dotted lines.
+            limit = json.loads((self.src / "runs" / f"case{case}" / "bc" /
+                                "summary.json").read_text())["fin_limit_deg"]
+            for sign in "+-":
+                ys = lines.pop(f"saturation:{sign}").get_ydata()
+                self.assertEqual(list(ys), [float(f"{sign}1") * limit] * 2, name)
             self.assertEqual(set(lines), {f"{gid}:{c}" for c in CONTROLLERS})
             for c in CONTROLLERS:
                 with self.subTest(name=name, controller=c):
