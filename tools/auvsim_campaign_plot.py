@@ -5,14 +5,19 @@ Reads DIR/runs.csv (every run with its sample's drawn parameters) and writes, as
 and SVG into DIR/figures (or --out):
   ecdf        empirical CDF of each headline metric per arm
   box         box plots of the same (whiskers at p5 and p95, the worst run marked)
-  paired      histograms of the paired differences (other arm − last arm) per sample
-  parameters  each tracking IAE against each varied parameter (one colour per arm)
-Only finished (status ok) runs are drawn. Use Debian's /usr/bin/python3 (numpy, matplotlib).
+  paired      histograms of the paired differences (other arm − last arm) per sample, on bins
+              shared by every arm of a metric
+  parameters  each tracking IAE against each varied parameter (one colour per arm), the
+              parameter's axis labelled with its unit from DIR/report.json
+Only finished (status ok) runs are drawn. The arms bc, smc and bismc take the paper figures'
+colours (tools/auvsim_plot.py); a metric spanning more than two decades is drawn on a log scale
+(symmetric-log where it has zeros). Use Debian's /usr/bin/python3 (numpy, matplotlib).
 
 Usage: /usr/bin/python3 tools/auvsim_campaign_plot.py DIR [--out FIGDIR]
 """
 import argparse
 import csv
+import json
 import math
 import sys
 from pathlib import Path
@@ -25,7 +30,51 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+from auvsim_plot import CONTROLLER_COLORS, CONTROLLER_LABELS  # noqa: E402  (one palette)
 from auvsim_plot import _save_atomically  # noqa: E402  (the same atomic PNG + SVG writer)
+
+# Arms that are not a paper controller: the rest of the Okabe–Ito palette.
+OTHER_COLORS = ["#CC79A7", "#E69F00", "#56B4E9", "#000000", "#F0E442", "#999999"]
+
+
+def arm_colors(arms):
+    """A colour per arm: the paper figures' for bc, smc, bismc, then the others in turn."""
+    others = iter(OTHER_COLORS * (len(arms) // len(OTHER_COLORS) + 1))
+    return {arm: CONTROLLER_COLORS.get(arm) or next(others) for arm in arms}
+
+
+def arm_label(arm: str) -> str:
+    return CONTROLLER_LABELS.get(arm, arm)
+
+
+def set_scale(ax, axis: str, values) -> None:
+    """Log where the finite values span more than two decades (symlog if any is ≤ 0)."""
+    v = np.concatenate([np.asarray(x, dtype=float) for x in values]) if values else np.array([])
+    v = v[np.isfinite(v)]
+    if v.size == 0:
+        return
+    positive = v[v > 0]
+    if positive.size == 0 or positive.max() / positive.min() <= 100:
+        return
+    setter = ax.set_xscale if axis == "x" else ax.set_yscale
+    if positive.size == v.size:
+        setter("log")
+    else:
+        setter("symlog", linthresh=float(positive.min()))
+
+
+def parameter_labels(folder: Path, parameters):
+    """"name [unit]" of each varied parameter, from report.json where it is there."""
+    labels = {p: p for p in parameters}
+    try:
+        report = json.loads((folder / "report.json").read_text())
+    except (OSError, ValueError):
+        return labels
+    for entry in report.get("parameters", []):
+        name, unit = entry.get("name"), entry.get("unit")
+        if name in labels and unit and unit not in ("-", "—"):
+            labels[name] = f"{name} [{unit}]"
+    return labels
 
 HEADLINE = [
     ("heading_IAE", "heading IAE [deg·s]"),
@@ -76,16 +125,17 @@ def read_runs(path: Path):
 
 def figure_ecdf(data, arms, metrics):
     shown = [(m, label) for m, label in HEADLINE if m in metrics]
+    colors = arm_colors(arms)
     fig, axes = plt.subplots(2, 3, figsize=(13, 7.5), squeeze=False)
     for ax, (metric, label) in zip(axes.flat, shown):
         for arm in arms:
             x = np.sort(data[arm][metric][np.isfinite(data[arm][metric])])
             if x.size:
-                ax.step(x, np.arange(1, x.size + 1) / x.size, where="post", label=arm)
+                ax.step(x, np.arange(1, x.size + 1) / x.size, where="post", label=arm_label(arm),
+                        color=colors[arm])
         ax.set_xlabel(label)
         ax.set_ylabel("share of samples ≤ x")
-        if metric.endswith("_TV"):
-            ax.set_xscale("log")
+        set_scale(ax, "x", [data[arm][metric] for arm in arms])
         ax.grid(True, lw=0.3)
     for ax in list(axes.flat)[len(shown):]:
         ax.set_visible(False)
@@ -100,14 +150,21 @@ def figure_box(data, arms, metrics):
     fig, axes = plt.subplots(2, 3, figsize=(13, 7.5), squeeze=False)
     for ax, (metric, label) in zip(axes.flat, shown):
         values = [data[arm][metric][np.isfinite(data[arm][metric])] for arm in arms]
-        ax.boxplot(values, whis=(5, 95), showfliers=False, labels=arms)
+        colors = arm_colors(arms)
+        boxes = ax.boxplot(values, whis=(5, 95), showfliers=False, patch_artist=True,
+                           labels=[arm_label(a) for a in arms], widths=0.55)
+        for patch, arm in zip(boxes["boxes"], arms):
+            patch.set_facecolor(colors[arm])
+            patch.set_alpha(0.45)
+        for median in boxes["medians"]:
+            median.set_color("black")
         for k, v in enumerate(values, 1):
             if v.size:
                 ax.plot(k, v.max(), "kx", ms=5)
         ax.set_ylabel(label)
-        if metric.endswith("_TV"):
-            ax.set_yscale("log")
-        ax.grid(True, axis="y", lw=0.3)
+        # On a log scale the boxes keep their shape (the minor grid reads the decades).
+        set_scale(ax, "y", values)
+        ax.grid(True, axis="y", which="both", lw=0.3)
     for ax in list(axes.flat)[len(shown):]:
         ax.set_visible(False)
     fig.suptitle("Per arm: median, quartiles, whiskers at p5/p95, × the worst run")
@@ -121,26 +178,34 @@ def figure_paired(data, arms, metrics):
     shown = [(m, label) for m, label in HEADLINE[:4] if m in metrics]
     fig, axes = plt.subplots(1, max(1, len(shown)), figsize=(4 * max(1, len(shown)), 3.8),
                              squeeze=False)
+    colors = arm_colors(arms)
     for ax, (metric, label) in zip(axes.flat, shown):
         ref = dict(zip(data[reference]["sample"], data[reference][metric]))
+        differences = {}
         for arm in others:
             if arm == reference:
                 continue
             d = np.array([v - ref[s] for s, v in zip(data[arm]["sample"], data[arm][metric])
                           if s in ref and math.isfinite(v) and math.isfinite(ref[s])])
             if d.size:
-                ax.hist(d, bins=40, alpha=0.6, label=f"{arm} − {reference}")
+                differences[arm] = d
+        if differences:
+            # One set of bins for every arm, so that their bars compare.
+            bins = np.histogram_bin_edges(np.concatenate(list(differences.values())), bins=40)
+            for arm, d in differences.items():
+                ax.hist(d, bins=bins, alpha=0.55, color=colors[arm],
+                        label=f"{arm_label(arm)} − {arm_label(reference)}")
         ax.axvline(0, color="k", lw=0.8)
         ax.set_xlabel(f"paired difference, {label}")
         ax.set_ylabel("samples")
         ax.legend(fontsize=8)
         ax.grid(True, lw=0.3)
-    fig.suptitle(f"Paired differences per sample (> 0: {reference} is better)")
+    fig.suptitle(f"Paired differences per sample (> 0: {arm_label(reference)} is better)")
     fig.tight_layout()
     return fig
 
 
-def figure_parameters(data, parameters, arms, metrics):
+def figure_parameters(data, parameters, arms, metrics, labels=None):
     shown = [m for m in ("heading_IAE", "depth_IAE") if m in metrics]
     params = parameters[:4]
     fig, axes = plt.subplots(len(shown), len(params), figsize=(4 * len(params), 3.4 * len(shown)),
@@ -148,9 +213,11 @@ def figure_parameters(data, parameters, arms, metrics):
     for row, metric in enumerate(shown):
         for col, p in enumerate(params):
             ax = axes[row, col]
+            colors = arm_colors(arms)
             for arm in arms:
-                ax.plot(data[arm][p], data[arm][metric], ".", ms=2.5, alpha=0.6, label=arm)
-            ax.set_xlabel(p)
+                ax.plot(data[arm][p], data[arm][metric], ".", ms=2.5, alpha=0.6,
+                        label=arm_label(arm), color=colors[arm])
+            ax.set_xlabel((labels or {}).get(p, p))
             ax.set_ylabel(dict(HEADLINE)[metric])
             ax.grid(True, lw=0.3)
     axes[0, 0].legend(fontsize=8, markerscale=4)
@@ -180,7 +247,9 @@ def main(argv=None) -> int:
                ("box", lambda: figure_box(data, arms, metrics)),
                ("paired", lambda: figure_paired(data, arms, metrics))]
     if parameters:
-        figures.append(("parameters", lambda: figure_parameters(data, parameters, arms, metrics)))
+        labels = parameter_labels(folder, parameters)
+        figures.append(("parameters",
+                        lambda: figure_parameters(data, parameters, arms, metrics, labels)))
     for k, (name, draw) in enumerate(figures, 1):
         fig = draw()
         try:

@@ -62,6 +62,43 @@ class CampaignPlotTest(unittest.TestCase):
         self.assertFalse((self.dir / "f" / "parameters.png").exists())
         self.assertTrue((self.dir / "f" / "ecdf.png").is_file())
 
+    def test_figures_share_bins_palette_units_and_scales(self):
+        write_runs(self.dir)
+        (self.dir / "report.json").write_text(
+            '{"parameters": [{"name": "current.speed_mps", "unit": "m/s", "meaning": "U_C"}]}')
+        data, parameters, arms, metrics = plot.read_runs(self.dir / "runs.csv")
+        # Paired differences: every arm's bars on the same bins.
+        fig = plot.figure_paired(data, arms, metrics)
+        try:
+            ax = fig.axes[0]
+            edges = [[round(bar.get_x(), 9) for bar in bars.patches] for bars in ax.containers]
+            self.assertEqual(len(edges), 2)  # bc − bismc and smc − bismc
+            self.assertEqual(edges[0], edges[1])
+        finally:
+            plot.plt.close(fig)
+        # The paper figures' colours for bc, smc, bismc.
+        self.assertEqual(plot.arm_colors(["bc", "smc", "bismc", "x"])["smc"],
+                         plot.CONTROLLER_COLORS["smc"])
+        # The parameter's axis carries its unit.
+        fig = plot.figure_parameters(data, parameters, arms, metrics,
+                                     plot.parameter_labels(self.dir, parameters))
+        try:
+            self.assertEqual(fig.axes[0].get_xlabel(), "current.speed_mps [m/s]")
+        finally:
+            plot.plt.close(fig)
+        # A metric over more than two decades goes on a log scale, with zeros on symlog.
+        fig, ax = plot.plt.subplots()
+        try:
+            plot.set_scale(ax, "y", [[1.0, 1000.0]])
+            self.assertEqual(ax.get_yscale(), "log")
+            plot.set_scale(ax, "x", [[0.0, 0.01, 50.0]])
+            self.assertEqual(ax.get_xscale(), "symlog")
+            ax2 = fig.add_subplot(2, 1, 2)
+            plot.set_scale(ax2, "y", [[10.0, 20.0]])
+            self.assertEqual(ax2.get_yscale(), "linear")
+        finally:
+            plot.plt.close(fig)
+
     def test_a_missing_or_foreign_file_is_a_clear_error(self):
         status, _, err = self.run_main(self.dir)
         self.assertEqual(status, 2)
