@@ -115,6 +115,31 @@ TEST(LockstepTest, RunsGiveSimulateMetricsBitForBit) {
   EXPECT_EQ(runs[9].ticks_in_lanes, 0u);
 }
 
+TEST(LockstepTest, ARateLimitedServoWithAFinLimitOfItsOwnRunsInLanesBitForBit) {
+  std::vector<Scenario> scenarios;
+  for (const char* family : {"smc", "bc", "bismc"}) {
+    Scenario s = paper_case(1, family);
+    s.vehicle.servo.rate_limit_rad_per_s = deg_to_rad(40.0);
+    s.vehicle.servo.rudder_max_angle_rad = deg_to_rad(20.0);
+    s.timing.duration_s = 60;
+    scenarios.push_back(s);
+  }
+  const std::vector<LockstepRun> runs = simulate_lockstep(scenarios);
+  SimulationOptions metrics_only;
+  metrics_only.keep_trace = false;
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    ASSERT_TRUE(runs[i].metrics.has_value()) << i;
+    EXPECT_EQ(runs[i].ticks_in_lanes, 6000u) << i;
+    expect_same_bits(simulate(scenarios[i], metrics_only).metrics, *runs[i].metrics,
+                     "scenario " + std::to_string(i));
+  }
+  // And the limits act: SMC's rudder total variation falls against the plain servo.
+  const double limited_tv = runs[0].metrics->rudder.total_variation_degps;
+  const double plain_tv =
+      simulate(paper_case(1, "smc"), metrics_only).metrics.rudder.total_variation_degps;
+  EXPECT_LT(limited_tv, plain_tv);
+}
+
 TEST(LockstepTest, ADivergingRunIsReportedAndTheOthersGoOn) {
   // The paper's vehicle with a thousand times the thrust: the same plant constants as the
   // other runs (thrust is an input), so it diverges inside the lanes, past 20 m/s.

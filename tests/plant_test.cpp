@@ -164,15 +164,70 @@ TEST(ActuatorTest, ServoIsFirstOrderAndSaturates) {
   servo.gain = 1;
   servo.time_constant_s = 0.1;
   servo.max_angle_rad = 0.5;
-  EXPECT_DOUBLE_EQ(servo_rate(servo, 0.2, 0.0), 2.0);
-  EXPECT_DOUBLE_EQ(servo_rate(servo, 1.0, 0.5), 0.0);  // at the limit, pushing out
-  EXPECT_LT(servo_rate(servo, -1.0, 0.5), 0.0);        // at the limit, coming back
-  EXPECT_DOUBLE_EQ(saturate_fin_command(servo, 2.0), 0.5);
+  const double limit = servo.rudder_limit_rad();
+  EXPECT_EQ(limit, 0.5);  // no limit of its own: the shared one
+  EXPECT_DOUBLE_EQ(servo_rate(servo, limit, 0.2, 0.0), 2.0);
+  EXPECT_DOUBLE_EQ(servo_rate(servo, limit, 1.0, 0.5), 0.0);  // at the limit, pushing out
+  EXPECT_LT(servo_rate(servo, limit, -1.0, 0.5), 0.0);        // at the limit, coming back
+  EXPECT_DOUBLE_EQ(saturate_fin_command(servo, limit, 2.0), 0.5);
   // Closed-loop step: after one time constant 63.2 % of the step is reached.
   Scenario s = test::open_loop_scenario(1.0, 10.0);
   const SimulationResult r = simulate(s);
   const double at_tau = r.trace[10].vehicle.rudder_rad;  // t = 0.1 s
   EXPECT_NEAR(at_tau / deg_to_rad(10.0), 1.0 - std::exp(-1.0), 1e-3);
+}
+
+TEST(ActuatorTest, AServoRateLimitBoundsTheFinRateAndIsOffByDefault) {
+  ServoParams servo;
+  servo.max_angle_rad = deg_to_rad(30.0);
+  const double limit = servo.rudder_limit_rad();
+  // Off (0): the first-order rate, every bit (a clamp by ±∞).
+  EXPECT_EQ(servo_rate(servo, limit, 0.2, 0.0), (servo.gain * 0.2 - 0.0) / servo.time_constant_s);
+  servo.rate_limit_rad_per_s = deg_to_rad(40.0);
+  EXPECT_DOUBLE_EQ(servo_rate(servo, limit, 0.2, 0.0), deg_to_rad(40.0));
+  EXPECT_DOUBLE_EQ(servo_rate(servo, limit, -0.2, 0.0), -deg_to_rad(40.0));
+  EXPECT_DOUBLE_EQ(servo_rate(servo, limit, 0.001, 0.0), 0.01);  // slow enough: unchanged
+  // In a run: a 20° rudder step moves at most 40°/s per tick, so it takes 0.5 s, where the
+  // first-order servo is within 1 % of it after 0.46 s (4.6 T) and moves 200°/s at first.
+  for (double rate_degps : {0.0, 40.0}) {
+    Scenario s = test::open_loop_scenario(1.0, 20.0);
+    s.vehicle.servo.rate_limit_rad_per_s = deg_to_rad(rate_degps);
+    const SimulationResult r = simulate(s);
+    double fastest = 0;
+    for (std::size_t k = 1; k < r.trace.size(); ++k) {
+      const double step = r.trace[k].vehicle.rudder_rad - r.trace[k - 1].vehicle.rudder_rad;
+      fastest = std::max(fastest, std::abs(step) / s.timing.control_period_s);
+    }
+    if (rate_degps > 0) {
+      EXPECT_LE(rad_to_deg(fastest), 40.0 * (1 + 1e-9));
+      EXPECT_NEAR(rad_to_deg(r.trace[25].vehicle.rudder_rad), 10.0, 1e-9);  // 40°/s × 0.25 s
+    } else {
+      EXPECT_GT(rad_to_deg(fastest), 150.0);
+    }
+  }
+}
+
+TEST(ActuatorTest, EachFinMayHaveItsOwnAngleLimit) {
+  Scenario s = test::open_loop_scenario(2.0, 25.0, 25.0);
+  s.vehicle.servo.max_angle_rad = deg_to_rad(30.0);
+  s.vehicle.servo.rudder_max_angle_rad = deg_to_rad(15.0);
+  // A fixed command beyond the rudder's own limit is refused, naming that limit.
+  const auto refused = s.validate();
+  ASSERT_TRUE(refused.has_value());
+  EXPECT_EQ(refused->key, "heading.fixed_fin_deg");
+  EXPECT_NE(refused->message.find("servo.rudder_max_angle_deg"), std::string::npos);
+  s.heading.fixed_fin_rad = deg_to_rad(15.0);
+  ASSERT_FALSE(s.validate().has_value());
+  s.heading.type = ControllerType::bismc;  // the autopilot saturates its command at 15°
+  const SimulationResult r = simulate(s);
+  double rudder = 0, elevator = 0;
+  for (const LogRecord& x : r.trace) {
+    rudder = std::max(rudder, std::abs(x.vehicle.rudder_rad));
+    elevator = std::max(elevator, std::abs(x.vehicle.elevator_rad));
+    EXPECT_LE(std::abs(x.rudder_command_rad), deg_to_rad(15.0) * (1 + 1e-12));
+  }
+  EXPECT_LE(rudder, deg_to_rad(15.0) * (1 + 1e-12));
+  EXPECT_NEAR(rad_to_deg(elevator), 25.0, 1e-6);  // the elevator keeps the shared 30°
 }
 
 TEST(ActuatorTest, ThrustIsQuadraticAndClamped) {

@@ -102,12 +102,15 @@ TEST(Remus100Test, ParametersAreSetAndReadByTheirFileKeys) {
   for (const std::string& key : names) {
     SixDofVehicle changed = v;
     const double before = get_six_dof_parameter(v, key);
-    const double after = key == "fins.lift_speed" ? 1.0 : before + 0.5;
+    // An absent fin limit of its own (NaN: the shared one) is given one.
+    const double after = key == "fins.lift_speed" ? 1.0 : std::isnan(before) ? 20.0 : before + 0.5;
     set_six_dof_parameter(changed, key, after);
     EXPECT_NEAR(get_six_dof_parameter(changed, key), after, 1e-12) << key;
     for (const std::string& other : names) {
       if (other != key) {
-        EXPECT_EQ(get_six_dof_parameter(changed, other), get_six_dof_parameter(v, other))
+        const double now = get_six_dof_parameter(changed, other);
+        const double was = get_six_dof_parameter(v, other);
+        EXPECT_TRUE(now == was || (std::isnan(now) && std::isnan(was)))
             << key << " changed " << other;
       }
     }

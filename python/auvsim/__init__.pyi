@@ -89,7 +89,10 @@ class ServoParams(_ParameterStruct):
     """[servo] of a vehicle file."""
     gain: float  # K, steady angle per command [-]
     time_constant_s: float  # T [s]
-    max_angle_deg: float  # δ_max [deg]
+    max_angle_deg: float  # δ_max of both fins [deg]
+    rudder_max_angle_deg: float  # the rudder's own δ_max; absent (NaN): max_angle_deg [deg]
+    elevator_max_angle_deg: float  # the elevator's own δ_max; absent (NaN): max_angle_deg [deg]
+    rate_limit_degps: float  # |δ̇| limit of both servos; 0: none (the paper's servo) [deg/s]
 
 class ThrusterParams(_ParameterStruct):
     """[thruster] of a vehicle file."""

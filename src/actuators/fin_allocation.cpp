@@ -17,11 +17,15 @@ double FinAllocation::elevator_for_moment(double pitch_moment_Nm, double measure
 
 double FinAllocation::max_elevator_moment(double measured_speed_mps) const {
   const double speed = std::max(std::abs(measured_speed_mps), kSpeedFloor_mps);
-  return elevator_.moment_coefficient(rho_) * speed * speed * servo_.max_angle_rad;
+  return elevator_.moment_coefficient(rho_) * speed * speed * servo_.elevator_limit_rad();
 }
 
-double FinAllocation::saturate(double command_rad) const {
-  return saturate_fin_command(servo_, command_rad);
+double FinAllocation::saturate_rudder(double command_rad) const {
+  return saturate_fin_command(servo_, servo_.rudder_limit_rad(), command_rad);
+}
+
+double FinAllocation::saturate_elevator(double command_rad) const {
+  return saturate_fin_command(servo_, servo_.elevator_limit_rad(), command_rad);
 }
 
 }  // namespace auvsim

@@ -115,8 +115,8 @@ MetricsAccumulator::MetricsAccumulator(const MetricsSpec& spec, double run_end_s
                spec.heading_reference_times_s, spec.asse_tail_fraction),
       depth_(spec.depth_start_s, std::min(spec.depth_end_s, run_end_s),
              spec.depth_reference_times_s, spec.asse_tail_fraction),
-      rudder_(spec.fin_max_angle_rad),
-      elevator_(spec.fin_max_angle_rad) {}
+      rudder_(spec.rudder_max_angle_rad),
+      elevator_(spec.elevator_max_angle_rad) {}
 
 void MetricsAccumulator::on_tick(const LogRecord& r) {
   const double t = r.time_s;

@@ -84,8 +84,8 @@ AutopilotOutput Autopilot::update(const Measurement& m) {
   }
   if (!std::isfinite(rudder)) throw SimulationError(t, "rudder command", "non-finite");
   if (!std::isfinite(elevator)) throw SimulationError(t, "elevator command", "non-finite");
-  out.command.rudder_rad = allocation_.saturate(rudder);
-  out.command.elevator_rad = allocation_.saturate(elevator);
+  out.command.rudder_rad = allocation_.saturate_rudder(rudder);
+  out.command.elevator_rad = allocation_.saturate_elevator(elevator);
   out.command.propeller_rpm = config_.propeller_rpm;
   return out;
 }

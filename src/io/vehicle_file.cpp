@@ -35,7 +35,8 @@ Vehicle read_vehicle(TableReader& top, const toml::table& root, const std::strin
   }
   fins.finish();
   TableReader servo = top.table("servo");
-  read_parameters(servo, v.servo, parameter_names<ServoParams>());
+  // The fin limits of their own and the rate limit are optional (the paper's servo has none).
+  read_parameters(servo, v.servo, {"gain", "time_constant_s", "max_angle_deg"});
   TableReader thruster = top.table("thruster");
   read_parameters(thruster, v.thruster, {"thrust_coefficient_N_per_rpm2"});
 

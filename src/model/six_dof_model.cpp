@@ -63,15 +63,18 @@ SixDofModel::State SixDofModel::derivative(const State& s, const Input& input,
   const SixDofState d_rigid = body_.derivative(rigid, fins, current_I, input.thrust_N);
   State d;
   std::copy(d_rigid.begin(), d_rigid.end(), d.begin());
-  d[kSixDofRudder] = servo_rate(view_.servo, input.rudder_command_rad, s[kSixDofRudder]);
-  d[kSixDofStern] = servo_rate(view_.servo, input.elevator_command_rad, s[kSixDofStern]);
+  d[kSixDofRudder] = servo_rate(view_.servo, view_.servo.rudder_limit_rad(),
+                                input.rudder_command_rad, s[kSixDofRudder]);
+  d[kSixDofStern] = servo_rate(view_.servo, view_.servo.elevator_limit_rad(),
+                               input.elevator_command_rad, s[kSixDofStern]);
   return d;
 }
 
 void SixDofModel::project(State& s) const {
-  const double limit = view_.servo.max_angle_rad;
-  s[kSixDofRudder] = std::clamp(s[kSixDofRudder], -limit, limit);
-  s[kSixDofStern] = std::clamp(s[kSixDofStern], -limit, limit);
+  const double rudder = view_.servo.rudder_limit_rad();
+  const double stern = view_.servo.elevator_limit_rad();
+  s[kSixDofRudder] = std::clamp(s[kSixDofRudder], -rudder, rudder);
+  s[kSixDofStern] = std::clamp(s[kSixDofStern], -stern, stern);
 }
 
 void SixDofModel::check(const State& s, double t_s) const {

@@ -102,9 +102,10 @@ PlantInput Sprite200Model::input(const ActuatorCommand& command) const {
 }
 
 void Sprite200Model::project(PlantState& s) const {
-  const double limit = vehicle_.servo.max_angle_rad;
-  s[kRudder] = std::clamp(s[kRudder], -limit, limit);
-  s[kElevator] = std::clamp(s[kElevator], -limit, limit);
+  const double rudder = vehicle_.servo.rudder_limit_rad();
+  const double elevator = vehicle_.servo.elevator_limit_rad();
+  s[kRudder] = std::clamp(s[kRudder], -rudder, rudder);
+  s[kElevator] = std::clamp(s[kElevator], -elevator, elevator);
 }
 
 void Sprite200Model::check(const PlantState& s, double t) const {

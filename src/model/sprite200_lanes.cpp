@@ -93,11 +93,12 @@ AUVSIM_LANES_INLINE void rk4_lanes(const Sprite200Constants& c, PlantLanes& lane
           s[i][l] + h / 6.0 * (k1[i][l] + 2.0 * k2[i][l] + 2.0 * k3[i][l] + k4[i][l]);
     }
   }
-  const double limit = c.servo.max_angle_rad;
+  const double rudder = c.servo.rudder_limit_rad();
+  const double elevator = c.servo.elevator_limit_rad();
 #pragma omp simd
   for (std::size_t l = 0; l < W; ++l) {
-    lanes.state[kRudder][l] = std::clamp(lanes.state[kRudder][l], -limit, limit);
-    lanes.state[kElevator][l] = std::clamp(lanes.state[kElevator][l], -limit, limit);
+    lanes.state[kRudder][l] = std::clamp(lanes.state[kRudder][l], -rudder, rudder);
+    lanes.state[kElevator][l] = std::clamp(lanes.state[kElevator][l], -elevator, elevator);
   }
 }
 

@@ -62,11 +62,26 @@ constexpr std::array kFin{
 };
 
 using S = ServoParams;
+/// An angle in degrees for which NaN means "as max_angle_deg".
+template <auto Member>
+constexpr auto fin_limit(std::string_view name, std::string_view description) {
+  auto p = real_parameter<Member>(name, "deg", R::open(0, 90), description, Conversion::degrees);
+  p.nan_means_derived = true;
+  return p;
+}
 constexpr std::array kServo{
     real_parameter<&S::gain>("gain", "-", R::positive(), "K, steady angle per command"),
     real_parameter<&S::time_constant_s>("time_constant_s", "s", R::positive(), "T"),
-    real_parameter<&S::max_angle_rad>("max_angle_deg", "deg", R::open(0, 90), "δ_max",
+    real_parameter<&S::max_angle_rad>("max_angle_deg", "deg", R::open(0, 90), "δ_max of both fins",
                                       Conversion::degrees),
+    fin_limit<&S::rudder_max_angle_rad>("rudder_max_angle_deg",
+                                        "the rudder's own δ_max; absent: max_angle_deg"),
+    fin_limit<&S::elevator_max_angle_rad>("elevator_max_angle_deg",
+                                          "the elevator's own δ_max; absent: max_angle_deg"),
+    real_parameter<&S::rate_limit_rad_per_s>("rate_limit_degps", "deg/s", R::non_negative(),
+                                             "|δ̇| limit of both servos; 0 or absent: none "
+                                             "(the paper's servo)",
+                                             Conversion::degrees),
 };
 
 using T = ThrusterParams;

@@ -94,10 +94,11 @@ class ManoeuvreIntegrator {
     if (settings_.actuation == FinActuation::servo) {
       const ServoParams& servo = body_.vehicle().servo;
       const FinAngles command = commands(s);
-      d[kRudderState] =
-          servo_rate(servo, saturate_fin_command(servo, command.rudder_rad), s[kRudderState]);
-      d[kSternState] =
-          servo_rate(servo, saturate_fin_command(servo, command.stern_rad), s[kSternState]);
+      const double rudder = servo.rudder_limit_rad(), stern = servo.elevator_limit_rad();
+      d[kRudderState] = servo_rate(
+          servo, rudder, saturate_fin_command(servo, rudder, command.rudder_rad), s[kRudderState]);
+      d[kSternState] = servo_rate(
+          servo, stern, saturate_fin_command(servo, stern, command.stern_rad), s[kSternState]);
     }
     return d;
   }
@@ -107,9 +108,10 @@ class ManoeuvreIntegrator {
     AugmentedState next =
         rk4_combination(state_, h, [&](const AugmentedState& s, int) { return derivative(s); });
     if (settings_.actuation == FinActuation::servo) {
-      const double limit = body_.vehicle().servo.max_angle_rad;
-      next[kRudderState] = std::clamp(next[kRudderState], -limit, limit);
-      next[kSternState] = std::clamp(next[kSternState], -limit, limit);
+      const ServoParams& servo = body_.vehicle().servo;
+      const double rudder = servo.rudder_limit_rad(), stern = servo.elevator_limit_rad();
+      next[kRudderState] = std::clamp(next[kRudderState], -rudder, rudder);
+      next[kSternState] = std::clamp(next[kSternState], -stern, stern);
     }
     return next;
   }

@@ -354,11 +354,11 @@ ManoeuvreReport manoeuvre_report(const SixDofVehicle& vehicle, const ManoeuvreRe
     for (double fin : zigzags_deg) {
       const double a = std::abs(fin);
       const bool limited = c.settings.actuation == FinActuation::servo &&
-                           deg_to_rad(a) > vehicle.servo.max_angle_rad;
+                           deg_to_rad(a) > vehicle.servo.rudder_limit_rad();
       add_zigzag(a, ZigZagPlane::horizontal, kZigZagDuration_s,
                  fmt::format("horizontal {:g}/{:g}{}", a, a,
                              limited ? fmt::format(" (rudder held at its ±{:g}° limit)",
-                                                   rad_to_deg(vehicle.servo.max_angle_rad))
+                                                   rad_to_deg(vehicle.servo.rudder_limit_rad()))
                                      : std::string()),
                  fmt::format("zigzag_{:g}.csv", a));
     }

@@ -86,15 +86,15 @@ std::optional<ParameterError> check_timing(const Timing& t, const Vehicle& vehic
 }
 
 std::optional<ParameterError> check_fixed_fin(ControllerType type, double fixed_fin_rad,
-                                              const Vehicle& vehicle, const char* key) {
+                                              double limit_rad, const char* limit_key,
+                                              const char* key) {
   if (type != ControllerType::fixed) return std::nullopt;
   // A command beyond the servo limit would be saturated without a word: refuse it.
-  const double limit_deg = rad_to_deg(vehicle.servo.max_angle_rad);
+  const double limit_deg = rad_to_deg(limit_rad);
   const double fixed_deg = rad_to_deg(fixed_fin_rad);
   if (!(std::abs(fixed_deg) <= limit_deg * (1 + kRelativeTolerance))) {
-    return ParameterError{key, "must be within ±" + number_text(limit_deg) +
-                                   " (the vehicle's servo.max_angle_deg), got " +
-                                   number_text(fixed_deg)};
+    return ParameterError{key, "must be within ±" + number_text(limit_deg) + " (the vehicle's " +
+                                   limit_key + "), got " + number_text(fixed_deg)};
   }
   return std::nullopt;
 }
@@ -129,11 +129,18 @@ std::optional<ParameterError> Scenario::validate() const {
                                               "'; must be one of " + join(guidance_law_names())};
   }
   if (auto e = with_key_prefix(guidance.law_parameters.validate(), "guidance.")) return e;
-  if (auto e =
-          check_fixed_fin(heading.type, heading.fixed_fin_rad, vehicle, "heading.fixed_fin_deg")) {
+  const ServoParams& servo = vehicle.servo;
+  const bool rudder_own = !std::isnan(servo.rudder_max_angle_rad);
+  const bool elevator_own = !std::isnan(servo.elevator_max_angle_rad);
+  if (auto e = check_fixed_fin(heading.type, heading.fixed_fin_rad, servo.rudder_limit_rad(),
+                               rudder_own ? "servo.rudder_max_angle_deg" : "servo.max_angle_deg",
+                               "heading.fixed_fin_deg")) {
     return e;
   }
-  if (auto e = check_fixed_fin(depth.type, depth.fixed_fin_rad, vehicle, "depth.fixed_fin_deg")) {
+  if (auto e =
+          check_fixed_fin(depth.type, depth.fixed_fin_rad, servo.elevator_limit_rad(),
+                          elevator_own ? "servo.elevator_max_angle_deg" : "servo.max_angle_deg",
+                          "depth.fixed_fin_deg")) {
     return e;
   }
   for (auto [prefilter, key] :

@@ -20,7 +20,8 @@ MetricsSpec metrics_spec(const Scenario& s, const Guidance& guidance) {
   spec.depth_reference_times_s = std::move(segments.depth_starts_s);
   spec.heading_reference_steps = segments.heading_steps;
   spec.depth_reference_steps = segments.depth_steps;
-  spec.fin_max_angle_rad = s.vehicle.servo.max_angle_rad;
+  spec.rudder_max_angle_rad = s.vehicle.servo.rudder_limit_rad();
+  spec.elevator_max_angle_rad = s.vehicle.servo.elevator_limit_rad();
   return spec;
 }
 

@@ -53,7 +53,8 @@ Scenario holding_depth_scenario(const SixDofVehicle& vehicle, double rudder_rad,
   scenario.metrics.heading_end_s = duration_s;
   scenario.metrics.depth_end_s = duration_s;
   scenario.heading.type = ControllerType::fixed;
-  scenario.heading.fixed_fin_rad = saturate_fin_command(vehicle.servo, rudder_rad);
+  scenario.heading.fixed_fin_rad =
+      saturate_fin_command(vehicle.servo, vehicle.servo.rudder_limit_rad(), rudder_rad);
   scenario.depth = depth;
   return scenario;
 }
@@ -248,8 +249,9 @@ ManoeuvreRun run_zigzag_holding_depth(const SixDofVehicle& vehicle, double fin_r
   run.switch_times_s.reserve(1024);
   // In the autopilot's convention a positive rudder turns ψ up: fin_rad > 0 starts so.
   simulator.autopilot().set_heading_controller(std::make_unique<ZigZagRudderLaw>(
-      scenario.vehicle, saturate_fin_command(vehicle.servo, fin_rad), switch_angle_rad,
-      scenario.initial.psi_rad, run.switch_times_s));
+      scenario.vehicle,
+      saturate_fin_command(vehicle.servo, vehicle.servo.rudder_limit_rad(), fin_rad),
+      switch_angle_rad, scenario.initial.psi_rad, run.switch_times_s));
   TraceRecorder recorder(1, simulator.ticks() + 1);
   simulator.add_sink(recorder);
   simulator.run();
@@ -278,7 +280,8 @@ std::vector<SpiralPoint> run_spiral_holding_depth(const SixDofVehicle& vehicle,
                                         scenario.initial);
   std::vector<double> commands;
   for (const double rudder : rudders_rad) {
-    commands.push_back(saturate_fin_command(vehicle.servo, signs.rudder * rudder));
+    commands.push_back(saturate_fin_command(vehicle.servo, vehicle.servo.rudder_limit_rad(),
+                                            signs.rudder * rudder));
   }
   simulator.autopilot().set_heading_controller(
       std::make_unique<ScheduledRudderLaw>(scenario.vehicle, std::move(commands), per_hold));

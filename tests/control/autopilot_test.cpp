@@ -33,10 +33,11 @@ TEST(AutopilotTest, FinCommandIsTheInverseFinRelationAtTheMeasuredSpeed) {
   m.psi_rad = deg_to_rad(19.0);
   const AutopilotOutput out = autopilot.update(m);
   const double speed = std::hypot(2.0, 0.3);
-  const double expected = saturate_fin_command(
-      vehicle.servo, fin_angle_for_moment(vehicle.rudder, vehicle.body.water_density_kg_m3, speed,
-                                          out.yaw_moment_Nm) /
-                         vehicle.servo.gain);
+  const double expected =
+      saturate_fin_command(vehicle.servo, vehicle.servo.rudder_limit_rad(),
+                           fin_angle_for_moment(vehicle.rudder, vehicle.body.water_density_kg_m3,
+                                                speed, out.yaw_moment_Nm) /
+                               vehicle.servo.gain);
   EXPECT_DOUBLE_EQ(out.command.rudder_rad, expected);
   EXPECT_GT(out.command.rudder_rad, 0);  // turn towards the reference (starboard)
   EXPECT_EQ(out.command.propeller_rpm, 1200);
@@ -89,7 +90,7 @@ TEST(AutopilotTest, AUsersControllerReplacesTheConfiguredOneThroughTheSameAlloca
   EXPECT_EQ(law->updates, 1);
   EXPECT_EQ(out.yaw_moment_Nm, 2.0);
   const double expected = saturate_fin_command(
-      vehicle.servo,
+      vehicle.servo, vehicle.servo.rudder_limit_rad(),
       fin_angle_for_moment(vehicle.rudder, vehicle.body.water_density_kg_m3, 2.0, 2.0) /
           vehicle.servo.gain);
   EXPECT_DOUBLE_EQ(out.command.rudder_rad, expected);

@@ -163,7 +163,8 @@ def test_vehicles_and_campaigns_from_dicts_are_their_files():
         data = tomllib.load(f)
     from_file, from_dict = auvsim.load_vehicle(path), auvsim.vehicle_from_dict(data)
     for name in from_file.keys():
-        assert from_dict.get(name) == from_file.get(name), name
+        a, b = from_dict.get(name), from_file.get(name)
+        assert a == b or (math.isnan(a) and math.isnan(b)), name  # NaN: a fin's limit unset
     from_dict.set("hydro.X_udot", -2.5)
     assert from_dict.hydro.X_udot == -2.5
     with pytest.raises(auvsim.InputError) as error:

@@ -28,10 +28,12 @@ class FinAllocation {
   double rudder_for_moment(double yaw_moment_Nm, double measured_speed_mps) const;
   double elevator_for_moment(double pitch_moment_Nm, double measured_speed_mps) const;
   /// The largest pitch moment [N·m] the saturated elevator command delivers at the measured
-  /// speed, by the same fin relation: ½ρ A C_L x V_m² δ_max (the servo settles at K·δ_d).
+  /// speed, by the same fin relation: ½ρ A C_L x V_m² δ_max (the elevator's limit; the servo
+  /// settles at K·δ_d).
   double max_elevator_moment(double measured_speed_mps) const;
-  /// Saturates a fin command so that K·δ_d stays within ±δ_max.
-  double saturate(double command_rad) const;
+  /// Saturates a fin command so that K·δ_d stays within the fin's ±δ_max.
+  double saturate_rudder(double command_rad) const;
+  double saturate_elevator(double command_rad) const;
 
   const ServoParams& servo() const { return servo_; }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "auvsim/core/numeric.hpp"
 #include "auvsim/model/vehicle.hpp"
@@ -23,19 +24,24 @@ inline double fin_angle_for_moment(const FinParams& fin, double rho, double spee
   return moment_Nm / (fin.moment_coefficient(rho) * speed * speed);
 }
 
-/// Saturates a commanded fin angle so that the servo's steady state K·δ_d stays in ±δ_max.
-inline double saturate_fin_command(const ServoParams& servo, double command_rad) {
-  const double limit = servo.max_angle_rad / servo.gain;
+/// Saturates a commanded fin angle so that the servo's steady state K·δ_d stays in ±limit_rad,
+/// the fin's angle limit (ServoParams::rudder_limit_rad, elevator_limit_rad).
+inline double saturate_fin_command(const ServoParams& servo, double limit_rad, double command_rad) {
+  const double limit = limit_rad / servo.gain;
   return std::clamp(command_rad, -limit, limit);
 }
 
-/// Servo rate δ̇ = (K δ_d − δ)/T [rad/s]; held at zero where δ is at a limit and the command
-/// pushes it further out. Without branches, so that lanes of plants vectorise
-/// (model/sprite200_lanes.hpp).
-inline double servo_rate(const ServoParams& servo, double command_rad, double angle_rad) {
-  const double rate = (servo.gain * command_rad - angle_rad) / servo.time_constant_s;
-  const bool held = (angle_rad >= servo.max_angle_rad && rate > 0) ||
-                    (angle_rad <= -servo.max_angle_rad && rate < 0);
+/// Servo rate δ̇ = clamp((K δ_d − δ)/T, ±rate limit) [rad/s] (eq. 3, with the servo's rate
+/// limit where it has one); held at zero where δ is at the fin's limit `limit_rad` and the
+/// command pushes it further out. Without branches, so that lanes of plants vectorise
+/// (model/sprite200_lanes.hpp); with no rate limit the clamp is by ±∞, which leaves every bit.
+inline double servo_rate(const ServoParams& servo, double limit_rad, double command_rad,
+                         double angle_rad) {
+  const double fastest = servo.rate_limit_rad_per_s > 0 ? servo.rate_limit_rad_per_s
+                                                        : std::numeric_limits<double>::infinity();
+  const double rate = std::min(
+      std::max((servo.gain * command_rad - angle_rad) / servo.time_constant_s, -fastest), fastest);
+  const bool held = (angle_rad >= limit_rad && rate > 0) || (angle_rad <= -limit_rad && rate < 0);
   return held ? 0.0 : rate;
 }
 

@@ -106,7 +106,9 @@ struct MetricsSpec {
   /// Only step references jump; breakpoint references are continuous and need no left limit.
   bool heading_reference_steps = true;
   bool depth_reference_steps = true;
-  double fin_max_angle_rad = 0;
+  /// Each fin's angle limit [rad], for its saturated share.
+  double rudder_max_angle_rad = 0;
+  double elevator_max_angle_rad = 0;
 };
 
 /// All metrics of a run as a sink. The heading error is wrap(ψ − ψ_d) in degrees, wrapped to

@@ -86,8 +86,9 @@ inline void sprite200_derivative(const Sprite200Constants& c, const double* x,
   set(R, yaw / c.yaw_inertia_kg_m2);
 
   // Fin servos (eq. 3).
-  set(Rudder, servo_rate(c.servo, rudder_command_rad, at(Rudder)));
-  set(Elevator, servo_rate(c.servo, elevator_command_rad, at(Elevator)));
+  set(Rudder, servo_rate(c.servo, c.servo.rudder_limit_rad(), rudder_command_rad, at(Rudder)));
+  set(Elevator,
+      servo_rate(c.servo, c.servo.elevator_limit_rad(), elevator_command_rad, at(Elevator)));
 }
 
 }  // namespace auvsim

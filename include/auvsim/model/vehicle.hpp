@@ -7,6 +7,8 @@
 // Each struct declares its fields once, in its parameters() table (core/parameters.hpp).
 #pragma once
 
+#include <cmath>
+#include <limits>
 #include <optional>
 #include <span>
 #include <string>
@@ -53,7 +55,21 @@ struct FinParams {
 struct ServoParams {
   double gain = 1;                ///< K_rud, dimensionless
   double time_constant_s = 0.1;   ///< T_rud
-  double max_angle_rad = 0.5236;  ///< δ_max (written max_angle_deg)
+  double max_angle_rad = 0.5236;  ///< δ_max of both fins (written max_angle_deg)
+  /// A fin's own limit [rad] (written rudder_max_angle_deg, elevator_max_angle_deg); NaN, the
+  /// default, takes max_angle.
+  double rudder_max_angle_rad = std::numeric_limits<double>::quiet_NaN();
+  double elevator_max_angle_rad = std::numeric_limits<double>::quiet_NaN();
+  /// |δ̇| ≤ this [rad/s] (written rate_limit_degps); 0, the default, is no limit: the paper's
+  /// first-order servo (eq. 3).
+  double rate_limit_rad_per_s = 0;
+
+  double rudder_limit_rad() const {
+    return std::isnan(rudder_max_angle_rad) ? max_angle_rad : rudder_max_angle_rad;
+  }
+  double elevator_limit_rad() const {
+    return std::isnan(elevator_max_angle_rad) ? max_angle_rad : elevator_max_angle_rad;
+  }
 
   static std::span<const Parameter<ServoParams>> parameters();
   std::optional<ParameterError> validate() const { return check_ranges(*this); }
