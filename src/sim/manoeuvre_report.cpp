@@ -14,6 +14,7 @@
 #include "auvsim/analysis/straight_line_stability.hpp"
 #include "auvsim/core/error.hpp"
 #include "auvsim/core/numeric.hpp"
+#include "auvsim/model/six_dof_model.hpp"
 #include "auvsim/sim/manoeuvre.hpp"
 #include "auvsim/sim/six_dof_closed_loop.hpp"
 
@@ -41,7 +42,11 @@ std::string cell(double value, int decimals = 2) {
 }
 std::string cell_deg(double rad, int decimals = 2) { return cell(rad_to_deg(rad), decimals); }
 
-std::string trace_csv(const ManoeuvreRun& run) {
+/// Every fin angle the report shows is in the command line's convention, the autopilot's (the
+/// paper's): a positive rudder turns to starboard, a positive stern plane pitches the nose up,
+/// whatever the vehicle file's own signs (Prestero's REMUS-100: δr > 0 turns to port). `signs`
+/// take the vehicle's angles to it (autopilot_fin_signs).
+std::string trace_csv(const ManoeuvreRun& run, const AutopilotFinSigns& signs) {
   std::string out =
       "t_s,x_m,y_m,z_m,phi_deg,theta_deg,psi_deg,u_mps,v_mps,w_mps,p_degps,q_degps,r_degps,"
       "rudder_deg,stern_deg,heading_rate_degps\n";
@@ -57,10 +62,10 @@ std::string trace_csv(const ManoeuvreRun& run) {
         "{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f}\n",
         s.t_s, s.x_m, s.y_m, s.z_m, rad_to_deg(s.phi_rad), rad_to_deg(s.theta_rad),
         rad_to_deg(s.psi_rad), s.u_mps, s.v_mps, s.w_mps, rad_to_deg(s.p_radps),
-        rad_to_deg(s.q_radps), rad_to_deg(s.r_radps), rad_to_deg(s.rudder_rad),
-        rad_to_deg(s.stern_rad), rad_to_deg(s.heading_rate_radps));
+        rad_to_deg(s.q_radps), rad_to_deg(s.r_radps), rad_to_deg(signs.rudder * s.rudder_rad) + 0.0,
+        rad_to_deg(signs.stern * s.stern_rad) + 0.0, rad_to_deg(s.heading_rate_radps));
   }
-  return out;
+  return out;  // (+ 0.0 above: a sign-flipped zero prints as 0, not −0)
 }
 
 nlohmann::json turning_json(const TurningCircleFigures& f, double length_m) {
@@ -197,6 +202,10 @@ ManoeuvreReport manoeuvre_report(const SixDofVehicle& vehicle, const ManoeuvreRe
                                      ? "the paper's gains"
                                      : fmt::format("the gains of `{}`", o.depth_gains_file);
   const SixDofRigidBody body(vehicle);
+  const AutopilotFinSigns signs = autopilot_fin_signs(vehicle);
+  // The pitch hold acts on the vehicle's own stern angle, δs_vehicle = 3θ + 2q; shown in the
+  // command line's convention.
+  const std::string hold = signs.stern < 0 ? "−(3θ + 2q)" : "3θ + 2q";
   const double length = vehicle.body.length_m;
   const double design_speed = ManoeuvreSettings::reference().initial_speed_mps;
   std::vector<std::pair<std::string, std::string>> files;
@@ -204,6 +213,9 @@ ManoeuvreReport manoeuvre_report(const SixDofVehicle& vehicle, const ManoeuvreRe
       "# Manoeuvres of {}\n\nVehicle file `{}`; L = {} m; start at "
       "u = {} m/s, straight and level; RK4 step {} s.\n",
       vehicle.name, vehicle.source_file, length, design_speed, o.step_s);
+  md +=
+      "Fin angles as on the command line: δr > 0 turns to starboard, δs > 0 pitches the nose "
+      "up, whatever the vehicle file's own signs.\n";
   if (!changes.empty()) md += fmt::format("Changed from the file: {}.\n", changes);
   if (!o.depth_gains_file.empty()) {
     md += fmt::format("Depth gains of the manoeuvres holding depth: those of `{}`.\n",
@@ -223,9 +235,9 @@ ManoeuvreReport manoeuvre_report(const SixDofVehicle& vehicle, const ManoeuvreRe
   md += fmt::format(
       "\n## Straight-line stability at {} m/s (eigenvalues, 1/s)\n\n"
       "| plane | eigenvalues |\n|---|---|\n| horizontal, fins fixed | {} |\n"
-      "| vertical, fins fixed | {} |\n| vertical, pitch hold δs = 3θ + 2q | {} |\n",
+      "| vertical, fins fixed | {} |\n| vertical, pitch hold δs = {} | {} |\n",
       design_speed, eigenvalue_text(stability.horizontal), eigenvalue_text(stability.vertical),
-      eigenvalue_text(stability.vertical_with_pitch_hold));
+      hold, eigenvalue_text(stability.vertical_with_pitch_hold));
 
   for (ConditionsRun& c : conditions) {
     c.settings.step_s = o.step_s;
@@ -233,15 +245,16 @@ ManoeuvreReport manoeuvre_report(const SixDofVehicle& vehicle, const ManoeuvreRe
     nlohmann::json& entry = summary["conditions"][c.name];
     md += fmt::format("\n## {} conditions\n\n", c.name);
     md += c.settings.actuation == FinActuation::ideal
-              ? "Ideal fins (no servo, no limit); pitch hold δs = 3θ + 2q inside every RK4 "
-                "stage.\n"
+              ? "Ideal fins (no servo, no limit); pitch hold δs = " + hold +
+                    " inside every RK4 stage.\n"
               : fmt::format(
-                    "Fin servos T = {} s, limit ±{:g}°; pitch hold δs = 3θ + 2q sampled "
+                    "Fin servos T = {} s, limit ±{:g}°; pitch hold δs = {} sampled "
                     "every {} s.\n",
-                    vehicle.servo.time_constant_s, rad_to_deg(vehicle.servo.max_angle_rad),
+                    vehicle.servo.time_constant_s, rad_to_deg(vehicle.servo.max_angle_rad), hold,
                     c.settings.control_period_s);
 
-    // Turning circles (starboard: δr < 0; port turns are their exact mirror images).
+    // Turning circles to starboard (δr > 0; port turns are their exact mirror images), the
+    // vehicle's own angle signs.rudder · δr.
     md += fmt::format(
         "\n### Turning circles (starboard, steady values over {:g}–{:g} s)\n\n"
         "| δr commanded [°] | δr acting [°] | U [m/s] | β [°] | r [°/s] | ψ̇ [°/s] | φ [°] | R [m] "
@@ -252,13 +265,13 @@ ManoeuvreReport manoeuvre_report(const SixDofVehicle& vehicle, const ManoeuvreRe
     entry["turning_circles"] = nlohmann::json::array();
     for (double rudder : rudders_deg) {
       start(fmt::format("turning circle, rudder {:g}°, {} conditions", rudder, c.name));
-      const ManoeuvreRun run =
-          run_turning_circle(body, -deg_to_rad(std::abs(rudder)), kTurnDuration_s, c.settings);
+      const ManoeuvreRun run = run_turning_circle(body, signs.rudder * deg_to_rad(std::abs(rudder)),
+                                                  kTurnDuration_s, c.settings);
       TurningCircleFigures f = turning_circle_figures(run.trace, kSteadyFrom_s, kTurnDuration_s);
-      f.rudder_rad = -deg_to_rad(std::abs(rudder));  // commanded (a servo starts at 0)
-      const double acting_rad = run.trace.back().rudder_rad;
+      f.rudder_rad = deg_to_rad(std::abs(rudder));  // commanded (a servo starts at 0)
+      const double acting_rad = signs.rudder * run.trace.back().rudder_rad;
       const std::string name = fmt::format("turn_{:g}deg.csv", std::abs(rudder));
-      files.push_back({dir + name, trace_csv(run)});
+      files.push_back({dir + name, trace_csv(run, signs)});
       nlohmann::json figures = turning_json(f, length);
       figures["trace"] = c.name + "/" + name;
       figures["acting_rudder_deg"] = degrees(acting_rad);
@@ -292,12 +305,13 @@ ManoeuvreReport manoeuvre_report(const SixDofVehicle& vehicle, const ManoeuvreRe
           const DepthControlConfig depth = holding(family);
           start(fmt::format("turning circle, rudder {:g}°, depth held by {}, {} conditions", rudder,
                             family.name(), c.name));
-          const ManoeuvreRun run = run_turning_circle_holding_depth(
-              vehicle, -deg_to_rad(std::abs(rudder)), kTurnDuration_s, depth, c.settings);
+          const ManoeuvreRun run =
+              run_turning_circle_holding_depth(vehicle, signs.rudder * deg_to_rad(std::abs(rudder)),
+                                               kTurnDuration_s, depth, c.settings);
           TurningCircleFigures f =
               turning_circle_figures(run.trace, kSteadyFrom_s, kTurnDuration_s);
-          f.rudder_rad = -deg_to_rad(std::abs(rudder));
-          const double acting_rad = run.trace.back().rudder_rad;
+          f.rudder_rad = deg_to_rad(std::abs(rudder));
+          const double acting_rad = signs.rudder * run.trace.back().rudder_rad;
           const double depth_error = largest_depth_deviation(run.trace, c.settings.initial_depth_m);
           double pitch_min = 0, pitch_max = 0;
           bool first = true;
@@ -309,7 +323,7 @@ ManoeuvreReport manoeuvre_report(const SixDofVehicle& vehicle, const ManoeuvreRe
           }
           const std::string name =
               fmt::format("turn_{:g}deg_depth_{}.csv", std::abs(rudder), to_string(family));
-          files.push_back({dir + name, trace_csv(run)});
+          files.push_back({dir + name, trace_csv(run, signs)});
           nlohmann::json figures = turning_json(f, length);
           figures["depth_controller"] = std::string(to_string(family));
           figures["trace"] = c.name + "/" + name;
@@ -341,7 +355,7 @@ ManoeuvreReport manoeuvre_report(const SixDofVehicle& vehicle, const ManoeuvreRe
       start(label + ", " + c.name + " conditions");
       const ManoeuvreRun run = run_zigzag(body, angle, angle, plane, duration_s, c.settings);
       const ZigZagFigures z = zigzag_figures(run.trace, run.switch_times_s, angle, plane);
-      files.push_back({dir + file, trace_csv(run)});
+      files.push_back({dir + file, trace_csv(run, signs)});
       nlohmann::json figures = zigzag_json(z, fin_deg);
       figures["plane"] = plane == ZigZagPlane::horizontal ? "horizontal" : "vertical";
       figures["trace"] = c.name + "/" + file;
@@ -391,7 +405,7 @@ ManoeuvreReport manoeuvre_report(const SixDofVehicle& vehicle, const ManoeuvreRe
               zigzag_figures(run.trace, run.switch_times_s, deg_to_rad(a), ZigZagPlane::horizontal);
           const double depth_error = largest_depth_deviation(run.trace, c.settings.initial_depth_m);
           const std::string name = fmt::format("zigzag_{:g}_depth_{}.csv", a, to_string(family));
-          files.push_back({dir + name, trace_csv(run)});
+          files.push_back({dir + name, trace_csv(run, signs)});
           nlohmann::json figures = zigzag_json(z, a);
           figures["plane"] = "horizontal";
           figures["depth_controller"] = std::string(to_string(family));
@@ -412,7 +426,7 @@ ManoeuvreReport manoeuvre_report(const SixDofVehicle& vehicle, const ManoeuvreRe
     start("depth change, " + c.name + " conditions");
     const ManoeuvreRun dive = run_depth_change(body, depth, c.settings);
     const DepthChangeFigures d = depth_change_figures(dive.trace, depth.target_depth_m);
-    files.push_back({dir + "depth_change.csv", trace_csv(dive)});
+    files.push_back({dir + "depth_change.csv", trace_csv(dive, signs)});
     entry["depth_change"] = {{"start_depth_m", d.start_depth_m},
                              {"target_depth_m", d.target_depth_m},
                              {"depth_gain_rad_per_m", depth.depth_gain_rad_per_m},
@@ -430,7 +444,8 @@ ManoeuvreReport manoeuvre_report(const SixDofVehicle& vehicle, const ManoeuvreRe
         rad_to_deg(depth.max_pitch_rad), cell(d.rise_time_s), cell(d.overshoot_m, 3),
         cell(d.settling_time_s), cell_deg(d.max_pitch_rad));
 
-    // Spiral: +max down to −max and back, the state carried from hold to hold.
+    // Spiral: +max down to −max and back (the command line's convention: +max turns to
+    // starboard), the state carried from hold to hold; run at the vehicle's own angles.
     std::vector<double> rudders;  // +20° … 0 … −20° … 0 … +20°
     for (double d : kSpiralRudders_deg) rudders.push_back(deg_to_rad(d));
     for (auto it = kSpiralRudders_deg.rbegin() + 1; it != kSpiralRudders_deg.rend(); ++it) {
@@ -443,9 +458,12 @@ ManoeuvreReport manoeuvre_report(const SixDofVehicle& vehicle, const ManoeuvreRe
       rudders.push_back(deg_to_rad(*it));
     }
     const int steps = static_cast<int>(2 * (kSpiralRudders_deg.size() - 1));  // index of −20°
+    std::vector<double> vehicle_rudders;
+    for (double d : rudders) vehicle_rudders.push_back(signs.rudder * d);
     start("spiral, " + c.name + " conditions");
-    const std::vector<SpiralPoint> spiral =
-        run_spiral(body, rudders, kSpiralHold_s, kSpiralAverage_s, c.settings);
+    std::vector<SpiralPoint> spiral =
+        run_spiral(body, vehicle_rudders, kSpiralHold_s, kSpiralAverage_s, c.settings);
+    for (SpiralPoint& p : spiral) p.rudder_rad = signs.rudder * p.rudder_rad + 0.0;
     std::string spiral_csv = "order,direction,rudder_deg,yaw_rate_degps,heading_rate_degps\n";
     nlohmann::json points = nlohmann::json::array();
     md += fmt::format(
@@ -487,8 +505,9 @@ ManoeuvreReport manoeuvre_report(const SixDofVehicle& vehicle, const ManoeuvreRe
         const DepthControlConfig depth = holding(family);
         double deviation = 0;
         start(fmt::format("spiral, depth held by {}, {} conditions", family.name(), c.name));
-        held.push_back(run_spiral_holding_depth(vehicle, rudders, kSpiralHold_s, kSpiralAverage_s,
-                                                depth, c.settings, deviation));
+        held.push_back(run_spiral_holding_depth(vehicle, vehicle_rudders, kSpiralHold_s,
+                                                kSpiralAverage_s, depth, c.settings, deviation));
+        for (SpiralPoint& p : held.back()) p.rudder_rad = signs.rudder * p.rudder_rad + 0.0;
         deviations.push_back(deviation);
         nlohmann::json family_points = nlohmann::json::array();
         for (std::size_t k = 0; k < held.back().size(); ++k) {

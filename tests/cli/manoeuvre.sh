@@ -27,7 +27,9 @@ assert s["straight_line_stability"]["vertical_with_pitch_hold"]["stable"] is Tru
 for name in ("reference", "realistic"):
     c = s["conditions"][name]
     t = c["turning_circles"][0]
-    assert t["rudder_deg"] == -20, t
+    # --rudder 20 is a starboard turn shown as +20 on every vehicle (the command line's
+    # convention), though Prestero's REMUS-100 signs give it as δr = −20 in its own file.
+    assert t["rudder_deg"] == 20 and t["steady_yaw_rate_degps"] > 0, t
     assert t["tactical_diameter_m"] > 0 and t["transfer_m"] > 0
     assert abs(t["circle_fit_radius_m"] - t["turning_radius_m"]) < 0.01 * t["turning_radius_m"]
     z = c["zigzags"][0]
@@ -52,7 +54,9 @@ assert [x["depth_controller"] for x in sp] == ["bc", "smc", "bismc"], sp
 assert len(sp[1]["points"]) == 45 and sp[1]["largest_depth_deviation_m"] < 0.05, sp[1]
 # the realistic rudder acts at the servo limit, 13.6 degrees
 t = s["conditions"]["realistic"]["turning_circles"][0]
-assert abs(t["acting_rudder_deg"] + 13.6) < 1e-9, t
+assert abs(t["acting_rudder_deg"] - 13.6) < 1e-9, t
+# and the spiral: a positive rudder turns to starboard (r > 0)
+assert all(p["yaw_rate_degps"] > 0 for p in c["spiral"]["points"] if p["rudder_deg"] > 2), c["spiral"]
 PY
 [[ -z "$(find "$tmp/m" -name '*.partial')" ]] || fail "left a .partial file"
 

@@ -16,7 +16,7 @@ def test_the_manoeuvre_report_is_data_and_matches_the_command(tmp_path):
     report = auvsim.manoeuvre_report(vehicle, turning_rudders_deg=[20], zigzag_angles_deg=[20],
                                      conditions=["reference"])
     turn = report["data"]["conditions"]["reference"]["turning_circles"][0]
-    assert turn["rudder_deg"] == pytest.approx(-20.0)
+    assert turn["rudder_deg"] == pytest.approx(20.0)  # a starboard turn, as on the command line
     assert turn["turning_radius_m"] > 0 and turn["tactical_diameter_m"] > turn["turning_radius_m"]
     assert "reference/turn_20deg.csv" in report["traces"]
     assert report["traces"]["reference/turn_20deg.csv"].startswith("t_s,x_m,")
