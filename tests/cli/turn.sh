@@ -17,6 +17,10 @@ $out"
   [[ $(head -c 7 "$tmp/turn/turn_${angle}deg.csv") == "time_s," ]] || fail "turn_${angle}deg.csv header"
 done
 grep -q "radius" <<<"$out" || fail "no table header in: $out"
+grep -q "^wrote 3 traces and " <<<"$out" || fail "no count of the traces in: $out"
+# One angle: counted in the singular.
+out1=$("$bin" turn --rudder 10 --scenario "$tmp/turning.toml" --out "$tmp/turn1") || fail "turn 10"
+grep -q "^wrote 1 trace and " <<<"$out1" || fail "'wrote 1 trace' expected in: $out1"
 python3 -c 'import json, math, sys
 s = json.load(open(sys.argv[1]))
 runs = s["runs"]
