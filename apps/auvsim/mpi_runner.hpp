@@ -34,7 +34,8 @@ class MpiSession {
  private:
   int rank_ = 0;
   int size_ = 1;
-  int parent_ = 0;  ///< the launcher's process id at start (a change means it was killed)
+  [[maybe_unused]] int parent_ =
+      0;  ///< the launcher's process id at start (a change: killed); MPI build only
 };
 
 /// Runs `todo` over the ranks of an MpiSession of at least two ranks; call it on every rank.

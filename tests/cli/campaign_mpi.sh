@@ -77,7 +77,11 @@ sed -e 's/^samples = .*/samples = 400/' -e "s|^scenario = .*|scenario = \"$src/d
 mpirun --oversubscribe -n 3 "$auvsim_mpi" campaign run "$work/long.toml" --store "$work/long.sqlite" \
   --quiet 2>"$work/term.err" &
 pid=$!
-sleep 3
+for _ in $(seq 100); do  # until rank 0 has made the store and the runs are under way
+  [ -s "$work/long.sqlite" ] && break
+  sleep 0.1
+done
+sleep 0.5
 kill -TERM "$pid"
 wait "$pid" || true
 grep -q "interrupted by SIGTERM: .* runs stored in this call" "$work/term.err" ||
@@ -86,7 +90,7 @@ grep -q "interrupted by SIGTERM: .* runs stored in this call" "$work/term.err" |
 mpirun --oversubscribe -n 3 "$auvsim_mpi" campaign run "$work/long.toml" --store "$work/long.sqlite" \
   --quiet 2>/dev/null &
 pid=$!
-sleep 2
+sleep 1
 kill -9 "$pid"
 wait "$pid" 2>/dev/null || true
 for _ in $(seq 50); do
