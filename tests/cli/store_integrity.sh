@@ -160,19 +160,23 @@ mkdir shared
 cp results/deep/s.sqlite shared/s.sqlite
 chmod a-w shared shared/s.sqlite
 as_reader=()
+reader_bin=$auvsim
 if [ "$(id -u)" -eq 0 ]; then
-  # root writes everywhere: read as an unprivileged user, as a colleague would.
+  # root writes everywhere: read as an unprivileged user, as a colleague would, with a copy of
+  # the command that user can run wherever the build tree is (/root is not theirs to enter).
   command -v setpriv >/dev/null || { echo "SKIP: read-only store (no setpriv)"; exit 0; }
   chmod a+rx "$work" "$work/project"
+  install -m 755 "$auvsim" "$work/auvsim-reader"
+  reader_bin=$work/auvsim-reader
   as_reader=(setpriv --reuid=65534 --regid=65534 --clear-groups)
 fi
-"${as_reader[@]}" "$auvsim" campaign report shared/s.sqlite >report.md ||
+"${as_reader[@]}" "$reader_bin" campaign report shared/s.sqlite >report.md ||
   fail "report of a read-only store failed"
 grep -q "case4-seeds" report.md || fail "report of a read-only store is empty"
-"${as_reader[@]}" "$auvsim" campaign export shared/s.sqlite >shared.csv ||
+"${as_reader[@]}" "$reader_bin" campaign export shared/s.sqlite >shared.csv ||
   fail "export of a read-only store failed"
 cmp -s shared.csv whole.csv || fail "export of a read-only store differs"
-expect 1 "write" "${as_reader[@]}" "$auvsim" campaign run campaigns/c.toml --store shared/s.sqlite \
-  --quiet
+expect 1 "write" "${as_reader[@]}" "$reader_bin" campaign run campaigns/c.toml \
+  --store shared/s.sqlite --quiet
 
 echo "store integrity: ok"
