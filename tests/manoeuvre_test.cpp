@@ -137,6 +137,27 @@ TEST(ManoeuvreTest, ZigZagMirrorImageIsExact) {
   }
 }
 
+TEST(ManoeuvreTest, ZigZagStartsToStarboardWhateverTheVehiclesRudderSign) {
+  // The same vehicle with the rudder's sign the other way round (δr > 0 to starboard): the
+  // same manoeuvre, bit for bit, with the fin angle of the opposite sign.
+  SixDofVehicle mirrored = remus().vehicle();
+  mirrored.fins.N_uudr = -mirrored.fins.N_uudr;
+  mirrored.fins.Y_uudr = -mirrored.fins.Y_uudr;
+  const SixDofRigidBody other(mirrored);
+  const double angle = deg_to_rad(10);
+  const ManoeuvreRun a = run_zigzag(remus(), angle, angle, ZigZagPlane::horizontal, 60,
+                                    ManoeuvreSettings::reference());
+  const ManoeuvreRun b =
+      run_zigzag(other, angle, angle, ZigZagPlane::horizontal, 60, ManoeuvreSettings::reference());
+  ASSERT_EQ(a.switch_times_s, b.switch_times_s);
+  ASSERT_EQ(a.trace.size(), b.trace.size());
+  for (std::size_t k = 0; k < a.trace.size(); ++k) {
+    EXPECT_EQ(a.trace[k].psi_rad, b.trace[k].psi_rad);
+    EXPECT_EQ(a.trace[k].rudder_rad, -b.trace[k].rudder_rad);
+  }
+  EXPECT_GT(a.trace[50].psi_rad, 0);  // to starboard first
+}
+
 TEST(ManoeuvreTest, ZigZagFiguresConvergeOnHalvingTheStep) {
   for (const auto& [plane_case, fin_case_deg] :
        {std::pair{ZigZagPlane::horizontal, 20.0}, std::pair{ZigZagPlane::horizontal, 10.0},

@@ -13,6 +13,7 @@
 #include "auvsim/core/parameters.hpp"
 #include "auvsim/core/rk4.hpp"
 #include "auvsim/core/text.hpp"
+#include "auvsim/model/six_dof_model.hpp"
 
 namespace auvsim {
 
@@ -234,14 +235,18 @@ ManoeuvreRun run_zigzag(const SixDofRigidBody& body, double fin_rad, double swit
   const bool horizontal = plane == ZigZagPlane::horizontal;
   if (!horizontal) integrator.stern_mode = SternMode::fixed;
   // +1 while the angle is driven up, −1 while it is driven down; a negative fin_rad starts
-  // the mirror image (the angle driven down first).
+  // the mirror image (the angle driven down first). The fin that drives ψ (θ) up is the one
+  // whose moment is positive: its angle is the autopilot convention's, taken to the vehicle's
+  // own by its sign (autopilot_fin_signs; −1 for Prestero's REMUS-100, whose δr > 0 turns to
+  // port and δs > 0 pitches the nose down).
+  const AutopilotFinSigns signs = autopilot_fin_signs(body.vehicle());
   double direction = fin_rad < 0 ? -1.0 : 1.0;
   const double fin_magnitude = std::abs(fin_rad);
   const auto set_fin = [&] {
     if (horizontal) {
-      integrator.rudder_command_rad = -direction * fin_magnitude;
+      integrator.rudder_command_rad = signs.rudder * direction * fin_magnitude;
     } else {
-      integrator.stern_command_rad = -direction * fin_magnitude;
+      integrator.stern_command_rad = signs.stern * direction * fin_magnitude;
     }
   };
   set_fin();
