@@ -41,20 +41,15 @@ void check_changes_used(const std::vector<std::string>& sets, const Scenario& sc
     if (auto unused = unused_parameter(scenario, key)) {
       throw InputError("command line", 0, "--set", "'" + set + "': " + key + " " + unused->message);
     }
-    for (const ControlAxis axis : {ControlAxis::heading, ControlAxis::depth}) {
-      const std::string gains = std::string(to_string(axis)) + ".gains.";
-      if (!key.starts_with(gains)) continue;
-      const std::string family =
-          key.substr(gains.size(), key.find('.', gains.size()) - gains.size());
+    if (const std::optional<GainKey> gain = gain_key_of(key)) {
+      const std::string axis(to_string(gain->axis));
       const ControllerType type =
-          axis == ControlAxis::heading ? scenario.heading.type : scenario.depth.type;
-      if (family != type.name()) {
+          gain->axis == ControlAxis::heading ? scenario.heading.type : scenario.depth.type;
+      if (gain->family != type.name()) {
         throw InputError("command line", 0, "--set",
-                         "'" + set + "': nothing in this run reads " + key + ": " +
-                             std::string(to_string(axis)) + ".controller is '" +
-                             std::string(type.name()) + "' (add --set " +
-                             std::string(to_string(axis)) + ".controller=" + family +
-                             " to run it)");
+                         "'" + set + "': nothing in this run reads " + key + ": " + axis +
+                             ".controller is '" + std::string(type.name()) + "' (add --set " +
+                             axis + ".controller=" + gain->family + " to run it)");
       }
     }
   }

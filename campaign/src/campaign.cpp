@@ -384,17 +384,15 @@ std::optional<ParameterError> CampaignSpec::validate() const {
       }
     }
     // A gain of a family no arm runs on that axis would be drawn and mean nothing.
-    for (const std::string axis : {"heading", "depth"}) {
-      const std::string prefix = axis + ".gains.";
-      if (!v.parameter.starts_with(prefix)) continue;
-      const std::string family =
-          v.parameter.substr(prefix.size(), v.parameter.find('.', prefix.size()) - prefix.size());
+    if (const std::optional<GainKey> gain = gain_key_of(v.parameter)) {
       const bool used = std::any_of(arms.begin(), arms.end(), [&](const Arm& arm) {
-        return to_string(axis == "heading" ? arm.heading : arm.depth) == family;
+        return to_string(gain->axis == ControlAxis::heading ? arm.heading : arm.depth) ==
+               gain->family;
       });
       if (!used) {
-        return ParameterError{key + ".parameter", "'" + v.parameter + "' is a gain of " + family +
-                                                      " on the " + axis +
+        return ParameterError{key + ".parameter", "'" + v.parameter + "' is a gain of " +
+                                                      gain->family + " on the " +
+                                                      std::string(to_string(gain->axis)) +
                                                       " axis, which no arm runs there"};
       }
     }

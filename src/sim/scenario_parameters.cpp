@@ -349,6 +349,16 @@ std::optional<ParameterError> unused_parameter(const Scenario& scenario, std::st
   return std::nullopt;
 }
 
+std::optional<GainKey> gain_key_of(std::string_view name) {
+  for (const ControlAxis axis : {ControlAxis::heading, ControlAxis::depth}) {
+    const std::string prefix = std::string(to_string(axis)) + ".gains.";
+    if (!name.starts_with(prefix)) continue;
+    const std::string_view rest = name.substr(prefix.size());
+    return GainKey{axis, std::string(rest.substr(0, rest.find('.')))};
+  }
+  return std::nullopt;
+}
+
 std::vector<std::string> keys_without_default(const Scenario& scenario) {
   std::vector<std::string> out;
   for (const std::string& k : CurrentConfig::keys_of(scenario.current.model)) {

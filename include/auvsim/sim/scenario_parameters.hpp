@@ -76,6 +76,14 @@ double scenario_parameter_choice(std::string_view name, std::string_view choice)
 /// says what would use it.
 std::optional<ParameterError> unused_parameter(const Scenario& scenario, std::string_view name);
 
+/// The axis and family a gain key names: "heading.gains.smc.c1" → {heading, "smc"}; nullopt
+/// for a key that is no family's gain.
+struct GainKey {
+  ControlAxis axis;
+  std::string family;
+};
+std::optional<GainKey> gain_key_of(std::string_view name);
+
 /// The keys the scenario's choices read that have no default, so that whoever changes a choice
 /// must give them: the current model's (current.speed_mps, …; not start_s and sample_period_s)
 /// and AXIS.fixed_fin_deg for a "fixed" controller.
