@@ -380,6 +380,9 @@ TEST_F(SixDofVehicleFileTest, BadValuesAreRefusedWithFileLineKeyAndWhatIsValid) 
   expect_rejected(edit_lines(shipped_, {{"mass_kg", "-30.51"}}), "mass_kg", "body.mass_kg", "> 0");
   expect_rejected(edit_lines(shipped_, {{"X_udot", "40.0"}}), "X_udot", "hydro.X_udot",
                   "m − X_udot");
+  // The roll entry of the diagonal, which only the 6-DOF model has: Ixx = 0.177 kg·m².
+  expect_rejected(edit_lines(shipped_, {{"K_pdot", "0.2"}}), "K_pdot", "hydro.K_pdot",
+                  "Ixx − K_pdot = 0.177 − (0.2)");
   expect_rejected(edit_lines(shipped_, {{"N_vdot", "2.5"}}), "N_vdot", "hydro.N_vdot",
                   "must be symmetric");
   expect_rejected(edit_lines(shipped_, {{"z_g_m", "0.9"}}), "z_g_m", "body.z_g_m",

@@ -226,10 +226,7 @@ const std::vector<CampaignParameter>& campaign_parameters() {
 }
 
 const CampaignParameter* find_campaign_parameter(std::string_view name) {
-  for (const CampaignParameter& p : campaign_parameters()) {
-    if (p.name == name) return &p;
-  }
-  return nullptr;
+  return find_by_name(campaign_parameters(), name);
 }
 
 const std::vector<std::string>& metric_names() {

@@ -8,25 +8,16 @@
 
 namespace auvsim::control {
 
+// The models' fields in their declared order, each the vehicle's coefficient of that name.
 YawModel YawModel::from(const Vehicle& vehicle) {
-  YawModel model;
-  model.inertia = vehicle.yaw_inertia();
-  model.N_vv = vehicle.hydro.N_vv;
-  model.N_uv = vehicle.hydro.N_uv;
-  model.N_ur = vehicle.hydro.N_ur;
-  model.N_rr = vehicle.hydro.N_rr;
-  return model;
+  const HydroCoefficients& h = vehicle.hydro;
+  return {vehicle.yaw_inertia(), h.N_vv, h.N_uv, h.N_ur, h.N_rr};
 }
 
 PitchModel PitchModel::from(const Vehicle& vehicle) {
-  PitchModel model;
-  model.inertia = vehicle.pitch_inertia();
-  model.M_uw = vehicle.hydro.M_uw;
-  model.M_qq = vehicle.hydro.M_qq;
-  model.M_ww = vehicle.hydro.M_ww;
-  model.M_uq = vehicle.hydro.M_uq;
-  model.restoring_Nm = pitch_restoring_coefficient(vehicle);
-  return model;
+  const HydroCoefficients& h = vehicle.hydro;
+  const double restoring_Nm = pitch_restoring_coefficient(vehicle);
+  return {vehicle.pitch_inertia(), h.M_uw, h.M_qq, h.M_ww, h.M_uq, restoring_Nm};
 }
 
 std::optional<ParameterError> check_bismc_lambda(BismcForm form, double k1, double c, double lambda,

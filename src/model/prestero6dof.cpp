@@ -225,27 +225,7 @@ std::optional<ParameterError> SixDofVehicle::validate() const {
   if (auto e = with_key_prefix(fins.validate(), "fins.")) return e;
   if (auto e = with_key_prefix(propulsion.validate(), "propulsion.")) return e;
   if (auto e = with_key_prefix(servo.validate(), "servo.")) return e;
-  struct Diagonal {
-    double body;
-    double added;
-    const char* body_key;
-    const char* key;
-    const char* symbol;
-  };
-  for (const Diagonal& d :
-       {Diagonal{body.mass_kg, hydro.X_udot, "body.mass_kg", "hydro.X_udot", "m − X_udot"},
-        Diagonal{body.mass_kg, hydro.Y_vdot, "body.mass_kg", "hydro.Y_vdot", "m − Y_vdot"},
-        Diagonal{body.mass_kg, hydro.Z_wdot, "body.mass_kg", "hydro.Z_wdot", "m − Z_wdot"},
-        Diagonal{body.Ixx_kg_m2, hydro.K_pdot, "body.Ixx_kg_m2", "hydro.K_pdot", "Ixx − K_pdot"},
-        Diagonal{body.Iyy_kg_m2, hydro.M_qdot, "body.Iyy_kg_m2", "hydro.M_qdot", "Iyy − M_qdot"},
-        Diagonal{body.Izz_kg_m2, hydro.N_rdot, "body.Izz_kg_m2", "hydro.N_rdot", "Izz − N_rdot"}}) {
-    const double value = d.body - d.added;
-    if (!(value > 0)) {
-      return ParameterError{d.key, std::string(d.symbol) + " = " + number_text(value) +
-                                       " must be > 0: " + d.key + " must be < " + d.body_key +
-                                       " (added masses are normally ≤ 0)"};
-    }
-  }
+  if (auto e = check_mass_matrix_diagonal(body, hydro)) return e;
   // The kinetic energy ½ νᵀ M ν must be positive for every motion: M symmetric positive
   // definite. Prestero's added-mass cross terms are symmetric (Y_rdot = N_vdot, Z_qdot = M_wdot).
   const std::array<double, 36> M = assemble_mass_matrix(*this);

@@ -71,10 +71,7 @@ SixDofModel::State SixDofModel::derivative(const State& s, const Input& input,
 }
 
 void SixDofModel::project(State& s) const {
-  const double rudder = view_.servo.rudder_limit_rad();
-  const double stern = view_.servo.elevator_limit_rad();
-  s[kSixDofRudder] = std::clamp(s[kSixDofRudder], -rudder, rudder);
-  s[kSixDofStern] = std::clamp(s[kSixDofStern], -stern, stern);
+  view_.servo.clamp_to_limits(s[kSixDofRudder], s[kSixDofStern]);
 }
 
 void SixDofModel::check(const State& s, double t_s) const {
@@ -100,18 +97,11 @@ Measurement SixDofModel::measure(const State& s, const Vector3& current_I, doubl
   const Vector3 c_B = ned_to_body(s[k6Phi], s[k6Theta], s[k6Psi], current_I);
   Measurement m;
   m.time_s = t_s;
-  m.x_m = s[k6X];
-  m.y_m = s[k6Y];
-  m.z_m = s[k6Z];
-  m.phi_rad = s[k6Phi];
-  m.theta_rad = s[k6Theta];
-  m.psi_rad = wrap_angle(s[k6Psi]);
-  m.u_mps = s[k6U] + c_B.x;
-  m.v_mps = s[k6V] + c_B.y;
-  m.w_mps = s[k6W] + c_B.z;
-  m.p_radps = s[k6P];
-  m.q_radps = s[k6Q];
-  m.r_radps = s[k6R];
+  assign_six_dof_fields(m, s);
+  m.psi_rad = wrap_angle(m.psi_rad);
+  m.u_mps += c_B.x;  // over ground: relative to the water plus the current
+  m.v_mps += c_B.y;
+  m.w_mps += c_B.z;
   return m;
 }
 

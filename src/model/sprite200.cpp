@@ -102,10 +102,7 @@ PlantInput Sprite200Model::input(const ActuatorCommand& command) const {
 }
 
 void Sprite200Model::project(PlantState& s) const {
-  const double rudder = vehicle_.servo.rudder_limit_rad();
-  const double elevator = vehicle_.servo.elevator_limit_rad();
-  s[kRudder] = std::clamp(s[kRudder], -rudder, rudder);
-  s[kElevator] = std::clamp(s[kElevator], -elevator, elevator);
+  vehicle_.servo.clamp_to_limits(s[kRudder], s[kElevator]);
 }
 
 void Sprite200Model::check(const PlantState& s, double t) const {

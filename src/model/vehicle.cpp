@@ -1,5 +1,6 @@
 #include "auvsim/model/vehicle.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -99,35 +100,32 @@ std::span<const Parameter<FinParams>> FinParams::parameters() { return kFin; }
 std::span<const Parameter<ServoParams>> ServoParams::parameters() { return kServo; }
 std::span<const Parameter<ThrusterParams>> ThrusterParams::parameters() { return kThruster; }
 
+std::optional<ParameterError> check_effective_inertias(
+    std::initializer_list<EffectiveInertia> entries) {
+  for (const EffectiveInertia& e : entries) {
+    const double value = e.body - e.added;
+    if (!(value > 0)) {
+      return ParameterError{e.added_key, std::string(e.symbol) + " = " + number_text(e.body) +
+                                             " − (" + number_text(e.added) +
+                                             ") = " + number_text(value) + " " + e.unit +
+                                             " must be > 0: " + e.added_key + " must be < " +
+                                             e.body_key + " (added masses are normally ≤ 0)"};
+    }
+  }
+  return std::nullopt;
+}
+
+void ServoParams::clamp_to_limits(double& rudder_rad, double& elevator_rad) const {
+  const double rudder = rudder_limit_rad();
+  const double elevator = elevator_limit_rad();
+  rudder_rad = std::clamp(rudder_rad, -rudder, rudder);
+  elevator_rad = std::clamp(elevator_rad, -elevator, elevator);
+}
+
 std::optional<ParameterError> Vehicle::validate() const {
   if (auto e = with_key_prefix(hydro.validate(), "hydro.")) return e;
   if (auto e = with_key_prefix(body.validate(), "body.")) return e;
-  // Added masses are negative by convention (X_udot < 0 adds mass): m − X_udot > 0 fails
-  // only for a sign error or a coefficient too large for the body.
-  struct Effective {
-    double body;
-    double added;
-    const char* body_key;
-    const char* key;
-    const char* symbol;
-    const char* unit;
-  };
-  for (const Effective& e :
-       {Effective{body.mass_kg, hydro.X_udot, "body.mass_kg", "hydro.X_udot", "m − X_udot", "kg"},
-        Effective{body.mass_kg, hydro.Y_vdot, "body.mass_kg", "hydro.Y_vdot", "m − Y_vdot", "kg"},
-        Effective{body.mass_kg, hydro.Z_wdot, "body.mass_kg", "hydro.Z_wdot", "m − Z_wdot", "kg"},
-        Effective{body.Iyy_kg_m2, hydro.M_qdot, "body.Iyy_kg_m2", "hydro.M_qdot", "Iyy − M_qdot",
-                  "kg·m²"},
-        Effective{body.Izz_kg_m2, hydro.N_rdot, "body.Izz_kg_m2", "hydro.N_rdot", "Izz − N_rdot",
-                  "kg·m²"}}) {
-    const double value = e.body - e.added;
-    if (!(value > 0)) {
-      return ParameterError{e.key, std::string(e.symbol) + " = " + number_text(e.body) + " − (" +
-                                       number_text(e.added) + ") = " + number_text(value) + " " +
-                                       e.unit + " must be > 0: " + e.key + " must be < " +
-                                       e.body_key + " (added masses are normally ≤ 0)"};
-    }
-  }
+  if (auto e = check_mass_matrix_diagonal(body, hydro)) return e;
   if (auto e = with_key_prefix(rudder.validate(), "fins.rudder.")) return e;
   if (auto e = with_key_prefix(elevator.validate(), "fins.elevator.")) return e;
   if (auto e = with_key_prefix(servo.validate(), "servo.")) return e;

@@ -109,10 +109,7 @@ class ManoeuvreIntegrator {
     AugmentedState next =
         rk4_combination(state_, h, [&](const AugmentedState& s, int) { return derivative(s); });
     if (settings_.actuation == FinActuation::servo) {
-      const ServoParams& servo = body_.vehicle().servo;
-      const double rudder = servo.rudder_limit_rad(), stern = servo.elevator_limit_rad();
-      next[kRudderState] = std::clamp(next[kRudderState], -rudder, rudder);
-      next[kSternState] = std::clamp(next[kSternState], -stern, stern);
+      body_.vehicle().servo.clamp_to_limits(next[kRudderState], next[kSternState]);
     }
     return next;
   }
@@ -130,18 +127,7 @@ class ManoeuvreIntegrator {
     const FinAngles acting = fins(state_);
     ManoeuvreSample out;
     out.t_s = t_s_;
-    out.x_m = state_[k6X];
-    out.y_m = state_[k6Y];
-    out.z_m = state_[k6Z];
-    out.phi_rad = state_[k6Phi];
-    out.theta_rad = state_[k6Theta];
-    out.psi_rad = state_[k6Psi];
-    out.u_mps = state_[k6U];
-    out.v_mps = state_[k6V];
-    out.w_mps = state_[k6W];
-    out.p_radps = state_[k6P];
-    out.q_radps = state_[k6Q];
-    out.r_radps = state_[k6R];
+    assign_six_dof_fields(out, state_);
     out.rudder_rad = acting.rudder_rad;
     out.stern_rad = acting.stern_rad;
     out.heading_rate_radps = d[k6Psi];

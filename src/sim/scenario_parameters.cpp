@@ -35,6 +35,13 @@ void add_table(std::vector<ScenarioParameter>& out, const std::string& prefix, F
   }
 }
 
+/// The entries of the table P that is `member` of the scenario's vehicle, under `prefix`.
+template <class P>
+void add_vehicle_table(std::vector<ScenarioParameter>& out, const std::string& prefix,
+                       P Vehicle::*member) {
+  add_table<P>(out, prefix, [member](Scenario& s) -> P& { return s.vehicle.*member; });
+}
+
 /// The entries of the block `name` of a scenario's named blocks (a family's gains, a law's
 /// parameters; `blocks` picks them), under `prefix` + name + ".".
 void add_block(std::vector<ScenarioParameter>& out, const std::string& prefix,
@@ -227,18 +234,12 @@ std::vector<ScenarioParameter> make_registry() {
   real("metrics.asse_tail_fraction", "-",
        "ASSE: the steady part of each reference segment is its final fraction",
        AUVSIM_FIELD(metrics.asse_tail_fraction));
-  add_table<RigidBody>(
-      out, "vehicle.body.", [](Scenario & s) -> auto& { return s.vehicle.body; });
-  add_table<HydroCoefficients>(
-      out, "vehicle.hydro.", [](Scenario & s) -> auto& { return s.vehicle.hydro; });
-  add_table<FinParams>(
-      out, "vehicle.fins.rudder.", [](Scenario & s) -> auto& { return s.vehicle.rudder; });
-  add_table<FinParams>(
-      out, "vehicle.fins.elevator.", [](Scenario & s) -> auto& { return s.vehicle.elevator; });
-  add_table<ServoParams>(
-      out, "vehicle.servo.", [](Scenario & s) -> auto& { return s.vehicle.servo; });
-  add_table<ThrusterParams>(
-      out, "vehicle.thruster.", [](Scenario & s) -> auto& { return s.vehicle.thruster; });
+  add_vehicle_table(out, "vehicle.body.", &Vehicle::body);
+  add_vehicle_table(out, "vehicle.hydro.", &Vehicle::hydro);
+  add_vehicle_table(out, "vehicle.fins.rudder.", &Vehicle::rudder);
+  add_vehicle_table(out, "vehicle.fins.elevator.", &Vehicle::elevator);
+  add_vehicle_table(out, "vehicle.servo.", &Vehicle::servo);
+  add_vehicle_table(out, "vehicle.thruster.", &Vehicle::thruster);
   choice(
       "vehicle.model.pitch_restoring_sign", {"physical", "paper_literal"},
       "sign of the pitch restoring moment (docs/model.md, A1)",
@@ -287,10 +288,7 @@ const std::vector<ScenarioParameter>& scenario_parameters() {
 }
 
 const ScenarioParameter* find_scenario_parameter(std::string_view name) {
-  for (const ScenarioParameter& p : scenario_parameters()) {
-    if (p.name == name) return &p;
-  }
-  return nullptr;
+  return find_by_name(scenario_parameters(), name);
 }
 
 double get_scenario_parameter(const Scenario& scenario, std::string_view name) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <deque>
+#include <iterator>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -51,10 +52,7 @@ class NamedRegistry {
   /// The entry called `name`, or nullptr.
   const T* find(std::string_view name) const {
     std::lock_guard lock(mutex_);
-    for (const T& e : entries_) {
-      if (e.name == name) return &e;
-    }
-    return nullptr;
+    return find_by_name(entries_, name);
   }
   /// Every entry, in registration order.
   std::vector<const T*> all() const {

@@ -51,12 +51,7 @@ struct BlockKind {
   /// Ranges, then relations between fields; the key of an error is a parameter's name.
   std::function<std::optional<ParameterError>(const std::any&)> validate;
 
-  const BlockParameter* find(std::string_view name) const {
-    for (const BlockParameter& p : parameters) {
-      if (p.name == name) return &p;
-    }
-    return nullptr;
-  }
+  const BlockParameter* find(std::string_view name) const { return find_by_name(parameters, name); }
   std::vector<std::string> names() const {
     std::vector<std::string> out;
     for (const BlockParameter& p : parameters) out.push_back(p.name);

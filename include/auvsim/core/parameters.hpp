@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <optional>
 #include <span>
@@ -172,13 +173,20 @@ constexpr auto choice_parameter(std::string_view name, std::span<const std::stri
   return p;
 }
 
+/// The element of `entries` (anything with a `name`) called `name`, or nullptr: how every
+/// table, registry and list of this project is looked up.
+template <class Range>
+auto find_by_name(const Range& entries, std::string_view name) -> decltype(&*std::begin(entries)) {
+  for (const auto& entry : entries) {
+    if (entry.name == name) return &entry;
+  }
+  return nullptr;
+}
+
 /// The table entry called `name`, or nullptr.
 template <class P>
 const Parameter<P>* find_parameter(std::string_view name) {
-  for (const Parameter<P>& p : P::parameters()) {
-    if (p.name == name) return &p;
-  }
-  return nullptr;
+  return find_by_name(P::parameters(), name);
 }
 
 /// Every parameter name of P, in table order.

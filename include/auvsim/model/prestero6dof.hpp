@@ -143,6 +143,18 @@ enum SixDofIndex : int {
 };
 using SixDofState = std::array<double, k6StateSize>;
 
+/// Copies the first 12 entries of a state laid out as SixDofIndex (a SixDofState, or one that
+/// carries more after them) into the fields of the same names of `out`: x_m, y_m, z_m, phi_rad,
+/// theta_rad, psi_rad (as stored, unwrapped), u_mps … r_radps (relative to the water).
+template <class Out, class State>
+void assign_six_dof_fields(Out& out, const State& s) {
+  // In SixDofIndex order.
+  constexpr std::array<double Out::*, k6StateSize> fields{
+      &Out::x_m,   &Out::y_m,   &Out::z_m,   &Out::phi_rad, &Out::theta_rad, &Out::psi_rad,
+      &Out::u_mps, &Out::v_mps, &Out::w_mps, &Out::p_radps, &Out::q_radps,   &Out::r_radps};
+  for (int i = 0; i < k6StateSize; ++i) out.*fields[i] = s[i];
+}
+
 /// Fin angles acting on the body [rad] (positive as in the header comment).
 struct FinAngles {
   double rudder_rad = 0;

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <optional>
 #include <span>
@@ -70,10 +71,52 @@ struct ServoParams {
   double elevator_limit_rad() const {
     return std::isnan(elevator_max_angle_rad) ? max_angle_rad : elevator_max_angle_rad;
   }
+  /// Holds the fin states within their limits: |δr| ≤ rudder_limit, |δs| ≤ elevator_limit
+  /// (what every plant's projection after a step does with its servo states).
+  void clamp_to_limits(double& rudder_rad, double& elevator_rad) const;
 
   static std::span<const Parameter<ServoParams>> parameters();
   std::optional<ParameterError> validate() const { return check_ranges(*this); }
 };
+
+/// One diagonal entry of a mass matrix: a rigid-body mass or inertia less its added mass
+/// (m − X_udot, I_zz − N_rdot). Added masses are negative by convention, so only a sign error
+/// or a coefficient too large for the body makes it ≤ 0.
+struct EffectiveInertia {
+  double body;            ///< m [kg] or I [kg·m²]
+  double added;           ///< X_udot [kg] or N_rdot [kg·m²]
+  const char* body_key;   ///< "body.mass_kg"
+  const char* added_key;  ///< "hydro.X_udot"
+  const char* symbol;     ///< "m − X_udot"
+  const char* unit;       ///< "kg"
+};
+
+/// The first entry whose body − added is not > 0, as an error on its added-mass key that
+/// gives the value and what would be valid.
+std::optional<ParameterError> check_effective_inertias(
+    std::initializer_list<EffectiveInertia> entries);
+
+/// The diagonal of a vehicle's mass matrix, each entry > 0: m − X_udot, m − Y_vdot,
+/// m − Z_wdot, Ixx − K_pdot (where the model has roll), Iyy − M_qdot, Izz − N_rdot. `body` and
+/// `hydro` are a vehicle's [body] and [hydro] tables; the keys are as in its file.
+template <class Body, class Hydro>
+std::optional<ParameterError> check_mass_matrix_diagonal(const Body& body, const Hydro& hydro) {
+  if (auto e = check_effective_inertias(
+          {{body.mass_kg, hydro.X_udot, "body.mass_kg", "hydro.X_udot", "m − X_udot", "kg"},
+           {body.mass_kg, hydro.Y_vdot, "body.mass_kg", "hydro.Y_vdot", "m − Y_vdot", "kg"},
+           {body.mass_kg, hydro.Z_wdot, "body.mass_kg", "hydro.Z_wdot", "m − Z_wdot", "kg"}})) {
+    return e;
+  }
+  if constexpr (requires { hydro.K_pdot; }) {
+    if (auto e = check_effective_inertias({{body.Ixx_kg_m2, hydro.K_pdot, "body.Ixx_kg_m2",
+                                            "hydro.K_pdot", "Ixx − K_pdot", "kg·m²"}})) {
+      return e;
+    }
+  }
+  return check_effective_inertias(
+      {{body.Iyy_kg_m2, hydro.M_qdot, "body.Iyy_kg_m2", "hydro.M_qdot", "Iyy − M_qdot", "kg·m²"},
+       {body.Izz_kg_m2, hydro.N_rdot, "body.Izz_kg_m2", "hydro.N_rdot", "Izz − N_rdot", "kg·m²"}});
+}
 
 /// Propeller: τ_x = c_T n|n| with n in rpm.
 struct ThrusterParams {
