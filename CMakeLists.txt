@@ -51,6 +51,11 @@ add_library(auvsim
   src/guidance/guidance.cpp
   src/guidance/schedule_guidance.cpp
   src/guidance/guidance_registry.cpp
+  src/guidance/path.cpp
+  src/guidance/path_following.cpp
+  src/guidance/los_guidance.cpp
+  src/guidance/ilos_guidance.cpp
+  src/guidance/alos_guidance.cpp
   src/control/common.cpp
   src/control/bc.cpp
   src/control/smc.cpp
@@ -74,11 +79,13 @@ add_library(auvsim
   src/analysis/turning.cpp
   src/analysis/manoeuvre_figures.cpp
   src/analysis/straight_line_stability.cpp
+  src/analysis/path_metrics.cpp
   src/io/toml_reader.cpp
   src/io/gain_tables.cpp
   src/io/vehicle_file.cpp
   src/io/six_dof_vehicle_file.cpp
   src/io/scenario_file.cpp
+  src/io/path_reader.cpp
   src/io/profile_file.cpp
   src/io/file_kind.cpp
   src/io/json.cpp

@@ -25,6 +25,7 @@ add_executable(auvsim_tests
   six_dof_reduction_test.cpp
   lockstep_test.cpp
   guidance_test.cpp
+  path_following_test.cpp
   plant_stepper_test.cpp
 )
 target_link_libraries(auvsim_tests PRIVATE auvsim::auvsim auvsim_warnings GTest::gtest_main Threads::Threads)

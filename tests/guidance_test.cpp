@@ -180,7 +180,8 @@ TEST(GuidanceTest, TheTraceFilesGainTheLawsColumnsAfterTheLoopsOwn) {
 
   // The run's files as `auvsim run` writes them, from a result that carries the fields.
   const std::span<const GuidanceLogField> fields = simulator.autopilot().guidance().log_fields();
-  const SimulationResult result{trace.take(), metrics.result(), {fields.begin(), fields.end()}};
+  const SimulationResult result{
+      trace.take(), metrics.result(), {fields.begin(), fields.end()}, std::nullopt};
   write_run_outputs(dir.path.string(), s, result);
   EXPECT_EQ(test::read_text(dir.path / "trace.csv"), test::read_text(streamed));
 }

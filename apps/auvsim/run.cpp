@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -173,6 +174,14 @@ int run_command(const RunOptions& o) {
              m.heading_deg.IAE, m.heading_deg.AVE, m.heading_deg.ITAE, m.heading_deg.ASSE);
   fmt::print("  depth    IAE {:.2f} m·s    AVE {:.3f} m    ITAE {:.4g} m·s²    ASSE {:.3f} m\n",
              m.depth_m.IAE, m.depth_m.AVE, m.depth_m.ITAE, m.depth_m.ASSE);
+  if (const std::optional<PathMetrics>& p = result.path) {
+    fmt::print("  path     {} law, cross-track RMS {:.3f} m  max {:.3f} m, waypoints {}/{}{}\n",
+               scenario.guidance.law, p->cross_track_rms_m, p->cross_track_max_m,
+               p->waypoints_reached, p->waypoint_count > 0 ? p->waypoint_count - 1 : 0,
+               std::isnan(p->completion_time_s)
+                   ? std::string(", the last not reached")
+                   : fmt::format(", the last at {:.1f} s", p->completion_time_s));
+  }
   const std::filesystem::path out(o.out_dir);
   fmt::print("  wrote {} and {}\n", (out / "trace.csv").string(), (out / "summary.json").string());
   return 0;

@@ -4,6 +4,9 @@
 
 #include "auvsim/core/named_registry.hpp"
 #include "auvsim/core/text.hpp"
+#include "auvsim/guidance/alos_guidance.hpp"
+#include "auvsim/guidance/ilos_guidance.hpp"
+#include "auvsim/guidance/los_guidance.hpp"
 #include "auvsim/guidance/schedule_guidance.hpp"
 
 namespace auvsim {
@@ -23,6 +26,10 @@ NamedRegistry<GuidanceLaw>& registry() {
       return std::make_unique<ScheduleGuidance>(config);
     };
     out->add(std::move(schedule));
+    // The path-following laws (guidance/path_following.hpp), one file each.
+    out->add(los_guidance_law());
+    out->add(ilos_guidance_law());
+    out->add(alos_guidance_law());
     return out;
   }();
   return r;
@@ -43,6 +50,10 @@ const NamedBlocks::Catalog& guidance_catalog() {
 GuidanceLawParameters::GuidanceLawParameters() : NamedBlocks(guidance_catalog()) {}
 
 const GuidanceLaw& register_guidance_law(GuidanceLaw law) {
+  if (law.name == "path" || law.name == "law") {
+    throw std::invalid_argument("guidance law name '" + law.name +
+                                "' is taken by [guidance]'s own key");
+  }
   if (!law.make) throw std::invalid_argument("guidance law '" + law.name + "' needs a factory");
   if (!law.parameters.validate) law.parameters = number_block_kind({});
   return registry().add(std::move(law));

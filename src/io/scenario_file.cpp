@@ -14,6 +14,7 @@
 #include "auvsim/sim/scenario_parameters.hpp"
 #include "gain_tables.hpp"
 #include "parameter_reader.hpp"
+#include "path_reader.hpp"
 #include "toml_reader.hpp"
 
 namespace auvsim {
@@ -61,8 +62,22 @@ CurrentConfig read_current(TableReader& table) {
   return c;
 }
 
+/// [<axis>.reference]. Under a path-following law (`path_law` names it) the path gives the
+/// references: the table is optional and holds only the prefilter, which smooths them.
 ReferenceSchedule read_reference(TableReader& table, const char* values_key, double to_internal,
-                                 ReferencePrefilter& prefilter) {
+                                 ReferencePrefilter& prefilter, const std::string& path_law) {
+  if (!path_law.empty()) {
+    for (const char* key : {"kind", "times_s", values_key}) {
+      if (table.has(key)) {
+        table.fail(key, "the guidance law '" + path_law +
+                            "' follows [guidance.path], which gives the references; only "
+                            "prefilter_time_constant_s (its smoother, s) is read here");
+      }
+    }
+    prefilter.time_constant_s = table.number_or("prefilter_time_constant_s", 0.0);
+    table.finish();
+    return {};
+  }
   const std::string kind = table.choice("kind", {"steps", "breakpoints"}, "steps");
   const std::vector<double> times = table.number_array("times_s");
   std::vector<double> values = table.number_array(values_key);
@@ -80,7 +95,7 @@ ReferenceSchedule read_reference(TableReader& table, const char* values_key, dou
 template <class ControlConfig>
 void read_axis(TableReader& top, ControlAxis which, const char* values_key, double to_internal,
                ReferenceSchedule& reference_out, ReferencePrefilter& prefilter,
-               ControlConfig& config) {
+               ControlConfig& config, const std::string& path_law) {
   const std::string axis_name(to_string(which));
   TableReader axis = top.table(axis_name);
   const std::string type = axis.choice("controller", controller_type_names(which), "none");
@@ -91,8 +106,12 @@ void read_axis(TableReader& top, ControlAxis which, const char* values_key, doub
   } else if (axis.has("fixed_fin_deg")) {
     axis.fail("fixed_fin_deg", "is only used with controller = \"fixed\"");
   }
-  TableReader reference = axis.table("reference");
-  reference_out = read_reference(reference, values_key, to_internal, prefilter);
+  if (!path_law.empty() && !axis.has("reference")) {
+    axis.allow("reference");
+  } else {
+    TableReader reference = axis.table("reference");
+    reference_out = read_reference(reference, values_key, to_internal, prefilter, path_law);
+  }
   // Every gain table is checked now, so a typo in a family not selected still fails early.
   apply_gain_tables(detail::read_gain_tables(axis, which, axis_name), config.gains);
   axis.finish();
@@ -123,6 +142,14 @@ void read_registry_keys(TableReader& table, const std::string& prefix, Scenario&
 void read_guidance(TableReader& table, ReferenceGuidance& guidance) {
   const std::vector<std::string> laws = guidance_law_names();
   guidance.law = table.choice("law", laws, "schedule");
+  if (auto path = table.optional_table("path")) {
+    guidance.path = detail::read_path(*path);
+    // Said here, before the axes ask for the schedules such a law follows instead.
+    if (auto e = validate_path_use(guidance)) {
+      e->key.erase(0, std::string_view("guidance.").size());  // relative to [guidance]
+      table.fail(*e);
+    }
+  }
   for (const std::string& key : table.unread_keys()) {
     if (std::find(laws.begin(), laws.end(), key) == laws.end()) {
       table.fail(key, "unknown key: neither law nor a registered guidance law's table; " +
@@ -208,11 +235,14 @@ Scenario read_scenario(const toml::table& root, const std::string& path, bool al
   }
   if (auto initial = top.optional_table("initial")) read_registry_keys(*initial, "initial.", s);
   if (auto current = top.optional_table("current")) s.current = read_current(*current);
-  read_axis(top, ControlAxis::heading, "values_deg", deg_to_rad(1.0), s.guidance.heading,
-            s.guidance.heading_prefilter, s.heading);
-  read_axis(top, ControlAxis::depth, "values_m", 1.0, s.guidance.depth, s.guidance.depth_prefilter,
-            s.depth);
+  // The law first: a path-following one gives the references the axes' schedules would.
   if (auto guidance = top.optional_table("guidance")) read_guidance(*guidance, s.guidance);
+  const GuidanceLaw* law = find_guidance_law(s.guidance.law);
+  const std::string path_law = law != nullptr && law->follows_path ? s.guidance.law : "";
+  read_axis(top, ControlAxis::heading, "values_deg", deg_to_rad(1.0), s.guidance.heading,
+            s.guidance.heading_prefilter, s.heading, path_law);
+  read_axis(top, ControlAxis::depth, "values_m", 1.0, s.guidance.depth, s.guidance.depth_prefilter,
+            s.depth, path_law);
   if (auto metrics = top.optional_table("metrics")) {
     for (auto [key, start, end] :
          {std::tuple{"heading_window_s", &s.metrics.heading_start_s, &s.metrics.heading_end_s},

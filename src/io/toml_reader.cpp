@@ -212,6 +212,58 @@ std::vector<double> TableReader::number_array(std::string_view key) {
   return values;
 }
 
+namespace {
+
+/// Three finite numbers from an array node, or an InputError naming `key` and the line.
+std::array<double, 3> point_of(const toml::node& node, const std::string& file,
+                               const std::string& key) {
+  const toml::array* array = node.as_array();
+  if (array == nullptr || array->size() != 3) {
+    throw InputError(
+        file, node_line(node), key,
+        "expected a point [x, y, z] of three numbers [m, NED: north, east, down], "
+        "got " +
+            (array == nullptr ? type_name(node) : "an array of " + std::to_string(array->size())));
+  }
+  std::array<double, 3> out{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    const toml::node& element = *array->get(i);
+    if (auto integer = element.value_exact<std::int64_t>()) {
+      out[i] = static_cast<double>(*integer);
+    } else if (auto floating = element.value_exact<double>()) {
+      out[i] = *floating;
+    } else {
+      throw InputError(file, node_line(element), key + "[" + std::to_string(i) + "]",
+                       "expected a number, got " + type_name(element));
+    }
+    if (!std::isfinite(out[i])) {
+      throw InputError(file, node_line(element), key + "[" + std::to_string(i) + "]",
+                       "must be a finite number, got " + number_text(out[i]));
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::array<double, 3>> TableReader::point_array(std::string_view key,
+                                                            std::vector<int>* lines) {
+  const toml::node& node = required_node(key, "an array of points [[x, y, z], …]");
+  const toml::array* array = node.as_array();
+  if (!array) fail(key, "expected an array of points [[x, y, z], …], got " + type_name(node));
+  std::vector<std::array<double, 3>> points;
+  for (std::size_t i = 0; i < array->size(); ++i) {
+    const toml::node& element = *array->get(i);
+    points.push_back(point_of(element, file_, dotted(key) + "[" + std::to_string(i) + "]"));
+    if (lines != nullptr) lines->push_back(node_line(element));
+  }
+  return points;
+}
+
+std::array<double, 3> TableReader::point(std::string_view key) {
+  return point_of(required_node(key, "a point [x, y, z]"), file_, dotted(key));
+}
+
 std::string TableReader::string(std::string_view key) {
   const toml::node& node = required_node(key, "a string");
   auto value = node.value_exact<std::string>();

@@ -5,6 +5,7 @@
 
 #include <toml++/toml.h>
 
+#include <array>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -52,6 +53,12 @@ class TableReader {
   double positive(std::string_view key);
   double positive_or(std::string_view key, double fallback);
   std::vector<double> number_array(std::string_view key);
+  /// An array of points, each an array of three finite numbers ([[x, y, z], …]); `lines`, if
+  /// given, receives each point's line.
+  std::vector<std::array<double, 3>> point_array(std::string_view key,
+                                                 std::vector<int>* lines = nullptr);
+  /// One point: an array of three finite numbers.
+  std::array<double, 3> point(std::string_view key);
   std::string string(std::string_view key);
   std::string string_or(std::string_view key, std::string fallback);
   /// A string that must be one of `choices`.

@@ -101,6 +101,30 @@ std::optional<ParameterError> check_fixed_fin(ControllerType type, double fixed_
 
 }  // namespace
 
+std::optional<ParameterError> validate_path_use(const ReferenceGuidance& guidance) {
+  const GuidanceLaw* found = find_guidance_law(guidance.law);
+  if (found == nullptr) return std::nullopt;  // reported as guidance.law
+  const GuidanceLaw& law = *found;
+  if (law.follows_path) {
+    if (guidance.path.empty()) {
+      return ParameterError{"guidance.path", "the guidance law '" + guidance.law +
+                                                 "' follows a path: give [guidance.path] "
+                                                 "(waypoints_m, line or lawnmower)"};
+    }
+    if (auto e = with_key_prefix(check_path(guidance.path), "guidance.path.")) return e;
+  } else if (!guidance.path.empty()) {
+    std::vector<std::string> path_laws;
+    for (const GuidanceLaw* l : guidance_laws()) {
+      if (l->follows_path) path_laws.push_back(l->name);
+    }
+    return ParameterError{"guidance.path", "the guidance law '" + guidance.law +
+                                               "' does not follow a path, so the path would be "
+                                               "ignored: choose guidance.law = " +
+                                               join(path_laws) + ", or remove [guidance.path]"};
+  }
+  return std::nullopt;
+}
+
 std::optional<ParameterError> Scenario::validate() const {
   if (auto e = with_key_prefix(vehicle.validate(), "vehicle: ")) return e;
   if (six_dof_plant) {
@@ -129,6 +153,7 @@ std::optional<ParameterError> Scenario::validate() const {
                                               "'; must be one of " + join(guidance_law_names())};
   }
   if (auto e = with_key_prefix(guidance.law_parameters.validate(), "guidance.")) return e;
+  if (auto e = validate_path_use(guidance)) return e;
   const ServoParams& servo = vehicle.servo;
   const bool rudder_own = !std::isnan(servo.rudder_max_angle_rad);
   const bool elevator_own = !std::isnan(servo.elevator_max_angle_rad);

@@ -109,6 +109,8 @@ void add_guidance_laws(std::vector<ScenarioParameter>& out) {
     add_block(out, "guidance.", law->name, law->parameters,
               [](Scenario& s) -> NamedBlocks& { return s.guidance.law_parameters; });
   }
+  add_table<PathSwitching>(out, "guidance.path.",
+                           [](Scenario& s) -> PathSwitching& { return s.guidance.path.following; });
 }
 
 /// A real field of the scenario written in `unit` (in degrees and stored in radians where
@@ -332,6 +334,14 @@ std::optional<ParameterError> unused_parameter(const Scenario& scenario, std::st
       return unused("is not used by current model '" +
                     std::string(to_string(scenario.current.model)) + "' (it reads " + join(used) +
                     "); choose a model that uses it (current.model) first");
+    }
+    return std::nullopt;
+  }
+  if (key.starts_with("guidance.path.")) {
+    const GuidanceLaw* law = find_guidance_law(scenario.guidance.law);
+    if (law != nullptr && !law->follows_path) {
+      return unused("is read by the path-following laws only, but guidance.law is '" +
+                    scenario.guidance.law + "'");
     }
     return std::nullopt;
   }

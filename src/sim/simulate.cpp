@@ -47,6 +47,9 @@ SimulationResult run_whole(Simulator& simulator, const Scenario& scenario,
   TraceRecorder trace(scenario.timing.log_stride(), options.keep_trace ? simulator.ticks() + 1 : 0);
   simulator.add_sink(metrics);
   if (options.keep_trace) simulator.add_sink(trace);
+  std::optional<PathMetricsAccumulator> path;
+  const GuidanceLaw* law = find_guidance_law(scenario.guidance.law);
+  if (law != nullptr && law->follows_path) simulator.add_sink(path.emplace(scenario.guidance.path));
   for (TickSink* sink : sinks) simulator.add_sink(*sink);
   try {
     simulator.run();
@@ -55,7 +58,10 @@ SimulationResult run_whole(Simulator& simulator, const Scenario& scenario,
     throw error.in_file_if_unnamed(scenario.file);
   }
   const std::span<const GuidanceLogField> fields = simulator.autopilot().guidance().log_fields();
-  return {trace.take(), metrics.result(), {fields.begin(), fields.end()}};
+  return {trace.take(),
+          metrics.result(),
+          {fields.begin(), fields.end()},
+          path ? std::optional<PathMetrics>(path->result()) : std::nullopt};
 }
 
 }  // namespace

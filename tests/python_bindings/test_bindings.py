@@ -47,6 +47,11 @@ def test_every_scenario_parameter_round_trips_by_name(case):
             with pytest.raises(auvsim.InputError, match='controller "fixed"'):
                 s.set(name, value)
             continue
+        if name.startswith("guidance.path."):
+            # Read only by the path-following laws: refused while the law is the schedules.
+            with pytest.raises(auvsim.InputError, match="path-following laws only"):
+                s.set(name, value)
+            continue
         s.set(name, value)
         assert s.get(name) == pytest.approx(value, rel=1e-12), name
         assert base.get(name) == before or (math.isnan(before) and math.isnan(base.get(name)))

@@ -23,6 +23,9 @@ struct GuidanceLaw {
   std::string name;         ///< as files write it: a lower-case identifier
   std::string description;  ///< one line, for listings
   BlockKind parameters;     ///< its own numbers (none for "schedule")
+  /// Whether it follows the scenario's path (ReferenceGuidance::path, [guidance.path]): such a
+  /// law needs one, and a path given to a law that does not follow it is refused.
+  bool follows_path = false;
   /// Builds the law from the scenario's guidance (the schedules, which a law may ignore) and
   /// parameters of `parameters`' kind; throws InvalidParameterError for values it refuses.
   std::function<std::unique_ptr<Guidance>(const ReferenceGuidance&, const std::any& parameters)>

@@ -10,6 +10,7 @@
 #include "auvsim/core/filters.hpp"
 #include "auvsim/core/parameter_block.hpp"
 #include "auvsim/core/parameters.hpp"
+#include "auvsim/guidance/path.hpp"
 
 namespace auvsim {
 
@@ -94,6 +95,8 @@ struct ReferenceGuidance {
   ReferencePrefilter depth_prefilter;
   std::string law = "schedule";
   GuidanceLawParameters law_parameters;
+  /// The waypoints a path-following law follows ([guidance.path]); empty for the schedules.
+  Path path;
 };
 
 }  // namespace auvsim

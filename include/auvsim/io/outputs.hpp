@@ -62,9 +62,11 @@ std::string trace_to_csv(const std::vector<LogRecord>& trace, std::size_t stride
                          std::span<const GuidanceLogField> guidance_fields = {}, bool roll = false);
 
 /// A JSON object (as text) with the scenario's identity, timing, gains and the run's metrics;
-/// `changes` (e.g. `auvsim run --set` arguments), where given, as "changes".
+/// `changes` (e.g. `auvsim run --set` arguments), where given, as "changes"; `path`, where
+/// given, as metrics.path (and the scenario's path under guidance.path).
 std::string summary_to_json(const Scenario& scenario, const RunMetrics& metrics,
-                            const std::vector<std::string>& changes = {});
+                            const std::vector<std::string>& changes = {},
+                            const PathMetrics* path = nullptr);
 
 /// Writes DIR/trace.csv (the trace as recorded) and DIR/summary.json, together or not at
 /// all (write_files_together). `directory` must not be empty ("." is the current folder).

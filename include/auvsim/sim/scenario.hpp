@@ -83,6 +83,10 @@ struct Scenario {
   AutopilotConfig autopilot_config() const;
 };
 
+/// The guidance law against its path: a path-following law needs a path check_path accepts
+/// (keys "guidance.path…"), any other law must not be given one (it would be ignored).
+std::optional<ParameterError> validate_path_use(const ReferenceGuidance& guidance);
+
 /// Throws InputError (the scenario's file, no line, the key) if validate() finds a problem.
 /// The file loaders report the line themselves; this is for scenarios built or edited in code.
 void validate_scenario(const Scenario& scenario);

@@ -2,9 +2,11 @@
 // TraceRecorder at the scenario's log period and a MetricsAccumulator, run to the end.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "auvsim/analysis/metrics.hpp"
+#include "auvsim/analysis/path_metrics.hpp"
 #include "auvsim/core/error.hpp"  // InputError, thrown by the functions below
 #include "auvsim/guidance/guidance.hpp"
 #include "auvsim/model/prestero6dof.hpp"
@@ -22,6 +24,8 @@ struct SimulationResult {
   RunMetrics metrics;
   /// The guidance law's log fields: the names of each record's guidance_log values.
   std::vector<GuidanceLogField> guidance_fields;
+  /// The path-following metrics where the law follows a path (analysis/path_metrics.hpp).
+  std::optional<PathMetrics> path;
 };
 
 /// What the metrics of a scenario's run need to know: the scenario's windows and fin limit, and

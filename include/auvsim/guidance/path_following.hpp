@@ -1,0 +1,135 @@
+// What every path-following law shares (docs/guidance.md): the active leg of the scenario's
+// path (guidance/path.hpp) and its switching, the depth reference from the path, the heading
+// reference kept continuous and optionally smoothed, and the log fields. Each tick:
+//
+//   geometry  s, y_e, π_k, z_p(s), z_e of the measured position against leg k
+//   switch    while leg k is reached (circle or along-track rule) and k is not the last: k+1,
+//             the time of each switch kept (switch_times_s); past the last waypoint the last
+//             leg is held (its course)
+//   heading   ψ_d = steer(...) from the law (LOS, ILOS, ALOS), unwrapped to within π of the
+//             previous ψ_d, then through the scenario's heading prefilter (τ_ψ = 0: none) —
+//             the smoother that keeps ψ_d from jumping at a switch
+//   depth     z_d = z_p(s) on the active leg, through the depth prefilter
+//
+// Reported and tracked references: the reported ψ_d, z_d are the law's before the prefilters
+// (logged as psi_ref, z_ref; the heading and depth metrics are taken against them), the tracked
+// ones after. Rates are 0 unless a prefilter gives them (the laws' ψ_d moves slowly; MSS feeds
+// a LOS observer instead, see docs/guidance.md).
+#pragma once
+
+#include <any>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "auvsim/guidance/guidance.hpp"
+#include "auvsim/guidance/guidance_registry.hpp"
+#include "auvsim/guidance/path.hpp"
+#include "auvsim/guidance/reference.hpp"
+
+namespace auvsim {
+
+/// The log fields every path-following law writes first, in this order (trace columns).
+inline constexpr std::size_t kPathLogFieldCount = 6;
+std::span<const GuidanceLogField> path_log_fields();
+
+class PathFollowingGuidance : public Guidance {
+ public:
+  /// Throws InvalidParameterError (keys "guidance.path.…") for a path check_path refuses.
+  PathFollowingGuidance(const ReferenceGuidance& config, std::string_view name,
+                        std::vector<GuidanceLogField> own_fields);
+
+  void reset() final;
+  GuidanceOutput update(const Measurement& m, double dt_s) final;
+  std::span<const GuidanceLogField> log_fields() const final { return fields_; }
+  ReferenceSegments reference_segments() const final;
+  std::string_view name() const final { return name_; }
+
+  const Path& path() const { return path_; }
+  std::size_t active_leg() const { return leg_; }
+  /// When each leg handed over to the next [s], in order (allocated at construction).
+  std::span<const double> switch_times_s() const { return {switch_times_.data(), switches_}; }
+
+ protected:
+  /// The law's heading reference ψ_d [rad] (any branch; it is unwrapped afterwards) from the
+  /// geometry against the active leg; writes its own log values into `own_log` (as many as its
+  /// own fields). Called once per tick, after any switch. Must not allocate.
+  virtual double steer(const LegGeometry& geometry, const Measurement& m, double dt_s,
+                       std::span<double> own_log) = 0;
+  /// Back to the law's state before the first tick.
+  virtual void reset_law() = 0;
+  /// A switch to a new leg happened this tick (an integral may be cleared). Default: nothing.
+  virtual void on_switch() {}
+
+ private:
+  Path path_;
+  std::string name_;
+  std::vector<GuidanceLogField> fields_;
+  ReferenceFilter heading_prefilter_;
+  ReferenceFilter depth_prefilter_;
+  std::size_t leg_ = 0;
+  std::vector<double> switch_times_;
+  std::size_t switches_ = 0;
+  bool started_ = false;
+  double previous_psi_d_rad_ = 0;
+};
+
+/// The line-of-sight heading toward the point Δ ahead on the leg, the cross-track error shifted
+/// by `shift_m`: π_k − atan((y_e + shift) / Δ) [rad].
+inline double los_heading_rad(const LegGeometry& g, double lookahead_m, double shift_m = 0) {
+  return g.path_angle_rad - std::atan((g.cross_track_m + shift_m) / lookahead_m);
+}
+
+/// The lookahead distance Δ of a LOS-family law's parameter struct P (its member lookahead_m),
+/// one table entry for all of them.
+template <class P>
+constexpr Parameter<P> lookahead_parameter() {
+  return real_parameter<&P::lookahead_m>("lookahead_m", "m", Range::positive(),
+                                         "Δ, the lookahead distance along the leg");
+}
+
+/// A path-following law from its steering rule `Law`: a struct with `Parameters` (a parameter
+/// struct with a parameters() table), a constructor from them, `steer(geometry, m, dt_s,
+/// own_log)` and `reset()` (as PathFollowingGuidance's steer and reset_law).
+template <class Law>
+class PathLawGuidance final : public PathFollowingGuidance {
+ public:
+  PathLawGuidance(const ReferenceGuidance& config, std::string_view name,
+                  std::vector<GuidanceLogField> own_fields,
+                  const typename Law::Parameters& parameters)
+      : PathFollowingGuidance(config, name, std::move(own_fields)), law_(parameters) {}
+
+ private:
+  double steer(const LegGeometry& g, const Measurement& m, double dt_s,
+               std::span<double> own_log) override {
+    return law_.steer(g, m, dt_s, own_log);
+  }
+  void reset_law() override { law_.reset(); }
+
+  Law law_;
+};
+
+/// The registration of the path-following law `Law` (see PathLawGuidance) as `name`, with its
+/// own log fields after the shared ones.
+template <class Law>
+GuidanceLaw path_following_law(std::string name, std::string description,
+                               std::vector<GuidanceLogField> own_fields = {}) {
+  GuidanceLaw law;
+  law.name = std::move(name);
+  law.description = std::move(description);
+  law.parameters = block_kind_of<typename Law::Parameters>();
+  law.follows_path = true;
+  law.make = [name = law.name, own_fields](const ReferenceGuidance& config,
+                                           const std::any& parameters) {
+    return std::make_unique<PathLawGuidance<Law>>(
+        config, name, own_fields, std::any_cast<const typename Law::Parameters&>(parameters));
+  };
+  return law;
+}
+
+}  // namespace auvsim
