@@ -58,7 +58,7 @@ set_tests_properties(paper.claims_characterisation PROPERTIES LABELS "paper;char
 foreach(name bad_input campaign determinism help_version interrupt manoeuvre no_partial
              output_destination
              meaningless_input run_outputs run_set store_integrity
-             turn validate_shipped)
+             paths turn validate_shipped)
   add_test(NAME cli.${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${name}.sh
            $<TARGET_FILE:auvsim_cli> ${CMAKE_SOURCE_DIR})
   set_tests_properties(cli.${name} PROPERTIES TIMEOUT 300)

@@ -8,7 +8,7 @@ tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 cd "$tmp"  # paths inside scenarios are relative to the file, not to the working folder
 
 count=0
-for file in "$src"/data/scenarios/*.toml "$src"/data/scenarios/remus100/*.toml \
+for file in "$src"/data/scenarios/*.toml "$src"/data/scenarios/remus100/*.toml "$src"/data/scenarios/paths/*.toml \
   "$src"/data/vehicles/*.toml "$src"/data/profiles/*.toml \
   "$src"/data/profiles/experiments/*.toml "$src"/data/campaigns/*.toml; do
   out=$("$bin" validate "$file" 2>&1) || fail "validate $file exited $?: $out"

@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# The shipped path-following scenarios run as a new user runs them: from another folder, by a
+# relative path, with the law switched by --set; summary.json carries metrics.path and the
+# trace the path columns. A path law without a path, or a path for the schedules, is refused
+# (exit 2) naming the file, line and key.
+set -euo pipefail
+bin="$1"; src="$2"
+fail() { echo "FAIL: $*" >&2; exit 1; }
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+mkdir -p "$tmp/work" && cp -r "$src/data" "$tmp/project-data"
+cd "$tmp/work"
+line=../project-data/scenarios/paths/sprite200-line-cross-current.toml
+for law in los ilos alos; do
+  out=$("$bin" run "$line" --set guidance.law=$law --set timing.duration_s=120 \
+    --out "out-$law" 2>&1) || fail "run $law exited $?: $out"
+  grep -q "path     $law law, cross-track RMS" <<<"$out" || fail "no path line for $law: $out"
+  head -1 "out-$law/trace.csv" | grep -q "cross_track_m,along_track_m,leg,path_angle_deg,vertical_track_m,crab_angle_deg" ||
+    fail "trace of $law lacks the path columns"
+  /usr/bin/python3 -c 'import json, sys
+s = json.load(open(sys.argv[1]))
+p = s["metrics"]["path"]
+for key in ("cross_track_rms_m", "cross_track_mae_m", "cross_track_max_m", "waypoints_reached",
+            "completion_time_s", "switch_times_s", "legs"):
+    assert key in p, key
+assert s["guidance"]["law"] == sys.argv[2], s["guidance"]
+assert len(s["guidance"]["path"]["waypoints_m"]) == 2
+assert p["completion_time_s"] is None  # 120 s is short of the line end
+' "out-$law/summary.json" "$law" || fail "summary of $law"
+done
+[[ $(grep -c . out-los/trace.csv) -gt 100 ]] || fail "short trace"
+
+# The schedules do not follow a path: refused at the path's line.
+set +e
+out=$("$bin" run "$line" --set guidance.law=schedule --out bad 2>&1); rc=$?
+set -e
+[[ $rc -eq 2 ]] || fail "schedule with a path exited $rc: $out"
+grep -q "guidance.path" <<<"$out" || fail "no key in: $out"
+[[ ! -e bad ]] || fail "a refused run wrote output"
+# A path law on a scenario without a path.
+set +e
+out=$("$bin" run ../project-data/scenarios/case1.toml --set guidance.law=alos --out bad 2>&1); rc=$?
+set -e
+[[ $rc -eq 2 ]] || fail "alos without a path exited $rc: $out"
+grep -q "give \[guidance.path\]" <<<"$out" || fail "no hint in: $out"
+# A path key while the schedules run.
+set +e
+out=$("$bin" run ../project-data/scenarios/case1.toml --set guidance.path.acceptance_radius_m=3 --out bad 2>&1); rc=$?
+set -e
+[[ $rc -eq 2 ]] || fail "path key under the schedules exited $rc: $out"
+grep -q "path-following laws only" <<<"$out" || fail "no reason in: $out"
+echo "paths: ok"
