@@ -143,6 +143,32 @@ void BM_Case4MetricsOnly(benchmark::State& state) {
 }
 BENCHMARK(BM_Case4MetricsOnly)->Unit(benchmark::kMillisecond);
 
+// The shipped Sprite 200 line under a cross current (450 s, 45 000 ticks), metrics only, under
+// each path-following law and, as the baseline, on schedule guidance: the same plant, current,
+// controllers and ticks, the heading and depth held by schedules (ψ_d = 0, z_d = 10 m) instead of
+// the path. The target (docs/performance.md): a path run at most 15 % more per tick.
+void BM_PathLineRun(benchmark::State& state, const char* law) {
+  Scenario scenario =
+      load_scenario(source("data/scenarios/paths/sprite200-line-cross-current.toml"));
+  if (std::string(law) == "schedule") {
+    scenario.guidance.path = Path{};
+    scenario.guidance.depth = ReferenceSchedule(ReferenceSchedule::Kind::steps, {0.0}, {10.0});
+  }
+  scenario.guidance.law = law;
+  SimulationOptions metrics_only;
+  metrics_only.keep_trace = false;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(simulate(scenario, metrics_only));
+  }
+  state.counters["ns_per_tick"] = benchmark::Counter(
+      static_cast<double>(scenario.timing.ticks()),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK_CAPTURE(BM_PathLineRun, schedule, "schedule")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PathLineRun, los, "los")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PathLineRun, ilos, "ilos")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PathLineRun, alos, "alos")->Unit(benchmark::kMillisecond);
+
 // The plant's share of one RK4 step: the current and the step start's sines and cosines given,
 // as BM_Rk4StepLanes takes them (BM_Rk4Step evaluates both).
 void BM_Rk4StepPlantOnly(benchmark::State& state) {

@@ -15,6 +15,7 @@
 #      included: `auvsim campaign run` wall time, once (--quick: 1000 runs, × 10), in lockstep
 #      blocks and, in the "before" column, --one-at-a-time; new build only
 #   6. the Python bindings against the C++ call (bench/python_bench.py), where built
+#   7. a path-following run per tick against the same run on schedule guidance: BM_PathLineRun
 set -euo pipefail
 cd "$(dirname "$0")/.."
 new=build/release
@@ -115,6 +116,16 @@ row "10 000 Case 4 runs on 2 threads (BM_Case4Batch/2 × 100)" "< 5 s" s 3
 lockstep_ms=$(benchmark_ms "$new" '^BM_Case4Lockstep/2/')
 printf '| %s | %s | %s | %s s |\n' "the same in lockstep, 8 plants per block (BM_Case4Lockstep/2 × 100)" "< 5 s" "—" \
   "$($python -c "print(f'{$lockstep_ms * 100 / 1000:.2f}')")"
+
+# Path following (docs/guidance.md): the shipped Sprite 200 line, metrics only, under each path
+# law against the same run on schedule guidance; the cost per tick, this build only.
+schedule_path_ms=$(benchmark_ms "$new" '^BM_PathLineRun/schedule$')
+for law in los ilos alos; do
+  law_ms=$(benchmark_ms "$new" "^BM_PathLineRun/$law\$")
+  printf '| %s | %s | %s | %s |\n' "a path run per tick, $law, against schedule guidance (BM_PathLineRun)" "≤ +15 %" \
+    "$schedule_path_ms ms on schedules" \
+    "$law_ms ms, $($python -c "print(f'{($law_ms / $schedule_path_ms - 1) * 100:+.1f} %')")"
+done
 
 # The campaign throughput (issue: robustness campaigns), through the command and its store.
 campaign_samples=10000
