@@ -59,6 +59,8 @@ from ._auvsim import (  # noqa: F401  (re-exported)
     autopilot_view,
     heading_controller,
     depth_controller,
+    lawnmower_path,
+    line_path,
     with_six_dof_plant,
     wrap_angle,
 )
@@ -74,7 +76,8 @@ __all__ = [
     "RigidBody", "Scenario", "ServoParams", "SimulationError", "SimulationResult", "Simulator",
     "SixDofVehicle", "SmcDepthGains", "SmcHeadingGains", "StoreError", "ThrusterParams", "Trace",
     "Vehicle", "YawModel", "autopilot_view", "campaign_from_dict", "campaign_report",
-    "controller_families", "depth_controller", "guidance_laws", "heading_controller", "load_campaign", "load_scenario",
+    "controller_families", "depth_controller", "guidance_laws", "heading_controller",
+    "lawnmower_path", "line_path", "load_campaign", "load_scenario",
     "load_scenario_with_plant", "load_six_dof_vehicle", "load_vehicle", "manoeuvre_report",
     "read_store", "read_store_dataframe", "register_controller_family",
     "register_guidance_law", "run_campaign", "scenario_from_dict",
@@ -345,12 +348,16 @@ class Trace(_MappingBase):
 
 class SimulationResult:
     """What a run gave: `metrics` (nested dict as the summary files write it: heading and depth
-    IAE/AVE/ITAE/ASSE in deg or m units, fin activity) and `trace` (a Trace, or None)."""
+    IAE/AVE/ITAE/ASSE in deg or m units, fin activity), `trace` (a Trace, or None) and `path`
+    (summary.json's metrics.path where the scenario's law follows a path: cross-track RMS, mean
+    and largest error [m], waypoints reached, switch and completion times [s], the steady error
+    per leg; else None; docs/guidance.md)."""
 
     def __init__(self, columns: Optional[Dict[str, Any]], metrics_json: str, scenario: str,
                  guidance_fields=()):
         self.trace = Trace(columns, guidance_fields) if columns is not None else None
         self.metrics = _json.loads(metrics_json)
+        self.path = self.metrics.get("path")
         self.scenario = scenario
 
     def __repr__(self) -> str:

@@ -340,7 +340,25 @@ py::dict record_dict(const LogRecord& record, std::span<const GuidanceLogField> 
   return out;
 }
 
-std::string metrics_json(const RunMetrics& metrics) { return to_json(metrics).dump(); }
+/// The metrics as summary.json's "metrics", with "path" where the run followed a path.
+std::string metrics_json(const RunMetrics& metrics, const PathMetrics* path = nullptr) {
+  nlohmann::json j = to_json(metrics);
+  if (path != nullptr) j["path"] = to_json(*path);
+  return j.dump();
+}
+
+/// Waypoints as Python lists [[x, y, z], …] and back.
+py::list waypoint_list(const std::vector<Waypoint>& waypoints) {
+  py::list out;
+  for (const Waypoint& w : waypoints) out.append(py::make_tuple(w.x_m, w.y_m, w.z_m));
+  return out;
+}
+
+std::vector<Waypoint> waypoints_from(const std::vector<std::array<double, 3>>& points) {
+  std::vector<Waypoint> out;
+  for (const auto& p : points) out.push_back({p[0], p[1], p[2]});
+  return out;
+}
 
 // ---------------------------------------------------------------------------------------------
 // Controllers written in Python: any object with update(measurement, reference, dt_s) → moment
@@ -602,6 +620,11 @@ class PySimulator {
         last_([this](const LogRecord& record) { last_record_ = record; }),
         keep_trace_(keep_trace) {
     simulator_->add_sink(metrics_);
+    // The path metrics where the scenario's own law follows its path.
+    const GuidanceLaw* law = find_guidance_law(scenario_.guidance.law);
+    if (guidance.is_none() && law != nullptr && law->follows_path) {
+      simulator_->add_sink(path_.emplace(scenario_.guidance.path));
+    }
     if (keep_trace_) simulator_->add_sink(trace_);
     if (track_last) simulator_->add_sink(last_);
   }
@@ -633,7 +656,10 @@ class PySimulator {
     for (const GuidanceLogField& f : simulator_->autopilot().guidance().log_fields()) {
       fields.append(py::make_tuple(f.name, f.unit, f.description));
     }
-    return py::make_tuple(columns, metrics_json(metrics_.result()), fields);
+    const std::optional<PathMetrics> path =
+        path_ ? std::optional<PathMetrics>(path_->result()) : std::nullopt;
+    return py::make_tuple(columns, metrics_json(metrics_.result(), path ? &*path : nullptr),
+                          fields);
   }
 
   /// The trace logged so far, taken (a run that failed keeps it for its error).
@@ -675,6 +701,7 @@ class PySimulator {
   Scenario scenario_;
   std::unique_ptr<Simulator> simulator_;
   MetricsAccumulator metrics_;
+  std::optional<PathMetricsAccumulator> path_;
   ColumnTraceSink trace_;
   CallbackSink last_;
   LogRecord last_record_{};
@@ -711,14 +738,18 @@ py::tuple simulate_six_dof_plant(const Scenario& scenario, const SixDofVehicle& 
   std::vector<TickSink*> sinks;
   if (keep_trace) sinks.push_back(&trace);
   RunMetrics metrics;
+  std::optional<PathMetrics> path;
   try {
     py::gil_scoped_release release;
-    metrics = simulate_six_dof(scenario, plant, options, sinks).metrics;
+    SimulationResult result = simulate_six_dof(scenario, plant, options, sinks);
+    metrics = result.metrics;
+    path = std::move(result.path);
   } catch (const SimulationError& error) {
     raise_simulation_error(error, keep_trace ? py::object(trace.take()) : py::none());
     throw py::error_already_set();
   }
-  return py::make_tuple(keep_trace ? py::object(trace.take()) : py::none(), metrics_json(metrics));
+  return py::make_tuple(keep_trace ? py::object(trace.take()) : py::none(),
+                        metrics_json(metrics, path ? &*path : nullptr));
 }
 
 /// simulate() of the C++ library timed in C++: the reference the Python call is compared with
@@ -1313,6 +1344,46 @@ PYBIND11_MODULE(_auvsim, m) {
           },
           py::arg("axis"), py::arg("times_s"), py::arg("values"), py::arg("kind") = "steps",
           "Replaces a reference schedule: heading values in rad, depth in m (NED).")
+      .def(
+          "path",
+          [](const Scenario& s) -> py::object {
+            if (s.guidance.path.empty()) return py::none();
+            const Path& p = s.guidance.path;
+            py::dict out;
+            out["waypoints_m"] = waypoint_list(p.waypoints);
+            out["switching"] =
+                p.following.switching == WaypointSwitching::circle ? "circle" : "along_track";
+            out["acceptance_radius_m"] = p.following.acceptance_radius_m;
+            return out;
+          },
+          "The path a path-following law follows ([guidance.path]) as {waypoints_m: [(x, y, z), "
+          "…] NED [m], switching, acceptance_radius_m}, or None.")
+      .def(
+          "set_path",
+          [](Scenario& s, const std::vector<std::array<double, 3>>& waypoints_m,
+             const std::string& switching, double acceptance_radius_m) {
+            Path path;
+            path.waypoints = waypoints_from(waypoints_m);
+            if (switching != "along_track" && switching != "circle") {
+              throw InvalidParameterError(
+                  {"guidance.path.switching",
+                   "must be 'along_track' or 'circle', got '" + switching + "'"});
+            }
+            path.following.switching =
+                switching == "circle" ? WaypointSwitching::circle : WaypointSwitching::along_track;
+            path.following.acceptance_radius_m = acceptance_radius_m;
+            if (!path.empty()) {
+              throw_if_invalid(with_key_prefix(check_path(path), "guidance.path."));
+            }
+            s.guidance.path = std::move(path);
+          },
+          py::arg("waypoints_m"), py::arg("switching") = "along_track",
+          py::arg("acceptance_radius_m") = 5.0,
+          "Sets the path ([guidance.path]): waypoints [(x, y, z), …] in NED [m] (an empty list "
+          "removes it), the switching rule ('along_track' or 'circle') and its radius R [m]. "
+          "Raises InputError as a scenario file would (fewer than two waypoints, a vertical "
+          "leg, R larger than half the shortest leg, …). Choose a path law with "
+          "set('guidance.law', 'los' | 'ilos' | 'alos').")
       .def("validate", &validate_scenario,
            "Raises InputError (file, key) for the first problem a run would refuse.")
       .def("__copy__", [](const Scenario& s) { return Scenario(s); })
@@ -1324,6 +1395,38 @@ PYBIND11_MODULE(_auvsim, m) {
         py::arg("heading_gains") = py::none(), py::arg("heading") = py::none(),
         py::arg("depth_gains") = py::none(), py::arg("depth") = py::none(),
         "Registers a controller family written in Python (see auvsim.register_controller_family).");
+  m.def(
+      "line_path",
+      [](const std::array<double, 3>& start_m, double course_deg, double length_m) {
+        if (!(length_m > 0)) throw InvalidParameterError({"length_m", "must be > 0 m"});
+        return waypoint_list(straight_line_path({start_m[0], start_m[1], start_m[2]},
+                                                deg_to_rad(course_deg), length_m)
+                                 .waypoints);
+      },
+      py::arg("start_m"), py::arg("course_deg"), py::arg("length_m"),
+      "The waypoints of a straight line from start (x, y, z) NED [m] along course_deg (from "
+      "north) for length_m, for Scenario.set_path.");
+  m.def(
+      "lawnmower_path",
+      [](const std::array<double, 3>& start_m, double first_course_deg, int legs,
+         double leg_length_m, double spacing_m, const std::string& first_turn) {
+        if (legs < 1) throw InvalidParameterError({"legs", "must be ≥ 1 survey lines"});
+        if (!(leg_length_m > 0)) throw InvalidParameterError({"leg_length_m", "must be > 0 m"});
+        if (!(spacing_m > 0)) throw InvalidParameterError({"spacing_m", "must be > 0 m"});
+        if (first_turn != "starboard" && first_turn != "port") {
+          throw InvalidParameterError(
+              {"first_turn", "must be 'starboard' or 'port', got '" + first_turn + "'"});
+        }
+        return waypoint_list(
+            lawnmower_path({start_m[0], start_m[1], start_m[2]}, deg_to_rad(first_course_deg), legs,
+                           leg_length_m, spacing_m,
+                           first_turn == "port" ? TurnDirection::port : TurnDirection::starboard)
+                .waypoints);
+      },
+      py::arg("start_m"), py::arg("first_course_deg"), py::arg("legs"), py::arg("leg_length_m"),
+      py::arg("spacing_m"), py::arg("first_turn") = "starboard",
+      "The waypoints of a lawnmower survey (as [guidance.path.lawnmower]), for "
+      "Scenario.set_path.");
   m.def("register_guidance_law", &register_python_guidance, py::arg("name"), py::arg("parameters"),
         py::arg("factory"), py::arg("description") = "",
         "Registers a guidance law written in Python (see auvsim.register_guidance_law).");

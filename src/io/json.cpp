@@ -54,4 +54,40 @@ nlohmann::json gains_json(ControllerType type, const DepthGainSet& gains) {
   return family_json(type, gains);
 }
 
+namespace {
+
+/// A number, or null where it is NaN (not reached, not defined).
+nlohmann::json number_or_null(double value) {
+  return std::isnan(value) ? nlohmann::json(nullptr) : nlohmann::json(value);
+}
+
+}  // namespace
+
+nlohmann::json to_json(const Path& path) {
+  nlohmann::json waypoints = nlohmann::json::array();
+  for (const Waypoint& w : path.waypoints) waypoints.push_back({w.x_m, w.y_m, w.z_m});
+  return {{"waypoints_m", waypoints},
+          {"switching",
+           path.following.switching == WaypointSwitching::circle ? "circle" : "along_track"},
+          {"acceptance_radius_m", path.following.acceptance_radius_m}};
+}
+
+nlohmann::json to_json(const PathMetrics& m) {
+  nlohmann::json legs = nlohmann::json::array();
+  for (const LegMetrics& l : m.legs) {
+    legs.push_back({{"leg", l.leg},
+                    {"start_s", l.start_s},
+                    {"end_s", l.end_s},
+                    {"steady_cross_track_m", l.steady_cross_track_m}});
+  }
+  return {{"cross_track_rms_m", m.cross_track_rms_m},
+          {"cross_track_mae_m", m.cross_track_mae_m},
+          {"cross_track_max_m", m.cross_track_max_m},
+          {"waypoints_reached", m.waypoints_reached},
+          {"waypoint_count", m.waypoint_count},
+          {"completion_time_s", number_or_null(m.completion_time_s)},
+          {"switch_times_s", m.switch_times_s},
+          {"legs", legs}};
+}
+
 }  // namespace auvsim

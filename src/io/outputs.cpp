@@ -325,42 +325,6 @@ std::string trace_to_csv(const std::vector<LogRecord>& trace, std::size_t stride
   return out;
 }
 
-namespace {
-
-/// A number, or null where it is NaN (not reached, not defined).
-nlohmann::json number_or_null(double value) {
-  return std::isnan(value) ? nlohmann::json(nullptr) : nlohmann::json(value);
-}
-
-nlohmann::json path_json(const Path& path) {
-  nlohmann::json waypoints = nlohmann::json::array();
-  for (const Waypoint& w : path.waypoints) waypoints.push_back({w.x_m, w.y_m, w.z_m});
-  return {{"waypoints_m", waypoints},
-          {"switching",
-           path.following.switching == WaypointSwitching::circle ? "circle" : "along_track"},
-          {"acceptance_radius_m", path.following.acceptance_radius_m}};
-}
-
-nlohmann::json path_metrics_json(const PathMetrics& m) {
-  nlohmann::json legs = nlohmann::json::array();
-  for (const LegMetrics& l : m.legs) {
-    legs.push_back({{"leg", l.leg},
-                    {"start_s", l.start_s},
-                    {"end_s", l.end_s},
-                    {"steady_cross_track_m", l.steady_cross_track_m}});
-  }
-  return {{"cross_track_rms_m", m.cross_track_rms_m},
-          {"cross_track_mae_m", m.cross_track_mae_m},
-          {"cross_track_max_m", m.cross_track_max_m},
-          {"waypoints_reached", m.waypoints_reached},
-          {"waypoint_count", m.waypoint_count},
-          {"completion_time_s", number_or_null(m.completion_time_s)},
-          {"switch_times_s", m.switch_times_s},
-          {"legs", legs}};
-}
-
-}  // namespace
-
 std::string summary_to_json(const Scenario& s, const RunMetrics& metrics,
                             const std::vector<std::string>& changes, const PathMetrics* path) {
   nlohmann::json j;
@@ -379,7 +343,7 @@ std::string summary_to_json(const Scenario& s, const RunMetrics& metrics,
   j["guidance"] = {{"law", s.guidance.law},
                    {"parameters", parameters_json(s.guidance.law_parameters.kind(s.guidance.law),
                                                   s.guidance.law_parameters.at(s.guidance.law))}};
-  if (!s.guidance.path.empty()) j["guidance"]["path"] = path_json(s.guidance.path);
+  if (!s.guidance.path.empty()) j["guidance"]["path"] = to_json(s.guidance.path);
   j["timing"] = {{"plant_step_s", s.timing.plant_step_s},
                  {"control_period_s", s.timing.control_period_s},
                  {"duration_s", s.timing.duration_s}};
@@ -387,7 +351,7 @@ std::string summary_to_json(const Scenario& s, const RunMetrics& metrics,
                            {"depth", {s.metrics.depth_start_s, s.metrics.depth_end_s}},
                            {"asse_tail_fraction", s.metrics.asse_tail_fraction}};
   j["metrics"] = to_json(metrics);
-  if (path != nullptr) j["metrics"]["path"] = path_metrics_json(*path);
+  if (path != nullptr) j["metrics"]["path"] = to_json(*path);
   j["units"] = {{"heading", "deg, deg*s, deg*s^2"}, {"depth", "m, m*s, m*s^2"}};
   return j.dump(2) + "\n";
 }

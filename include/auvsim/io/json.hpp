@@ -5,9 +5,11 @@
 #include <nlohmann/json.hpp>
 
 #include "auvsim/analysis/metrics.hpp"
+#include "auvsim/analysis/path_metrics.hpp"
 #include "auvsim/control/factory.hpp"
 #include "auvsim/core/parameter_block.hpp"
 #include "auvsim/core/parameters.hpp"
+#include "auvsim/guidance/path.hpp"
 
 namespace auvsim {
 
@@ -15,6 +17,10 @@ nlohmann::json to_json(const TrackingMetrics& metrics);
 nlohmann::json to_json(const FinMetrics& metrics);
 /// {"heading": …, "depth": …, "fins": {"rudder": …, "elevator": …}}
 nlohmann::json to_json(const RunMetrics& metrics);
+/// {"waypoints_m": [[x, y, z], …], "switching": …, "acceptance_radius_m": …}
+nlohmann::json to_json(const Path& path);
+/// summary.json's metrics.path (docs/guidance.md): NaN completion as null.
+nlohmann::json to_json(const PathMetrics& metrics);
 
 /// The values of a parameter block as {name: value}, as files write them (choices by name;
 /// NaN as null).
