@@ -6,7 +6,7 @@
 set -euo pipefail
 packages=(build-essential cmake g++ libgtest-dev libgmock-dev googletest libbenchmark-dev
   libtomlplusplus-dev libeigen3-dev libcli11-dev libfmt-dev nlohmann-json3-dev libsqlite3-dev
-  libopenmpi-dev openmpi-bin python3-numpy python3-matplotlib
+  libopenmpi-dev openmpi-bin python3-numpy python3-matplotlib python3-pil
   pybind11-dev python3-dev python3-pytest python3-pandas clang-format clang libclang-rt-dev)
 missing=()
 for p in "${packages[@]}"; do

@@ -129,8 +129,12 @@ struct CampaignRerunOptions {
 int campaign_rerun_command(const CampaignRerunOptions& options);  // campaign.cpp
 
 struct PlotOptions {
-  std::string results_dir;
+  /// A reproduce folder (its figures by tools/auvsim_plot.py), or run folders (auvsim run
+  /// --out; one or several overlaid by tools/auvsim_run_plot.py).
+  std::vector<std::string> folders;
   std::string only;  ///< comma-separated figure names, "" = all
+  std::string out;   ///< figure folder; "" = the tool's default
+  bool animate = false;
 };
 int plot_command(const PlotOptions& options);  // plot.cpp
 

@@ -184,9 +184,15 @@ CLI::App* add_calibrate(CLI::App& app, CalibrateOptions& o) {
 }
 
 CLI::App* add_plot(CLI::App& app, PlotOptions& o) {
-  CLI::App* sub = app.add_subcommand("plot", "Regenerate the figures from a results folder");
-  sub->add_option("results", o.results_dir, "Results folder written by reproduce")->required();
+  CLI::App* sub = app.add_subcommand(
+      "plot", "Figures of a reproduce folder, or of run folders (one, or several overlaid)");
+  sub->add_option("folders", o.folders,
+                  "A folder written by reproduce, or folders written by run --out")
+      ->required();
   sub->add_option("--only", o.only, "Comma-separated figure names");
+  sub->add_option("--out", o.out,
+                  "Figure folder (default: FOLDER/figures; several run folders need it)");
+  sub->add_flag("--animate", o.animate, "Run folders: also plan.gif, the plan view as it goes");
   return sub;
 }
 

@@ -5,6 +5,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <vector>
 
 #include "command.hpp"
@@ -21,13 +22,33 @@ constexpr const char* kPython = "/usr/bin/python3";
 }  // namespace
 
 int plot_command(const PlotOptions& o) {
-  const std::string& results_dir = o.results_dir;
-  const std::string& only = o.only;
-  const std::string script = data_path("tools/auvsim_plot.py");
-  std::vector<std::string> args{kPython, script, results_dir};
-  if (!only.empty()) {
+  // A reproduce folder has runs/caseN/…; anything else is drawn as run folders.
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const bool reproduction =
+      o.folders.size() == 1 && fs::is_directory(fs::path(o.folders[0]) / "runs", ec);
+  std::vector<std::string> args{kPython};
+  if (reproduction) {
+    args.push_back(data_path("tools/auvsim_plot.py"));
+    args.push_back(o.folders[0]);
+    if (o.animate) {
+      std::fprintf(
+          stderr,
+          "error: --animate draws run folders (auvsim run --out), not a reproduce folder\n");
+      return 2;
+    }
+  } else {
+    args.push_back(data_path("tools/auvsim_run_plot.py"));
+    args.insert(args.end(), o.folders.begin(), o.folders.end());
+    if (o.animate) args.emplace_back("--animate");
+  }
+  if (!o.only.empty()) {
     args.emplace_back("--only");
-    args.push_back(only);
+    args.push_back(o.only);
+  }
+  if (!o.out.empty()) {
+    args.emplace_back("--out");
+    args.push_back(o.out);
   }
   std::vector<char*> argv;
   for (std::string& arg : args) argv.push_back(arg.data());

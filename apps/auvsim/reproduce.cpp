@@ -59,7 +59,7 @@ int reproduce_command(const ReproduceCommandOptions& o) {
     const int status = turn_command(turn);
     if (status != 0) return status;
   }
-  if (!o.no_plots && !o.no_turn) return plot_command({main_out, ""});
+  if (!o.no_plots && !o.no_turn) return plot_command({{main_out}, "", "", false});
   return 0;
 }
 

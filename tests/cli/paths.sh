@@ -29,6 +29,25 @@ assert p["completion_time_s"] is None  # 120 s is short of the line end
 done
 [[ $(grep -c . out-los/trace.csv) -gt 100 ]] || fail "short trace"
 
+# Any run folders, overlaid, with their animation; one run by default into RUN/figures.
+out=$("$bin" plot out-los out-ilos out-alos --out figs --animate 2>&1) || fail "plot exited $?: $out"
+for name in plan cross_track crab heading_depth mission; do
+  for ext in png svg; do [[ -s "figs/$name.$ext" ]] || fail "no figs/$name.$ext: $out"; done
+done
+[[ $(head -c 6 figs/plan.gif) == "GIF89a" ]] || fail "plan.gif is not a GIF"
+"$bin" plot out-alos --only plan,crab >/dev/null || fail "one run folder"
+[[ -s out-alos/figures/plan.png && -s out-alos/figures/crab.png ]] || fail "no out-alos/figures"
+set +e
+out=$("$bin" plot out-los out-alos 2>&1); rc=$?
+set -e
+[[ $rc -eq 2 ]] && grep -q "need --out" <<<"$out" || fail "several runs without --out: $rc $out"
+# A run on schedules has no path: its plan and heading figures, the path figures skipped.
+"$bin" run ../project-data/scenarios/case1.toml --set timing.duration_s=20 --out sched >/dev/null
+out=$("$bin" plot sched 2>&1) || fail "plot of a schedule run: $out"
+grep -q "cross_track: skipped, no run followed a path" <<<"$out" || fail "no skip note: $out"
+[[ -s sched/figures/plan.png && -s sched/figures/heading_depth.png && ! -e sched/figures/crab.png ]] ||
+  fail "schedule run figures"
+
 # The schedules do not follow a path: refused at the path's line.
 set +e
 out=$("$bin" run "$line" --set guidance.law=schedule --out bad 2>&1); rc=$?
