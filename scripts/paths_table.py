@@ -27,19 +27,20 @@ def main(root):
           "laws and the derivations of the predicted values: [guidance.md](guidance.md).\n")
     print("Steady y_e per leg: the mean cross-track error over the second half of the time "
           "each leg was active (docs/guidance.md); the lawnmowers list the survey lines "
-          "(legs 0, 2, 4, 6) first, then the cross legs.\n")
-    print("| scenario | law | cross-track RMS [m] | MAE [m] | max [m] | waypoints | "
-          "completed [s] | steady y_e per leg [m] | predicted steady | at the end |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+          "(legs 0, 2, 4, 6) first, then the cross legs. Vertical RMS: of z − z_p(s), the "
+          "depth below the path at the along-track position.\n")
+    print("| scenario | law | cross-track RMS [m] | MAE [m] | max [m] | vertical RMS [m] | "
+          "waypoints | completed [s] | steady y_e per leg [m] | predicted steady | at the end |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for run in runs:
         summary = json.loads((run / "summary.json").read_text())
         path = summary["metrics"]["path"]
         law = summary["guidance"]["law"]
         params = summary["guidance"]["parameters"]
         legs = path["legs"]
-        survey = [l for l in legs if l["leg"] % 2 == 0]
-        cross = [l for l in legs if l["leg"] % 2 == 1]
-        steady = ", ".join(f"{l['steady_cross_track_m']:+.3f}" for l in survey + cross)
+        if "lawnmower" in summary["scenario"]:  # the survey lines first, then the cross legs
+            legs = [l for l in legs if l["leg"] % 2 == 0] + [l for l in legs if l["leg"] % 2 == 1]
+        steady = ", ".join(f"{l['steady_cross_track_m']:+.3f}" for l in legs)
         completed = path["completion_time_s"]
         predicted, at_end = "", ""
         if len(summary["guidance"]["path"]["waypoints_m"]) == 2:
@@ -63,6 +64,7 @@ def main(root):
                           f"{float(row['crab_angle_deg']):.3f}°")
         print(f"| {summary['scenario']} | {law} | {path['cross_track_rms_m']:.3f} | "
               f"{path['cross_track_mae_m']:.3f} | {path['cross_track_max_m']:.3f} | "
+              f"{path['vertical_track_rms_m']:.3f} | "
               f"{path['waypoints_reached']}/{path['waypoint_count'] - 1} | "
               f"{'—' if completed is None else f'{completed:.1f}'} | {steady} | "
               f"{predicted} | {at_end} |")

@@ -29,6 +29,42 @@ TEST(CurrentTest, ConstantCurrentFollowsEquationFour) {
   EXPECT_NEAR(std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z), 0.3, 1e-12);
 }
 
+TEST(CurrentTest, ChangingCurrentApproachesItsNewSpeedAndDirectionFirstOrder) {
+  CurrentConfig c;
+  c.model = CurrentModel::changing;
+  c.speed_mps = 0.5;
+  c.heading_rad = deg_to_rad(150);
+  c.elevation_rad = deg_to_rad(10);
+  c.final_speed_mps = 0.65;
+  c.speed_change_s = 800;
+  c.speed_time_constant_s = 20;
+  c.final_heading_rad = deg_to_rad(160);
+  c.heading_change_s = 500;
+  c.heading_time_constant_s = 10;
+  const CurrentField field(c, 1, 2000);
+  EXPECT_EQ(field.speed_mps(799.9), 0.5);
+  EXPECT_EQ(field.heading_rad(499.9), deg_to_rad(150));
+  // One time constant after each change: 1/e of the step is left.
+  EXPECT_NEAR(field.speed_mps(820), 0.65 - 0.15 * std::exp(-1.0), 1e-15);
+  EXPECT_NEAR(field.heading_rad(510), deg_to_rad(160) - deg_to_rad(10) * std::exp(-1.0), 1e-15);
+  EXPECT_NEAR(field.speed_mps(2000), 0.65, 1e-12);
+  // The velocity is eq. (4) of the speed and direction at that time, the elevation kept.
+  const Vector3 v = field.velocity_I(900);
+  const double u = field.speed_mps(900), psi = field.heading_rad(900);
+  EXPECT_NEAR(v.x, u * std::cos(deg_to_rad(10)) * std::cos(psi), 1e-15);
+  EXPECT_NEAR(v.y, u * std::cos(deg_to_rad(10)) * std::sin(psi), 1e-15);
+  EXPECT_NEAR(v.z, u * std::sin(deg_to_rad(10)), 1e-15);
+  // τ = 0: a step at the change.
+  c.speed_time_constant_s = 0;
+  EXPECT_EQ(CurrentField(c, 1, 2000).speed_mps(800), 0.65);
+  c.heading_change_s = -1;
+  ASSERT_TRUE(c.validate());
+  EXPECT_EQ(c.validate()->key, "heading_change_s");
+  c.heading_change_s = 500;
+  c.final_speed_mps = 6;
+  EXPECT_EQ(c.validate()->key, "final_speed_mps");
+}
+
 TEST(CurrentTest, VaryingDirectionOscillatesAroundTheMean) {
   CurrentConfig c;
   c.model = CurrentModel::varying_direction;

@@ -483,6 +483,17 @@ TEST_F(ScenarioFileTest, CurrentKeysNotUsedByTheChosenModel) {
       Rejects(none, "speed_mps", "current.speed_mps", {"not used by current model 'none'"}));
 }
 
+TEST_F(ScenarioFileTest, ChangingCurrentNeedsItsKeysAndOthersRefuseThem) {
+  // The changing model's own keys are required (the time constants default to 0)...
+  const std::string missing = edit("case2", {{"model", "\"changing\""}}, "changing");
+  EXPECT_TRUE(Rejects(missing, "[current]", "current.final_speed_mps", {"missing"}));
+  // ... and refused under a model that does not read them.
+  const std::string constant =
+      edit("case2", {{"heading_deg", "45.0\nfinal_speed_mps = 0.6"}}, "constant-final");
+  EXPECT_TRUE(Rejects(constant, "final_speed_mps", "current.final_speed_mps",
+                      {"not used by current model 'constant'"}));
+}
+
 TEST_F(ScenarioFileTest, UnknownCurrentModelSuggests) {
   const std::string path = edit("case4", {{"model", "\"random_sped\""}});
   EXPECT_TRUE(Rejects(path, "model = ", "current.model",

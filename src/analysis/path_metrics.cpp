@@ -58,6 +58,8 @@ void PathMetricsAccumulator::on_tick(const LogRecord& r) {
   sum_squares_ += y_e * y_e;
   sum_abs_ += std::abs(y_e);
   out_.cross_track_max_m = std::max(out_.cross_track_max_m, std::abs(y_e));
+  vertical_sum_squares_ += g.vertical_track_m * g.vertical_track_m;
+  out_.vertical_track_max_m = std::max(out_.vertical_track_max_m, std::abs(g.vertical_track_m));
   ++ticks_;
   leg_times_s_.push_back(r.time_s);
   leg_errors_m_.push_back(y_e);
@@ -76,6 +78,7 @@ void PathMetricsAccumulator::on_finish() {
   if (ticks_ > 0) {
     out_.cross_track_rms_m = std::sqrt(sum_squares_ / static_cast<double>(ticks_));
     out_.cross_track_mae_m = sum_abs_ / static_cast<double>(ticks_);
+    out_.vertical_track_rms_m = std::sqrt(vertical_sum_squares_ / static_cast<double>(ticks_));
   }
   out_.waypoints_reached = out_.switch_times_s.size();
 }

@@ -1,5 +1,6 @@
 #include "auvsim/environment/current.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -33,8 +34,22 @@ CurrentField::CurrentField(const CurrentConfig& config, std::uint64_t seed, doub
   }
 }
 
+namespace {
+/// From `initial` to `final` by a first-order approach from `change_s` with time constant
+/// `tau_s` (a step for τ = 0).
+double approach(double initial, double final, double change_s, double tau_s, double t_s) {
+  if (t_s < change_s) return initial;
+  if (tau_s <= 0) return final;
+  return final + (initial - final) * std::exp(-(t_s - change_s) / tau_s);
+}
+}  // namespace
+
 double CurrentField::speed_mps(double t_s) const {
   if (config_.model == CurrentModel::none || t_s < config_.start_s) return 0.0;
+  if (config_.model == CurrentModel::changing) {
+    return approach(config_.speed_mps, config_.final_speed_mps, config_.speed_change_s,
+                    config_.speed_time_constant_s, t_s);
+  }
   if (config_.model != CurrentModel::random_speed) return config_.speed_mps;
   const double position = (t_s - config_.start_s) / config_.sample_period_s;
   auto index = static_cast<std::size_t>(position);
@@ -57,6 +72,10 @@ double direction_angle(const CurrentConfig& c, double mean_rad, double amplitude
 }  // namespace
 
 double CurrentField::heading_rad(double t_s) const {
+  if (config_.model == CurrentModel::changing) {
+    return approach(config_.heading_rad, config_.final_heading_rad, config_.heading_change_s,
+                    config_.heading_time_constant_s, t_s);
+  }
   return direction_angle(config_, config_.heading_rad, config_.heading_amplitude_rad, t_s);
 }
 
@@ -75,6 +94,7 @@ Vector3 CurrentField::velocity_I(double t_s) const {
   // heading_rad and elevation_rad with their common sin(ωt) taken once, and each angle's sine
   // and cosine once: the same values, a third of the trigonometry.
   double heading = config_.heading_rad, elevation = config_.elevation_rad;
+  if (config_.model == CurrentModel::changing) heading = heading_rad(t_s);
   if (config_.model == CurrentModel::varying_direction ||
       config_.model == CurrentModel::random_speed) {
     const double wave = std::sin(config_.angular_frequency_radps * t_s);
@@ -89,7 +109,7 @@ Vector3 CurrentField::velocity_I(double t_s) const {
 const std::vector<std::string>& current_model_names() {
   // In the order of CurrentModel's values.
   static const std::vector<std::string> names{"none", "constant", "varying_direction",
-                                              "random_speed"};
+                                              "random_speed", "changing"};
   return names;
 }
 
@@ -98,10 +118,23 @@ std::vector<std::string> CurrentConfig::keys_of(CurrentModel model) {
   if (model == CurrentModel::none) return keys;
   keys.insert(keys.end(), {"speed_mps", "heading_deg", "elevation_deg"});
   if (model == CurrentModel::constant) return keys;
+  if (model == CurrentModel::changing) {
+    keys.insert(keys.end(), {"final_speed_mps", "speed_change_s", "speed_time_constant_s",
+                             "final_heading_deg", "heading_change_s", "heading_time_constant_s"});
+    return keys;
+  }
   keys.insert(keys.end(),
               {"heading_amplitude_deg", "elevation_amplitude_deg", "angular_frequency_radps"});
   if (model == CurrentModel::varying_direction) return keys;
   keys.insert(keys.end(), {"speed_std_mps", "correlation_time_s", "sample_period_s"});
+  return keys;
+}
+
+std::vector<std::string> CurrentConfig::all_keys() {
+  std::vector<std::string> keys = keys_of(CurrentModel::random_speed);
+  for (const std::string& k : keys_of(CurrentModel::changing)) {
+    if (std::find(keys.begin(), keys.end(), k) == keys.end()) keys.push_back(k);
+  }
   return keys;
 }
 
@@ -123,6 +156,25 @@ std::optional<ParameterError> CurrentConfig::validate() const {
                           "must be in [−90, 90], got " + number_text(rad_to_deg(elevation_rad))};
   }
   if (model == CurrentModel::constant) return std::nullopt;
+  if (model == CurrentModel::changing) {
+    if (!finite(final_speed_mps) || final_speed_mps < 0 || final_speed_mps > kMaxSpeed_mps) {
+      return ParameterError{"final_speed_mps",
+                            "must be in [0, 5] m/s, got " + number_text(final_speed_mps)};
+    }
+    if (!finite(final_heading_rad)) {
+      return ParameterError{"final_heading_deg", "must be a finite number, got " +
+                                                     number_text(rad_to_deg(final_heading_rad))};
+    }
+    for (auto [value, key] : {std::pair{speed_change_s, "speed_change_s"},
+                              {heading_change_s, "heading_change_s"},
+                              {speed_time_constant_s, "speed_time_constant_s"},
+                              {heading_time_constant_s, "heading_time_constant_s"}}) {
+      if (!finite(value) || value < 0) {
+        return ParameterError{key, "must be ≥ 0 s, got " + number_text(value)};
+      }
+    }
+    return std::nullopt;
+  }
   for (auto [value, key] : {std::pair{rad_to_deg(heading_amplitude_rad), "heading_amplitude_deg"},
                             {rad_to_deg(elevation_amplitude_rad), "elevation_amplitude_deg"},
                             {angular_frequency_radps, "angular_frequency_radps"}}) {

@@ -83,6 +83,8 @@ nlohmann::json to_json(const PathMetrics& m) {
   return {{"cross_track_rms_m", m.cross_track_rms_m},
           {"cross_track_mae_m", m.cross_track_mae_m},
           {"cross_track_max_m", m.cross_track_max_m},
+          {"vertical_track_rms_m", m.vertical_track_rms_m},
+          {"vertical_track_max_m", m.vertical_track_max_m},
           {"waypoints_reached", m.waypoints_reached},
           {"waypoint_count", m.waypoint_count},
           {"completion_time_s", number_or_null(m.completion_time_s)},

@@ -30,7 +30,7 @@ CurrentConfig read_current(TableReader& table) {
   c.model = static_cast<CurrentModel>(std::find(names.begin(), names.end(), model) - names.begin());
   const std::vector<std::string> reads = CurrentConfig::keys_of(c.model);
   // A key another model reads is a mistake here: say which model would use it.
-  const std::vector<std::string> all = CurrentConfig::keys_of(CurrentModel::random_speed);
+  const std::vector<std::string> all = CurrentConfig::all_keys();
   for (const std::string& key : table.unread_keys()) {
     const bool known = std::find(all.begin(), all.end(), key) != all.end();
     const bool read = std::find(reads.begin(), reads.end(), key) != reads.end();
@@ -56,6 +56,14 @@ CurrentConfig read_current(TableReader& table) {
     c.speed_std_mps = table.number("speed_std_mps");
     c.correlation_time_s = table.number("correlation_time_s");
     c.sample_period_s = table.number_or("sample_period_s", c.sample_period_s);
+  }
+  if (c.model == CurrentModel::changing) {
+    c.final_speed_mps = table.number("final_speed_mps");
+    c.speed_change_s = table.number("speed_change_s");
+    c.speed_time_constant_s = table.number_or("speed_time_constant_s", 0.0);
+    c.final_heading_rad = deg_to_rad(table.number("final_heading_deg"));
+    c.heading_change_s = table.number("heading_change_s");
+    c.heading_time_constant_s = table.number_or("heading_time_constant_s", 0.0);
   }
   table.finish();
   if (auto error = c.validate()) table.fail(*error);

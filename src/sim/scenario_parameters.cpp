@@ -226,6 +226,18 @@ std::vector<ScenarioParameter> make_registry() {
        AUVSIM_FIELD(current.correlation_time_s));
   real("current.sample_period_s", "s", "grid of the random current speed",
        AUVSIM_FIELD(current.sample_period_s));
+  real("current.final_speed_mps", "m/s", "U_1, the changing current's speed after its change",
+       AUVSIM_FIELD(current.final_speed_mps));
+  real("current.speed_change_s", "s", "t_U, when the changing current's speed starts to change",
+       AUVSIM_FIELD(current.speed_change_s));
+  real("current.speed_time_constant_s", "s", "τ_U of the speed's change (0: a step)",
+       AUVSIM_FIELD(current.speed_time_constant_s));
+  real("current.final_heading_deg", "deg", "ψ_1, the changing current's direction after",
+       AUVSIM_FIELD(current.final_heading_rad), true);
+  real("current.heading_change_s", "s", "t_ψ, when the direction starts to change",
+       AUVSIM_FIELD(current.heading_change_s));
+  real("current.heading_time_constant_s", "s", "τ_ψ of the direction's change (0: a step)",
+       AUVSIM_FIELD(current.heading_time_constant_s));
 
   add_axis<&Scenario::heading, &ReferenceGuidance::heading_prefilter>(out, ControlAxis::heading,
                                                                       "rudder");
@@ -370,7 +382,10 @@ std::optional<GainKey> gain_key_of(std::string_view name) {
 std::vector<std::string> keys_without_default(const Scenario& scenario) {
   std::vector<std::string> out;
   for (const std::string& k : CurrentConfig::keys_of(scenario.current.model)) {
-    if (k != "model" && k != "start_s" && k != "sample_period_s") out.push_back("current." + k);
+    if (k != "model" && k != "start_s" && k != "sample_period_s" &&
+        !k.ends_with("_time_constant_s")) {
+      out.push_back("current." + k);  // the time constants default to 0, a step
+    }
   }
   if (scenario.heading.type == ControllerType::fixed) out.push_back("heading.fixed_fin_deg");
   if (scenario.depth.type == ControllerType::fixed) out.push_back("depth.fixed_fin_deg");

@@ -47,6 +47,11 @@ def test_every_scenario_parameter_round_trips_by_name(case):
             with pytest.raises(auvsim.InputError, match='controller "fixed"'):
                 s.set(name, value)
             continue
+        if name.startswith("current.") and name in _CHANGING_CURRENT_KEYS:
+            # Read only by current model 'changing': refused under Case 4's random_speed.
+            with pytest.raises(auvsim.InputError, match="not used by current model"):
+                s.set(name, value)
+            continue
         if name.startswith("guidance.path."):
             # Read only by the path-following laws: refused while the law is the schedules.
             with pytest.raises(auvsim.InputError, match="path-following laws only"):
@@ -57,6 +62,11 @@ def test_every_scenario_parameter_round_trips_by_name(case):
         assert base.get(name) == before or (math.isnan(before) and math.isnan(base.get(name)))
         changed = [n for n in names if n != name and not _same(s.get(n), base.get(n))]
         assert changed == [], f"setting {name} changed {changed}"
+
+
+_CHANGING_CURRENT_KEYS = {"current.final_speed_mps", "current.speed_change_s",
+                          "current.speed_time_constant_s", "current.final_heading_deg",
+                          "current.heading_change_s", "current.heading_time_constant_s"}
 
 
 def _same(a, b):

@@ -2,6 +2,7 @@
 // tick's true position against the leg the guidance law had active (its "leg" log field):
 //   cross_track_rms_m, cross_track_mae_m, cross_track_max_m   over every tick of the run
 //   (the ticks are evenly spaced, so these are time averages), y_e positive to starboard;
+//   vertical_track_rms_m, vertical_track_max_m   the same of z − z_p(s), for 3-D paths;
 //   switch_times_s          when the logged leg moved on, and when the last waypoint was reached
 //                           (the path's switching rule on the true position);
 //   waypoints_reached       how many of the waypoints after the first (the switches, plus the
@@ -31,6 +32,9 @@ struct PathMetrics {
   double cross_track_rms_m = 0;
   double cross_track_mae_m = 0;
   double cross_track_max_m = 0;  ///< max |y_e|
+  /// The depth below the path at the along-track position, z − z_p(s): RMS and max |·|.
+  double vertical_track_rms_m = 0;
+  double vertical_track_max_m = 0;
   std::size_t waypoints_reached = 0;
   std::size_t waypoint_count = 0;
   double completion_time_s = 0;  ///< NaN when the last waypoint was not reached
@@ -55,7 +59,7 @@ class PathMetricsAccumulator final : public TickSink {
   Path path_;
   std::optional<std::size_t> leg_field_;
   PathMetrics out_;
-  double sum_squares_ = 0, sum_abs_ = 0;
+  double sum_squares_ = 0, sum_abs_ = 0, vertical_sum_squares_ = 0;
   std::size_t ticks_ = 0;
   std::size_t leg_ = 0;
   bool leg_open_ = false;

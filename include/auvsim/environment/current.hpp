@@ -22,6 +22,11 @@ enum class CurrentModel {
   constant,           ///< Case 2: fixed U_C, ψ_c, θ_c
   varying_direction,  ///< Case 3: ψ_c, θ_c = mean + amplitude·sin(ω t)
   random_speed,       ///< Case 4: Case 3 directions, U_C a Gauss–Markov process
+  /// Speed and direction that change during a mission, each by a first-order approach to a
+  /// new value from its own time (MSS SIMremus100.m's current):
+  ///   U_C(t) = U_0 for t < t_U, else U_1 + (U_0 − U_1) exp(−(t − t_U)/τ_U)  (τ_U = 0: a step)
+  ///   ψ_c(t) likewise from ψ_0 to ψ_1 from t_ψ with τ_ψ; θ_c constant.
+  changing,
 };
 
 const char* to_string(CurrentModel model);
@@ -45,12 +50,21 @@ struct CurrentConfig {
   double speed_std_mps = 0;
   double correlation_time_s = 1;
   double sample_period_s = 0.05;
+  /// changing: U_1, t_U, τ_U and ψ_1, t_ψ, τ_ψ (speed_mps and heading_rad are U_0 and ψ_0).
+  double final_speed_mps = 0;
+  double speed_change_s = 0;
+  double speed_time_constant_s = 0;
+  double final_heading_rad = 0;
+  double heading_change_s = 0;
+  double heading_time_constant_s = 0;
 
   /// The upper bound of speed_mps: a current faster than this is outside any ocean [m/s].
   static constexpr double kMaxSpeed_mps = 5;
 
   /// The keys (as under [current] in a scenario file) that `model` reads, "model" first.
   static std::vector<std::string> keys_of(CurrentModel model);
+  /// Every key any model reads.
+  static std::vector<std::string> all_keys();
   /// Ranges and relations of the fields the model reads (keys as in keys_of).
   std::optional<ParameterError> validate() const;
 };
