@@ -148,7 +148,7 @@ target_include_directories(auvsim_campaign
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE src/io)
 target_link_libraries(auvsim_campaign PUBLIC auvsim::auvsim
-  PRIVATE $<BUILD_INTERFACE:auvsim_warnings> SQLite::SQLite3 tomlplusplus::tomlplusplus fmt::fmt)
+  PRIVATE $<BUILD_INTERFACE:auvsim_warnings> SQLite::SQLite3 tomlplusplus::tomlplusplus fmt::fmt Eigen3::Eigen)
 # The command's sources but the MPI runner, compiled once for `auvsim` and `auvsim-mpi`.
 add_library(auvsim_cli_objects OBJECT
   apps/auvsim/main.cpp

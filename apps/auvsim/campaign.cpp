@@ -330,7 +330,8 @@ int campaign_rerun_command(const CampaignRerunOptions& o) {
     for (std::size_t k = 0; k < columns.size(); ++k) {
       const auto i = static_cast<std::size_t>(std::find(names.begin(), names.end(), columns[k]) -
                                               names.begin());
-      if (i < now.size() && now[i] != r.metrics[k]) same = false;
+      const bool both_nan = i < now.size() && std::isnan(now[i]) && std::isnan(r.metrics[k]);
+      if (i < now.size() && now[i] != r.metrics[k] && !both_nan) same = false;
     }
     print_line(same ? "metrics equal the stored run's, bit for bit"
                     : "warning: metrics differ from the stored run's");

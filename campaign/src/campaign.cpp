@@ -229,25 +229,56 @@ const CampaignParameter* find_campaign_parameter(std::string_view name) {
   return find_by_name(campaign_parameters(), name);
 }
 
+namespace {
+/// Every metric a campaign can keep: those every run fills, then the path-following ones.
+const std::vector<const RunMetricField*>& campaign_metric_fields() {
+  static const std::vector<const RunMetricField*> fields = [] {
+    std::vector<const RunMetricField*> out;
+    for (const RunMetricField& f : run_metric_fields()) out.push_back(&f);
+    for (const RunMetricField& f : path_metric_fields()) out.push_back(&f);
+    return out;
+  }();
+  return fields;
+}
+}  // namespace
+
 const std::vector<std::string>& metric_names() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> out;
-    for (const RunMetricField& field : run_metric_fields()) out.emplace_back(field.name);
+    for (const RunMetricField* field : campaign_metric_fields()) out.emplace_back(field->name);
     return out;
   }();
   return names;
 }
 
-std::vector<double> metric_values(const RunMetrics& m) { return run_metric_values(m); }
+const std::vector<std::string>& default_metric_names(bool follows_path) {
+  static const std::vector<std::string> without_path(
+      metric_names().begin(), metric_names().begin() + run_metric_fields().size());
+  return follows_path ? metric_names() : without_path;
+}
+
+std::string_view metric_unit(std::string_view name) {
+  for (const RunMetricField* field : campaign_metric_fields()) {
+    if (field->name == name) return field->unit;
+  }
+  return "";
+}
+
+std::vector<double> metric_values(const RunMetrics& m) {
+  std::vector<double> out;
+  out.reserve(campaign_metric_fields().size());
+  for (const RunMetricField* field : campaign_metric_fields()) out.push_back(field->get(m));
+  return out;
+}
 
 RunMetrics metrics_from_values(const std::vector<double>& v) {
-  if (v.size() != run_metric_fields().size()) {
-    throw std::invalid_argument("metrics_from_values: expected " +
-                                std::to_string(run_metric_fields().size()) + " values, got " +
-                                std::to_string(v.size()));
+  const std::vector<const RunMetricField*>& fields = campaign_metric_fields();
+  if (v.size() != fields.size()) {
+    throw std::invalid_argument("metrics_from_values: expected " + std::to_string(fields.size()) +
+                                " values, got " + std::to_string(v.size()));
   }
   RunMetrics m;
-  for (std::size_t i = 0; i < v.size(); ++i) run_metric_fields()[i].set(m, v[i]);
+  for (std::size_t i = 0; i < v.size(); ++i) fields[i]->set(m, v[i]);
   return m;
 }
 
@@ -420,6 +451,8 @@ Scenario sample_scenario(const CampaignSpec& spec, const SampleDraw& draw, std::
   s.heading.gains = a.heading_gains;
   s.depth.gains = a.depth_gains;
   select_controller_family(s, a.heading, a.depth);
+  if (!a.guidance_law.empty()) s.guidance.law = a.guidance_law;
+  if (a.guidance_parameters) s.guidance.law_parameters = *a.guidance_parameters;
   // After the arm's gains, so that a varied gain is the drawn one.
   for (std::size_t k = 0; k < spec.variations.size(); ++k) {
     const Variation& v = spec.variations[k];

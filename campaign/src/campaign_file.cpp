@@ -4,9 +4,11 @@
 
 #include "auvsim/core/error.hpp"
 #include "auvsim/core/text.hpp"
+#include "auvsim/guidance/guidance_registry.hpp"
 #include "auvsim/io/gain_overrides.hpp"
 #include "auvsim/io/scenario_file.hpp"
 #include "gain_tables.hpp"
+#include "parameter_reader.hpp"
 #include "toml_reader.hpp"
 
 namespace auvsim::campaign {
@@ -25,8 +27,8 @@ ControllerType controller(TableReader& table, const std::string& key,
 
 Arm read_arm(TableReader& table, const Scenario& base) {
   Arm arm;
-  table.expect(
-      {"name", "controller", "heading_controller", "depth_controller", "heading", "depth"});
+  table.expect({"name", "controller", "heading_controller", "depth_controller", "heading", "depth",
+                "guidance_law", "guidance"});
   arm.name = table.string("name");
   const ControllerType both =
       controller(table, "controller", controller_family_names(), ControllerType::bismc);
@@ -58,6 +60,28 @@ Arm read_arm(TableReader& table, const Scenario& base) {
     apply_gain_tables(detail::read_gain_tables(*depth, ControlAxis::depth, table.dotted("depth")),
                       arm.depth_gains);
     depth->finish();
+  }
+  arm.guidance_law = base.guidance.law;
+  const std::vector<std::string> laws = guidance_law_names();
+  if (!arm.guidance_parameters) arm.guidance_parameters = base.guidance.law_parameters;
+  if (table.has("guidance_law")) arm.guidance_law = table.choice("guidance_law", laws, "schedule");
+  if (auto guidance = table.optional_table("guidance")) {
+    // [arms.guidance.<law>]: the parameters of any law, as a scenario's [guidance.<law>].
+    for (const std::string& key : guidance->unread_keys()) {
+      if (std::find(laws.begin(), laws.end(), key) == laws.end()) {
+        guidance->fail(key, "not a guidance law; " + suggestion(key, laws, true));
+      }
+      TableReader parameters = guidance->table(key);
+      detail::read_block(parameters, arm.guidance_parameters->kind(key),
+                         arm.guidance_parameters->at(key));
+    }
+    guidance->finish();
+  }
+  ReferenceGuidance with_law = base.guidance;
+  with_law.law = arm.guidance_law;
+  if (auto e = validate_path_use(with_law)) {
+    table.fail(table.has("guidance_law") ? "guidance_law" : "name",
+               e->message + " (the base scenario's path is what the arms follow)");
   }
   table.finish();
   return arm;
@@ -139,8 +163,6 @@ CampaignSpec read_campaign(const toml::table& root, const std::string& path,
       }
       spec.metrics.push_back(m);
     }
-  } else {
-    spec.metrics = metric_names();
   }
 
   const toml::array* arms = root.get_as<toml::array>("arms");
@@ -155,6 +177,15 @@ CampaignSpec read_campaign(const toml::table& root, const std::string& path,
     if (table == nullptr) top.fail("arms", "expected [[arms]] tables");
     TableReader arm(*table, path, "arms[" + std::to_string(i) + "]");
     spec.arms.push_back(read_arm(arm, spec.base));
+  }
+  if (!top.has("metrics")) {
+    bool follows_path = false;
+    for (const Arm& a : spec.arms) {
+      const GuidanceLaw* law =
+          find_guidance_law(a.guidance_law.empty() ? spec.base.guidance.law : a.guidance_law);
+      follows_path = follows_path || (law != nullptr && law->follows_path);
+    }
+    spec.metrics = default_metric_names(follows_path);
   }
 
   if (const toml::node* vary = root.get("vary")) {

@@ -3,9 +3,11 @@
 #include <fmt/format.h>
 #include <sqlite3.h>
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <numeric>
 
 #include "auvsim/analysis/metrics.hpp"
@@ -68,6 +70,38 @@ std::vector<double> ranks(const std::vector<double>& v, double* tie_term = nullp
   }
   if (tie_term) *tie_term = ties;
   return out;
+}
+
+double pearson(const std::vector<double>& x, const std::vector<double>& y);
+
+/// The circular–linear correlation of y with the angle x [deg]: the multiple correlation R in
+/// [0, 1] of y with cos x, sin x, cos 2x and sin 2x (least squares; the first harmonic alone is
+/// Mardia's R, the second catches what repeats every 180°).
+double circular_linear(const std::vector<double>& x_deg, const std::vector<double>& y) {
+  constexpr int kTerms = 5;  // 1, cos x, sin x, cos 2x, sin 2x
+  Eigen::Matrix<double, kTerms, kTerms> normal = Eigen::Matrix<double, kTerms, kTerms>::Zero();
+  Eigen::Matrix<double, kTerms, 1> right = Eigen::Matrix<double, kTerms, 1>::Zero();
+  const double my = mean_of(y);
+  double total = 0;
+  for (std::size_t i = 0; i < y.size(); ++i) {
+    const double a = x_deg[i] * std::numbers::pi / 180;
+    Eigen::Matrix<double, kTerms, 1> row;
+    row << 1, std::cos(a), std::sin(a), std::cos(2 * a), std::sin(2 * a);
+    normal += row * row.transpose();
+    right += row * y[i];
+    total += (y[i] - my) * (y[i] - my);
+  }
+  if (!(total > 0)) return kNaN;
+  const Eigen::Matrix<double, kTerms, 1> beta = normal.ldlt().solve(right);
+  double residual = 0;
+  for (std::size_t i = 0; i < y.size(); ++i) {
+    const double a = x_deg[i] * std::numbers::pi / 180;
+    Eigen::Matrix<double, kTerms, 1> row;
+    row << 1, std::cos(a), std::sin(a), std::cos(2 * a), std::sin(2 * a);
+    const double e = y[i] - row.dot(beta);
+    residual += e * e;
+  }
+  return std::sqrt(std::clamp(1 - residual / total, 0.0, 1.0));
 }
 
 double pearson(const std::vector<double>& x, const std::vector<double>& y) {
@@ -136,6 +170,11 @@ StoreContents read_store(const std::string& path) {
     }
   });
   return out;
+}
+
+bool is_circular_parameter(const std::string& name) {
+  return name == "current.heading_deg" || name == "current.final_heading_deg" ||
+         name == "initial.psi_deg";
 }
 
 CampaignReport analyse(StoreContents store, int bootstrap_resamples) {
@@ -260,8 +299,13 @@ CampaignReport analyse(StoreContents store, int bootstrap_resamples) {
           }
         }
         if (x.size() < 3) continue;
-        r.sensitivities.push_back(
-            {store.arms[a], store.metrics[m], store.parameters[p], pearson(ranks(x), ranks(y))});
+        if (is_circular_parameter(store.parameters[p])) {
+          r.sensitivities.push_back({store.arms[a], store.metrics[m], store.parameters[p],
+                                     circular_linear(x, ranks(y)), true});
+        } else {
+          r.sensitivities.push_back({store.arms[a], store.metrics[m], store.parameters[p],
+                                     pearson(ranks(x), ranks(y)), false});
+        }
       }
     }
   }
@@ -281,7 +325,8 @@ std::string number(double x) {
 bool headline(const std::string& metric) {
   return metric == "heading_IAE" || metric == "depth_IAE" || metric == "heading_ASSE" ||
          metric == "depth_ASSE" || metric == "rudder_TV" || metric == "elevator_TV" ||
-         metric == "elevator_saturated";
+         metric == "elevator_saturated" || metric == "path_cross_track_RMS" ||
+         metric == "path_cross_track_max" || metric == "path_completion_time";
 }
 
 }  // namespace
@@ -384,9 +429,16 @@ std::string report_markdown(const CampaignReport& r, const std::string& store_pa
   }
   if (!s.parameters.empty()) {
     md +=
-        "\n## Sensitivity\n\nSpearman rank correlation of each headline metric with each "
-        "varied parameter.\n\n| arm | metric |";
-    for (const std::string& p : s.parameters) md += " " + p + " |";
+        "\n## Sensitivity\n\nSpearman rank correlation ρ of each headline metric with each "
+        "varied parameter; for a direction (marked °), the circular–linear correlation R of "
+        "the metric's ranks with cos θ, sin θ, cos 2θ and sin 2θ (Mardia's R with the second "
+        "harmonic, which catches an effect that repeats every 180°, as a current across a "
+        "line flown both ways), unsigned in [0, 1], since a rank correlation with an angle "
+        "depends on where 0° is put.\n\n"
+        "| arm | metric |";
+    for (const std::string& p : s.parameters) {
+      md += " " + p + (is_circular_parameter(p) ? " (°, R)" : "") + " |";
+    }
     md += "\n|---|---|";
     for (std::size_t p = 0; p < s.parameters.size(); ++p) md += "---|";
     md += "\n";
@@ -399,7 +451,9 @@ std::string report_markdown(const CampaignReport& r, const std::string& store_pa
           for (const Sensitivity& x : r.sensitivities) {
             if (x.arm == arm && x.metric == metric && x.parameter == p) rho = x.spearman;
           }
-          md += std::isfinite(rho) ? fmt::format(" {:+.2f} |", rho) : std::string(" – |");
+          md += !std::isfinite(rho)        ? std::string(" – |")
+                : is_circular_parameter(p) ? fmt::format(" {:.2f} |", rho)
+                                           : fmt::format(" {:+.2f} |", rho);
         }
         md += "\n";
       }
@@ -469,10 +523,7 @@ namespace {
 
 /// The unit of a store's metric (analysis/metrics.hpp), "" for one this build does not know.
 std::string metric_unit(const std::string& name) {
-  for (const RunMetricField& field : run_metric_fields()) {
-    if (field.name == name) return std::string(field.unit);
-  }
-  return "";
+  return std::string(campaign::metric_unit(name));
 }
 
 /// A statistic, or null where it does not exist (NaN, no finished run).
@@ -577,7 +628,8 @@ std::string report_json(const CampaignReport& r, const std::string& store_path) 
     sensitivities.push_back({{"arm", x.arm},
                              {"metric", x.metric},
                              {"parameter", x.parameter},
-                             {"spearman", number_or_null(x.spearman)}});
+                             {"spearman", number_or_null(x.spearman)},
+                             {"circular", x.circular}});
   }
   out["sensitivities"] = sensitivities;
   return out.dump(2) + "\n";

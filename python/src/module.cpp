@@ -621,9 +621,9 @@ class PySimulator {
         keep_trace_(keep_trace) {
     simulator_->add_sink(metrics_);
     // The path metrics where the scenario's own law follows its path.
-    const GuidanceLaw* law = find_guidance_law(scenario_.guidance.law);
-    if (guidance.is_none() && law != nullptr && law->follows_path) {
-      simulator_->add_sink(path_.emplace(scenario_.guidance.path));
+    if (guidance.is_none()) {
+      path_ = path_metrics_accumulator(scenario_);
+      if (path_) simulator_->add_sink(*path_);
     }
     if (keep_trace_) simulator_->add_sink(trace_);
     if (track_last) simulator_->add_sink(last_);

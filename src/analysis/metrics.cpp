@@ -141,7 +141,7 @@ void MetricsAccumulator::on_tick(const LogRecord& r) {
 }
 
 RunMetrics MetricsAccumulator::result() const {
-  return {heading_.result(), depth_.result(), rudder_.result(), elevator_.result()};
+  return {heading_.result(), depth_.result(), rudder_.result(), elevator_.result(), PathSummary{}};
 }
 
 TrackingMetrics tracking_metrics(const std::vector<double>& t, const std::vector<double>& error,
@@ -182,8 +182,16 @@ const RunMetricField kRunMetricFields[] = {
     AUVSIM_METRIC("elevator_saturated", "-", elevator.saturated_fraction),
     AUVSIM_METRIC("elevator_hf_share", "-", elevator.high_frequency_share),
 };
+const RunMetricField kPathMetricFields[] = {
+    AUVSIM_METRIC("path_cross_track_RMS", "m", path.cross_track_rms_m),
+    AUVSIM_METRIC("path_cross_track_max", "m", path.cross_track_max_m),
+    AUVSIM_METRIC("path_vertical_RMS", "m", path.vertical_track_rms_m),
+    AUVSIM_METRIC("path_completion_time", "s", path.completion_time_s),
+};
 #undef AUVSIM_METRIC
 }  // namespace
+
+std::span<const RunMetricField> path_metric_fields() { return kPathMetricFields; }
 
 std::span<const RunMetricField> run_metric_fields() { return kRunMetricFields; }
 

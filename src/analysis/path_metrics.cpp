@@ -7,6 +7,11 @@
 
 namespace auvsim {
 
+PathSummary summary_of(const PathMetrics& m) {
+  return {m.cross_track_rms_m, m.cross_track_max_m, m.vertical_track_rms_m,
+          static_cast<double>(m.waypoints_reached), m.completion_time_s};
+}
+
 PathMetricsAccumulator::PathMetricsAccumulator(Path path) : path_(std::move(path)) {
   out_.waypoint_count = path_.waypoints.size();
   out_.completion_time_s = std::numeric_limits<double>::quiet_NaN();

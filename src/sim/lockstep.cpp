@@ -15,6 +15,7 @@ namespace {
 struct Lane {
   Simulator simulator;
   MetricsAccumulator metrics;
+  std::optional<PathMetricsAccumulator> path;  ///< where the law follows a path
   const Scenario* scenario;
   LockstepRun* outcome;
   bool shares_block_plant = false;  ///< same plant constants and RK4 step as the block's first
@@ -27,9 +28,11 @@ void run_block(std::span<const Scenario> scenarios, std::span<LockstepRun> outco
     const Scenario& scenario = scenarios[i];
     Simulator simulator = make_simulator(scenario);
     MetricsAccumulator metrics = metrics_accumulator(scenario, simulator.autopilot().guidance());
-    lanes.push_back(std::make_unique<Lane>(
-        Lane{std::move(simulator), std::move(metrics), &scenario, &outcomes[i]}));
+    lanes.push_back(
+        std::make_unique<Lane>(Lane{std::move(simulator), std::move(metrics),
+                                    path_metrics_accumulator(scenario), &scenario, &outcomes[i]}));
     lanes.back()->simulator.add_sink(lanes.back()->metrics);
+    if (lanes.back()->path) lanes.back()->simulator.add_sink(*lanes.back()->path);
   }
   const Sprite200Constants& constants = lanes.front()->simulator.model().constants();
   const double step_s = lanes.front()->simulator.plant().plant_step_s();
@@ -54,6 +57,7 @@ void run_block(std::span<const Scenario> scenarios, std::span<LockstepRun> outco
         const std::optional<Simulator::TickPlan> plan = sim.begin_step();
         if (!plan) {
           lane->outcome->metrics = lane->metrics.result();
+          if (lane->path) lane->outcome->metrics->path = summary_of(lane->path->result());
           continue;
         }
         const std::optional<bool> on = sim.plant().plain_step_current_on();

@@ -36,6 +36,12 @@ MetricsAccumulator metrics_accumulator(const Scenario& s) {
   return metrics_accumulator(s, *make_guidance(s.guidance));
 }
 
+std::optional<PathMetricsAccumulator> path_metrics_accumulator(const Scenario& s) {
+  const GuidanceLaw* law = find_guidance_law(s.guidance.law);
+  if (law == nullptr || !law->follows_path) return std::nullopt;
+  return PathMetricsAccumulator(s.guidance.path);
+}
+
 namespace {
 
 /// A whole run of a scenario on `simulator`: its metrics, its trace if kept, the extra sinks;
@@ -47,9 +53,8 @@ SimulationResult run_whole(Simulator& simulator, const Scenario& scenario,
   TraceRecorder trace(scenario.timing.log_stride(), options.keep_trace ? simulator.ticks() + 1 : 0);
   simulator.add_sink(metrics);
   if (options.keep_trace) simulator.add_sink(trace);
-  std::optional<PathMetricsAccumulator> path;
-  const GuidanceLaw* law = find_guidance_law(scenario.guidance.law);
-  if (law != nullptr && law->follows_path) simulator.add_sink(path.emplace(scenario.guidance.path));
+  std::optional<PathMetricsAccumulator> path = path_metrics_accumulator(scenario);
+  if (path) simulator.add_sink(*path);
   for (TickSink* sink : sinks) simulator.add_sink(*sink);
   try {
     simulator.run();
@@ -58,10 +63,12 @@ SimulationResult run_whole(Simulator& simulator, const Scenario& scenario,
     throw error.in_file_if_unnamed(scenario.file);
   }
   const std::span<const GuidanceLogField> fields = simulator.autopilot().guidance().log_fields();
-  return {trace.take(),
-          metrics.result(),
-          {fields.begin(), fields.end()},
-          path ? std::optional<PathMetrics>(path->result()) : std::nullopt};
+  SimulationResult result{trace.take(),
+                          metrics.result(),
+                          {fields.begin(), fields.end()},
+                          path ? std::optional<PathMetrics>(path->result()) : std::nullopt};
+  if (result.path) result.metrics.path = summary_of(*result.path);
+  return result;
 }
 
 }  // namespace

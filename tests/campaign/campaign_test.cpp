@@ -626,5 +626,44 @@ TEST(CampaignReport, AsJsonItCarriesEveryTableWithUnitsAndNullsWhereNoRunFinishe
   EXPECT_TRUE(j["sensitivities"].is_array());
 }
 
+// A metric that depends on a direction through |sin θ| (a current across survey lines flown
+// both ways): a rank correlation with the angle sees almost nothing and changes when 0° moves;
+// the circular–linear R sees it, and is the same wherever 0° is put.
+TEST(CampaignReport, ADirectionGetsACircularSensitivityThatDoesNotDependOnWhereZeroIs) {
+  const auto store_with_offset = [](double offset_deg) {
+    StoreContents s;
+    s.name = "circular";
+    s.samples = 360;
+    s.arms = {"a"};
+    s.metrics = {"path_cross_track_RMS"};
+    s.parameters = {"current.heading_deg", "current.speed_mps"};
+    s.values.assign(1, {});
+    s.status.assign(1, {});
+    for (std::uint64_t i = 0; i < s.samples; ++i) {
+      const double theta = static_cast<double>(i);  // deg
+      const double speed = 0.1 + 0.001 * static_cast<double>((i * 37) % 100);
+      s.draws.push_back({std::fmod(theta + offset_deg, 360.0), speed});
+      s.values[0].push_back({std::abs(std::sin(theta * std::numbers::pi / 180)) + 0.01 * speed});
+      s.status[0].push_back("ok");
+    }
+    return analyse(s, 10);
+  };
+  const auto find = [](const CampaignReport& r, const std::string& parameter) {
+    for (const Sensitivity& x : r.sensitivities) {
+      if (x.parameter == parameter) return x;
+    }
+    ADD_FAILURE() << "no sensitivity to " << parameter;
+    return Sensitivity{};
+  };
+  const Sensitivity at_zero = find(store_with_offset(0), "current.heading_deg");
+  const Sensitivity moved = find(store_with_offset(100), "current.heading_deg");
+  EXPECT_TRUE(at_zero.circular);
+  EXPECT_GT(at_zero.spearman, 0.95);
+  EXPECT_NEAR(moved.spearman, at_zero.spearman, 1e-9);
+  EXPECT_FALSE(find(store_with_offset(0), "current.speed_mps").circular);
+  EXPECT_TRUE(is_circular_parameter("initial.psi_deg"));
+  EXPECT_FALSE(is_circular_parameter("current.elevation_deg"));
+}
+
 }  // namespace
 }  // namespace auvsim::campaign

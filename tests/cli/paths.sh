@@ -67,4 +67,27 @@ out=$("$bin" run ../project-data/scenarios/case1.toml --set guidance.path.accept
 set -e
 [[ $rc -eq 2 ]] || fail "path key under the schedules exited $rc: $out"
 grep -q "path-following laws only" <<<"$out" || fail "no reason in: $out"
+# A path campaign is bit-identical on 1 and 2 threads and after kill -9 and resume; its
+# store has the path metrics.
+sed -e 's/^samples = .*/samples = 6/' -e 's#^scenario = .*#scenario = "../project-data/scenarios/paths/sprite200-lawnmower-current.toml"#' \
+  ../project-data/campaigns/paths-currents.toml >campaign.toml
+"$bin" campaign run campaign.toml --store one.sqlite --threads 1 --quiet || fail "campaign, 1 thread"
+"$bin" campaign run campaign.toml --store two.sqlite --threads 2 --quiet || fail "campaign, 2 threads"
+"$bin" campaign export one.sqlite --out one.csv && "$bin" campaign export two.sqlite --out two.csv
+cmp -s one.csv two.csv || fail "1 and 2 threads differ: $(diff one.csv two.csv | head -3)"
+head -1 one.csv | grep -q "path_cross_track_RMS,path_cross_track_max,path_vertical_RMS,path_completion_time" ||
+  fail "no path metrics in the export: $(head -1 one.csv)"
+[[ $(grep -c ",ok," one.csv) -eq 54 ]] || fail "expected 54 finished runs"
+for delay in 0.7 1.5; do
+  "$bin" campaign run campaign.toml --store killed.sqlite --threads 2 --quiet &
+  pid=$!
+  sleep "$delay"
+  kill -9 "$pid" 2>/dev/null || true
+  wait "$pid" 2>/dev/null || true
+done
+"$bin" campaign run campaign.toml --store killed.sqlite --threads 1 --quiet || fail "resume"
+"$bin" campaign export killed.sqlite --out killed.csv
+cmp -s one.csv killed.csv || fail "killed and resumed differs: $(diff one.csv killed.csv | head -3)"
+"$bin" campaign report one.sqlite --out report >/dev/null || fail "report"
+grep -q "current.heading_deg (°, R)" report/report.md || fail "the direction's sensitivity is not circular"
 echo "paths: ok"

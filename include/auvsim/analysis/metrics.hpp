@@ -3,6 +3,7 @@
 // Definitions in docs/metrics.md. Heading errors are in degrees, depth errors in metres.
 #pragma once
 
+#include <limits>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -31,11 +32,24 @@ struct FinMetrics {
   double saturated_fraction = 0;  ///< fraction of time with |δ| ≥ 0.99 δ_max
 };
 
+/// The scalar path-following metrics of a run (analysis/path_metrics.hpp has the whole set);
+/// NaN, all of them, for a run that followed no path.
+struct PathSummary {
+  static constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+  double cross_track_rms_m = kNone;
+  double cross_track_max_m = kNone;
+  double vertical_track_rms_m = kNone;
+  double waypoints_reached = kNone;  ///< of the waypoints after the first
+  double completion_time_s = kNone;  ///< NaN also where the last waypoint was not reached
+};
+
 struct RunMetrics {
   TrackingMetrics heading_deg;
   TrackingMetrics depth_m;
   FinMetrics rudder;
   FinMetrics elevator;
+  /// Filled where the run's law follows a path (simulate(), simulate_lockstep()).
+  PathSummary path;
 };
 
 /// One number of RunMetrics by name: the flat view that campaign stores, reports, the Python
@@ -49,6 +63,11 @@ struct RunMetricField {
 /// Heading IAE/AVE/ITAE/ASSE, depth the same, then rudder and elevator: total variation,
 /// saturated fraction, high-frequency share.
 std::span<const RunMetricField> run_metric_fields();
+/// The path-following ones (path_cross_track_RMS [m], path_cross_track_max [m],
+/// path_vertical_RMS [m], path_completion_time [s], NaN where the last waypoint was not
+/// reached): NaN for a run that followed no path, so kept apart from the list above, which
+/// every run fills. Lower is better for each, as for the others.
+std::span<const RunMetricField> path_metric_fields();
 /// The metrics as numbers, in the order of run_metric_fields().
 std::vector<double> run_metric_values(const RunMetrics& metrics);
 

@@ -16,6 +16,7 @@
 #include <optional>
 #include <vector>
 
+#include "auvsim/analysis/metrics.hpp"
 #include "auvsim/guidance/path.hpp"
 #include "auvsim/sim/record.hpp"
 
@@ -41,6 +42,9 @@ struct PathMetrics {
   std::vector<double> switch_times_s;
   std::vector<LegMetrics> legs;  ///< the legs that were active, in order
 };
+
+/// The scalars a campaign stores (RunMetrics::path).
+PathSummary summary_of(const PathMetrics& metrics);
 
 /// A sink that measures a path-following run; needs the law's "leg" log field (every
 /// path-following law writes it, guidance/path_following.hpp). result() after the run.

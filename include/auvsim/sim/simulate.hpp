@@ -37,6 +37,9 @@ MetricsSpec metrics_spec(const Scenario& scenario);
 MetricsAccumulator metrics_accumulator(const Scenario& scenario, const Guidance& guidance);
 MetricsAccumulator metrics_accumulator(const Scenario& scenario);
 
+/// The path-metrics sink of a scenario's run where its guidance law follows its path, else none.
+std::optional<PathMetricsAccumulator> path_metrics_accumulator(const Scenario& scenario);
+
 /// Runs a scenario on its plant (the Sprite 200 model of scenario.vehicle, or
 /// scenario.six_dof_plant). Throws InputError for an invalid scenario, SimulationError when the
 /// state becomes non-finite or leaves the physical bounds (naming the time and the variable).

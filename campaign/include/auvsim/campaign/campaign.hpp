@@ -86,17 +86,26 @@ struct Variation {
 };
 
 /// One arm: the controller families of both axes and their gains (the base scenario's gains
-/// with the arm's own overrides applied).
+/// with the arm's own overrides applied), and the guidance law with its parameters (the base
+/// scenario's unless the arm names its own: a path-following law where the base has a path).
 struct Arm {
   std::string name;
   ControllerType heading = ControllerType::bismc;
   ControllerType depth = ControllerType::bismc;
   HeadingGainSet heading_gains;
   DepthGainSet depth_gains;
+  std::string guidance_law;                                  ///< "" = the base scenario's
+  std::optional<GuidanceLawParameters> guidance_parameters;  ///< none = the base scenario's
 };
 
-/// The metrics a run reports, by the names stores and reports use.
+/// The metrics a run reports, by the names stores and reports use: run_metric_fields(), then
+/// path_metric_fields() (NaN for a run that follows no path).
 const std::vector<std::string>& metric_names();
+/// What a campaign keeps when its file names no metrics: every metric where an arm follows a
+/// path, else those every run fills.
+const std::vector<std::string>& default_metric_names(bool follows_path);
+/// The unit of a metric of metric_names() ("" for another name).
+std::string_view metric_unit(std::string_view name);
 /// The metrics of a run in the order of metric_names().
 std::vector<double> metric_values(const RunMetrics& metrics);
 /// The inverse of metric_values.

@@ -72,10 +72,22 @@ struct WorstSample {
   std::vector<double> draw;
 };
 
+/// How a metric moves with a varied parameter. For a linear parameter, Spearman's rank
+/// correlation ρ in [−1, 1]. For a direction (a parameter that is an angle around the compass,
+/// is_circular_parameter), a linear correlation would depend on where 0° is put, so the
+/// circular–linear correlation of the metric's ranks with the angle: the multiple correlation
+/// R of the ranks with cos θ, sin θ, cos 2θ, sin 2θ (least squares), in [0, 1], unsigned. The
+/// first harmonic alone is Mardia's (1976) R; the second catches an effect that repeats every
+/// 180° (a current across survey lines flown both ways).
 struct Sensitivity {
   std::string arm, metric, parameter;
-  double spearman = 0;
+  double spearman = 0;  ///< ρ, or R for a circular parameter
+  bool circular = false;
 };
+
+/// Whether a varied parameter is a direction around the compass (current.heading_deg,
+/// current.final_heading_deg, initial.psi_deg): its sensitivity is circular–linear.
+bool is_circular_parameter(const std::string& name);
 
 struct CampaignReport {
   StoreContents store;
