@@ -56,6 +56,7 @@ add_library(auvsim
   src/guidance/los_guidance.cpp
   src/guidance/ilos_guidance.cpp
   src/guidance/alos_guidance.cpp
+  src/guidance/alos3d_guidance.cpp
   src/control/common.cpp
   src/control/bc.cpp
   src/control/smc.cpp

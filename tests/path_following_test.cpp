@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "auvsim/control/factory.hpp"
 #include "auvsim/core/error.hpp"
 #include "auvsim/core/numeric.hpp"
 #include "auvsim/guidance/guidance_registry.hpp"
@@ -96,7 +97,7 @@ TEST(PathTest, LawnmowerAlternatesAndTurnsToTheGivenSide) {
 }
 
 TEST(PathFollowingTest, WithoutCurrentEveryLawStaysOnTheLine) {
-  for (const std::string law : {"los", "ilos", "alos"}) {
+  for (const std::string law : {"los", "ilos", "alos", "alos3d"}) {
     const SimulationResult r = simulate(line_scenario(law, 0));
     const std::size_t y = field(r, "cross_track_m");
     double worst = 0;
@@ -109,7 +110,7 @@ TEST(PathFollowingTest, WithoutCurrentEveryLawStaysOnTheLine) {
 }
 
 TEST(PathFollowingTest, MirroredPathAndCurrentGiveTheMirroredTrackBitForBit) {
-  for (const std::string law : {"los", "ilos", "alos"}) {
+  for (const std::string law : {"los", "ilos", "alos", "alos3d"}) {
     Scenario a = line_scenario(law, 0.5);
     a.guidance.path.waypoints = {{0, 0, 10}, {400, 150, 10}, {700, -50, 10}};
     a.current.heading_rad = deg_to_rad(70);
@@ -206,6 +207,36 @@ TEST(PathFollowingTest, SummaryCarriesThePathAndItsMetrics) {
   for (const char* key : {"\"path\"", "\"waypoints_m\"", "\"cross_track_rms_m\"",
                           "\"steady_cross_track_m\"", "\"completion_time_s\""}) {
     EXPECT_NE(json.find(key), std::string::npos) << key;
+  }
+}
+
+// 3-D ALOS steers the pitch itself: on a descending line without current it holds both the
+// horizontal and the vertical track, through BISMC's inner loop or BC's pitch steps.
+TEST(PathFollowingTest, Alos3dHoldsADescendingLineInBothPlanesThroughThePitchLoop) {
+  for (const char* depth : {"bismc", "bc"}) {
+    Scenario s = line_scenario("alos3d", 0);
+    s.guidance.path.waypoints = {{0, 0, 5}, {900, 0, 50}};  // 2.9° down
+    s.initial.z_m = 5;
+    s.depth.type = *parse_controller_type(depth);
+    s.timing.duration_s = 300;
+    const SimulationResult r = simulate(s);
+    EXPECT_LE(std::abs(last(r, "cross_track_m")), 1e-12) << depth;
+    EXPECT_LT(std::abs(last(r, "vertical_track_m")), 0.05) << depth;
+    EXPECT_LT(r.path->vertical_track_rms_m, 1.0) << depth;
+    // The depth law tracked the guidance's θ_d: the logged pitch reference is set.
+    EXPECT_TRUE(std::isfinite(r.trace.back().theta_reference_rad)) << depth;
+  }
+}
+
+TEST(PathFollowingTest, Alos3dRefusesADepthLawWithoutAPitchLoop) {
+  Scenario s = line_scenario("alos3d", 0);
+  s.depth.type = ControllerType::smc;
+  try {
+    validate_scenario(s);
+    ADD_FAILURE() << "SMC depth accepted under alos3d";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "depth.controller") << e.what();
+    EXPECT_NE(std::string(e.what()).find("choose bc, bismc"), std::string::npos) << e.what();
   }
 }
 

@@ -77,7 +77,12 @@ AutopilotOutput Autopilot::update(const Measurement& m) {
   double elevator = config_.depth.fixed_fin_rad;
   out.pitch_moment_Nm = nan;
   out.theta_reference_rad = nan;
-  if (depth_) {
+  if (depth_ && guidance.pitch_tracked) {
+    // 3-D guidance steers the pitch: the depth law's pitch loop tracks it.
+    out.pitch_moment_Nm = depth_->update_pitch(m, *guidance.pitch_tracked, dt);
+    elevator = allocation_.elevator_for_moment(out.pitch_moment_Nm, measured_speed);
+    out.theta_reference_rad = depth_->pitch_reference_rad();
+  } else if (depth_) {
     out.pitch_moment_Nm = depth_->update(m, z_ref, dt);
     elevator = allocation_.elevator_for_moment(out.pitch_moment_Nm, measured_speed);
     out.theta_reference_rad = depth_->pitch_reference_rad();

@@ -87,4 +87,18 @@ double BcDepthController::update(const Measurement& m, const ReferenceSample& z_
          model_.moment(m.u_mps, m.w_mps, m.q_radps, m.theta_rad);
 }
 
+double BcDepthController::update_pitch(const Measurement& m, const ReferenceSample& theta_ref,
+                                       double /*dt_s*/) {
+  const bool limited = std::abs(theta_ref.value) > theta_limit_rad_;
+  theta_d_ = std::clamp(theta_ref.value, -theta_limit_rad_, theta_limit_rad_);
+  const double theta_d_dot = limited ? 0.0 : theta_ref.rate;
+  const double theta_d_ddot = limited ? 0.0 : theta_ref.accel;
+  const double theta_e = m.theta_rad - theta_d_;
+  const double q_d = theta_d_dot - g_.k2 * theta_e;
+  const double q_d_dot = theta_d_ddot - g_.k2 * (m.q_radps - theta_d_dot);
+  const double q_e = m.q_radps - q_d;
+  return model_.inertia * (q_d_dot - theta_e - g_.k3 * q_e) -
+         model_.moment(m.u_mps, m.w_mps, m.q_radps, m.theta_rad);
+}
+
 }  // namespace auvsim::control

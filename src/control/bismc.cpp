@@ -167,6 +167,18 @@ double BismcDepthController::update(const Measurement& m, const ReferenceSample&
   // z_e would push it further into the limit.
   depth_integral_.advance(z_e, dt_s, limited);
 
+  return inner_moment(m, dt_s);
+}
+
+double BismcDepthController::update_pitch(const Measurement& m, const ReferenceSample& theta_ref,
+                                          double dt_s) {
+  const bool limited = std::abs(theta_ref.value) > theta_limit_rad_;
+  theta_d_ = std::clamp(theta_ref.value, -theta_limit_rad_, theta_limit_rad_);
+  theta_d_rate_ = limited ? 0.0 : theta_ref.rate;
+  return inner_moment(m, dt_s);
+}
+
+double BismcDepthController::inner_moment(const Measurement& m, double dt_s) {
   // Inner loop: BISMC on pitch, eqs. (27)–(29).
   const double theta_e = m.theta_rad - theta_d_;
   const double f_M = model_.moment(m.u_mps, m.w_mps, m.q_radps, m.theta_rad);

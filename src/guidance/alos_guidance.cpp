@@ -18,6 +18,7 @@ constexpr std::array kAlos{
 };
 
 struct AlosLaw {
+  static constexpr bool kGivesPitch = false;
   using Parameters = AlosParameters;
   explicit AlosLaw(const AlosParameters& p) : parameters(p) {}
   double steer(const LegGeometry& g, const Measurement&, double dt_s, std::span<double> log) {

@@ -4,6 +4,7 @@
 
 #include "auvsim/core/named_registry.hpp"
 #include "auvsim/core/text.hpp"
+#include "auvsim/guidance/alos3d_guidance.hpp"
 #include "auvsim/guidance/alos_guidance.hpp"
 #include "auvsim/guidance/ilos_guidance.hpp"
 #include "auvsim/guidance/los_guidance.hpp"
@@ -30,6 +31,7 @@ NamedRegistry<GuidanceLaw>& registry() {
     out->add(los_guidance_law());
     out->add(ilos_guidance_law());
     out->add(alos_guidance_law());
+    out->add(alos3d_guidance_law());
     return out;
   }();
   return r;

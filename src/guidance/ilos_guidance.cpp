@@ -17,6 +17,7 @@ constexpr std::array kIlos{
 };
 
 struct IlosLaw {
+  static constexpr bool kGivesPitch = false;
   using Parameters = IlosParameters;
   explicit IlosLaw(const IlosParameters& p) : parameters(p) {}
   double steer(const LegGeometry& g, const Measurement&, double dt_s, std::span<double> log) {

@@ -14,6 +14,7 @@ constexpr std::array kLos{
 };
 
 struct LosLaw {
+  static constexpr bool kGivesPitch = false;
   using Parameters = LosParameters;
   explicit LosLaw(const LosParameters& p) : lookahead_m(p.lookahead_m) {}
   double steer(const LegGeometry& g, const Measurement&, double, std::span<double>) const {

@@ -90,6 +90,8 @@ LegGeometry leg_geometry(const Path& path, std::size_t leg, double x_m, double y
   const double fraction = std::clamp(g.along_track_m / g.leg_length_m, 0.0, 1.0);
   g.path_depth_m = a.z_m + (b.z_m - a.z_m) * fraction;
   g.vertical_track_m = z_m - g.path_depth_m;
+  g.elevation_rad = std::atan2(-(b.z_m - a.z_m), g.leg_length_m);
+  g.depth_from_start_m = z_m - a.z_m;
   return g;
 }
 

@@ -68,7 +68,8 @@ GuidanceOutput PathFollowingGuidance::update(const Measurement& m, double dt_s) 
   GuidanceOutput out;
   std::span<double> own_log(out.log.values.data() + kPathLogFieldCount,
                             fields_.size() - kPathLogFieldCount);
-  double psi_d = steer(g, m, dt_s, own_log);
+  const Steering steering = steer(g, m, dt_s, own_log);
+  double psi_d = steering.heading_rad;
   // Continuous ψ_d: the branch nearest the previous one (the first near the measured heading).
   const double anchor = started_ ? previous_psi_d_rad_ : m.psi_rad;
   psi_d = anchor + wrap_angle(psi_d - anchor);
@@ -79,6 +80,8 @@ GuidanceOutput PathFollowingGuidance::update(const Measurement& m, double dt_s) 
   out.depth_reported = {g.path_depth_m, 0, 0};
   out.heading_tracked = heading_prefilter_.apply(out.heading_reported, dt_s);
   out.depth_tracked = depth_prefilter_.apply(out.depth_reported, dt_s);
+  if (!std::isnan(steering.pitch_rad))
+    out.pitch_tracked = ReferenceSample{steering.pitch_rad, 0, 0};
 
   // Course over ground less heading, roll neglected: atan2(v, u cos θ + w sin θ).
   const double crab_rad =

@@ -154,6 +154,30 @@ std::optional<ParameterError> Scenario::validate() const {
   }
   if (auto e = with_key_prefix(guidance.law_parameters.validate(), "guidance.")) return e;
   if (auto e = validate_path_use(guidance)) return e;
+  if (find_guidance_law(guidance.law)->gives_pitch) {
+    // The law steers the pitch: the depth controller must have a pitch loop to take it.
+    const auto takes_pitch = [&](ControllerType type) {
+      DepthControlConfig config = depth;
+      config.type = type;
+      try {
+        const std::unique_ptr<DepthController> law = make_depth_controller(config, vehicle);
+        return law != nullptr && law->takes_pitch_reference();
+      } catch (const InvalidParameterError&) {
+        return false;  // its gains are reported as depth.gains
+      }
+    };
+    if (!takes_pitch(depth.type)) {
+      std::vector<std::string> with_pitch;
+      for (const std::string& name : controller_family_names(ControlAxis::depth)) {
+        if (takes_pitch(*parse_controller_type(name))) with_pitch.push_back(name);
+      }
+      return ParameterError{"depth.controller",
+                            "guidance law '" + guidance.law +
+                                "' gives a pitch reference, which depth controller '" +
+                                std::string(depth.type.name()) +
+                                "' has no pitch loop to track: choose " + join(with_pitch)};
+    }
+  }
   const ServoParams& servo = vehicle.servo;
   const bool rudder_own = !std::isnan(servo.rudder_max_angle_rad);
   const bool elevator_own = !std::isnan(servo.elevator_max_angle_rad);

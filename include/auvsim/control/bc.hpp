@@ -69,12 +69,17 @@ struct BcDepthGains {
 /// step 3 gives q_e = −θ_e/k3, step 2 gives q_e = k2 θ_e − u_f ẑ_e, hence
 /// θ_e = k3 u_f ẑ_e/(1 + k2 k3) and θ = θ_d + θ_e = ẑ_e (k1/u_f + k3 u_f/(1 + k2 k3)).
 /// BC asks for no more pitch than BISMC.
+/// Given θ_d from outside (update_pitch, 3-D guidance), steps 2 and 3 alone, the depth term
+/// dropped: q_d = θ̇_d − k2 θ_e, q̇_d = θ̈_d − k2 (q − θ̇_d), τ_q as in step 3, so that
+/// V = ½θ_e² + ½q_e² gives V̇ = −k2 θ_e² − k3 q_e²; θ_d clamped to ±θ_lim (rates 0 while clamped).
 class BcDepthController final : public DepthController {
  public:
   BcDepthController(const Vehicle& vehicle, const BcDepthGains& gains = {});
   void reset() override { theta_d_ = 0; }
   double update(const Measurement& m, const ReferenceSample& z_ref, double dt_s) override;
   double pitch_reference_rad() const override { return theta_d_; }
+  bool takes_pitch_reference() const override { return true; }
+  double update_pitch(const Measurement& m, const ReferenceSample& theta_ref, double dt_s) override;
   std::string_view name() const override { return "bc"; }
   const BcDepthGains& gains() const { return g_; }
 

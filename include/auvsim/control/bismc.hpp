@@ -111,6 +111,10 @@ class BismcDepthController final : public DepthController {
   void reset() override;
   double update(const Measurement& m, const ReferenceSample& z_ref, double dt_s) override;
   double pitch_reference_rad() const override { return theta_d_; }
+  /// The inner loop alone on θ_d given from outside (3-D guidance), clamped to ±θ_lim, its rate
+  /// θ̇_d the reference's (0 while clamped); the outer loop and its integral rest.
+  bool takes_pitch_reference() const override { return true; }
+  double update_pitch(const Measurement& m, const ReferenceSample& theta_ref, double dt_s) override;
   std::string_view name() const override { return "bismc"; }
   /// θ̇_d the last update fed to the inner loop [rad/s].
   double pitch_reference_rate() const { return theta_d_rate_; }
@@ -121,6 +125,9 @@ class BismcDepthController final : public DepthController {
   const BismcLoop& inner_loop() const { return inner_; }
 
  private:
+  /// The inner loop's moment for theta_d_ and theta_d_rate_, eqs. (27)–(29).
+  double inner_moment(const Measurement& m, double dt_s);
+
   BismcDepthGains g_;
   PitchModel model_;
   FinAllocation allocation_;  ///< for the elevator's achievable moment (anti-windup)

@@ -16,6 +16,7 @@
 
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -54,6 +55,10 @@ struct GuidanceOutput {
   /// z_ref, and the errors of the heading and depth metrics are taken against them.
   ReferenceSample heading_reported;
   ReferenceSample depth_reported;
+  /// θ_d [rad, nose up] with its rates, for a law that steers the pitch itself (3-D guidance):
+  /// the depth controller then tracks it with its pitch loop (DepthController::update_pitch)
+  /// instead of making its own θ_d from z_d. None for the other laws.
+  std::optional<ReferenceSample> pitch_tracked;
   GuidanceLogValues log;
 };
 

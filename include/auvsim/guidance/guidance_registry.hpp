@@ -26,6 +26,9 @@ struct GuidanceLaw {
   /// Whether it follows the scenario's path (ReferenceGuidance::path, [guidance.path]): such a
   /// law needs one, and a path given to a law that does not follow it is refused.
   bool follows_path = false;
+  /// Whether it gives a pitch reference (GuidanceOutput::pitch_tracked): the scenario's depth
+  /// controller must then take one (DepthController::takes_pitch_reference).
+  bool gives_pitch = false;
   /// Builds the law from the scenario's guidance (the schedules, which a law may ignore) and
   /// parameters of `parameters`' kind; throws InvalidParameterError for values it refuses.
   std::function<std::unique_ptr<Guidance>(const ReferenceGuidance&, const std::any& parameters)>

@@ -72,6 +72,9 @@ struct LegGeometry {
   double leg_length_m = 0;      ///< L_k, horizontal
   double path_depth_m = 0;      ///< z_p(s)
   double vertical_track_m = 0;  ///< z − z_p(s), positive below the path
+  /// π_v = atan2(−(z_{k+1} − z_k), L_k), the leg's elevation, positive climbing [rad].
+  double elevation_rad = 0;
+  double depth_from_start_m = 0;  ///< z − z_k
 };
 LegGeometry leg_geometry(const Path& path, std::size_t leg, double x_m, double y_m, double z_m);
 

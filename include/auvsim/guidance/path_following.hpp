@@ -21,10 +21,12 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <memory>
 #include <span>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "auvsim/guidance/guidance.hpp"
@@ -37,6 +39,13 @@ namespace auvsim {
 /// The log fields every path-following law writes first, in this order (trace columns).
 inline constexpr std::size_t kPathLogFieldCount = 6;
 std::span<const GuidanceLogField> path_log_fields();
+
+/// What a path-following law steers by: ψ_d [rad] (any branch) and, for a 3-D law, θ_d [rad,
+/// nose up] (NaN: none, the depth law follows z_p(s)).
+struct Steering {
+  double heading_rad = 0;
+  double pitch_rad = std::numeric_limits<double>::quiet_NaN();
+};
 
 class PathFollowingGuidance : public Guidance {
  public:
@@ -59,8 +68,8 @@ class PathFollowingGuidance : public Guidance {
   /// The law's heading reference ψ_d [rad] (any branch; it is unwrapped afterwards) from the
   /// geometry against the active leg; writes its own log values into `own_log` (as many as its
   /// own fields). Called once per tick, after any switch. Must not allocate.
-  virtual double steer(const LegGeometry& geometry, const Measurement& m, double dt_s,
-                       std::span<double> own_log) = 0;
+  virtual Steering steer(const LegGeometry& geometry, const Measurement& m, double dt_s,
+                         std::span<double> own_log) = 0;
   /// Back to the law's state before the first tick.
   virtual void reset_law() = 0;
   /// A switch to a new leg happened this tick (an integral may be cleared). Default: nothing.
@@ -94,8 +103,9 @@ constexpr Parameter<P> lookahead_parameter() {
 }
 
 /// A path-following law from its steering rule `Law`: a struct with `Parameters` (a parameter
-/// struct with a parameters() table), a constructor from them, `steer(geometry, m, dt_s,
-/// own_log)` and `reset()` (as PathFollowingGuidance's steer and reset_law).
+/// struct with a parameters() table), `kGivesPitch`, a constructor from them, `steer(geometry,
+/// m, dt_s, own_log)` returning ψ_d [rad] or a Steering, and `reset()` (as
+/// PathFollowingGuidance's steer and reset_law).
 template <class Law>
 class PathLawGuidance final : public PathFollowingGuidance {
  public:
@@ -105,9 +115,13 @@ class PathLawGuidance final : public PathFollowingGuidance {
       : PathFollowingGuidance(config, name, std::move(own_fields)), law_(parameters) {}
 
  private:
-  double steer(const LegGeometry& g, const Measurement& m, double dt_s,
-               std::span<double> own_log) override {
-    return law_.steer(g, m, dt_s, own_log);
+  Steering steer(const LegGeometry& g, const Measurement& m, double dt_s,
+                 std::span<double> own_log) override {
+    if constexpr (std::is_same_v<decltype(law_.steer(g, m, dt_s, own_log)), Steering>) {
+      return law_.steer(g, m, dt_s, own_log);
+    } else {
+      return {law_.steer(g, m, dt_s, own_log)};
+    }
   }
   void reset_law() override { law_.reset(); }
 
@@ -124,6 +138,7 @@ GuidanceLaw path_following_law(std::string name, std::string description,
   law.description = std::move(description);
   law.parameters = block_kind_of<typename Law::Parameters>();
   law.follows_path = true;
+  law.gives_pitch = Law::kGivesPitch;
   law.make = [name = law.name, own_fields](const ReferenceGuidance& config,
                                            const std::any& parameters) {
     return std::make_unique<PathLawGuidance<Law>>(
