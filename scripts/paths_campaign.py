@@ -19,8 +19,8 @@ import math
 import sys
 from pathlib import Path
 
-LAWS = ("los", "ilos", "alos")
-LAW_NAMES = {"los": "LOS", "ilos": "ILOS", "alos": "ALOS"}
+LAWS = ("los", "ilos", "alos", "alos3d")
+LAW_NAMES = {"los": "LOS", "ilos": "ILOS", "alos": "ALOS", "alos3d": "3-D ALOS"}
 FAMILIES = ("bc", "smc", "bismc")
 METRIC = "path_cross_track_RMS"
 
@@ -101,7 +101,7 @@ def campaign_section(folder, speed_mps, title):
     print("| heading family | law | mean difference [m] [95 % CI] | law better on | p |")
     print("|---|---|---|---|---|")
     for family in FAMILIES:
-        for law in ("ilos", "alos"):
+        for law in ("ilos", "alos", "alos3d"):
             c = comparison(report, f"{law}-{family}", f"los-{family}", METRIC)
             if c is None:
                 continue

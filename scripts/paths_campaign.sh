@@ -28,10 +28,11 @@ doc=docs/paths-campaign.md
   echo "\`auvsim campaign report\`; the tables below by \`scripts/paths_campaign.py\` from the"
   echo "reports. Each campaign flies the shipped lawnmower survey (4 lines of 300 m, 50 m apart,"
   echo "north and south, at 10 m; \`data/scenarios/paths/\`) with every guidance law (LOS, ILOS,"
-  echo "ALOS; docs/guidance.md) and every heading family (BC, SMC, BISMC; BISMC on depth"
-  echo "throughout), 9 arms on the same 200 draws of a constant current (speed uniform in 0–40 %"
+  echo "ALOS, 3-D ALOS; docs/guidance.md) and every heading family (BC, SMC, BISMC; BISMC on depth"
+  echo "throughout), 12 arms on the same 200 draws of a constant current (speed uniform in 0–40 %"
   echo "of the vehicle's speed, direction uniform over the compass). The laws' parameters are"
-  echo "the shipped scenario's (Δ = 20 m, κ = 0.25, γ = 0.001), not tuned per arm: a fair"
+  echo "the shipped scenario's (Δ = 20 m, κ = 0.25, γ = 0.001; for 3-D ALOS the defaults, Δ_v = 20 m,"
+  echo "γ_v = 0.001, M_θ = 20°), not tuned per arm: a fair"
   echo "verdict with every pair tuned by the same optimiser is a later step."
   echo
   echo "The cross-track RMS is taken over the whole survey, the turns included: at each 90° turn"
@@ -41,6 +42,12 @@ doc=docs/paths-campaign.md
   echo "reports is circular–linear (docs/campaign-format.md), never a rank correlation with"
   echo "the angle."
   echo
+  echo "3-D ALOS finishes the survey earlier (about 17 s on the Sprite 200, 60 s on REMUS-100)"
+  echo "because of the first dive from the surface to the survey depth: it steers the pitch by"
+  echo "atan(z_e/Δ_v) toward the path, where the BISMC depth double loop of the other arms"
+  echo "overshoots (REMUS-100 without current is at θ = 34° and 1.22 m/s through the water 50 s"
+  echo "in: \`auvsim run data/scenarios/paths/remus100-lawnmower-current.toml --set"
+  echo "guidance.law=alos --set current.speed_mps=0\`, trace.csv)."
   /usr/bin/python3 scripts/paths_campaign.py "$out/paths-currents:2.5:Sprite 200 (2.5 m/s)" \
     "$out/paths-currents-remus100:1.5:REMUS-100 (1.5 m/s)"
 } >"$doc"

@@ -77,7 +77,7 @@ sed -e 's/^samples = .*/samples = 6/' -e 's#^scenario = .*#scenario = "../projec
 cmp -s one.csv two.csv || fail "1 and 2 threads differ: $(diff one.csv two.csv | head -3)"
 head -1 one.csv | grep -q "path_cross_track_RMS,path_cross_track_max,path_vertical_RMS,path_completion_time" ||
   fail "no path metrics in the export: $(head -1 one.csv)"
-[[ $(grep -c ",ok," one.csv) -eq 54 ]] || fail "expected 54 finished runs"
+[[ $(grep -c ",ok," one.csv) -eq 72 ]] || fail "expected 72 finished runs (6 samples x 12 arms)"
 for delay in 0.7 1.5; do
   "$bin" campaign run campaign.toml --store killed.sqlite --threads 2 --quiet &
   pid=$!
