@@ -128,6 +128,16 @@ def _title(fig, runs: List[Run], what: str) -> None:
         fig.suptitle(f"{what}: {len(runs)} runs of {', '.join(names)}", fontsize=9)
 
 
+def _finish(fig, ax, runs: List[Run], xlabel: str, ylabel: str, what: str):
+    """Labels, grid, legend and title of a one-panel figure."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.grid(True, linewidth=0.3)
+    _legend(ax)
+    _title(fig, runs, what)
+    return fig
+
+
 def draw_plan(runs: List[Run], notes: List[str]):
     fig, ax = plt.subplots(figsize=(6.4, 6.0))
     paths_drawn = set()
@@ -147,13 +157,9 @@ def draw_plan(runs: List[Run], notes: List[str]):
                       gid=f"current:{i}")
     if not paths_drawn:
         notes.append("plan: no run followed a path; tracks only")
-    ax.set_xlabel("east y [m]")
-    ax.set_ylabel("north x [m]")
     ax.set_aspect("equal", adjustable="datalim")
-    ax.grid(True, linewidth=0.3)
-    _legend(ax)
-    _title(fig, runs, "Plan view (arrow: the current at the end)")
-    return fig
+    return _finish(fig, ax, runs, "east y [m]", "north x [m]",
+                   "Plan view (arrow: the current at the end)")
 
 
 def _path_runs(runs: List[Run]) -> List[Run]:
@@ -171,12 +177,8 @@ def draw_cross_track(runs: List[Run], notes: List[str]):
         for t in (run.path_metrics or {}).get("switch_times_s", []):
             ax.axvline(t, color=color, linestyle=":", linewidth=0.8, gid=f"switch:{i}")
     ax.axhline(0.0, color="black", linewidth=0.5)
-    ax.set_xlabel("time [s]")
-    ax.set_ylabel("cross-track error y_e [m] (+ starboard)")
-    ax.grid(True, linewidth=0.3)
-    _legend(ax)
-    _title(fig, runs, "Cross-track error (dotted: waypoint switches)")
-    return fig
+    return _finish(fig, ax, runs, "time [s]", "cross-track error y_e [m] (+ starboard)",
+                   "Cross-track error (dotted: waypoint switches)")
 
 
 def draw_crab(runs: List[Run], notes: List[str]):
@@ -194,12 +196,8 @@ def draw_crab(runs: List[Run], notes: List[str]):
                     label=f"{run.label}: ALOS estimate β̂", gid=f"crab_estimate:{i}")
     if not any(r.column("crab_estimate_deg") is not None for r in runs):
         notes.append("crab: no adaptive-LOS run; the measured crab angle only")
-    ax.set_xlabel("time [s]")
-    ax.set_ylabel("crab angle [deg]")
-    ax.grid(True, linewidth=0.3)
-    _legend(ax)
-    _title(fig, runs, "Crab angle: measured and estimated")
-    return fig
+    return _finish(fig, ax, runs, "time [s]", "crab angle [deg]",
+                   "Crab angle: measured and estimated")
 
 
 def draw_heading_depth(runs: List[Run], notes: List[str]):

@@ -69,16 +69,19 @@ set -e
 grep -q "path-following laws only" <<<"$out" || fail "no reason in: $out"
 # A path campaign is bit-identical on 1 and 2 threads and after kill -9 and resume; its
 # store has the path metrics.
-sed -e 's/^samples = .*/samples = 6/' -e 's#^scenario = .*#scenario = "../project-data/scenarios/paths/sprite200-lawnmower-current.toml"#' \
+# (4 samples x 12 arms, each run cut to 200 s by a variation, so that the sanitizer build
+# runs it in seconds.)
+sed -e 's/^samples = .*/samples = 4/' -e 's#^scenario = .*#scenario = "../project-data/scenarios/paths/sprite200-lawnmower-current.toml"#' \
   ../project-data/campaigns/paths-currents.toml >campaign.toml
+printf '\n[[vary]]\nparameter = "timing.duration_s"\ndistribution = "list"\nvalues = [200.0]\n' >>campaign.toml
 "$bin" campaign run campaign.toml --store one.sqlite --threads 1 --quiet || fail "campaign, 1 thread"
 "$bin" campaign run campaign.toml --store two.sqlite --threads 2 --quiet || fail "campaign, 2 threads"
 "$bin" campaign export one.sqlite --out one.csv && "$bin" campaign export two.sqlite --out two.csv
 cmp -s one.csv two.csv || fail "1 and 2 threads differ: $(diff one.csv two.csv | head -3)"
 head -1 one.csv | grep -q "path_cross_track_RMS,path_cross_track_max,path_vertical_RMS,path_completion_time" ||
   fail "no path metrics in the export: $(head -1 one.csv)"
-[[ $(grep -c ",ok," one.csv) -eq 72 ]] || fail "expected 72 finished runs (6 samples x 12 arms)"
-for delay in 0.7 1.5; do
+[[ $(grep -c ",ok," one.csv) -eq 48 ]] || fail "expected 48 finished runs (4 samples x 12 arms)"
+for delay in 0.3 0.8; do
   "$bin" campaign run campaign.toml --store killed.sqlite --threads 2 --quiet &
   pid=$!
   sleep "$delay"
