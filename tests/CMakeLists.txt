@@ -121,7 +121,7 @@ if(TARGET auvsim_python)
                    ${CMAKE_SOURCE_DIR}/tests/python_bindings)
   set_tests_properties(python.bindings PROPERTIES ENVIRONMENT "${AUVSIM_PYTHON_ENV}"
                        LABELS python TIMEOUT 600)
-  foreach(example compare_controllers pd_heading small_campaign)
+  foreach(example compare_controllers path_following pd_heading small_campaign)
     add_test(NAME example.python.${example}
              COMMAND ${AUVSIM_PYTHON_INTERPRETER} ${CMAKE_SOURCE_DIR}/examples/python/${example}.py
              WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
