@@ -34,7 +34,7 @@ import os
 import sys
 import tempfile
 from pathlib import Path
-from typing import Dict, List, Optional
+from typing import List, Optional
 
 import matplotlib
 
@@ -43,7 +43,9 @@ import matplotlib.pyplot as plt  # noqa: E402  (backend must be chosen first)
 import numpy as np  # noqa: E402
 from matplotlib import animation  # noqa: E402
 
-DPI = 150
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from auvsim_plot import _FILE_MODE, _save_atomically  # noqa: E402  (the same atomic writer)
+
 # The paper figures' Okabe-Ito palette (tools/auvsim_plot.py): one colour per run, in order;
 # the path in black.
 PALETTE = ("#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#F0E442",
@@ -278,28 +280,9 @@ def build_figure(name: str, runs: List[Run], notes: Optional[List[str]] = None):
 
 
 def _save(fig, out_dir: Path, name: str) -> List[Path]:
-    written = []
-    for ext in ("png", "svg"):
-        final = out_dir / f"{name}.{ext}"
-        fd, tmp = tempfile.mkstemp(prefix=f".{name}.", suffix=f".{ext}", dir=out_dir)
-        os.close(fd)
-        try:
-            fig.savefig(tmp, dpi=DPI, format=ext, bbox_inches="tight")
-            os.chmod(tmp, 0o666 & ~_umask())
-            os.replace(tmp, final)
-        except BaseException:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
-            raise
-        written.append(final)
+    written = _save_atomically(fig, out_dir, name)
     plt.close(fig)
     return written
-
-
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
 
 
 def animate_plan(runs: List[Run], out_dir: Path, frames: int = 80) -> Path:
@@ -320,12 +303,13 @@ def animate_plan(runs: List[Run], out_dir: Path, frames: int = 80) -> Path:
         return tracks + dots
 
     movie = animation.FuncAnimation(fig, frame, frames=frames, blit=False)
+    # Written under a temporary name and renamed, as _save_atomically writes the figures.
     final = out_dir / "plan.gif"
-    fd, tmp = tempfile.mkstemp(prefix=".plan.", suffix=".gif", dir=out_dir)
+    fd, tmp = tempfile.mkstemp(prefix=".plan.", suffix=".gif", dir=out_dir)  # Pillow reads the format from it
     os.close(fd)
     try:
         movie.save(tmp, writer=animation.PillowWriter(fps=10), dpi=80)
-        os.chmod(tmp, 0o666 & ~_umask())
+        os.chmod(tmp, _FILE_MODE)
         os.replace(tmp, final)
     except BaseException:
         if os.path.exists(tmp):
