@@ -27,8 +27,6 @@ const std::array<GuidanceLogField, kPathLogFieldCount>& shared_fields() {
 
 }  // namespace
 
-std::span<const GuidanceLogField> path_log_fields() { return shared_fields(); }
-
 PathFollowingGuidance::PathFollowingGuidance(const ReferenceGuidance& config, std::string_view name,
                                              std::vector<GuidanceLogField> own_fields)
     : path_(config.path),
@@ -38,14 +36,12 @@ PathFollowingGuidance::PathFollowingGuidance(const ReferenceGuidance& config, st
   throw_if_invalid(with_key_prefix(check_path(path_), "guidance.path."));
   fields_.assign(shared_fields().begin(), shared_fields().end());
   fields_.insert(fields_.end(), own_fields.begin(), own_fields.end());
-  switch_times_.assign(path_.leg_count(), 0.0);
 }
 
 void PathFollowingGuidance::reset() {
   heading_prefilter_.reset();
   depth_prefilter_.reset();
   leg_ = 0;
-  switches_ = 0;
   started_ = false;
   previous_psi_d_rad_ = 0;
   reset_law();
@@ -54,15 +50,8 @@ void PathFollowingGuidance::reset() {
 GuidanceOutput PathFollowingGuidance::update(const Measurement& m, double dt_s) {
   LegGeometry g = leg_geometry(path_, leg_, m.x_m, m.y_m, m.z_m);
   while (leg_ + 1 < path_.leg_count() && reached_leg_end(path_, leg_, g, m.x_m, m.y_m)) {
-    switch_times_[switches_++] = m.time_s;
     ++leg_;
-    on_switch();
     g = leg_geometry(path_, leg_, m.x_m, m.y_m, m.z_m);
-  }
-  // The last waypoint counts as reached once, by the same rule; the last leg is then held.
-  if (leg_ + 1 == path_.leg_count() && switches_ == leg_ &&
-      reached_leg_end(path_, leg_, g, m.x_m, m.y_m)) {
-    switch_times_[switches_++] = m.time_s;
   }
 
   GuidanceOutput out;

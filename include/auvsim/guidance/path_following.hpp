@@ -3,9 +3,9 @@
 // reference kept continuous and optionally smoothed, and the log fields. Each tick:
 //
 //   geometry  s, y_e, π_k, z_p(s), z_e of the measured position against leg k
-//   switch    while leg k is reached (circle or along-track rule) and k is not the last: k+1,
-//             the time of each switch kept (switch_times_s); past the last waypoint the last
-//             leg is held (its course)
+//   switch    while leg k is reached (circle or along-track rule) and k is not the last: k+1
+//             (logged as `leg`; analysis/path_metrics.hpp takes the switch times from it); past
+//             the last waypoint the last leg is held (its course)
 //   heading   ψ_d = steer(...) from the law (LOS, ILOS, ALOS), unwrapped to within π of the
 //             previous ψ_d, then through the scenario's heading prefilter (τ_ψ = 0: none) —
 //             the smoother that keeps ψ_d from jumping at a switch
@@ -36,9 +36,9 @@
 
 namespace auvsim {
 
-/// The log fields every path-following law writes first, in this order (trace columns).
+/// How many log fields every path-following law writes first (trace columns; the law's own
+/// follow).
 inline constexpr std::size_t kPathLogFieldCount = 6;
-std::span<const GuidanceLogField> path_log_fields();
 
 /// What a path-following law steers by: ψ_d [rad] (any branch) and, for a 3-D law, θ_d [rad,
 /// nose up] (NaN: none, the depth law follows z_p(s)).
@@ -59,21 +59,14 @@ class PathFollowingGuidance : public Guidance {
   ReferenceSegments reference_segments() const final;
   std::string_view name() const final { return name_; }
 
-  const Path& path() const { return path_; }
-  std::size_t active_leg() const { return leg_; }
-  /// When each leg handed over to the next [s], in order (allocated at construction).
-  std::span<const double> switch_times_s() const { return {switch_times_.data(), switches_}; }
-
  protected:
-  /// The law's heading reference ψ_d [rad] (any branch; it is unwrapped afterwards) from the
-  /// geometry against the active leg; writes its own log values into `own_log` (as many as its
+  /// The law's ψ_d [rad] (any branch; it is unwrapped afterwards) and, for a 3-D law, θ_d, from
+  /// the geometry against the active leg; writes its own log values into `own_log` (as many as its
   /// own fields). Called once per tick, after any switch. Must not allocate.
   virtual Steering steer(const LegGeometry& geometry, const Measurement& m, double dt_s,
                          std::span<double> own_log) = 0;
   /// Back to the law's state before the first tick.
   virtual void reset_law() = 0;
-  /// A switch to a new leg happened this tick (an integral may be cleared). Default: nothing.
-  virtual void on_switch() {}
 
  private:
   Path path_;
@@ -82,8 +75,6 @@ class PathFollowingGuidance : public Guidance {
   ReferenceFilter heading_prefilter_;
   ReferenceFilter depth_prefilter_;
   std::size_t leg_ = 0;
-  std::vector<double> switch_times_;
-  std::size_t switches_ = 0;
   bool started_ = false;
   double previous_psi_d_rad_ = 0;
 };
