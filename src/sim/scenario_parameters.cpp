@@ -226,18 +226,26 @@ std::vector<ScenarioParameter> make_registry() {
        AUVSIM_FIELD(current.correlation_time_s));
   real("current.sample_period_s", "s", "grid of the random current speed",
        AUVSIM_FIELD(current.sample_period_s));
-  real("current.final_speed_mps", "m/s", "U_1, the changing current's speed after its change",
-       AUVSIM_FIELD(current.final_speed_mps));
-  real("current.speed_change_s", "s", "t_U, when the changing current's speed starts to change",
-       AUVSIM_FIELD(current.speed_change_s));
-  real("current.speed_time_constant_s", "s", "τ_U of the speed's change (0: a step)",
-       AUVSIM_FIELD(current.speed_time_constant_s));
-  real("current.final_heading_deg", "deg", "ψ_1, the changing current's direction after",
-       AUVSIM_FIELD(current.final_heading_rad), true);
-  real("current.heading_change_s", "s", "t_ψ, when the direction starts to change",
-       AUVSIM_FIELD(current.heading_change_s));
-  real("current.heading_time_constant_s", "s", "τ_ψ of the direction's change (0: a step)",
-       AUVSIM_FIELD(current.heading_time_constant_s));
+  // The changing current's speed and direction: each its value after the change, when the
+  // change starts and its time constant (environment/current.hpp, model "changing").
+  const auto changing = [&](const std::string& quantity, const std::string& suffix,
+                            const std::string& unit, const std::string& symbol,
+                            double& (*after)(Scenario&), double& (*change_s)(Scenario&),
+                            double& (*time_constant_s)(Scenario&), bool degrees) {
+    const std::string noun = quantity == "heading" ? "direction" : quantity;
+    real("current.final_" + quantity + "_" + suffix, unit,
+         symbol + "_1, the changing current's " + noun + " after its change", after, degrees);
+    real("current." + quantity + "_change_s", "s",
+         "t_" + symbol + ", when the changing current's " + noun + " starts to change", change_s);
+    real("current." + quantity + "_time_constant_s", "s",
+         "τ_" + symbol + " of the " + noun + "'s change (0: a step)", time_constant_s);
+  };
+  changing("speed", "mps", "m/s", "U", AUVSIM_FIELD(current.final_speed_mps),
+           AUVSIM_FIELD(current.speed_change_s), AUVSIM_FIELD(current.speed_time_constant_s),
+           false);
+  changing("heading", "deg", "deg", "ψ", AUVSIM_FIELD(current.final_heading_rad),
+           AUVSIM_FIELD(current.heading_change_s), AUVSIM_FIELD(current.heading_time_constant_s),
+           true);
 
   add_axis<&Scenario::heading, &ReferenceGuidance::heading_prefilter>(out, ControlAxis::heading,
                                                                       "rudder");
