@@ -53,6 +53,18 @@ std::string join(const std::vector<std::string>& names) {
   return out;
 }
 
+std::string markdown_table_header(std::initializer_list<std::string_view> columns) {
+  std::string names = "|";
+  std::string rule = "|";
+  for (std::string_view column : columns) {
+    names += " ";
+    names += column;
+    names += " |";
+    rule += "---|";
+  }
+  return names + "\n" + rule + "\n";
+}
+
 std::string closest_match(std::string_view word, const std::vector<std::string>& candidates) {
   std::string best;
   std::size_t best_distance = std::string::npos;

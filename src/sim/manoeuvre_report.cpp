@@ -14,6 +14,7 @@
 #include "auvsim/analysis/straight_line_stability.hpp"
 #include "auvsim/core/error.hpp"
 #include "auvsim/core/numeric.hpp"
+#include "auvsim/core/text.hpp"
 #include "auvsim/model/six_dof_model.hpp"
 #include "auvsim/sim/manoeuvre.hpp"
 #include "auvsim/sim/six_dof_closed_loop.hpp"
@@ -242,6 +243,15 @@ ManoeuvreReport manoeuvre_report(const SixDofVehicle& vehicle, const ManoeuvreRe
   for (ConditionsRun& c : conditions) {
     c.settings.step_s = o.step_s;
     const std::string dir = c.name + "/";
+    // A manoeuvre flown with the depth held by `family`: its trace written as `name` and its
+    // figures marked with the controller and the trace's path.
+    const auto depth_held = [&](ControllerType family, const std::string& name,
+                                const ManoeuvreRun& run, nlohmann::json figures) {
+      files.push_back({dir + name, trace_csv(run, signs)});
+      figures["depth_controller"] = std::string(to_string(family));
+      figures["trace"] = c.name + "/" + name;
+      return figures;
+    };
     nlohmann::json& entry = summary["conditions"][c.name];
     md += fmt::format("\n## {} conditions\n\n", c.name);
     md += c.settings.actuation == FinActuation::ideal
@@ -293,12 +303,11 @@ ManoeuvreReport manoeuvre_report(const SixDofVehicle& vehicle, const ManoeuvreRe
       md += fmt::format(
           "\n### Turning circles with the depth held by the project's controllers (Simulator, "
           "autopilot at 100 Hz, {} on the vehicle's 5-DOF view; θ range over "
-          "{:g}–{:g} s)\n\n"
-          "| depth controller | δr commanded [°] | δr acting [°] | U [m/s] | r [°/s] | φ [°] | R "
-          "[m] | "
-          "tactical diameter [m] | largest \\|z − z₀\\| [m] | θ min [°] | θ max [°] |\n"
-          "|---|---|---|---|---|---|---|---|---|---|---|\n",
+          "{:g}–{:g} s)\n\n",
           gains_text, kSteadyFrom_s, kTurnDuration_s);
+      md += markdown_table_header({"depth controller", "δr commanded [°]", "δr acting [°]",
+                                   "U [m/s]", "r [°/s]", "φ [°]", "R [m]", "tactical diameter [m]",
+                                   "largest \\|z − z₀\\| [m]", "θ min [°]", "θ max [°]"});
       entry["turning_circles_depth_held"] = nlohmann::json::array();
       for (const ControllerType family : kDepthHoldingFamilies) {
         for (double rudder : rudders_deg) {
@@ -323,10 +332,7 @@ ManoeuvreReport manoeuvre_report(const SixDofVehicle& vehicle, const ManoeuvreRe
           }
           const std::string name =
               fmt::format("turn_{:g}deg_depth_{}.csv", std::abs(rudder), to_string(family));
-          files.push_back({dir + name, trace_csv(run, signs)});
-          nlohmann::json figures = turning_json(f, length);
-          figures["depth_controller"] = std::string(to_string(family));
-          figures["trace"] = c.name + "/" + name;
+          nlohmann::json figures = depth_held(family, name, run, turning_json(f, length));
           figures["acting_rudder_deg"] = degrees(acting_rad);
           figures["largest_depth_deviation_m"] = number(depth_error);
           figures["steady_pitch_min_deg"] = degrees(pitch_min);
@@ -387,11 +393,11 @@ ManoeuvreReport manoeuvre_report(const SixDofVehicle& vehicle, const ManoeuvreRe
       md += fmt::format(
           "\n### Horizontal zig-zags with the depth held by the project's controllers "
           "(Simulator, autopilot at 100 Hz, {}; the rudder reversed on the first tick at or "
-          "beyond the switch angle)\n\n"
-          "| depth controller | test | t1 [s] | 1st overshoot [°] | 2nd overshoot [°] | period "
-          "t3 − t1 [s] | late overshoot [°] | largest \\|z − z₀\\| [m] |\n"
-          "|---|---|---|---|---|---|---|---|\n",
+          "beyond the switch angle)\n\n",
           gains_text);
+      md += markdown_table_header({"depth controller", "test", "t1 [s]", "1st overshoot [°]",
+                                   "2nd overshoot [°]", "period t3 − t1 [s]", "late overshoot [°]",
+                                   "largest \\|z − z₀\\| [m]"});
       entry["zigzags_depth_held"] = nlohmann::json::array();
       for (const ControllerType family : kDepthHoldingFamilies) {
         for (double fin : zigzags_deg) {
@@ -405,11 +411,8 @@ ManoeuvreReport manoeuvre_report(const SixDofVehicle& vehicle, const ManoeuvreRe
               zigzag_figures(run.trace, run.switch_times_s, deg_to_rad(a), ZigZagPlane::horizontal);
           const double depth_error = largest_depth_deviation(run.trace, c.settings.initial_depth_m);
           const std::string name = fmt::format("zigzag_{:g}_depth_{}.csv", a, to_string(family));
-          files.push_back({dir + name, trace_csv(run, signs)});
-          nlohmann::json figures = zigzag_json(z, a);
+          nlohmann::json figures = depth_held(family, name, run, zigzag_json(z, a));
           figures["plane"] = "horizontal";
-          figures["depth_controller"] = std::string(to_string(family));
-          figures["trace"] = c.name + "/" + name;
           figures["largest_depth_deviation_m"] = number(depth_error);
           entry["zigzags_depth_held"].push_back(figures);
           const std::string label = upper_case(to_string(family));

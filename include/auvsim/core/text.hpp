@@ -1,8 +1,10 @@
-// Text for messages: numbers in their shortest readable form and "did you mean" suggestions.
+// Text for messages and reports: numbers in their shortest readable form, "did you mean"
+// suggestions and Markdown table headers.
 // Every error message of the library and the command line composes its suggestions here.
 #pragma once
 
 #include <cstddef>
+#include <initializer_list>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -19,6 +21,9 @@ std::string counted(std::size_t count, std::string_view noun, std::string_view p
 
 /// The names joined by ", ".
 std::string join(const std::vector<std::string>& names);
+
+/// A Markdown table's header: "| a | b |\n|---|---|\n".
+std::string markdown_table_header(std::initializer_list<std::string_view> columns);
 
 /// The candidate a misspelt `word` most likely meant, or "" when none is close: the smallest
 /// edit distance (insertions, deletions, substitutions, and swaps of two neighbouring letters,
