@@ -34,9 +34,7 @@ std::span<const Parameter<BcDepthGains>> BcDepthGains::parameters() { return kDe
 std::optional<ParameterError> BcDepthGains::validate() const { return check_ranges(*this); }
 
 BcHeadingController::BcHeadingController(const Vehicle& vehicle, const BcHeadingGains& gains)
-    : g_(gains), model_(YawModel::from(vehicle)) {
-  throw_if_invalid(g_.validate());
-}
+    : WithGains(gains), model_(YawModel::from(vehicle)) {}
 
 double BcHeadingController::update(const Measurement& m, const ReferenceSample& psi_ref,
                                    double /*dt_s*/) {
@@ -50,8 +48,7 @@ double BcHeadingController::update(const Measurement& m, const ReferenceSample& 
 }
 
 BcDepthController::BcDepthController(const Vehicle& vehicle, const BcDepthGains& gains)
-    : g_(gains), model_(PitchModel::from(vehicle)) {
-  throw_if_invalid(g_.validate());
+    : WithGains(gains), model_(PitchModel::from(vehicle)) {
   theta_limit_rad_ = deg_to_rad(g_.theta_limit_deg);
 }
 

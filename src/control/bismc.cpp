@@ -65,12 +65,10 @@ BismcLoopGains loop_gains(double k1, double tau, double c, double E, double P, d
 }
 
 BismcLoopGains heading_loop(const BismcHeadingGains& g) {
-  throw_if_invalid(g.validate());
   return loop_gains(g.k1, g.tau, g.c1, g.E, g.P, g.M, g.form, g.lambda);
 }
 
 BismcLoopGains pitch_loop(const BismcDepthGains& g) {
-  throw_if_invalid(g.validate());
   BismcLoopGains loop = loop_gains(g.inner_k1, g.inner_tau, g.inner_c2, g.inner_E, g.inner_P,
                                    g.inner_M, g.inner_form, g.inner_lambda);
   loop.anti_windup = g.inner_anti_windup;
@@ -96,7 +94,7 @@ std::optional<ParameterError> BismcDepthGains::validate() const {
 
 BismcHeadingController::BismcHeadingController(const Vehicle& vehicle,
                                                const BismcHeadingGains& gains)
-    : g_(gains), model_(YawModel::from(vehicle)), loop_(heading_loop(g_)) {
+    : WithGains(gains), model_(YawModel::from(vehicle)), loop_(heading_loop(g_)) {
   if (g_.form == BismcForm::lyapunov) g_.lambda = loop_.gains().lambda;
 }
 
@@ -108,7 +106,7 @@ double BismcHeadingController::update(const Measurement& m, const ReferenceSampl
 }
 
 BismcDepthController::BismcDepthController(const Vehicle& vehicle, const BismcDepthGains& gains)
-    : g_(gains),
+    : WithGains(gains),
       model_(PitchModel::from(vehicle)),
       allocation_(vehicle),
       inner_(pitch_loop(g_)),

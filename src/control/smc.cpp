@@ -36,9 +36,7 @@ std::span<const Parameter<SmcDepthGains>> SmcDepthGains::parameters() { return k
 std::optional<ParameterError> SmcDepthGains::validate() const { return check_ranges(*this); }
 
 SmcHeadingController::SmcHeadingController(const Vehicle& vehicle, const SmcHeadingGains& gains)
-    : g_(gains), model_(YawModel::from(vehicle)) {
-  throw_if_invalid(g_.validate());
-}
+    : WithGains(gains), model_(YawModel::from(vehicle)) {}
 
 double SmcHeadingController::update(const Measurement& m, const ReferenceSample& psi_ref,
                                     double /*dt_s*/) {
@@ -50,8 +48,7 @@ double SmcHeadingController::update(const Measurement& m, const ReferenceSample&
 }
 
 SmcDepthController::SmcDepthController(const Vehicle& vehicle, const SmcDepthGains& gains)
-    : g_(gains), model_(PitchModel::from(vehicle)) {
-  throw_if_invalid(g_.validate());
+    : WithGains(gains), model_(PitchModel::from(vehicle)) {
   theta_limit_rad_ = deg_to_rad(g_.theta_limit_deg);
 }
 

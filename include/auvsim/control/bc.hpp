@@ -30,16 +30,14 @@ struct BcHeadingGains {
 ///   τ_r = I_r (ȧ1 − ψ_e − k2 r_e) − f_N(v, u, r)
 /// V = ½ψ_e² + ½r_e² gives V̇ = −k1 ψ_e² − k2 r_e² on the model. No integral: an unmodelled
 /// constant moment d leaves ψ_e = d / (I_r (1 + k1 k2)).
-class BcHeadingController final : public HeadingController {
+class BcHeadingController final : public HeadingController, public WithGains<BcHeadingGains> {
  public:
   BcHeadingController(const Vehicle& vehicle, const BcHeadingGains& gains = {});
   void reset() override {}
   double update(const Measurement& m, const ReferenceSample& psi_ref, double dt_s) override;
   std::string_view name() const override { return "bc"; }
-  const BcHeadingGains& gains() const { return g_; }
 
  private:
-  BcHeadingGains g_;
   YawModel model_;
 };
 
@@ -72,7 +70,7 @@ struct BcDepthGains {
 /// Given θ_d from outside (update_pitch, 3-D guidance), steps 2 and 3 alone, the depth term
 /// dropped: q_d = θ̇_d − k2 θ_e, q̇_d = θ̈_d − k2 (q − θ̇_d), τ_q as in step 3, so that
 /// V = ½θ_e² + ½q_e² gives V̇ = −k2 θ_e² − k3 q_e²; θ_d clamped to ±θ_lim (rates 0 while clamped).
-class BcDepthController final : public DepthController {
+class BcDepthController final : public DepthController, public WithGains<BcDepthGains> {
  public:
   BcDepthController(const Vehicle& vehicle, const BcDepthGains& gains = {});
   void reset() override { theta_d_ = 0; }
@@ -81,10 +79,8 @@ class BcDepthController final : public DepthController {
   bool takes_pitch_reference() const override { return true; }
   double update_pitch(const Measurement& m, const ReferenceSample& theta_ref, double dt_s) override;
   std::string_view name() const override { return "bc"; }
-  const BcDepthGains& gains() const { return g_; }
 
  private:
-  BcDepthGains g_;
   PitchModel model_;
   double theta_limit_rad_;
   double theta_d_ = 0;

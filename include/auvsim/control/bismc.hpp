@@ -40,18 +40,16 @@ struct BismcHeadingGains {
 ///   T_ψ = sat(s_ψ / M)                                                            (20)
 ///   τ_r = I_r [−E T_ψ − P s_ψ − c1 r_e + ṙ_d − ψ_e (− λ ∫ r_e dt)] − f_N(v, u, r)   (19)
 /// The bracketed −λ∫r_e term is present only in the lyapunov form (form = "lyapunov").
-class BismcHeadingController final : public HeadingController {
+class BismcHeadingController final : public HeadingController, public WithGains<BismcHeadingGains> {
  public:
   BismcHeadingController(const Vehicle& vehicle, const BismcHeadingGains& gains = {});
   void reset() override { loop_.reset(); }
   double update(const Measurement& m, const ReferenceSample& psi_ref, double dt_s) override;
   std::string_view name() const override { return "bismc"; }
-  /// The gains as used (lambda resolved).
-  const BismcHeadingGains& gains() const { return g_; }
+  // gains() gives the gains as used, lambda resolved.
   const BismcLoop& loop() const { return loop_; }
 
  private:
-  BismcHeadingGains g_;
   YawModel model_;
   BismcLoop loop_;
 };
@@ -105,7 +103,7 @@ struct BismcDepthGains {
 ///                  pushes it further out; BismcLoop)
 /// Sign (NED, z down): ż ≈ −u θ, so a vehicle too deep (z_e > 0) needs nose-up θ_d > 0, which
 /// the outer law gives: ṡ_z = ż_e + c1 z_e = −u θ − ż_d + c1 z_e = −E1 T1 − P1 s_z at θ = θ_d.
-class BismcDepthController final : public DepthController {
+class BismcDepthController final : public DepthController, public WithGains<BismcDepthGains> {
  public:
   BismcDepthController(const Vehicle& vehicle, const BismcDepthGains& gains = {});
   void reset() override;
@@ -120,15 +118,13 @@ class BismcDepthController final : public DepthController {
   double pitch_reference_rate() const { return theta_d_rate_; }
   double depth_integral() const { return depth_integral_.value(); }
   double outer_sliding_surface() const { return s_z_; }
-  /// The gains as used (inner_lambda resolved).
-  const BismcDepthGains& gains() const { return g_; }
+  // gains() gives the gains as used, inner_lambda resolved.
   const BismcLoop& inner_loop() const { return inner_; }
 
  private:
   /// The inner loop's moment for theta_d_ and theta_d_rate_, eqs. (27)–(29).
   double inner_moment(const Measurement& m, double dt_s);
 
-  BismcDepthGains g_;
   PitchModel model_;
   FinAllocation allocation_;  ///< for the elevator's achievable moment (anti-windup)
   BismcLoop inner_;

@@ -24,6 +24,18 @@
 
 namespace auvsim::control {
 
+/// A controller's gains, checked once on construction (Gains::validate(), InvalidParameterError
+/// when refused) and read back through gains(); the controller's law reads them as g_.
+template <class Gains>
+class WithGains {
+ public:
+  const Gains& gains() const { return g_; }
+
+ protected:
+  explicit WithGains(const Gains& gains) : g_(gains) { throw_if_invalid(g_.validate()); }
+  Gains g_;
+};
+
 /// |cos θ| is floored at this value where ψ̇ = r / cos θ is formed, so the heading laws stay
 /// finite if a run approaches the kinematic singularity at θ = ±90°.
 inline constexpr double kMinCosPitch = 1e-3;

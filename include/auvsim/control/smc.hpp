@@ -30,17 +30,15 @@ struct SmcHeadingGains {
 ///   kinematic r / cos θ of (6) with heading_rate = "r_over_cos_theta")
 ///   τ_r = I_r (ψ̈_d − c1 ψ̇_e − E sign(s) − P s) − f_N(v, u, r)
 /// so that ṡ = −E sign(s) − P s on the model (reaching law, true sign).
-class SmcHeadingController final : public HeadingController {
+class SmcHeadingController final : public HeadingController, public WithGains<SmcHeadingGains> {
  public:
   SmcHeadingController(const Vehicle& vehicle, const SmcHeadingGains& gains = {});
   void reset() override { s_ = 0; }
   double update(const Measurement& m, const ReferenceSample& psi_ref, double dt_s) override;
   std::string_view name() const override { return "smc"; }
   double sliding_surface() const { return s_; }
-  const SmcHeadingGains& gains() const { return g_; }
 
  private:
-  SmcHeadingGains g_;
   YawModel model_;
   double s_ = 0;
 };
@@ -65,17 +63,15 @@ struct SmcDepthGains {
 /// (ẑ̇_e = ż_e inside the limit, 0 while limited), so that ṡ = −E sign(s) − P s on the model.
 /// On s = 0 the pitch settles at θ = c1 ẑ_e / (c2 u_f): the bound z_lim makes that the pitch
 /// limit θ_lim, the same one BISMC and BC respect.
-class SmcDepthController final : public DepthController {
+class SmcDepthController final : public DepthController, public WithGains<SmcDepthGains> {
  public:
   SmcDepthController(const Vehicle& vehicle, const SmcDepthGains& gains = {});
   void reset() override { s_ = 0; }
   double update(const Measurement& m, const ReferenceSample& z_ref, double dt_s) override;
   std::string_view name() const override { return "smc"; }
   double sliding_surface() const { return s_; }
-  const SmcDepthGains& gains() const { return g_; }
 
  private:
-  SmcDepthGains g_;
   PitchModel model_;
   double theta_limit_rad_;
   double s_ = 0;
