@@ -34,14 +34,13 @@ double adapt(double estimate, double gain, double lookahead, double error, doubl
   return estimate + dt_s * rate;
 }
 
+/// The state: β̂ and α̂.
 struct Alos3dLaw {
-  static constexpr bool kGivesPitch = true;
   using Parameters = Alos3dParameters;
-  explicit Alos3dLaw(const Alos3dParameters& p) : parameters(p) {}
-  Steering steer(const LegGeometry& g, const Measurement&, double dt_s, std::span<double> log) {
+  Steering steer(const Alos3dParameters& p, const LegGeometry& g, const Measurement&, double dt_s,
+                 std::span<double> log) {
     const double z_e = g.along_track_m * std::sin(g.elevation_rad) +
                        g.depth_from_start_m * std::cos(g.elevation_rad);
-    const P& p = parameters;
     const Steering out{
         los_heading_rad(g, p.lookahead_m) - crab_rad,
         g.elevation_rad + vertical_crab_rad + std::atan(z_e / p.vertical_lookahead_m)};
@@ -53,9 +52,6 @@ struct Alos3dLaw {
                               z_e, p.estimate_limit_rad, dt_s);
     return out;
   }
-  void reset() { crab_rad = vertical_crab_rad = 0; }
-
-  Alos3dParameters parameters;
   double crab_rad = 0;           ///< β̂
   double vertical_crab_rad = 0;  ///< α̂
 };

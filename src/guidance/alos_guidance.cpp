@@ -17,21 +17,19 @@ constexpr std::array kAlos{
                                         "γ, the crab-angle estimate's adaptation gain"),
 };
 
+/// The state: β̂.
 struct AlosLaw {
-  static constexpr bool kGivesPitch = false;
   using Parameters = AlosParameters;
-  explicit AlosLaw(const AlosParameters& p) : parameters(p) {}
-  double steer(const LegGeometry& g, const Measurement&, double dt_s, std::span<double> log) {
-    const double psi_d = los_heading_rad(g, parameters.lookahead_m) - crab_estimate_rad;
+  double steer(const AlosParameters& p, const LegGeometry& g, const Measurement&, double dt_s,
+               std::span<double> log) {
+    const double psi_d = los_heading_rad(g, p.lookahead_m) - crab_estimate_rad;
     log[0] = rad_to_deg(crab_estimate_rad);
     // β̂̇ = γ Δ y_e / √(Δ² + y_e²)
-    crab_estimate_rad += dt_s * parameters.adaptation_gain * parameters.lookahead_m *
-                         g.cross_track_m / std::hypot(parameters.lookahead_m, g.cross_track_m);
+    crab_estimate_rad += dt_s * p.adaptation_gain * p.lookahead_m * g.cross_track_m /
+                         std::hypot(p.lookahead_m, g.cross_track_m);
     return psi_d;
   }
-  void reset() { crab_estimate_rad = 0; }
 
-  AlosParameters parameters;
   double crab_estimate_rad = 0;
 };
 

@@ -16,22 +16,20 @@ constexpr std::array kIlos{
                               "κ, the weight of the cross-track integral"),
 };
 
+/// The state: y_int.
 struct IlosLaw {
-  static constexpr bool kGivesPitch = false;
   using Parameters = IlosParameters;
-  explicit IlosLaw(const IlosParameters& p) : parameters(p) {}
-  double steer(const LegGeometry& g, const Measurement&, double dt_s, std::span<double> log) {
-    const double psi_d = los_heading_rad(g, parameters.lookahead_m, parameters.kappa * integral_m);
+  double steer(const IlosParameters& p, const LegGeometry& g, const Measurement&, double dt_s,
+               std::span<double> log) {
+    const double psi_d = los_heading_rad(g, p.lookahead_m, p.kappa * integral_m);
     // ẏ_int = Δ y_e / (Δ² + (y_e + κ y_int)²), the denominator bounding the windup.
     log[0] = integral_m;
-    const double delta = parameters.lookahead_m;
-    const double shifted = g.cross_track_m + parameters.kappa * integral_m;
+    const double delta = p.lookahead_m;
+    const double shifted = g.cross_track_m + p.kappa * integral_m;
     integral_m += dt_s * delta * g.cross_track_m / (delta * delta + shifted * shifted);
     return psi_d;
   }
-  void reset() { integral_m = 0; }
 
-  IlosParameters parameters;
   double integral_m = 0;
 };
 

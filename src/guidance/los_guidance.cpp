@@ -13,16 +13,13 @@ constexpr std::array kLos{
     lookahead_parameter<LosParameters>(),
 };
 
+/// No state: ψ_d from the geometry alone.
 struct LosLaw {
-  static constexpr bool kGivesPitch = false;
   using Parameters = LosParameters;
-  explicit LosLaw(const LosParameters& p) : lookahead_m(p.lookahead_m) {}
-  double steer(const LegGeometry& g, const Measurement&, double, std::span<double>) const {
-    return los_heading_rad(g, lookahead_m);
+  double steer(const LosParameters& p, const LegGeometry& g, const Measurement&, double,
+               std::span<double>) const {
+    return los_heading_rad(g, p.lookahead_m);
   }
-  void reset() {}
-
-  double lookahead_m;
 };
 
 }  // namespace

@@ -93,30 +93,41 @@ constexpr Parameter<P> lookahead_parameter() {
                                          "Δ, the lookahead distance along the leg");
 }
 
-/// A path-following law from its steering rule `Law`: a struct with `Parameters` (a parameter
-/// struct with a parameters() table), `kGivesPitch`, a constructor from them, `steer(geometry,
-/// m, dt_s, own_log)` returning ψ_d [rad] or a Steering, and `reset()` (as
-/// PathFollowingGuidance's steer and reset_law).
+/// Whether the steering rule `Law` gives a pitch reference: its steer returns a Steering, not a
+/// heading alone.
+template <class Law>
+inline constexpr bool kLawGivesPitch =
+    std::is_same_v<decltype(std::declval<Law&>().steer(
+                       std::declval<const typename Law::Parameters&>(),
+                       std::declval<const LegGeometry&>(), std::declval<const Measurement&>(), 0.0,
+                       std::span<double>{})),
+                   Steering>;
+
+/// A path-following law from its steering rule `Law`: a struct of the law's state (its members'
+/// initial values are the state before the first tick, so a reset is Law{}) with `Parameters` (a
+/// parameter struct with a parameters() table) and `steer(parameters, geometry, m, dt_s,
+/// own_log)` returning ψ_d [rad] or a Steering (as PathFollowingGuidance::steer).
 template <class Law>
 class PathLawGuidance final : public PathFollowingGuidance {
  public:
   PathLawGuidance(const ReferenceGuidance& config, std::string_view name,
                   std::vector<GuidanceLogField> own_fields,
                   const typename Law::Parameters& parameters)
-      : PathFollowingGuidance(config, name, std::move(own_fields)), law_(parameters) {}
+      : PathFollowingGuidance(config, name, std::move(own_fields)), parameters_(parameters) {}
 
  private:
   Steering steer(const LegGeometry& g, const Measurement& m, double dt_s,
                  std::span<double> own_log) override {
-    if constexpr (std::is_same_v<decltype(law_.steer(g, m, dt_s, own_log)), Steering>) {
-      return law_.steer(g, m, dt_s, own_log);
+    if constexpr (kLawGivesPitch<Law>) {
+      return law_.steer(parameters_, g, m, dt_s, own_log);
     } else {
-      return {law_.steer(g, m, dt_s, own_log)};
+      return {law_.steer(parameters_, g, m, dt_s, own_log)};
     }
   }
-  void reset_law() override { law_.reset(); }
+  void reset_law() override { law_ = Law{}; }
 
-  Law law_;
+  typename Law::Parameters parameters_;
+  Law law_{};
 };
 
 /// The registration of the path-following law `Law` (see PathLawGuidance) as `name`, with its
@@ -129,7 +140,7 @@ GuidanceLaw path_following_law(std::string name, std::string description,
   law.description = std::move(description);
   law.parameters = block_kind_of<typename Law::Parameters>();
   law.follows_path = true;
-  law.gives_pitch = Law::kGivesPitch;
+  law.gives_pitch = kLawGivesPitch<Law>;
   law.make = [name = law.name, own_fields](const ReferenceGuidance& config,
                                            const std::any& parameters) {
     return std::make_unique<PathLawGuidance<Law>>(
