@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 
 #include "auvsim/core/error.hpp"
 #include "auvsim/core/text.hpp"
@@ -15,24 +16,36 @@ namespace auvsim::detail {
 
 namespace {
 std::string type_name(const toml::node& node) {
-  switch (node.type()) {
-    case toml::node_type::table:
-      return "a table";
-    case toml::node_type::array:
-      return "an array";
-    case toml::node_type::string:
-      return "a string";
-    case toml::node_type::integer:
-      return "an integer";
-    case toml::node_type::floating_point:
-      return "a number";
-    case toml::node_type::boolean:
-      return "a boolean";
-    default:
-      return "a date or time";
-  }
+  if (node.is_table()) return "a table";
+  if (node.is_array()) return "an array";
+  if (node.is_string()) return "a string";
+  if (node.is_integer()) return "an integer";
+  if (node.is_floating_point()) return "a number";
+  if (node.is_boolean()) return "a boolean";
+  return "a date or time";
 }
 int node_line(const toml::node& node) { return static_cast<int>(node.source().begin.line); }
+
+/// The number a node holds (an integer or a float), nothing for a node of another type.
+std::optional<double> number_in(const toml::node& node) {
+  if (auto integer = node.value_exact<std::int64_t>()) return static_cast<double>(*integer);
+  if (auto floating = node.value_exact<double>()) return *floating;
+  return std::nullopt;
+}
+
+/// An array's element as a finite number, or an InputError naming `key` (with the element's
+/// index) at the element's line.
+double finite_element(const toml::node& element, const std::string& file, const std::string& key) {
+  const std::optional<double> value = number_in(element);
+  if (!value) {
+    throw InputError(file, node_line(element), key, "expected a number, got " + type_name(element));
+  }
+  if (!std::isfinite(*value)) {
+    throw InputError(file, node_line(element), key,
+                     "must be a finite number, got " + number_text(*value));
+  }
+  return *value;
+}
 
 [[noreturn]] void throw_syntax_error(const std::string& path, const toml::parse_error& error) {
   const auto& where = error.source().begin;
@@ -150,26 +163,22 @@ const toml::node& TableReader::required_node(std::string_view key, std::string_v
   throw InputError(file_, prefix_.empty() ? 0 : line(), dotted(key), message);
 }
 
+bool TableReader::absent(std::string_view key) {
+  if (has(key)) return false;
+  known_.emplace_back(key);
+  return true;
+}
+
 double TableReader::number(std::string_view key) {
   const toml::node& node = required_node(key, "a number");
-  double value = 0;
-  if (auto integer = node.value_exact<std::int64_t>()) {
-    value = static_cast<double>(*integer);
-  } else if (auto floating = node.value_exact<double>()) {
-    value = *floating;
-  } else {
-    fail(key, "expected a number, got " + type_name(node));
-  }
-  if (!std::isfinite(value)) fail(key, "must be a finite number, got " + number_text(value));
-  return value;
+  const std::optional<double> value = number_in(node);
+  if (!value) fail(key, "expected a number, got " + type_name(node));
+  if (!std::isfinite(*value)) fail(key, "must be a finite number, got " + number_text(*value));
+  return *value;
 }
 
 double TableReader::number_or(std::string_view key, double fallback) {
-  if (!has(key)) {
-    known_.emplace_back(key);
-    return fallback;
-  }
-  return number(key);
+  return absent(key) ? fallback : number(key);
 }
 
 double TableReader::positive(std::string_view key) {
@@ -179,11 +188,7 @@ double TableReader::positive(std::string_view key) {
 }
 
 double TableReader::positive_or(std::string_view key, double fallback) {
-  if (!has(key)) {
-    known_.emplace_back(key);
-    return fallback;
-  }
-  return positive(key);
+  return absent(key) ? fallback : positive(key);
 }
 
 std::vector<double> TableReader::number_array(std::string_view key) {
@@ -193,21 +198,8 @@ std::vector<double> TableReader::number_array(std::string_view key) {
   std::vector<double> values;
   values.reserve(array->size());
   for (std::size_t i = 0; i < array->size(); ++i) {
-    const toml::node& element = *array->get(i);
-    double value = 0;
-    if (auto integer = element.value_exact<std::int64_t>()) {
-      value = static_cast<double>(*integer);
-    } else if (auto floating = element.value_exact<double>()) {
-      value = *floating;
-    } else {
-      throw InputError(file_, node_line(element), dotted(key) + "[" + std::to_string(i) + "]",
-                       "expected a number, got " + type_name(element));
-    }
-    if (!std::isfinite(value)) {
-      throw InputError(file_, node_line(element), dotted(key) + "[" + std::to_string(i) + "]",
-                       "must be a finite number, got " + number_text(value));
-    }
-    values.push_back(value);
+    values.push_back(
+        finite_element(*array->get(i), file_, dotted(key) + "[" + std::to_string(i) + "]"));
   }
   return values;
 }
@@ -227,19 +219,7 @@ std::array<double, 3> point_of(const toml::node& node, const std::string& file,
   }
   std::array<double, 3> out{};
   for (std::size_t i = 0; i < 3; ++i) {
-    const toml::node& element = *array->get(i);
-    if (auto integer = element.value_exact<std::int64_t>()) {
-      out[i] = static_cast<double>(*integer);
-    } else if (auto floating = element.value_exact<double>()) {
-      out[i] = *floating;
-    } else {
-      throw InputError(file, node_line(element), key + "[" + std::to_string(i) + "]",
-                       "expected a number, got " + type_name(element));
-    }
-    if (!std::isfinite(out[i])) {
-      throw InputError(file, node_line(element), key + "[" + std::to_string(i) + "]",
-                       "must be a finite number, got " + number_text(out[i]));
-    }
+    out[i] = finite_element(*array->get(i), file, key + "[" + std::to_string(i) + "]");
   }
   return out;
 }
@@ -272,11 +252,7 @@ std::string TableReader::string(std::string_view key) {
 }
 
 std::string TableReader::string_or(std::string_view key, std::string fallback) {
-  if (!has(key)) {
-    known_.emplace_back(key);
-    return fallback;
-  }
-  return string(key);
+  return absent(key) ? fallback : string(key);
 }
 
 std::string TableReader::choice(std::string_view key, const std::vector<std::string>& choices,
@@ -289,10 +265,7 @@ std::string TableReader::choice(std::string_view key, const std::vector<std::str
 }
 
 bool TableReader::boolean_or(std::string_view key, bool fallback) {
-  if (!has(key)) {
-    known_.emplace_back(key);
-    return fallback;
-  }
+  if (absent(key)) return fallback;
   const toml::node& node = required_node(key, "true or false");
   auto value = node.value_exact<bool>();
   if (!value) fail(key, "expected true or false, got " + type_name(node));
@@ -300,10 +273,7 @@ bool TableReader::boolean_or(std::string_view key, bool fallback) {
 }
 
 std::int64_t TableReader::integer_or(std::string_view key, std::int64_t fallback) {
-  if (!has(key)) {
-    known_.emplace_back(key);
-    return fallback;
-  }
+  if (absent(key)) return fallback;
   const toml::node& node = required_node(key, "an integer");
   auto value = node.value_exact<std::int64_t>();
   if (!value) fail(key, "expected an integer, got " + type_name(node));
@@ -318,10 +288,7 @@ TableReader TableReader::table(std::string_view key) {
 }
 
 std::optional<TableReader> TableReader::optional_table(std::string_view key) {
-  if (!has(key)) {
-    known_.emplace_back(key);
-    return std::nullopt;
-  }
+  if (absent(key)) return std::nullopt;
   return table(key);
 }
 

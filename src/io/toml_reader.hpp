@@ -89,6 +89,8 @@ class TableReader {
   /// The node of a required key; a missing key throws, naming `expected` (e.g. "a number") and
   /// any unknown key of the table that looks like a misspelling of it.
   const toml::node& required_node(std::string_view key, std::string_view expected);
+  /// Whether the table lacks `key` (an optional key left out); the key counts as read either way.
+  bool absent(std::string_view key);
   const toml::table* table_;
   std::string file_;
   std::string prefix_;
