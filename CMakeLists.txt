@@ -23,6 +23,11 @@ target_compile_options(auvsim_warnings INTERFACE -Wall -Wextra -Wpedantic)
 if(AUVSIM_WERROR)
   target_compile_options(auvsim_warnings INTERFACE -Werror)
 endif()
+# IEEE arithmetic without fused multiply-add in every target of the project: auvsim's sine and
+# cosine (core/sincos.hpp) and the lockstep lanes give one run's bits in every lane only so;
+# the header refuses a build for a processor with FMA that lacks the definition.
+target_compile_options(auvsim_warnings INTERFACE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
+target_compile_definitions(auvsim_warnings INTERFACE AUVSIM_FP_CONTRACT_OFF)
 if(AUVSIM_SANITIZE)
   target_compile_options(auvsim_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   target_link_options(auvsim_warnings INTERFACE -fsanitize=address,undefined)
@@ -38,6 +43,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 # The library: one folder per part (docs/architecture.md).
 add_library(auvsim
   src/core/frames.cpp
+  src/core/sincos.cpp
   src/core/text.cpp
   src/core/parameter_block.cpp
   src/model/vehicle.cpp
@@ -114,6 +120,11 @@ target_link_libraries(auvsim
 # give the scalar plant's bits even where a user builds for a processor that has FMA. The
 # x86-64 baseline has none, so this changes no result of the shipped build.
 target_compile_options(auvsim PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
+# The sine and cosine's lane bodies pass vectors between functions that are all inlined into
+# one body per instruction set: the compilers' note that such a vector's ABI differs without
+# AVX does not apply to them.
+set_source_files_properties(src/core/sincos.cpp PROPERTIES
+  COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang>:-Wno-psabi>")
 # The lockstep lanes vectorise only without errno for std::sqrt (src/model/sprite200_lanes.cpp).
 # Clang reports an `omp simd` loop it leaves scalar (at -O1, in the sanitizer builds) as a
 # warning: the loops are still correct, only slower, so that report is not an error here.

@@ -27,6 +27,7 @@ add_executable(auvsim_tests
   guidance_test.cpp
   path_following_test.cpp
   plant_stepper_test.cpp
+  trig_test.cpp
 )
 target_link_libraries(auvsim_tests PRIVATE auvsim::auvsim auvsim_warnings GTest::gtest_main Threads::Threads)
 target_compile_definitions(auvsim_tests PRIVATE AUVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

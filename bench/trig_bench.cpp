@@ -1,0 +1,76 @@
+// The sine and cosine: the C library's std::sin + std::cos against auvsim's sincos_of, one at a
+// time and by each lane body the processor can run, over the angles a run meets (uniform in
+// ±4π, seeded). Time per argument (sine and cosine both).
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "auvsim/core/sincos.hpp"
+
+namespace {
+
+constexpr std::size_t kArguments = 4096;
+
+const std::vector<double>& angles() {
+  static const std::vector<double> x = [] {
+    std::mt19937_64 random(7);
+    std::uniform_real_distribution<double> draw(-12.566370614359172, 12.566370614359172);
+    std::vector<double> v(kArguments);
+    for (double& a : v) a = draw(random);
+    return v;
+  }();
+  return x;
+}
+
+void BM_SinCos_libm(benchmark::State& state) {
+  const std::vector<double>& x = angles();
+  std::vector<double> s(x.size()), c(x.size());
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      s[i] = std::sin(x[i]);
+      c[i] = std::cos(x[i]);
+    }
+    benchmark::DoNotOptimize(s.data());
+    benchmark::DoNotOptimize(c.data());
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * x.size()));
+}
+BENCHMARK(BM_SinCos_libm);
+
+void BM_SinCos_auvsim(benchmark::State& state) {
+  const std::vector<double>& x = angles();
+  std::vector<double> s(x.size()), c(x.size());
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const auvsim::SinCos v = auvsim::trig::sincos_of(x[i]);
+      s[i] = v.sin;
+      c[i] = v.cos;
+    }
+    benchmark::DoNotOptimize(s.data());
+    benchmark::DoNotOptimize(c.data());
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * x.size()));
+}
+BENCHMARK(BM_SinCos_auvsim);
+
+void BM_SinCos_lanes(benchmark::State& state) {
+  const auto body = static_cast<auvsim::trig::LaneBody>(state.range(0));
+  if (!auvsim::trig::lane_body_available(body)) {
+    state.SkipWithError("this processor cannot run the body");
+    return;
+  }
+  const std::vector<double>& x = angles();
+  std::vector<double> s(x.size()), c(x.size());
+  for (auto _ : state) {
+    auvsim::trig::sin_cos_batch(body, x.data(), s.data(), c.data(), x.size());
+    benchmark::DoNotOptimize(s.data());
+    benchmark::DoNotOptimize(c.data());
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * x.size()));
+}
+// 0 scalar, 1 SSE2 (2 lanes), 2 AVX2 (4), 3 AVX-512 (8): auvsim::trig::LaneBody.
+BENCHMARK(BM_SinCos_lanes)->DenseRange(0, 3);
+
+}  // namespace

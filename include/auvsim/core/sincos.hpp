@@ -1,0 +1,215 @@
+// auvsim's own sine and cosine, written once over the value type: a double, or a vector of
+// lanes (GCC/Clang vector types of 2, 4 or 8 doubles). The same operations in the same order on
+// every value type, with no fused multiply-add, give one run and a lane of a batch the same bits
+// by construction, on every instruction set; the simulation calls these instead of the C
+// library's sin and cos, whose bits differ between processors with and without FMA
+// (docs/performance.md, "Sine and cosine").
+//
+// Method (for |x| ≤ kSinCosReductionLimit_rad = 2^20 rad):
+//   reduction  k = round(x · 2/π) (by adding and subtracting 1.5·2^52, round to nearest even),
+//              r = x − k·C1 − k·C2 − k·C3 − k·C4 with π/2 = C1 + C2 + C3 + C4 + O(2^-160)
+//              (Cody–Waite; C1..C3 carry 33 bits, so k·Ci is exact for |k| < 2^20), |r| ≤ π/4
+//   kernels    sin r = r + r z S(z),  cos r = w + ((1 − w) − z/2 + z² C(z)),  z = r², w = 1 − z/2,
+//              S and C the Taylor series of sin and cos to r^17 and r^18 (the first term left
+//              out is below 1e-19 relative on |r| ≤ π/4); (1 − w) − z/2 is the rounding error
+//              of w, exact
+//   quadrant   q = k mod 4 read from the low bits of the rounded sum: sin x = ±(sin r or cos r),
+//              cos x = ±(cos r or sin r), chosen and signed by bit operations, not branches
+// Beyond 2^20 rad (and for ±∞) both value types take the C library's std::sin and std::cos for
+// that element: the same bits in both paths, processor-dependent there only. NaN in, NaN out.
+// Accuracy, measured against long double (tests/trig_test.cpp, `auvsim_trig_accuracy`): see
+// docs/performance.md.
+//
+// Every file that instantiates sincos_of must be compiled with -ffp-contract=off and without
+// -ffast-math (CMake: every auvsim target; the checks below refuse a build without them where
+// the processor could fuse).
+#pragma once
+
+#include <bit>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <type_traits>
+
+#include "auvsim/core/trig.hpp"
+
+#if defined(__FAST_MATH__)
+#error "auvsim's sine and cosine need IEEE arithmetic: build without -ffast-math"
+#endif
+#if defined(__FMA__) && !defined(AUVSIM_FP_CONTRACT_OFF)
+#error \
+    "auvsim's sine and cosine need -ffp-contract=off (and -DAUVSIM_FP_CONTRACT_OFF) on a processor with FMA"
+#endif
+#if defined(__clang__)
+#pragma clang fp contract(off)
+#endif
+
+namespace auvsim::trig {
+
+/// Vectors of lanes of doubles and of their bits (GCC and Clang vector extensions).
+using f64x2 = double __attribute__((vector_size(16)));
+using f64x4 = double __attribute__((vector_size(32)));
+using f64x8 = double __attribute__((vector_size(64)));
+using u64x2 = std::uint64_t __attribute__((vector_size(16)));
+using u64x4 = std::uint64_t __attribute__((vector_size(32)));
+using u64x8 = std::uint64_t __attribute__((vector_size(64)));
+
+/// The arguments up to which the reduction is exact [rad]; beyond, the C library's functions.
+inline constexpr double kSinCosReductionLimit_rad = 0x1p20;
+
+/// A sine and a cosine of one value type.
+template <class V>
+struct SinCosOf {
+  V sin;
+  V cos;
+};
+
+namespace detail {
+
+/// The bits of a value type: std::uint64_t for a double, the unsigned vector for lanes.
+template <class V>
+struct BitsOf;
+template <>
+struct BitsOf<double> {
+  using type = std::uint64_t;
+};
+template <>
+struct BitsOf<f64x2> {
+  using type = u64x2;
+};
+template <>
+struct BitsOf<f64x4> {
+  using type = u64x4;
+};
+template <>
+struct BitsOf<f64x8> {
+  using type = u64x8;
+};
+template <class V>
+using Bits = typename BitsOf<V>::type;
+
+template <class V>
+inline Bits<V> bits_of(const V& v) {
+  return std::bit_cast<Bits<V>>(v);
+}
+template <class V>
+inline V value_of(const Bits<V>& b) {
+  return std::bit_cast<V>(b);
+}
+
+inline constexpr double kTwoOverPi = 0x1.45f306dc9c883p-1;
+inline constexpr double kRoundingShift = 0x1.8p52;  ///< x + 1.5·2^52 − 1.5·2^52 rounds x
+inline constexpr double kPiOver2Part1 = 0x1.921fb544p+0;
+inline constexpr double kPiOver2Part2 = 0x1.0b4611a6p-34;
+inline constexpr double kPiOver2Part3 = 0x1.3198a2ep-69;
+inline constexpr double kPiOver2Part4 = 0x1.b839a252049c1p-104;
+inline constexpr std::uint64_t kSignBit = 0x8000000000000000u;
+
+}  // namespace detail
+
+/// sin x and cos x for |x| ≤ kSinCosReductionLimit_rad (any x gives finite or NaN values, but
+/// beyond the limit they are not the sine and cosine: sincos_of and sin_cos_lanes handle it).
+/// One source for every value type V: double or f64x2/f64x4/f64x8.
+template <class V>
+inline __attribute__((always_inline)) SinCosOf<V> sincos_reduced(const V& x) {
+  using namespace detail;
+  using B = Bits<V>;
+  // k = round(x·2/π); the low bits of the shifted sum hold k in two's complement.
+  const V shifted = x * kTwoOverPi + kRoundingShift;
+  const V k = shifted - kRoundingShift;
+  const B quadrant = bits_of(shifted);
+  // r = x − k·π/2 as r_hi + r_lo: x − k·C1 is exact (Sterbenz), its difference with k·C2 is
+  // split into the rounded value and its exact error (TwoSum), the parts C3, C4 join the error.
+  const V r1 = x - k * kPiOver2Part1;
+  const V minus_w = -(k * kPiOver2Part2);
+  const V r_rounded = r1 + minus_w;
+  const V w_rounded = r_rounded - r1;
+  const V sum_error = (r1 - (r_rounded - w_rounded)) + (minus_w - w_rounded);
+  const V tail = sum_error - (k * kPiOver2Part3 + k * kPiOver2Part4);
+  // Renormalised (Fast2Sum) so that |r_lo| ≤ ½ ulp(r_hi): the kernels below take r_lo to first
+  // order only.
+  const V r_hi = r_rounded + tail;
+  const V r_lo = tail - (r_hi - r_rounded);
+  const V z = r_hi * r_hi;
+  const V sin_series =
+      -1.0 / 6 +
+      z * (1.0 / 120 +
+           z * (-1.0 / 5040 + z * (1.0 / 362880 + z * (-1.0 / 39916800 +
+                                                       z * (1.0 / 6227020800 +
+                                                            z * (-1.0 / 1307674368000 +
+                                                                 z * (1.0 / 355687428096000)))))));
+  const V cos_series =
+      1.0 / 24 +
+      z * (-1.0 / 720 +
+           z * (1.0 / 40320 +
+                z * (-1.0 / 3628800 +
+                     z * (1.0 / 479001600 +
+                          z * (-1.0 / 87178291200 +
+                               z * (1.0 / 20922789888000 + z * (-1.0 / 6402373705728000)))))));
+  const V half_z = 0.5 * z;
+  // sin(r_hi + r_lo) ≈ sin r_hi + r_lo cos r_hi, cos(r_hi + r_lo) ≈ cos r_hi − r_lo sin r_hi.
+  const V sin_r = r_hi + (r_hi * z * sin_series + (r_lo - r_lo * half_z));
+  const V w = 1.0 - half_z;
+  const V cos_r = w + (((1.0 - w) - half_z) + (z * z * cos_series - r_hi * r_lo));
+  // Odd quadrants swap sine and cosine; quadrants 2, 3 negate the sine, 1, 2 the cosine.
+  const B swap = B{} - (quadrant & std::uint64_t{1});
+  const B sin_negative = (B{} - ((quadrant >> 1) & std::uint64_t{1})) & kSignBit;
+  const B cos_negative =
+      (B{} - (((quadrant + std::uint64_t{1}) >> 1) & std::uint64_t{1})) & kSignBit;
+  // sin(−0) = −0: the sums above give +0 there, so x's sign bit is or-ed in where x is ±0
+  // (m | −m has its top bit clear only for m = 0).
+  const B magnitude_bits = bits_of(x) << 1;
+  const B x_is_zero = B{} - (((magnitude_bits | (B{} - magnitude_bits)) >> 63) ^ std::uint64_t{1});
+  const B sin_bits = bits_of(sin_r) | (bits_of(x) & kSignBit & x_is_zero);
+  const B cos_bits = bits_of(cos_r);
+  return {value_of<V>(((sin_bits & ~swap) | (cos_bits & swap)) ^ sin_negative),
+          value_of<V>(((cos_bits & ~swap) | (sin_bits & swap)) ^ cos_negative)};
+}
+
+/// Whether |x| is beyond the reduction's limit (±∞ included, NaN not).
+inline bool beyond_reduction_limit(double x) { return std::abs(x) > kSinCosReductionLimit_rad; }
+
+/// sin x and cos x of one double: the reduced kernel, the C library beyond 2^20 rad.
+inline SinCos sincos_of(double x) {
+  if (beyond_reduction_limit(x)) return {std::sin(x), std::cos(x)};
+  const SinCosOf<double> out = sincos_reduced(x);
+  return {out.sin, out.cos};
+}
+
+inline double sin(double x) { return sincos_of(x).sin; }
+inline double cos(double x) { return sincos_of(x).cos; }
+
+/// sin and cos of N lanes (N = 2, 4 or 8) held in arrays: the vector kernel, then each lane
+/// beyond the limit from sincos_of (so every lane equals sincos_of of its argument bit for bit).
+template <class V, std::size_t N>
+inline __attribute__((always_inline)) void sin_cos_lanes(const double* x, double* sin_out,
+                                                         double* cos_out) {
+  static_assert(sizeof(V) == N * sizeof(double));
+  V v;
+  __builtin_memcpy(&v, x, sizeof(V));
+  const SinCosOf<V> out = sincos_reduced(v);
+  __builtin_memcpy(sin_out, &out.sin, sizeof(V));
+  __builtin_memcpy(cos_out, &out.cos, sizeof(V));
+  for (std::size_t i = 0; i < N; ++i) {
+    if (beyond_reduction_limit(x[i])) {
+      const SinCos s = sincos_of(x[i]);
+      sin_out[i] = s.sin;
+      cos_out[i] = s.cos;
+    }
+  }
+}
+
+/// The lane bodies this build has: scalar (one double at a time), SSE2 (2 lanes), AVX2 (4),
+/// AVX-512 (8). Each body runs only where the processor has its instructions.
+enum class LaneBody { scalar, sse2, avx2, avx512 };
+
+/// Whether this processor can run `body`.
+bool lane_body_available(LaneBody body);
+
+/// sin and cos of every x[i] with the chosen body (the remainder past a multiple of its width
+/// by sincos_of); every result equals sincos_of(x[i]) bit for bit. Throws std::invalid_argument
+/// for a body the processor cannot run.
+void sin_cos_batch(LaneBody body, const double* x, double* sin_out, double* cos_out,
+                   std::size_t count);
+
+}  // namespace auvsim::trig

@@ -1,0 +1,97 @@
+// The lane bodies of auvsim's sine and cosine (core/sincos.hpp), each compiled for its
+// instruction set by a target attribute and run only where the processor has it.
+#include "auvsim/core/sincos.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace auvsim::trig {
+
+namespace {
+
+template <class V, std::size_t N>
+inline __attribute__((always_inline)) void run_lanes(const double* x, double* sin_out,
+                                                     double* cos_out, std::size_t count) {
+  std::size_t i = 0;
+  for (; i + N <= count; i += N) sin_cos_lanes<V, N>(x + i, sin_out + i, cos_out + i);
+  for (; i < count; ++i) {
+    const SinCos s = sincos_of(x[i]);
+    sin_out[i] = s.sin;
+    cos_out[i] = s.cos;
+  }
+}
+
+void batch_scalar(const double* x, double* sin_out, double* cos_out, std::size_t count) {
+  for (std::size_t i = 0; i < count; ++i) {
+    const SinCos s = sincos_of(x[i]);
+    sin_out[i] = s.sin;
+    cos_out[i] = s.cos;
+  }
+}
+
+#if defined(__x86_64__)
+__attribute__((target("sse2"))) void batch_sse2(const double* x, double* sin_out, double* cos_out,
+                                                std::size_t count) {
+  run_lanes<f64x2, 2>(x, sin_out, cos_out, count);
+}
+__attribute__((target("avx2"))) void batch_avx2(const double* x, double* sin_out, double* cos_out,
+                                                std::size_t count) {
+  run_lanes<f64x4, 4>(x, sin_out, cos_out, count);
+}
+__attribute__((target("avx512f"))) void batch_avx512(const double* x, double* sin_out,
+                                                     double* cos_out, std::size_t count) {
+  run_lanes<f64x8, 8>(x, sin_out, cos_out, count);
+}
+#else
+// Elsewhere the vector types are lowered to what the processor has, one body per width.
+void batch_sse2(const double* x, double* sin_out, double* cos_out, std::size_t count) {
+  run_lanes<f64x2, 2>(x, sin_out, cos_out, count);
+}
+void batch_avx2(const double* x, double* sin_out, double* cos_out, std::size_t count) {
+  run_lanes<f64x4, 4>(x, sin_out, cos_out, count);
+}
+void batch_avx512(const double* x, double* sin_out, double* cos_out, std::size_t count) {
+  run_lanes<f64x8, 8>(x, sin_out, cos_out, count);
+}
+#endif
+
+}  // namespace
+
+bool lane_body_available(LaneBody body) {
+  switch (body) {
+    case LaneBody::scalar:
+    case LaneBody::sse2:
+      return true;
+#if defined(__x86_64__)
+    case LaneBody::avx2:
+      return __builtin_cpu_supports("avx2");
+    case LaneBody::avx512:
+      return __builtin_cpu_supports("avx512f");
+#else
+    case LaneBody::avx2:
+    case LaneBody::avx512:
+      return true;
+#endif
+  }
+  return false;
+}
+
+void sin_cos_batch(LaneBody body, const double* x, double* sin_out, double* cos_out,
+                   std::size_t count) {
+  if (!lane_body_available(body)) {
+    throw std::invalid_argument("this processor cannot run the lane body " +
+                                std::to_string(static_cast<int>(body)));
+  }
+  switch (body) {
+    case LaneBody::scalar:
+      return batch_scalar(x, sin_out, cos_out, count);
+    case LaneBody::sse2:
+      return batch_sse2(x, sin_out, cos_out, count);
+    case LaneBody::avx2:
+      return batch_avx2(x, sin_out, cos_out, count);
+    case LaneBody::avx512:
+      return batch_avx512(x, sin_out, cos_out, count);
+  }
+}
+
+}  // namespace auvsim::trig
