@@ -1,6 +1,7 @@
 // The sine and cosine: the C library's std::sin + std::cos against auvsim's sincos_of, one at a
-// time and by each lane body the processor can run, over the angles a run meets (uniform in
-// ±4π, seeded). Time per argument (sine and cosine both).
+// time (independent calls, and chained calls that wait for each other) and by each lane body the
+// processor can run, over angles uniform in ±4π (seeded). Time per argument (sine and cosine
+// both).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -54,6 +55,37 @@ void BM_SinCos_auvsim(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * x.size()));
 }
 BENCHMARK(BM_SinCos_auvsim);
+
+// Latency, as a run meets it: each argument depends on the previous result (x_i + 10⁻³ sin),
+// so the calls cannot overlap. Half the angles are below 0.78 rad (the pitch), half up to 4π.
+void BM_SinCos_chained_libm(benchmark::State& state) {
+  const std::vector<double>& x = angles();
+  for (auto _ : state) {
+    double carry = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const double a = (i % 2 == 0 ? x[i] * 0.0625 : x[i]) + 1e-3 * carry;
+      carry = std::sin(a) + std::cos(a);
+    }
+    benchmark::DoNotOptimize(carry);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * x.size()));
+}
+BENCHMARK(BM_SinCos_chained_libm);
+
+void BM_SinCos_chained_auvsim(benchmark::State& state) {
+  const std::vector<double>& x = angles();
+  for (auto _ : state) {
+    double carry = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const double a = (i % 2 == 0 ? x[i] * 0.0625 : x[i]) + 1e-3 * carry;
+      const auvsim::SinCos v = auvsim::trig::sincos_of(a);
+      carry = v.sin + v.cos;
+    }
+    benchmark::DoNotOptimize(carry);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * x.size()));
+}
+BENCHMARK(BM_SinCos_chained_auvsim);
 
 void BM_SinCos_lanes(benchmark::State& state) {
   const auto body = static_cast<auvsim::trig::LaneBody>(state.range(0));

@@ -102,6 +102,22 @@ TEST(TrigTest, BoundedAndOnTheUnitCircle) {
   }
 }
 
+TEST(TrigTest, SineAloneAndCosineAloneEqualTheirPairBitForBit) {
+  std::vector<double> x = hard_arguments();
+  x.insert(x.end(),
+           {0.0, -0.0, 1e-310, -1e-310, 1e7, -1e300, std::numeric_limits<double>::infinity(),
+            std::numeric_limits<double>::quiet_NaN()});
+  for (double v : x) {
+    const auvsim::SinCos pair = sincos_of(v);
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(auvsim::trig::sin(v)),
+              std::bit_cast<std::uint64_t>(pair.sin))
+        << v;
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(auvsim::trig::cos(v)),
+              std::bit_cast<std::uint64_t>(pair.cos))
+        << v;
+  }
+}
+
 TEST(TrigTest, SpecialArguments) {
   EXPECT_EQ(std::bit_cast<std::uint64_t>(auvsim::trig::sin(0.0)), 0u);
   EXPECT_EQ(std::bit_cast<std::uint64_t>(auvsim::trig::sin(-0.0)),

@@ -10,9 +10,9 @@
 //              r = x − k·C1 − k·C2 − k·C3 − k·C4 with π/2 = C1 + C2 + C3 + C4 + O(2^-160)
 //              (Cody–Waite; C1..C3 carry 33 bits, so k·Ci is exact for |k| < 2^20), |r| ≤ π/4
 //   kernels    sin r = r + r z S(z),  cos r = w + ((1 − w) − z/2 + z² C(z)),  z = r², w = 1 − z/2,
-//              S and C the Taylor series of sin and cos to r^17 and r^18 (the first term left
-//              out is below 1e-19 relative on |r| ≤ π/4); (1 − w) − z/2 is the rounding error
-//              of w, exact
+//              S and C the Taylor series of sin and cos economised (Chebyshev) to degrees 6
+//              and 5 in z on |r| ≤ 1.001·π/4, evaluated by Estrin's scheme; (1 − w) − z/2 is
+//              the rounding error of w, exact; r_lo enters to first order
 //   quadrant   q = k mod 4 read from the low bits of the rounded sum: sin x = ±(sin r or cos r),
 //              cos x = ±(cos r or sin r), chosen and signed by bit operations, not branches
 // Beyond 2^20 rad (and for ±∞) both value types take the C library's std::sin and std::cos for
@@ -31,8 +31,6 @@
 #include <cstdint>
 #include <type_traits>
 
-#include "auvsim/core/trig.hpp"
-
 #if defined(__FAST_MATH__)
 #error "auvsim's sine and cosine need IEEE arithmetic: build without -ffast-math"
 #endif
@@ -43,6 +41,16 @@
 #if defined(__clang__)
 #pragma clang fp contract(off)
 #endif
+
+namespace auvsim {
+
+/// A sine and a cosine.
+struct SinCos {
+  double sin = 0;
+  double cos = 1;
+};
+
+}  // namespace auvsim
 
 namespace auvsim::trig {
 
@@ -107,17 +115,43 @@ inline constexpr std::uint64_t kSignBit = 0x8000000000000000u;
 
 }  // namespace detail
 
-/// sin x and cos x for |x| ≤ kSinCosReductionLimit_rad (any x gives finite or NaN values, but
-/// beyond the limit they are not the sine and cosine: sincos_of and sin_cos_lanes handle it).
-/// One source for every value type V: double or f64x2/f64x4/f64x8.
+namespace detail {
+
+/// x − k·π/2 as r_hi + r_lo (|r_hi| ≤ π/4, |r_lo| ≤ ½ ulp(r_hi)), z = r_hi², and the bits
+/// whose lowest two hold k mod 4.
 template <class V>
-inline __attribute__((always_inline)) SinCosOf<V> sincos_reduced(const V& x) {
-  using namespace detail;
-  using B = Bits<V>;
+struct Reduced {
+  V r_hi;
+  V r_lo;
+  V z;
+  Bits<V> quadrant;
+};
+
+/// Below this |x| [rad] k is 0 for certain (x·2/π < 0.4974), and the reduction gives r_hi = x,
+/// r_lo = +0 (−0 becomes +0, which no result shows: sign_of_zero restores sin(−0)).
+inline constexpr double kNoReductionBelow_rad = 0x1.9p-1;
+
+/// Whether every lane of x is below kNoReductionBelow_rad in magnitude.
+template <class V>
+inline __attribute__((always_inline)) bool all_unreduced(const V& x) {
+  const Bits<V> magnitude = bits_of(x) & ~kSignBit;
+  if constexpr (std::is_same_v<V, double>) {
+    return magnitude < std::bit_cast<std::uint64_t>(kNoReductionBelow_rad);
+  } else {
+    for (std::size_t i = 0; i < sizeof(V) / sizeof(double); ++i) {
+      if (!(magnitude[i] < std::bit_cast<std::uint64_t>(kNoReductionBelow_rad))) return false;
+    }
+    return true;
+  }
+}
+
+template <class V>
+inline __attribute__((always_inline)) Reduced<V> reduce(const V& x) {
+  // Small arguments skip the reduction: the same values it would give (k = 0).
+  if (all_unreduced(x)) return {x, V{}, x * x, Bits<V>{}};
   // k = round(x·2/π); the low bits of the shifted sum hold k in two's complement.
   const V shifted = x * kTwoOverPi + kRoundingShift;
   const V k = shifted - kRoundingShift;
-  const B quadrant = bits_of(shifted);
   // r = x − k·π/2 as r_hi + r_lo: x − k·C1 is exact (Sterbenz), its difference with k·C2 is
   // split into the rounded value and its exact error (TwoSum), the parts C3, C4 join the error.
   const V r1 = x - k * kPiOver2Part1;
@@ -126,42 +160,73 @@ inline __attribute__((always_inline)) SinCosOf<V> sincos_reduced(const V& x) {
   const V w_rounded = r_rounded - r1;
   const V sum_error = (r1 - (r_rounded - w_rounded)) + (minus_w - w_rounded);
   const V tail = sum_error - (k * kPiOver2Part3 + k * kPiOver2Part4);
-  // Renormalised (Fast2Sum) so that |r_lo| ≤ ½ ulp(r_hi): the kernels below take r_lo to first
-  // order only.
+  // Renormalised (Fast2Sum) so that |r_lo| ≤ ½ ulp(r_hi): the kernels take r_lo to first order
+  // only.
   const V r_hi = r_rounded + tail;
   const V r_lo = tail - (r_hi - r_rounded);
-  const V z = r_hi * r_hi;
-  const V sin_series =
-      -1.0 / 6 +
-      z * (1.0 / 120 +
-           z * (-1.0 / 5040 + z * (1.0 / 362880 + z * (-1.0 / 39916800 +
-                                                       z * (1.0 / 6227020800 +
-                                                            z * (-1.0 / 1307674368000 +
-                                                                 z * (1.0 / 355687428096000)))))));
-  const V cos_series =
-      1.0 / 24 +
-      z * (-1.0 / 720 +
-           z * (1.0 / 40320 +
-                z * (-1.0 / 3628800 +
-                     z * (1.0 / 479001600 +
-                          z * (-1.0 / 87178291200 +
-                               z * (1.0 / 20922789888000 + z * (-1.0 / 6402373705728000)))))));
+  return {r_hi, r_lo, r_hi * r_hi, bits_of(shifted)};
+}
+
+/// sin(r_hi + r_lo) ≈ sin r_hi + r_lo cos r_hi, with sin r = r + r z S(z): S of degree 6 in z,
+/// Chebyshev-economised from the Taylor series on |r| ≤ 1.001·π/4 (its dropped terms below
+/// 2e-20), evaluated by Estrin's scheme (a third of Horner's chain of dependent operations).
+template <class V>
+inline __attribute__((always_inline)) V sin_kernel(const Reduced<V>& r) {
+  const V& z = r.z;
+  const V z2 = z * z;
+  const V z4 = z2 * z2;
+  const V p01 = -0x1.5555555555555p-3 + z * 0x1.1111111111110p-7;
+  const V p23 = -0x1.a01a01a019927p-13 + z * 0x1.71de3a545e7bep-19;
+  const V p45 = -0x1.ae64540f1e2ecp-26 + z * 0x1.61217c25bbdebp-33;
+  const V series = (p01 + z2 * p23) + z4 * (p45 + z2 * -0x1.ab161e8989a0dp-41);
   const V half_z = 0.5 * z;
-  // sin(r_hi + r_lo) ≈ sin r_hi + r_lo cos r_hi, cos(r_hi + r_lo) ≈ cos r_hi − r_lo sin r_hi.
-  const V sin_r = r_hi + (r_hi * z * sin_series + (r_lo - r_lo * half_z));
+  return r.r_hi + (r.r_hi * z * series + (r.r_lo - r.r_lo * half_z));
+}
+
+/// cos(r_hi + r_lo) ≈ cos r_hi − r_lo sin r_hi, with cos r = 1 − z/2 + z² C(z): C of degree 5,
+/// economised likewise (dropped terms below 2e-18), and 1 − z/2's rounding error added back.
+template <class V>
+inline __attribute__((always_inline)) V cos_kernel(const Reduced<V>& r) {
+  const V& z = r.z;
+  const V z2 = z * z;
+  const V z4 = z2 * z2;
+  const V p01 = 0x1.5555555555555p-5 + z * -0x1.6c16c16c16960p-10;
+  const V p23 = 0x1.a01a019f4d1b7p-16 + z * -0x1.27e4fa15cbc92p-22;
+  const V p45 = 0x1.1eeb66c3b6c22p-29 + z * -0x1.907c16eed46b6p-37;
+  const V series = (p01 + z2 * p23) + z4 * p45;
+  const V half_z = 0.5 * z;
   const V w = 1.0 - half_z;
-  const V cos_r = w + (((1.0 - w) - half_z) + (z * z * cos_series - r_hi * r_lo));
+  return w + (((1.0 - w) - half_z) + (z2 * series - r.r_hi * r.r_lo));
+}
+
+/// x's sign bit where x is ±0, else 0: sin(−0) = −0, which the sums of sin_kernel give as +0
+/// (m | −m has its top bit clear only for m = 0).
+template <class V>
+inline __attribute__((always_inline)) Bits<V> sign_of_zero(const V& x) {
+  using B = Bits<V>;
+  const B magnitude_bits = bits_of(x) << 1;
+  const B x_is_zero = B{} - (((magnitude_bits | (B{} - magnitude_bits)) >> 63) ^ std::uint64_t{1});
+  return bits_of(x) & kSignBit & x_is_zero;
+}
+
+}  // namespace detail
+
+/// sin x and cos x for |x| ≤ kSinCosReductionLimit_rad (any x gives finite or NaN values, but
+/// beyond the limit they are not the sine and cosine: sincos_of and sin_cos_lanes handle it).
+/// One source for every value type V: double or f64x2/f64x4/f64x8.
+template <class V>
+inline __attribute__((always_inline)) SinCosOf<V> sincos_reduced(const V& x) {
+  using namespace detail;
+  using B = Bits<V>;
+  const Reduced<V> r = reduce(x);
+  const B quadrant = r.quadrant;
   // Odd quadrants swap sine and cosine; quadrants 2, 3 negate the sine, 1, 2 the cosine.
   const B swap = B{} - (quadrant & std::uint64_t{1});
   const B sin_negative = (B{} - ((quadrant >> 1) & std::uint64_t{1})) & kSignBit;
   const B cos_negative =
       (B{} - (((quadrant + std::uint64_t{1}) >> 1) & std::uint64_t{1})) & kSignBit;
-  // sin(−0) = −0: the sums above give +0 there, so x's sign bit is or-ed in where x is ±0
-  // (m | −m has its top bit clear only for m = 0).
-  const B magnitude_bits = bits_of(x) << 1;
-  const B x_is_zero = B{} - (((magnitude_bits | (B{} - magnitude_bits)) >> 63) ^ std::uint64_t{1});
-  const B sin_bits = bits_of(sin_r) | (bits_of(x) & kSignBit & x_is_zero);
-  const B cos_bits = bits_of(cos_r);
+  const B sin_bits = bits_of(sin_kernel(r)) | sign_of_zero(x);
+  const B cos_bits = bits_of(cos_kernel(r));
   return {value_of<V>(((sin_bits & ~swap) | (cos_bits & swap)) ^ sin_negative),
           value_of<V>(((cos_bits & ~swap) | (sin_bits & swap)) ^ cos_negative)};
 }
@@ -176,8 +241,24 @@ inline SinCos sincos_of(double x) {
   return {out.sin, out.cos};
 }
 
-inline double sin(double x) { return sincos_of(x).sin; }
-inline double cos(double x) { return sincos_of(x).cos; }
+/// sin x alone: sincos_of(x).sin bit for bit, with only the kernel its quadrant needs.
+inline double sin(double x) {
+  using namespace detail;
+  if (beyond_reduction_limit(x)) return std::sin(x);
+  const Reduced<double> r = reduce(x);
+  const std::uint64_t bits =
+      (r.quadrant & 1u) != 0 ? bits_of(cos_kernel(r)) : bits_of(sin_kernel(r)) | sign_of_zero(x);
+  return value_of<double>(bits ^ (((r.quadrant >> 1) & 1u) != 0 ? kSignBit : 0));
+}
+/// cos x alone: sincos_of(x).cos bit for bit, with only the kernel its quadrant needs.
+inline double cos(double x) {
+  using namespace detail;
+  if (beyond_reduction_limit(x)) return std::cos(x);
+  const Reduced<double> r = reduce(x);
+  const std::uint64_t bits =
+      (r.quadrant & 1u) != 0 ? bits_of(sin_kernel(r)) | sign_of_zero(x) : bits_of(cos_kernel(r));
+  return value_of<double>(bits ^ ((((r.quadrant + 1u) >> 1) & 1u) != 0 ? kSignBit : 0));
+}
 
 /// sin and cos of N lanes (N = 2, 4 or 8) held in arrays: the vector kernel, then each lane
 /// beyond the limit from sincos_of (so every lane equals sincos_of of its argument bit for bit).

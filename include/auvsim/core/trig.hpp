@@ -7,12 +7,9 @@
 
 #include <cmath>
 
-namespace auvsim {
+#include "auvsim/core/sincos.hpp"
 
-struct SinCos {
-  double sin = 0;
-  double cos = 1;
-};
+namespace auvsim {
 
 inline SinCos sin_cos(double angle_rad) { return {std::sin(angle_rad), std::cos(angle_rad)}; }
 
