@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "auvsim/core/numeric.hpp"
+#include "auvsim/core/sincos.hpp"
 
 namespace auvsim {
 namespace {
@@ -199,7 +200,8 @@ TurningCircleFigures turning_circle_figures(const ManoeuvreTrace& trace, double 
   if (turn_direction == 0) turn_direction = 1.0;
 
   // Displacement from the first sample along the initial heading and across it (starboard +).
-  const double cos_psi0 = std::cos(first.psi_rad), sin_psi0 = std::sin(first.psi_rad);
+  const SinCos psi0 = trig::sincos_of(first.psi_rad);
+  const double cos_psi0 = psi0.cos, sin_psi0 = psi0.sin;
   const auto along_m = [&](double x, double y) {
     return (x - first.x_m) * cos_psi0 + (y - first.y_m) * sin_psi0;
   };

@@ -5,6 +5,7 @@
 
 #include "auvsim/core/frames.hpp"
 #include "auvsim/core/numeric.hpp"
+#include "auvsim/core/sincos.hpp"
 
 namespace auvsim {
 
@@ -16,7 +17,8 @@ TurningMeasures turning_measures(const std::vector<LogRecord>& trace, double rud
   if (trace.size() < 4) return out;
   const VehicleLog& first = trace.front().vehicle;
   const double psi0 = first.psi_rad, x0 = first.x_m, y0 = first.y_m;
-  const double c = std::cos(psi0), s = std::sin(psi0);
+  const SinCos psi0_trig = trig::sincos_of(psi0);
+  const double c = psi0_trig.cos, s = psi0_trig.sin;
   const double direction = rudder_deg >= 0 ? 1.0 : -1.0;
   bool have90 = false, have180 = false;
   for (std::size_t k = 1; k < trace.size(); ++k) {
@@ -49,7 +51,7 @@ TurningMeasures turning_measures(const std::vector<LogRecord>& trace, double rud
   double rate_sum = 0, speed_sum = 0;
   for (std::size_t k = begin; k < trace.size(); ++k) {
     const VehicleLog& x = trace[k].vehicle;
-    rate_sum += std::abs(x.r_radps / std::cos(x.theta_rad));
+    rate_sum += std::abs(x.r_radps / trig::cos(x.theta_rad));
     const Vector3 v = body_to_inertial(x.theta_rad, x.psi_rad, {x.u_mps, x.v_mps, x.w_mps});
     speed_sum += std::hypot(v.x, v.y);
   }

@@ -6,6 +6,7 @@
 
 #include "auvsim/core/numeric.hpp"
 #include "auvsim/core/random.hpp"
+#include "auvsim/core/sincos.hpp"
 
 namespace auvsim {
 
@@ -65,7 +66,7 @@ namespace {
 /// varies (cases 3 and 4).
 double direction_angle(const CurrentConfig& c, double mean_rad, double amplitude_rad, double t_s) {
   if (c.model == CurrentModel::varying_direction || c.model == CurrentModel::random_speed) {
-    return mean_rad + amplitude_rad * std::sin(c.angular_frequency_radps * t_s);
+    return mean_rad + amplitude_rad * trig::sin(c.angular_frequency_radps * t_s);
   }
   return mean_rad;
 }
@@ -97,13 +98,12 @@ Vector3 CurrentField::velocity_I(double t_s) const {
   if (config_.model == CurrentModel::changing) heading = heading_rad(t_s);
   if (config_.model == CurrentModel::varying_direction ||
       config_.model == CurrentModel::random_speed) {
-    const double wave = std::sin(config_.angular_frequency_radps * t_s);
+    const double wave = trig::sin(config_.angular_frequency_radps * t_s);
     heading += config_.heading_amplitude_rad * wave;
     elevation += config_.elevation_amplitude_rad * wave;
   }
-  const double cos_elevation = std::cos(elevation);
-  return {speed * cos_elevation * std::cos(heading), speed * cos_elevation * std::sin(heading),
-          speed * std::sin(elevation)};
+  const SinCos h = trig::sincos_of(heading), e = trig::sincos_of(elevation);
+  return {speed * e.cos * h.cos, speed * e.cos * h.sin, speed * e.sin};
 }
 
 const std::vector<std::string>& current_model_names() {

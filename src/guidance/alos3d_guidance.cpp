@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "auvsim/core/numeric.hpp"
+#include "auvsim/core/sincos.hpp"
 #include "auvsim/guidance/path_following.hpp"
 
 namespace auvsim {
@@ -39,8 +40,8 @@ struct Alos3dLaw {
   using Parameters = Alos3dParameters;
   Steering steer(const Alos3dParameters& p, const LegGeometry& g, const Measurement&, double dt_s,
                  std::span<double> log) {
-    const double z_e = g.along_track_m * std::sin(g.elevation_rad) +
-                       g.depth_from_start_m * std::cos(g.elevation_rad);
+    const SinCos elevation = trig::sincos_of(g.elevation_rad);
+    const double z_e = g.along_track_m * elevation.sin + g.depth_from_start_m * elevation.cos;
     const Steering out{
         los_heading_rad(g, p.lookahead_m) - crab_rad,
         g.elevation_rad + vertical_crab_rad + std::atan(z_e / p.vertical_lookahead_m)};

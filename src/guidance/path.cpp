@@ -6,6 +6,7 @@
 #include <limits>
 #include <string>
 
+#include "auvsim/core/sincos.hpp"
 #include "auvsim/core/text.hpp"
 
 namespace auvsim {
@@ -80,8 +81,9 @@ LegGeometry leg_geometry(const Path& path, std::size_t leg, double x_m, double y
   const Waypoint& b = path.waypoints[leg + 1];
   LegGeometry g;
   g.path_angle_rad = std::atan2(b.y_m - a.y_m, b.x_m - a.x_m);
-  const double c = std::cos(g.path_angle_rad);
-  const double s = std::sin(g.path_angle_rad);
+  const SinCos path_angle = trig::sincos_of(g.path_angle_rad);
+  const double c = path_angle.cos;
+  const double s = path_angle.sin;
   const double dx = x_m - a.x_m;
   const double dy = y_m - a.y_m;
   g.along_track_m = dx * c + dy * s;
@@ -106,18 +108,19 @@ bool reached_leg_end(const Path& path, std::size_t leg, const LegGeometry& geome
 }
 
 Path straight_line_path(const Waypoint& start, double course_rad, double length_m) {
+  const SinCos course = trig::sincos_of(course_rad);
   Path path;
-  path.waypoints = {start,
-                    {start.x_m + length_m * std::cos(course_rad),
-                     start.y_m + length_m * std::sin(course_rad), start.z_m}};
+  path.waypoints = {
+      start, {start.x_m + length_m * course.cos, start.y_m + length_m * course.sin, start.z_m}};
   return path;
 }
 
 Path lawnmower_path(const Waypoint& start, double first_course_rad, int legs, double leg_length_m,
                     double spacing_m, TurnDirection first_turn) {
   Path path;
-  const double ahead_x = std::cos(first_course_rad);
-  const double ahead_y = std::sin(first_course_rad);
+  const SinCos first_course = trig::sincos_of(first_course_rad);
+  const double ahead_x = first_course.cos;
+  const double ahead_y = first_course.sin;
   // Starboard of the first course is the first course turned +90° (NED, clockwise from above).
   const double side = first_turn == TurnDirection::starboard ? 1.0 : -1.0;
   const double across_x = -ahead_y * side;

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "auvsim/core/numeric.hpp"
+#include "auvsim/core/sincos.hpp"
 
 namespace auvsim {
 
@@ -73,8 +74,8 @@ GuidanceOutput PathFollowingGuidance::update(const Measurement& m, double dt_s) 
     out.pitch_tracked = ReferenceSample{steering.pitch_rad, 0, 0};
 
   // Course over ground less heading, roll neglected: atan2(v, u cos θ + w sin θ).
-  const double crab_rad =
-      std::atan2(m.v_mps, m.u_mps * std::cos(m.theta_rad) + m.w_mps * std::sin(m.theta_rad));
+  const SinCos theta = trig::sincos_of(m.theta_rad);
+  const double crab_rad = std::atan2(m.v_mps, m.u_mps * theta.cos + m.w_mps * theta.sin);
   out.log.values[0] = g.cross_track_m;
   out.log.values[1] = g.along_track_m;
   out.log.values[2] = static_cast<double>(leg_);

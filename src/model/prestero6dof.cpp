@@ -9,6 +9,7 @@
 
 #include "auvsim/core/error.hpp"
 #include "auvsim/core/numeric.hpp"
+#include "auvsim/core/sincos.hpp"
 #include "auvsim/core/text.hpp"
 #include "body_parameters.hpp"
 
@@ -191,8 +192,8 @@ struct Trig {
   double cphi, sphi, cth, sth, cpsi, spsi;
 };
 Trig trig_of(double phi, double theta, double psi) {
-  return {std::cos(phi),   std::sin(phi), std::cos(theta),
-          std::sin(theta), std::cos(psi), std::sin(psi)};
+  const SinCos p = trig::sincos_of(phi), t = trig::sincos_of(theta), y = trig::sincos_of(psi);
+  return {p.cos, p.sin, t.cos, t.sin, y.cos, y.sin};
 }
 
 Vector3 rotate_body_to_ned(const Trig& t, const Vector3& v) {
@@ -287,8 +288,9 @@ BodyWrench SixDofRigidBody::wrench(const SixDofState& s, const FinAngles& fins,
   const double p = vehicle_.roll_locked ? 0.0 : s[k6P];
   const double q = s[k6Q], r = s[k6R];
   const double phi = vehicle_.roll_locked ? 0.0 : s[k6Phi];
-  const double cphi = std::cos(phi), sphi = std::sin(phi);
-  const double cth = std::cos(s[k6Theta]), sth = std::sin(s[k6Theta]);
+  const SinCos phi_trig = trig::sincos_of(phi), theta_trig = trig::sincos_of(s[k6Theta]);
+  const double cphi = phi_trig.cos, sphi = phi_trig.sin;
+  const double cth = theta_trig.cos, sth = theta_trig.sin;
 
   // Rigid-body Coriolis and centripetal terms, on the right-hand side (Fossen 2011, eq. 3.55):
   // force −m [ν₂ × ν₁ + ν₂ × (ν₂ × r_g)], moment −ν₂ × (I_o ν₂) − m r_g × (ν₂ × ν₁).

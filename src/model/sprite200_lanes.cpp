@@ -24,7 +24,8 @@ constexpr std::size_t W = kPlantLanes;
 using Rows = double[kStateSize][W];
 
 /// Stage trigonometry of every lane (core/trig.hpp: sin_cos_near), the Taylor series for all
-/// lanes at once and std::sin/std::cos afterwards for a lane that turned more than 1/32 rad.
+/// lanes at once and sin_cos (core/sincos.hpp) afterwards for a lane that turned more than 1/32
+/// rad.
 AUVSIM_LANES_INLINE void stage_trig(const PlantLanes& in, const Rows& x, double* sin_theta,
                                     double* cos_theta, double* sin_psi, double* cos_psi) {
   const auto near = [](double angle, double base_angle, double base_sin, double base_cos,

@@ -12,6 +12,7 @@
 #include "auvsim/control/common.hpp"
 #include "auvsim/control/controller.hpp"
 #include "auvsim/core/numeric.hpp"
+#include "auvsim/core/sincos.hpp"
 #include "auvsim/model/six_dof_model.hpp"
 #include "auvsim/sim/record.hpp"
 #include "auvsim/sim/simulate.hpp"
@@ -61,8 +62,8 @@ Scenario holding_depth_scenario(const SixDofVehicle& vehicle, double rudder_rad,
 
 /// The Euler heading rate ψ̇ = (q sin φ + r cos φ) / cos θ of a logged state [rad/s].
 double euler_heading_rate(const VehicleLog& x) {
-  return (x.q_radps * std::sin(x.phi_rad) + x.r_radps * std::cos(x.phi_rad)) /
-         std::cos(x.theta_rad);
+  const SinCos phi = trig::sincos_of(x.phi_rad);
+  return (x.q_radps * phi.sin + x.r_radps * phi.cos) / trig::cos(x.theta_rad);
 }
 
 /// The rudder law's yaw moment [N·m] for a rudder command: the fin allocation is linear in the
@@ -87,7 +88,8 @@ ManoeuvreTrace manoeuvre_trace(const std::vector<LogRecord>& records,
     s.p_radps = x.p_radps, s.q_radps = x.q_radps, s.r_radps = x.r_radps;
     s.rudder_rad = signs.rudder * x.rudder_rad;
     s.stern_rad = signs.stern * x.elevator_rad;
-    const double cphi = std::cos(x.phi_rad), sphi = std::sin(x.phi_rad);
+    const SinCos phi = trig::sincos_of(x.phi_rad);
+    const double cphi = phi.cos, sphi = phi.sin;
     s.heading_rate_radps = euler_heading_rate(x);
     s.pitch_rate_radps = x.q_radps * cphi - x.r_radps * sphi;
     const Vector3 ground =

@@ -20,6 +20,7 @@
 #include "auvsim/core/filters.hpp"
 #include "auvsim/core/numeric.hpp"
 #include "auvsim/core/parameters.hpp"
+#include "auvsim/core/sincos.hpp"
 #include "auvsim/model/vehicle.hpp"
 
 namespace auvsim::control {
@@ -47,7 +48,7 @@ inline double floored_speed(double u_mps) {
 
 /// ψ̇ = r / cos θ (paper eq. 6), with |cos θ| floored at kMinCosPitch.
 inline double yaw_angle_rate(double r_radps, double theta_rad) {
-  double c = std::cos(theta_rad);
+  double c = trig::cos(theta_rad);
   if (std::abs(c) < kMinCosPitch) c = c < 0 ? -kMinCosPitch : kMinCosPitch;
   return r_radps / c;
 }
@@ -95,7 +96,8 @@ inline double measured_speed_mps(const Measurement& m) {
 /// Measured over-ground vertical rate ż = −u sin θ + w cos θ (eq. 6 with the absolute body
 /// velocity a DVL measures; the current needs no separate term then).
 inline double measured_depth_rate(const Measurement& m) {
-  return -m.u_mps * std::sin(m.theta_rad) + m.w_mps * std::cos(m.theta_rad);
+  const SinCos theta = trig::sincos_of(m.theta_rad);
+  return -m.u_mps * theta.sin + m.w_mps * theta.cos;
 }
 
 /// Yaw model of eq. (8): I_r ṙ = f_N(v, u, r) + τ_r with I_r = I_zz − N_ṙ and
@@ -123,7 +125,7 @@ struct PitchModel {
   /// f_M [N·m] evaluated with the measured (absolute) velocities.
   double moment(double u, double w, double q, double theta) const {
     return M_uw * u * w + M_qq * q * std::abs(q) + M_ww * w * std::abs(w) + M_uq * u * q +
-           restoring_Nm * std::sin(theta);
+           restoring_Nm * trig::sin(theta);
   }
 };
 

@@ -14,6 +14,8 @@
 #include <cstdint>
 #include <numbers>
 
+#include "auvsim/core/sincos.hpp"
+
 namespace auvsim {
 
 /// SplitMix64's output function (a bijection of 64-bit words).
@@ -41,7 +43,7 @@ class CounterRandom {
   /// A standard normal variate (Box–Muller; the library's sin, cos, log and sqrt).
   double normal() {
     const double radius = std::sqrt(-2.0 * std::log(uniform_open_below()));
-    return radius * std::cos(2.0 * std::numbers::pi * uniform());
+    return radius * trig::cos(2.0 * std::numbers::pi * uniform());
   }
   std::uint64_t counter() const { return counter_; }
 

@@ -8,6 +8,8 @@
 #include <numbers>
 #include <random>
 
+#include "auvsim/core/sincos.hpp"
+
 namespace auvsim {
 
 class NormalGenerator {
@@ -25,9 +27,10 @@ class NormalGenerator {
     const double u2 = static_cast<double>(engine_() >> 11) * 0x1.0p-53;
     const double radius = std::sqrt(-2.0 * std::log(u1));
     const double angle = 2.0 * std::numbers::pi * u2;
-    spare_ = radius * std::sin(angle);
+    const SinCos a = trig::sincos_of(angle);
+    spare_ = radius * a.sin;
     has_spare_ = true;
-    return radius * std::cos(angle);
+    return radius * a.cos;
   }
 
  private:

@@ -1,8 +1,8 @@
 // Sine and cosine of an angle near one whose sine and cosine are known. The four stages of an
 // RK4 step turn the attitude by a few milliradians from the step's start; the angle-addition
 // formulas with the increment's Taylor series give the stage's sine and cosine to round-off
-// for a fraction of the cost of std::sin and std::cos (which were a sixth of a whole run,
-// docs/performance.md).
+// for a fraction of the cost of a full sine and cosine (docs/performance.md). The full ones are
+// auvsim's own (core/sincos.hpp), not the C library's.
 #pragma once
 
 #include <cmath>
@@ -11,10 +11,11 @@
 
 namespace auvsim {
 
-inline SinCos sin_cos(double angle_rad) { return {std::sin(angle_rad), std::cos(angle_rad)}; }
+/// sin and cos of an angle [rad]: trig::sincos_of (core/sincos.hpp).
+inline SinCos sin_cos(double angle_rad) { return trig::sincos_of(angle_rad); }
 
-/// The increment beyond which sin_cos_near calls std::sin and std::cos [rad] (an RK4 stage of
-/// 10 ms turns the vehicle by about 0.01 rad at its fastest).
+/// The increment beyond which sin_cos_near calls sin_cos [rad] (an RK4 stage of 10 ms turns the
+/// vehicle by about 0.01 rad at its fastest).
 inline constexpr double kSinCosNearMaxIncrement_rad = 1.0 / 32;
 
 /// sin d and cos d of a small increment d by their Taylor series to d⁹ and d¹⁰ in Horner form
@@ -33,8 +34,8 @@ inline SinCos sin_cos_of_sum(const SinCos& b, const SinCos& d) {
 }
 
 /// sin and cos of `angle_rad` from those of `base_rad`: with d = angle − base, the sum of base
-/// and the series of d (sin_cos_of_small). Farther than 1/32 rad from the base: std::sin and
-/// std::cos. At angle == base it returns `base` itself, bit for bit.
+/// and the series of d (sin_cos_of_small). Farther than 1/32 rad from the base: sin_cos. At
+/// angle == base it returns `base` itself, bit for bit.
 inline SinCos sin_cos_near(double angle_rad, double base_rad, const SinCos& base) {
   const double d = angle_rad - base_rad;
   if (d == 0) return base;

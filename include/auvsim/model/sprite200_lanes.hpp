@@ -7,7 +7,7 @@
 // Bit for bit rk4_step(Sprite200Model, ...) of each lane (sim/plant.hpp): the same
 // arithmetic (model/sprite200_kernel.hpp) in the same order, no fused multiply-add, and the
 // stage trigonometry of core/trig.hpp; the sines and cosines at the step's start are given by
-// the caller (each plant's own std::sin and std::cos). docs/performance.md says what it gains.
+// the caller (each plant's own sin_cos, core/sincos.hpp). docs/performance.md says what it gains.
 #pragma once
 
 #include <cstddef>
