@@ -52,6 +52,7 @@ add_library(auvsim
   src/model/prestero6dof.cpp
   src/model/six_dof_model.cpp
   src/environment/current.cpp
+  src/environment/current_lanes.cpp
   src/actuators/fin_allocation.cpp
   src/guidance/reference.cpp
   src/guidance/guidance.cpp
@@ -120,10 +121,10 @@ target_link_libraries(auvsim
 # give the scalar plant's bits even where a user builds for a processor that has FMA. The
 # x86-64 baseline has none, so this changes no result of the shipped build.
 target_compile_options(auvsim PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
-# The sine and cosine's lane bodies pass vectors between functions that are all inlined into
-# one body per instruction set: the compilers' note that such a vector's ABI differs without
+# The lane bodies of the sine and cosine and of the current pass vectors between functions that
+# are all inlined into one body per instruction set: the compilers' note that such a vector's ABI differs without
 # AVX does not apply to them.
-set_source_files_properties(src/core/sincos.cpp PROPERTIES
+set_source_files_properties(src/core/sincos.cpp src/environment/current_lanes.cpp PROPERTIES
   COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang>:-Wno-psabi>")
 # The lockstep lanes vectorise only without errno for std::sqrt (src/model/sprite200_lanes.cpp).
 # Clang reports an `omp simd` loop it leaves scalar (at -O1, in the sanitizer builds) as a

@@ -3,13 +3,82 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include "auvsim/core/numeric.hpp"
 #include "auvsim/core/text.hpp"
+#include "auvsim/environment/current_lanes.hpp"
 
 namespace auvsim {
 namespace {
+
+/// One config of each model, and a varying one whose ω t leaves the sine's reduction range.
+std::vector<CurrentConfig> one_of_each_model() {
+  std::vector<CurrentConfig> configs;
+  CurrentConfig c;
+  configs.push_back(c);  // none
+  c.model = CurrentModel::constant;
+  c.speed_mps = 0.5;
+  c.heading_rad = deg_to_rad(-135);
+  c.elevation_rad = deg_to_rad(10);
+  configs.push_back(c);
+  c.model = CurrentModel::varying_direction;
+  c.heading_amplitude_rad = deg_to_rad(20);
+  c.elevation_amplitude_rad = deg_to_rad(5);
+  c.angular_frequency_radps = 0.05;
+  configs.push_back(c);
+  c.model = CurrentModel::random_speed;
+  c.start_s = 30;
+  c.speed_std_mps = 0.2;
+  c.correlation_time_s = 20;
+  c.sample_period_s = 0.5;
+  configs.push_back(c);
+  CurrentConfig changing;
+  changing.model = CurrentModel::changing;
+  changing.speed_mps = 0.3;
+  changing.final_speed_mps = 0.6;
+  changing.speed_change_s = 50;
+  changing.speed_time_constant_s = 20;
+  changing.heading_rad = 1;
+  changing.final_heading_rad = -2;
+  changing.heading_change_s = 80;
+  configs.push_back(changing);
+  c.model = CurrentModel::varying_direction;
+  c.start_s = 0;
+  c.angular_frequency_radps = 5e4;  // ω t beyond 2^20 rad after 21 s
+  configs.push_back(c);
+  c.speed_mps = 0;  // a varying direction of no speed
+  configs.push_back(c);
+  return configs;
+}
+
+TEST(CurrentTest, LanesEqualEachRunsVelocityBitForBit) {
+  std::vector<CurrentField> fields;
+  for (const CurrentConfig& c : one_of_each_model()) fields.emplace_back(c, 7, 400);
+  ASSERT_LE(fields.size(), kCurrentLanes);
+  const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+  for (double t = 0; t <= 400; t += 0.37) {
+    CurrentLanes lanes;
+    for (std::size_t l = 0; l < kCurrentLanes; ++l) {
+      if (l < fields.size()) {
+        set_current_lane(lanes, l, fields[l].parts(t + 0.001 * static_cast<double>(l)));
+      } else {
+        clear_current_lane(lanes, l);
+      }
+    }
+    evaluate_current_lanes(lanes);
+    for (std::size_t l = 0; l < kCurrentLanes; ++l) {
+      const Vector3 v =
+          l < fields.size() ? fields[l].velocity_I(t + 0.001 * static_cast<double>(l)) : Vector3{};
+      ASSERT_EQ(bits(lanes.x_mps[l]), bits(v.x)) << "lane " << l << " at " << t << " s";
+      ASSERT_EQ(bits(lanes.y_mps[l]), bits(v.y)) << "lane " << l << " at " << t << " s";
+      ASSERT_EQ(bits(lanes.z_mps[l]), bits(v.z)) << "lane " << l << " at " << t << " s";
+    }
+  }
+}
 
 TEST(CurrentTest, ConstantCurrentFollowsEquationFour) {
   CurrentConfig c;

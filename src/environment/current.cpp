@@ -89,21 +89,27 @@ double CurrentField::switch_on_s() const {
                                              : config_.start_s;
 }
 
+CurrentPartsOf<double> CurrentField::parts(double t_s) const {
+  CurrentPartsOf<double> p;
+  p.t_s = t_s;
+  p.speed_mps = speed_mps(t_s);
+  p.heading_rad = config_.heading_rad;
+  p.elevation_rad = config_.elevation_rad;
+  if (p.speed_mps == 0.0) return p;  // no velocity: the direction is not needed
+  if (config_.model == CurrentModel::changing) p.heading_rad = heading_rad(t_s);
+  p.varying = config_.model == CurrentModel::varying_direction ||
+              config_.model == CurrentModel::random_speed;
+  p.heading_amplitude_rad = config_.heading_amplitude_rad;
+  p.elevation_amplitude_rad = config_.elevation_amplitude_rad;
+  p.angular_frequency_radps = config_.angular_frequency_radps;
+  return p;
+}
+
 Vector3 CurrentField::velocity_I(double t_s) const {
-  const double speed = speed_mps(t_s);
-  if (speed == 0.0) return {};
   // heading_rad and elevation_rad with their common sin(ωt) taken once, and each angle's sine
   // and cosine once: the same values, a third of the trigonometry.
-  double heading = config_.heading_rad, elevation = config_.elevation_rad;
-  if (config_.model == CurrentModel::changing) heading = heading_rad(t_s);
-  if (config_.model == CurrentModel::varying_direction ||
-      config_.model == CurrentModel::random_speed) {
-    const double wave = trig::sin(config_.angular_frequency_radps * t_s);
-    heading += config_.heading_amplitude_rad * wave;
-    elevation += config_.elevation_amplitude_rad * wave;
-  }
-  const SinCos h = trig::sincos_of(heading), e = trig::sincos_of(elevation);
-  return {speed * e.cos * h.cos, speed * e.cos * h.sin, speed * e.sin};
+  const VelocityOf<double> v = current_velocity(parts(t_s));
+  return {v.x, v.y, v.z};
 }
 
 const std::vector<std::string>& current_model_names() {

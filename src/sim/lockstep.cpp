@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <memory>
 
+#include "auvsim/environment/current_lanes.hpp"
 #include "auvsim/model/sprite200_lanes.hpp"
 #include "auvsim/sim/simulate.hpp"
 #include "auvsim/sim/simulator.hpp"
@@ -10,6 +11,8 @@
 namespace auvsim {
 
 namespace {
+
+static_assert(kCurrentLanes == kPlantLanes);
 
 /// One run of a block: its simulator and metrics, and where its outcome goes.
 struct Lane {
@@ -42,6 +45,14 @@ void run_block(std::span<const Scenario> scenarios, std::span<LockstepRun> outco
   }
 
   PlantLanes block{};
+  // The current at each step's middle and end, for every lane of the block at once.
+  CurrentLanes middle{}, end{};
+  struct Planned {
+    Lane* lane;
+    Simulator::TickPlan plan;
+    bool on;
+  };
+  std::vector<Planned> planned;
   std::vector<Lane*> in_block;
   std::vector<Lane*> running;
   for (auto& lane : lanes) running.push_back(lane.get());
@@ -50,6 +61,7 @@ void run_block(std::span<const Scenario> scenarios, std::span<LockstepRun> outco
   };
   while (!running.empty()) {
     in_block.clear();
+    planned.clear();
     std::vector<Lane*> still_running;
     for (Lane* lane : running) {
       Simulator& sim = lane->simulator;
@@ -62,12 +74,17 @@ void run_block(std::span<const Scenario> scenarios, std::span<LockstepRun> outco
         }
         const std::optional<bool> on = sim.plant().plain_step_current_on();
         if (on && lane->shares_block_plant) {
+          const std::size_t l = planned.size();
           const double t = plan->start_s;
-          const Vector3 c0 = sim.plant().current_in_step(t, *on);
-          const Vector3 c1 = sim.plant().current_in_step(t + 0.5 * step_s, *on);
-          const Vector3 c2 = sim.plant().current_in_step(t + step_s, *on);
-          set_plant_lane(block, in_block.size(), sim.state(), plan->input, c0, c1, c2, plan->base);
-          in_block.push_back(lane);
+          const CurrentField& field = sim.plant().current();
+          if (*on) {
+            set_current_lane(middle, l, field.parts(t + 0.5 * step_s));
+            set_current_lane(end, l, field.parts(t + step_s));
+          } else {
+            clear_current_lane(middle, l);
+            clear_current_lane(end, l);
+          }
+          planned.push_back({lane, *plan, *on});
         } else {
           sim.integrate_step(*plan);
           sim.end_step();
@@ -76,6 +93,27 @@ void run_block(std::span<const Scenario> scenarios, std::span<LockstepRun> outco
       } catch (const SimulationError& error) {
         fail(*lane, error);
       }
+    }
+    if (!planned.empty()) {
+      for (std::size_t l = planned.size(); l < kCurrentLanes; ++l) {
+        clear_current_lane(middle, l);
+        clear_current_lane(end, l);
+      }
+      evaluate_current_lanes(middle);
+      evaluate_current_lanes(end);
+    }
+    for (std::size_t l = 0; l < planned.size(); ++l) {
+      const Planned& p = planned[l];
+      BasicPlant<Sprite200Model>& plant = p.lane->simulator.plant();
+      const double t = p.plan.start_s;
+      const Vector3 c0 = plant.current_in_step(t, p.on);
+      const Vector3 c1{middle.x_mps[l], middle.y_mps[l], middle.z_mps[l]};
+      const Vector3 c2{end.x_mps[l], end.y_mps[l], end.z_mps[l]};
+      // The end's current is the next tick's measurement's: the plant keeps it, as it would
+      // have kept its own evaluation.
+      plant.remember_current_in_step(t + step_s, p.on, c2);
+      set_plant_lane(block, l, p.lane->simulator.state(), p.plan.input, c0, c1, c2, p.plan.base);
+      in_block.push_back(p.lane);
     }
     if (!in_block.empty()) rk4_step_lanes(constants, block, step_s);
     for (std::size_t l = 0; l < in_block.size(); ++l) {

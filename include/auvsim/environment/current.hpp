@@ -14,6 +14,7 @@
 
 #include "auvsim/core/frames.hpp"
 #include "auvsim/core/parameters.hpp"
+#include "auvsim/environment/current_kernel.hpp"
 
 namespace auvsim {
 
@@ -76,8 +77,12 @@ class CurrentField {
  public:
   CurrentField(const CurrentConfig& config, std::uint64_t seed, double duration_s);
 
-  /// Current velocity in {I} at time t [m/s] (the right limit at the switch-on: on from start_s).
+  /// Current velocity in {I} at time t [m/s] (the right limit at the switch-on: on from start_s):
+  /// current_velocity(parts(t_s)) (environment/current_kernel.hpp).
   Vector3 velocity_I(double t_s) const;
+  /// The parts of the velocity at time t: speed, direction before its oscillation, and the
+  /// oscillation's terms.
+  CurrentPartsOf<double> parts(double t_s) const;
   /// The current as seen by an integration step that starts at step_start_s ≤ t_s: zero for a
   /// step that starts before the switch-on (the caller ends such a step at switch_on_s(), so
   /// its last stage sees the left limit), velocity_I(t_s) otherwise.

@@ -119,6 +119,13 @@ class CurrentSampler {
   Vector3 operator()(double t_s) { return sample(t_s, !(t_s < switch_on_s_)); }
   /// v_c at t within an integration step that lies after the switch-on (`on`) or before it.
   Vector3 in_step(double t_s, bool on) { return sample(t_s, on); }
+  /// Remembers `value` as in_step(t_s, on), evaluated elsewhere by the same kernel (a lockstep
+  /// block's lanes, environment/current_lanes.hpp): it must be those bits.
+  void remember(double t_s, bool on, const Vector3& value) {
+    last_t_s_ = t_s;
+    last_on_ = on;
+    last_ = on ? value : Vector3{};
+  }
   const CurrentField& field() const { return field_; }
 
  private:
@@ -236,6 +243,11 @@ class BasicPlant {
   }
   /// v_c at t within an integration step with the current on or off (CurrentSampler::in_step).
   Vector3 current_in_step(double t_s, bool on) { return current_at_.in_step(t_s, on); }
+  /// Takes v_c at t, evaluated by a lockstep driver with the current's own kernel, as
+  /// current_in_step(t_s, on) would give it (CurrentSampler::remember).
+  void remember_current_in_step(double t_s, bool on, const Vector3& value) {
+    current_at_.remember(t_s, on, value);
+  }
   /// v_c at t as the measurement sees it [m/s, {I}].
   Vector3 current_at(double t_s) { return current_at_(t_s); }
   /// The RK4 step length [s].
