@@ -14,16 +14,11 @@
 #include <vector>
 
 #include "auvsim/core/sincos.hpp"
+#include "auvsim/core/ulp.hpp"
 
 namespace {
 
-double ulp_error(double got, long double exact) {
-  const double nearest = static_cast<double>(exact);
-  if (nearest == 0) return got == 0 ? 0 : std::numeric_limits<double>::infinity();
-  const int exponent = std::max(std::ilogb(nearest), std::numeric_limits<double>::min_exponent - 1);
-  const long double ulp = std::ldexp(1.0L, exponent - (std::numeric_limits<double>::digits - 1));
-  return static_cast<double>(std::fabs(static_cast<long double>(got) - exact) / ulp);
-}
+using auvsim::ulp_error;
 
 struct Errors {
   double max = 0;

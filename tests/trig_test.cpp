@@ -12,20 +12,13 @@
 #include <vector>
 
 #include "auvsim/core/sincos.hpp"
+#include "auvsim/core/ulp.hpp"
 
 namespace {
 
+using auvsim::ulp_error;
 using auvsim::trig::LaneBody;
 using auvsim::trig::sincos_of;
-
-/// |got − exact| in units in the last place of the double nearest `exact`.
-double ulp_error(double got, long double exact) {
-  const double nearest = static_cast<double>(exact);
-  if (nearest == 0) return got == 0 ? 0 : std::numeric_limits<double>::infinity();
-  const int exponent = std::max(std::ilogb(nearest), std::numeric_limits<double>::min_exponent - 1);
-  const long double ulp = std::ldexp(1.0L, exponent - (std::numeric_limits<double>::digits - 1));
-  return static_cast<double>(std::fabs(static_cast<long double>(got) - exact) / ulp);
-}
 
 /// Arguments that stress the reduction and the kernels: tiny ones, the neighbours of multiples
 /// of π/2 and of odd multiples of π/4 (where the quadrant changes), and uniform draws up to the
