@@ -260,24 +260,36 @@ inline double cos(double x) {
   return value_of<double>(bits ^ ((((r.quadrant + 1u) >> 1) & 1u) != 0 ? kSignBit : 0));
 }
 
-/// sin and cos of N lanes (N = 2, 4 or 8) held in arrays: the vector kernel, then each lane
-/// beyond the limit from sincos_of (so every lane equals sincos_of of its argument bit for bit).
+/// sin and cos over the value type: sincos_of for a double; for lanes the vector kernel, each
+/// lane beyond the reduction's limit from sincos_of (so every lane equals it bit for bit).
+template <class V>
+inline __attribute__((always_inline)) SinCosOf<V> sincos_value(const V& x) {
+  if constexpr (std::is_same_v<V, double>) {
+    const SinCos s = sincos_of(x);
+    return {s.sin, s.cos};
+  } else {
+    SinCosOf<V> out = sincos_reduced(x);
+    for (std::size_t i = 0; i < sizeof(V) / sizeof(double); ++i) {
+      if (beyond_reduction_limit(x[i])) {
+        const SinCos s = sincos_of(x[i]);
+        out.sin[i] = s.sin;
+        out.cos[i] = s.cos;
+      }
+    }
+    return out;
+  }
+}
+
+/// sincos_value of N lanes (N = 2, 4 or 8) held in arrays.
 template <class V, std::size_t N>
 inline __attribute__((always_inline)) void sin_cos_lanes(const double* x, double* sin_out,
                                                          double* cos_out) {
   static_assert(sizeof(V) == N * sizeof(double));
   V v;
   __builtin_memcpy(&v, x, sizeof(V));
-  const SinCosOf<V> out = sincos_reduced(v);
+  const SinCosOf<V> out = sincos_value(v);
   __builtin_memcpy(sin_out, &out.sin, sizeof(V));
   __builtin_memcpy(cos_out, &out.cos, sizeof(V));
-  for (std::size_t i = 0; i < N; ++i) {
-    if (beyond_reduction_limit(x[i])) {
-      const SinCos s = sincos_of(x[i]);
-      sin_out[i] = s.sin;
-      cos_out[i] = s.cos;
-    }
-  }
 }
 
 /// The lane bodies this build has: scalar (one double at a time), SSE2 (2 lanes), AVX2 (4),

@@ -8,6 +8,7 @@
 //   any_of, all_of     whether m holds in some or every lane (to skip work no lane needs)
 //   splat<V>(x)        x in every lane
 //   lane_count<V>      1 for a double, N for N lanes
+// and trig::sincos_value (core/sincos.hpp), the sine and cosine over it.
 #pragma once
 
 #include <bit>
@@ -67,26 +68,6 @@ inline V splat(double x) {
     return x;
   } else {
     return V{} + x;
-  }
-}
-
-/// sin and cos over the value type: trig::sincos_of for a double; for lanes the vector kernel,
-/// each lane beyond the reduction's limit from sincos_of (so every lane equals it bit for bit).
-template <class V>
-inline __attribute__((always_inline)) trig::SinCosOf<V> sincos_value(const V& x) {
-  if constexpr (std::is_same_v<V, double>) {
-    const SinCos s = trig::sincos_of(x);
-    return {s.sin, s.cos};
-  } else {
-    trig::SinCosOf<V> out = trig::sincos_reduced(x);
-    for (std::size_t i = 0; i < lane_count<V>; ++i) {
-      if (trig::beyond_reduction_limit(x[i])) {
-        const SinCos s = trig::sincos_of(x[i]);
-        out.sin[i] = s.sin;
-        out.cos[i] = s.cos;
-      }
-    }
-    return out;
   }
 }
 

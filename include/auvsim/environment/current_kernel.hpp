@@ -40,12 +40,12 @@ inline __attribute__((always_inline)) VelocityOf<V> current_velocity(const Curre
   V heading = p.heading_rad;
   V elevation = p.elevation_rad;
   if (any_of(p.varying)) {
-    const V wave = sincos_value(p.angular_frequency_radps * p.t_s).sin;
+    const V wave = trig::sincos_value(p.angular_frequency_radps * p.t_s).sin;
     heading = select(p.varying, heading + p.heading_amplitude_rad * wave, heading);
     elevation = select(p.varying, elevation + p.elevation_amplitude_rad * wave, elevation);
   }
-  const trig::SinCosOf<V> h = sincos_value(heading);
-  const trig::SinCosOf<V> e = sincos_value(elevation);
+  const trig::SinCosOf<V> h = trig::sincos_value(heading);
+  const trig::SinCosOf<V> e = trig::sincos_value(elevation);
   const V zero{};
   return {select(still, zero, p.speed_mps * e.cos * h.cos),
           select(still, zero, p.speed_mps * e.cos * h.sin),
