@@ -25,27 +25,18 @@ const std::vector<double>& angles() {
   return x;
 }
 
-void BM_SinCos_libm(benchmark::State& state) {
-  const std::vector<double>& x = angles();
-  std::vector<double> s(x.size()), c(x.size());
-  for (auto _ : state) {
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      s[i] = std::sin(x[i]);
-      c[i] = std::cos(x[i]);
-    }
-    benchmark::DoNotOptimize(s.data());
-    benchmark::DoNotOptimize(c.data());
-  }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * x.size()));
-}
-BENCHMARK(BM_SinCos_libm);
+/// The C library's pair and auvsim's, as one callable each.
+auvsim::SinCos libm_sincos(double a) { return {std::sin(a), std::cos(a)}; }
+auvsim::SinCos own_sincos(double a) { return auvsim::trig::sincos_of(a); }
 
-void BM_SinCos_auvsim(benchmark::State& state) {
+/// Throughput: independent calls, which the processor may overlap.
+template <auvsim::SinCos (*SinCosOf)(double)>
+void BM_SinCos_independent(benchmark::State& state) {
   const std::vector<double>& x = angles();
   std::vector<double> s(x.size()), c(x.size());
   for (auto _ : state) {
     for (std::size_t i = 0; i < x.size(); ++i) {
-      const auvsim::SinCos v = auvsim::trig::sincos_of(x[i]);
+      const auvsim::SinCos v = SinCosOf(x[i]);
       s[i] = v.sin;
       c[i] = v.cos;
     }
@@ -54,38 +45,29 @@ void BM_SinCos_auvsim(benchmark::State& state) {
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * x.size()));
 }
-BENCHMARK(BM_SinCos_auvsim);
 
 // Latency, as a run meets it: each argument depends on the previous result (x_i + 10⁻³ sin),
 // so the calls cannot overlap. Half the angles are below 0.78 rad (the pitch), half up to 4π.
-void BM_SinCos_chained_libm(benchmark::State& state) {
+template <auvsim::SinCos (*SinCosOf)(double)>
+void BM_SinCos_chained(benchmark::State& state) {
   const std::vector<double>& x = angles();
   for (auto _ : state) {
     double carry = 0;
     for (std::size_t i = 0; i < x.size(); ++i) {
       const double a = (i % 2 == 0 ? x[i] * 0.0625 : x[i]) + 1e-3 * carry;
-      carry = std::sin(a) + std::cos(a);
-    }
-    benchmark::DoNotOptimize(carry);
-  }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * x.size()));
-}
-BENCHMARK(BM_SinCos_chained_libm);
-
-void BM_SinCos_chained_auvsim(benchmark::State& state) {
-  const std::vector<double>& x = angles();
-  for (auto _ : state) {
-    double carry = 0;
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      const double a = (i % 2 == 0 ? x[i] * 0.0625 : x[i]) + 1e-3 * carry;
-      const auvsim::SinCos v = auvsim::trig::sincos_of(a);
+      const auvsim::SinCos v = SinCosOf(a);
       carry = v.sin + v.cos;
     }
     benchmark::DoNotOptimize(carry);
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * x.size()));
 }
-BENCHMARK(BM_SinCos_chained_auvsim);
+
+// The names docs/performance.md cites.
+BENCHMARK(BM_SinCos_independent<libm_sincos>)->Name("BM_SinCos_libm");
+BENCHMARK(BM_SinCos_independent<own_sincos>)->Name("BM_SinCos_auvsim");
+BENCHMARK(BM_SinCos_chained<libm_sincos>)->Name("BM_SinCos_chained_libm");
+BENCHMARK(BM_SinCos_chained<own_sincos>)->Name("BM_SinCos_chained_auvsim");
 
 void BM_SinCos_lanes(benchmark::State& state) {
   const auto body = static_cast<auvsim::trig::LaneBody>(state.range(0));
