@@ -53,14 +53,12 @@ void run_block(std::span<const Scenario> scenarios, std::span<LockstepRun> outco
     bool on;
   };
   std::vector<Planned> planned;
-  std::vector<Lane*> in_block;
   std::vector<Lane*> running;
   for (auto& lane : lanes) running.push_back(lane.get());
   const auto fail = [](Lane& lane, const SimulationError& error) {
     lane.outcome->error = error.in_file_if_unnamed(lane.scenario->file);
   };
   while (!running.empty()) {
-    in_block.clear();
     planned.clear();
     std::vector<Lane*> still_running;
     for (Lane* lane : running) {
@@ -109,15 +107,14 @@ void run_block(std::span<const Scenario> scenarios, std::span<LockstepRun> outco
       const Vector3 c0 = plant.current_in_step(t, p.on);
       const Vector3 c1{middle.x_mps[l], middle.y_mps[l], middle.z_mps[l]};
       const Vector3 c2{end.x_mps[l], end.y_mps[l], end.z_mps[l]};
-      // The end's current is the next tick's measurement's: the plant keeps it, as it would
-      // have kept its own evaluation.
+      // The plant keeps the end's current as its last evaluation, as its own step would have:
+      // the next tick reuses it where its time is the same to the bit.
       plant.remember_current_in_step(t + step_s, p.on, c2);
       set_plant_lane(block, l, p.lane->simulator.state(), p.plan.input, c0, c1, c2, p.plan.base);
-      in_block.push_back(p.lane);
     }
-    if (!in_block.empty()) rk4_step_lanes(constants, block, step_s);
-    for (std::size_t l = 0; l < in_block.size(); ++l) {
-      Lane& lane = *in_block[l];
+    if (!planned.empty()) rk4_step_lanes(constants, block, step_s);
+    for (std::size_t l = 0; l < planned.size(); ++l) {
+      Lane& lane = *planned[l].lane;
       try {
         ++lane.outcome->ticks_in_lanes;
         lane.simulator.end_step(plant_lane_state(block, l));
