@@ -6,7 +6,6 @@
 //                      64-bit lanes for vectors
 //   select(m, a, b)    a where m holds, else b (m ? a : b, lane by lane)
 //   any_of, all_of     whether m holds in some or every lane (to skip work no lane needs)
-//   splat<V>(x)        x in every lane
 //   lane_count<V>      1 for a double, N for N lanes
 // and trig::sincos_value (core/sincos.hpp), the sine and cosine over it.
 #pragma once
@@ -60,15 +59,6 @@ requires(!std::is_same_v<M, bool>) inline bool all_of(const M& m) {
     if (m[i] == 0) return false;
   }
   return true;
-}
-
-template <class V>
-inline V splat(double x) {
-  if constexpr (std::is_same_v<V, double>) {
-    return x;
-  } else {
-    return V{} + x;
-  }
 }
 
 }  // namespace auvsim
