@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -48,8 +49,9 @@ RunMetrics metrics_at(Scenario scenario, double plant_step_s, double control_per
 }
 
 Scenario paper_case(int number, const char* family) {
-  Scenario scenario = load_scenario(std::string(AUVSIM_SOURCE_DIR) + "/data/scenarios/case" +
-                                    std::to_string(number) + ".toml");
+  Scenario scenario = load_scenario((std::filesystem::path(AUVSIM_SOURCE_DIR) / "data/scenarios" /
+                                     ("case" + std::to_string(number) + ".toml"))
+                                        .string());
   const ControllerType type = *parse_controller_type(family);
   select_controller_family(scenario, type, type);
   return scenario;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <filesystem>
 #include <span>
 #include <string>
 #include <vector>
@@ -26,7 +27,7 @@ namespace {
 using namespace auvsim;
 
 std::string source(const std::string& relative) {
-  return std::string(AUVSIM_SOURCE_DIR) + "/" + relative;
+  return (std::filesystem::path(AUVSIM_SOURCE_DIR) / relative).string();
 }
 
 PlantState cruising_state() {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <filesystem>
 #include <string>
 
 #include "auvsim/io/scenario_file.hpp"
@@ -10,8 +11,10 @@
 
 namespace auvsim::test {
 
+/// `relative` inside the source tree. Joined as a path: GCC 12 -O3 gives a false
+/// -Warray-bounds on `std::string(literal) + "/" + ...` for some source-tree path lengths.
 inline std::string source_path(const std::string& relative) {
-  return std::string(AUVSIM_SOURCE_DIR) + "/" + relative;
+  return (std::filesystem::path(AUVSIM_SOURCE_DIR) / relative).string();
 }
 
 inline Vehicle sprite200() { return load_vehicle(source_path("data/vehicles/sprite200.toml")); }

@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <cstdlib>
+#include <filesystem>
 #include <new>
 
 #include "auvsim/control/factory.hpp"
@@ -38,8 +39,9 @@ long allocations_of(const auto& work) {
 }
 
 Scenario case_scenario(int number, const std::string& family) {
-  Scenario s = load_scenario(std::string(AUVSIM_SOURCE_DIR) + "/data/scenarios/case" +
-                             std::to_string(number) + ".toml");
+  Scenario s = load_scenario((std::filesystem::path(AUVSIM_SOURCE_DIR) / "data/scenarios" /
+                              ("case" + std::to_string(number) + ".toml"))
+                                 .string());
   const ControllerType type = *parse_controller_type(family);
   select_controller_family(s, type, type);
   return s;

@@ -23,7 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string source_path(const std::string& relative) {
-  return std::string(AUVSIM_SOURCE_DIR) + "/" + relative;
+  return (std::filesystem::path(AUVSIM_SOURCE_DIR) / relative).string();
 }
 
 /// A fresh temporary folder, removed at the end of the test.
