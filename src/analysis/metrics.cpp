@@ -86,7 +86,9 @@ void FinAccumulator::add(double t_s, double angle_rad) {
   const double lowpass_tau = 1.0 / (2.0 * kPi * FinMetrics::kHighFrequencyCutoff_Hz);
   const double dt = t_s - previous_t_;
   total_ += std::abs(angle_rad - previous_angle_);
-  if (dt != lowpass_dt_) {  // the tick's length repeats: one exp per distinct length
+  // The tick's length repeats, up to the rounding of k·T − (k−1)·T: one exp per length, lengths
+  // within 1e-9 relative of the last counted as it.
+  if (!(std::abs(dt - lowpass_dt_) <= 1e-9 * lowpass_dt_)) {
     lowpass_dt_ = dt;
     lowpass_alpha_ = 1.0 - std::exp(-dt / lowpass_tau);
   }

@@ -77,7 +77,7 @@ void run_block(std::span<const Scenario> scenarios, std::span<LockstepRun> outco
           const CurrentField& field = sim.plant().current();
           if (*on) {
             set_current_lane(middle, l, field.parts(t + 0.5 * step_s));
-            set_current_lane(end, l, field.parts(t + step_s));
+            set_current_lane(end, l, field.parts(sim.plant().next_tick_s()));
           } else {
             clear_current_lane(middle, l);
             clear_current_lane(end, l);
@@ -103,13 +103,13 @@ void run_block(std::span<const Scenario> scenarios, std::span<LockstepRun> outco
     for (std::size_t l = 0; l < planned.size(); ++l) {
       const Planned& p = planned[l];
       BasicPlant<Sprite200Model>& plant = p.lane->simulator.plant();
-      const double t = p.plan.start_s;
-      const Vector3 c0 = plant.current_in_step(t, p.on);
+      const Vector3 c0 = plant.current_in_step(p.plan.start_s, p.on);
       const Vector3 c1{middle.x_mps[l], middle.y_mps[l], middle.z_mps[l]};
       const Vector3 c2{end.x_mps[l], end.y_mps[l], end.z_mps[l]};
       // The plant keeps the end's current as its last evaluation, as its own step would have:
-      // the next tick reuses it where its time is the same to the bit.
-      plant.remember_current_in_step(t + step_s, p.on, c2);
+      // the next tick's measurement reuses it (the same time, unless the current switches on
+      // there).
+      plant.remember_current_in_step(plant.next_tick_s(), p.on, c2);
       set_plant_lane(block, l, p.lane->simulator.state(), p.plan.input, c0, c1, c2, p.plan.base);
     }
     if (!planned.empty()) rk4_step_lanes(constants, block, step_s);

@@ -43,14 +43,15 @@ struct StageBaseOf<Model> {
 };
 
 namespace detail {
-/// RK4 (core/rk4.hpp) of `derive(state, current_I)`, with the current at t, t + h/2 and t + h
-/// and the model's projection applied to the result.
+/// RK4 (core/rk4.hpp) of `derive(state, current_I)`, with the current at t, t + h/2 and end_t
+/// (t + h in exact arithmetic) and the model's projection applied to the result.
 template <VehicleModel Model, class CurrentAt, class Derive>
 typename Model::State rk4_stages(const Model& model, const typename Model::State& s,
-                                 CurrentAt& current_at, double t, double h, const Derive& derive) {
+                                 CurrentAt& current_at, double t, double h, double end_t,
+                                 const Derive& derive) {
   const Vector3 c0 = current_at(t);
   const Vector3 c1 = current_at(t + 0.5 * h);
-  const Vector3 c2 = current_at(t + h);
+  const Vector3 c2 = current_at(end_t);
   typename Model::State out = rk4_combination(s, h, [&](const typename Model::State& x, int stage) {
     return derive(x, stage == 0 ? c0 : stage == 3 ? c2 : c1);
   });
@@ -59,17 +60,29 @@ typename Model::State rk4_stages(const Model& model, const typename Model::State
 }
 }  // namespace detail
 
-/// rk4_step of a StagedVehicleModel with the stage base of s given (model.stage_base(s)).
+/// rk4_step of a StagedVehicleModel with the stage base of s given (model.stage_base(s)), and
+/// the last stage's current taken at end_t: the step's end t + h in exact arithmetic, given by a
+/// caller whose step ends on a time it evaluates again (the plant: the next tick's k·T, which
+/// t + h may miss by a rounding), so that the current there is evaluated once.
+template <StagedVehicleModel Model, class CurrentAt>
+requires std::invocable<CurrentAt&, double>
+typename Model::State rk4_step(const Model& model, const typename Model::State& s,
+                               const typename Model::StageBase& base,
+                               const typename Model::Input& input, CurrentAt&& current_at, double t,
+                               double h, double end_t) {
+  return detail::rk4_stages(model, s, current_at, t, h, end_t,
+                            [&](const typename Model::State& x, const Vector3& current_I) {
+                              return model.derivative(x, input, current_I, base);
+                            });
+}
+/// rk4_step of a StagedVehicleModel with the stage base of s given, the last stage at t + h.
 template <StagedVehicleModel Model, class CurrentAt>
 requires std::invocable<CurrentAt&, double>
 typename Model::State rk4_step(const Model& model, const typename Model::State& s,
                                const typename Model::StageBase& base,
                                const typename Model::Input& input, CurrentAt&& current_at, double t,
                                double h) {
-  return detail::rk4_stages(model, s, current_at, t, h,
-                            [&](const typename Model::State& x, const Vector3& current_I) {
-                              return model.derivative(x, input, current_I, base);
-                            });
+  return rk4_step(model, s, base, input, current_at, t, h, t + h);
 }
 
 /// One RK4 step of length h from time t with the input held and the current evaluated at t,
@@ -80,10 +93,19 @@ requires std::invocable<CurrentAt&, double>
 typename Model::State rk4_step(const Model& model, const typename Model::State& s,
                                const typename Model::Input& input, CurrentAt&& current_at, double t,
                                double h) {
+  return rk4_step(model, s, input, current_at, t, h, t + h);
+}
+/// rk4_step with the last stage's current taken at end_t (t + h in exact arithmetic; see the
+/// staged overload).
+template <VehicleModel Model, class CurrentAt>
+requires std::invocable<CurrentAt&, double>
+typename Model::State rk4_step(const Model& model, const typename Model::State& s,
+                               const typename Model::Input& input, CurrentAt&& current_at, double t,
+                               double h, double end_t) {
   if constexpr (StagedVehicleModel<Model>) {
-    return rk4_step(model, s, model.stage_base(s), input, current_at, t, h);
+    return rk4_step(model, s, model.stage_base(s), input, current_at, t, h, end_t);
   } else {
-    return detail::rk4_stages(model, s, current_at, t, h,
+    return detail::rk4_stages(model, s, current_at, t, h, end_t,
                               [&](const typename Model::State& x, const Vector3& current_I) {
                                 return model.derivative(x, input, current_I);
                               });
@@ -217,10 +239,12 @@ class BasicPlant {
   void integrate(const typename Model::Input& input, const StageBase& base) {
     if (done()) throw std::logic_error("Plant::step: the run is already at its end");
     const double t = time_s();
-    const double next_tick_s = static_cast<double>(tick_ + 1) * timing_.control_period_s;
+    const double tick_end_s = next_tick_s();
     for (int k = 0; k < substeps_; ++k) {
       const double start_s = t + k * step_s_;
-      const double end_s = k + 1 == substeps_ ? next_tick_s : start_s + step_s_;
+      // Where the next substep starts (the next tick for the last): the last stage's current is
+      // evaluated there, and the next substep's (or tick's) first stage reuses it.
+      const double end_s = k + 1 == substeps_ ? tick_end_s : t + (k + 1) * step_s_;
       integrate_substep(start_s, step_s_, end_s, input, k == 0 ? &base : nullptr);
     }
   }
@@ -232,12 +256,11 @@ class BasicPlant {
 
   /// Where the current tick's step is one RK4 step of plant_step_s() with the current on or
   /// off throughout (no substeps, no split at the switch-on): whether the current is on. Such
-  /// a step is rk4_step(model(), state(), base, input, current at t, t + h/2 and t + h from
-  /// current_in_step, t, h), which ends with model().project.
+  /// a step is rk4_step(model(), state(), base, input, current at t, t + h/2 and
+  /// next_tick_s() from current_in_step, t, h, next_tick_s()), which ends with model().project.
   std::optional<bool> plain_step_current_on() const {
     if (substeps_ != 1) return std::nullopt;
-    const double next_tick_s = static_cast<double>(tick_ + 1) * timing_.control_period_s;
-    const SubstepPlan substep = plan_substep(time_s(), step_s_, next_tick_s);
+    const SubstepPlan substep = plan_substep(time_s(), step_s_, next_tick_s());
     if (substep.split) return std::nullopt;
     return substep.current_on;
   }
@@ -250,6 +273,8 @@ class BasicPlant {
   }
   /// v_c at t as the measurement sees it [m/s, {I}].
   Vector3 current_at(double t_s) { return current_at_(t_s); }
+  /// The time of the next tick [s]: (tick + 1) · control period, where this tick's step ends.
+  double next_tick_s() const { return static_cast<double>(tick_ + 1) * timing_.control_period_s; }
   /// The RK4 step length [s].
   double plant_step_s() const { return step_s_; }
 
@@ -298,23 +323,24 @@ class BasicPlant {
                          const typename Model::Input& input, const StageBase* base) {
     const SubstepPlan plan = plan_substep(start_s, h_s, end_s);
     if (!plan.split) {
-      integrate_piece(start_s, h_s, plan.current_on, input, base);
+      integrate_piece(start_s, h_s, end_s, plan.current_on, input, base);
     } else {
       const double on = current_at_.field().switch_on_s();
-      integrate_piece(start_s, on - start_s, false, input, base);
-      integrate_piece(on, (start_s + h_s) - on, true, input, nullptr);
+      integrate_piece(start_s, on - start_s, on, false, input, base);
+      integrate_piece(on, (start_s + h_s) - on, end_s, true, input, nullptr);
     }
   }
-  /// One RK4 step [start, start + h] with the current on or off throughout.
-  void integrate_piece(double start_s, double h_s, bool current_on,
+  /// One RK4 step [start, start + h] with the current on or off throughout; its last stage's
+  /// current at end_s (start + h in exact arithmetic).
+  void integrate_piece(double start_s, double h_s, double end_s, bool current_on,
                        const typename Model::Input& input, const StageBase* base) {
     const auto current = [&](double at) { return current_at_.in_step(at, current_on); };
     if constexpr (StagedVehicleModel<Model>) {
       state_ = rk4_step(model_, state_, base ? *base : model_.stage_base(state_), input, current,
-                        start_s, h_s);
+                        start_s, h_s, end_s);
     } else {
       (void)base;
-      state_ = rk4_step(model_, state_, input, current, start_s, h_s);
+      state_ = rk4_step(model_, state_, input, current, start_s, h_s, end_s);
     }
   }
 
