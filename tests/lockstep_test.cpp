@@ -186,6 +186,37 @@ TEST(LockstepTest, TheStepPartsRefuseToRunOutOfOrder) {
   EXPECT_THROW(simulator.end_step(), std::logic_error);
 }
 
+TEST(LockstepTest, AGivenStageBaseIsTakenOnlyForTheStateItWasGivenWith) {
+  // A lockstep block hands each simulator the next tick's attitude trigonometry with its
+  // integrated state; a base that does not belong to the state must never be used.
+  const Scenario scenario = paper_case(4, "bismc");
+  Simulator reference = make_simulator(scenario);
+  reference.step();
+  AttitudeTrig marked = reference.model().stage_base(reference.state());
+  marked.theta.sin = 0.25;  // not the state's: shows which base a plan took
+
+  Simulator given = make_simulator(scenario);
+  ASSERT_TRUE(given.begin_step().has_value());
+  given.end_step(reference.state(), marked);
+  const auto taken = given.begin_step();
+  ASSERT_TRUE(taken.has_value());
+  EXPECT_EQ(taken->base.theta.sin, 0.25);  // the state is the one the base came with
+
+  Simulator changed = make_simulator(scenario);
+  ASSERT_TRUE(changed.begin_step().has_value());
+  changed.end_step(reference.state(), marked);
+  PlantState other = reference.state();
+  other[kTheta] += 0.01;
+  changed.plant().set_state(other);
+  const auto computed = changed.begin_step();
+  ASSERT_TRUE(computed.has_value());
+  const AttitudeTrig expected = changed.model().stage_base(other);
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(computed->base.theta.sin),
+            std::bit_cast<std::uint64_t>(expected.theta.sin));
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(computed->base.psi.cos),
+            std::bit_cast<std::uint64_t>(expected.psi.cos));
+}
+
 TEST(LockstepTest, AnInvalidScenarioIsRefusedBeforeAnyRun) {
   std::vector<Scenario> scenarios{paper_case(1, "bc"), paper_case(1, "bc")};
   scenarios[1].timing.duration_s = -1;

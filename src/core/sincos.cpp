@@ -76,6 +76,12 @@ bool lane_body_available(LaneBody body) {
   return false;
 }
 
+LaneBody preferred_lane_body() {
+  static const LaneBody body =
+      lane_body_available(LaneBody::avx2) ? LaneBody::avx2 : LaneBody::sse2;
+  return body;
+}
+
 void sin_cos_batch(LaneBody body, const double* x, double* sin_out, double* cos_out,
                    std::size_t count) {
   if (!lane_body_available(body)) {

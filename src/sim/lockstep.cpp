@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <memory>
+#include <utility>
 
+#include "auvsim/core/sincos.hpp"
 #include "auvsim/environment/current_lanes.hpp"
 #include "auvsim/model/sprite200_lanes.hpp"
 #include "auvsim/sim/simulate.hpp"
@@ -53,14 +55,17 @@ void run_block(std::span<const Scenario> scenarios, std::span<LockstepRun> outco
     bool on;
   };
   std::vector<Planned> planned;
-  std::vector<Lane*> running;
+  std::vector<Lane*> running, still_running;
   for (auto& lane : lanes) running.push_back(lane.get());
+  const trig::LaneBody lane_body = trig::preferred_lane_body();
+  alignas(64) double next_sin_theta[kPlantLanes], next_cos_theta[kPlantLanes];
+  alignas(64) double next_sin_psi[kPlantLanes], next_cos_psi[kPlantLanes];
   const auto fail = [](Lane& lane, const SimulationError& error) {
     lane.outcome->error = error.in_file_if_unnamed(lane.scenario->file);
   };
   while (!running.empty()) {
     planned.clear();
-    std::vector<Lane*> still_running;
+    still_running.clear();
     for (Lane* lane : running) {
       Simulator& sim = lane->simulator;
       try {
@@ -112,18 +117,28 @@ void run_block(std::span<const Scenario> scenarios, std::span<LockstepRun> outco
       plant.remember_current_in_step(plant.next_tick_s(), p.on, c2);
       set_plant_lane(block, l, p.lane->simulator.state(), p.plan.input, c0, c1, c2, p.plan.base);
     }
-    if (!planned.empty()) rk4_step_lanes(constants, block, step_s);
+    if (!planned.empty()) {
+      rk4_step_lanes(constants, block, step_s);
+      // The next tick's attitude sines and cosines (its stage base), in lanes.
+      trig::sin_cos_batch(lane_body, block.state[kTheta], next_sin_theta, next_cos_theta,
+                          kPlantLanes);
+      trig::sin_cos_batch(lane_body, block.state[kPsi], next_sin_psi, next_cos_psi, kPlantLanes);
+    }
     for (std::size_t l = 0; l < planned.size(); ++l) {
       Lane& lane = *planned[l].lane;
       try {
         ++lane.outcome->ticks_in_lanes;
-        lane.simulator.end_step(plant_lane_state(block, l));
+        const AttitudeTrig next_base{block.state[kTheta][l],
+                                     block.state[kPsi][l],
+                                     {next_sin_theta[l], next_cos_theta[l]},
+                                     {next_sin_psi[l], next_cos_psi[l]}};
+        lane.simulator.end_step(plant_lane_state(block, l), next_base);
       } catch (const SimulationError& error) {
         fail(lane, error);
         std::erase(still_running, &lane);
       }
     }
-    running = std::move(still_running);
+    std::swap(running, still_running);
   }
 }
 

@@ -299,6 +299,11 @@ enum class LaneBody { scalar, sse2, avx2, avx512 };
 /// Whether this processor can run `body`.
 bool lane_body_available(LaneBody body);
 
+/// The body the simulation's lanes use, chosen once when first asked: AVX2 where the processor
+/// has it, else SSE2. AVX-512 is not chosen: whole lockstep runs were slower with AVX-512
+/// bodies on the processor measured (docs/performance.md).
+LaneBody preferred_lane_body();
+
 /// sin and cos of every x[i] with the chosen body (the remainder past a multiple of its width
 /// by sincos_of); every result equals sincos_of(x[i]) bit for bit. Throws std::invalid_argument
 /// for a body the processor cannot run.

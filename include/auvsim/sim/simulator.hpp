@@ -19,9 +19,11 @@
 
 #include <concepts>
 #include <cstddef>
+#include <cstring>
 #include <limits>
 #include <optional>
 #include <stdexcept>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -85,6 +87,14 @@ class BasicSimulator {
     plant_.set_state(integrated);
     end_step();
   }
+  /// end_step(integrated) with the stage base of `integrated` given, computed elsewhere with
+  /// model().stage_base's bits (a lockstep block's lanes): the next tick's begin_step takes it
+  /// instead of computing it, if the plant's state is then still `integrated` to the bit.
+  void end_step(const State& integrated, const StageBase& base) requires StagedVehicleModel<Model> {
+    end_step(integrated);
+    given_base_ = base;
+    given_base_state_ = integrated;
+  }
 
   /// Steps until time_s() ≥ t_s or the run is done.
   void advance_to(double t_s);
@@ -119,6 +129,8 @@ class BasicSimulator {
   bool planned_ = false;     ///< begin_step planned this tick; end_step not yet called
   bool integrated_ = false;  ///< the planned tick was integrated
   std::vector<TickSink*> sinks_;
+  std::optional<StageBase> given_base_;  ///< end_step's stage base of given_base_state_
+  State given_base_state_{};
 };
 
 /// The simulator of the paper's vehicle.
@@ -149,7 +161,11 @@ std::optional<typename BasicSimulator<Model>::TickPlan> BasicSimulator<Model>::b
   StageBase base{};
   Measurement m;
   if constexpr (StagedVehicleModel<Model>) {
-    base = plant_.model().stage_base(plant_.state());
+    static_assert(std::is_trivially_copyable_v<State>);
+    const bool given =
+        given_base_ && std::memcmp(&given_base_state_, &plant_.state(), sizeof(State)) == 0;
+    base = given ? *given_base_ : plant_.model().stage_base(plant_.state());
+    given_base_.reset();
     m = plant_.measure(base);
   } else {
     m = plant_.measure();
