@@ -43,6 +43,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 # The library: one folder per part (docs/architecture.md).
 add_library(auvsim
   src/core/frames.cpp
+  src/core/lane_body.cpp
   src/core/sincos.cpp
   src/core/text.cpp
   src/core/parameter_block.cpp

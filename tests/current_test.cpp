@@ -6,11 +6,13 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "auvsim/core/numeric.hpp"
 #include "auvsim/core/text.hpp"
 #include "auvsim/environment/current_lanes.hpp"
+#include "test_support.hpp"
 
 namespace auvsim {
 namespace {
@@ -69,13 +71,18 @@ TEST(CurrentTest, LanesEqualEachRunsVelocityBitForBit) {
         clear_current_lane(lanes, l);
       }
     }
-    evaluate_current_lanes(lanes);
-    for (std::size_t l = 0; l < kCurrentLanes; ++l) {
-      const Vector3 v =
-          l < fields.size() ? fields[l].velocity_I(t + 0.001 * static_cast<double>(l)) : Vector3{};
-      ASSERT_EQ(bits(lanes.x_mps[l]), bits(v.x)) << "lane " << l << " at " << t << " s";
-      ASSERT_EQ(bits(lanes.y_mps[l]), bits(v.y)) << "lane " << l << " at " << t << " s";
-      ASSERT_EQ(bits(lanes.z_mps[l]), bits(v.z)) << "lane " << l << " at " << t << " s";
+    for (LaneBody body : test::available_lane_bodies()) {
+      SCOPED_TRACE(std::string(lane_body_name(body)));
+      CurrentLanes evaluated = lanes;
+      evaluate_current_lanes(evaluated, body);
+      for (std::size_t l = 0; l < kCurrentLanes; ++l) {
+        const Vector3 v = l < fields.size()
+                              ? fields[l].velocity_I(t + 0.001 * static_cast<double>(l))
+                              : Vector3{};
+        ASSERT_EQ(bits(evaluated.x_mps[l]), bits(v.x)) << "lane " << l << " at " << t << " s";
+        ASSERT_EQ(bits(evaluated.y_mps[l]), bits(v.y)) << "lane " << l << " at " << t << " s";
+        ASSERT_EQ(bits(evaluated.z_mps[l]), bits(v.z)) << "lane " << l << " at " << t << " s";
+      }
     }
   }
 }

@@ -59,16 +59,21 @@ TEST(LockstepTest, EveryLaneIsTheScalarRk4StepBitForBit) {
                    model.stage_base(s));
   }
   const double h = 0.01;
-  rk4_step_lanes(model.constants(), lanes, h);
-  for (std::size_t l = 0; l < kPlantLanes; ++l) {
-    const auto current_at = [&](double t) {
-      return t == 0 ? currents[l][0] : t == 0.5 * h ? currents[l][1] : currents[l][2];
-    };
-    const PlantState expected = rk4_step(model, states[l], inputs[l], current_at, 0.0, h);
-    const PlantState actual = plant_lane_state(lanes, l);
-    for (int i = 0; i < kStateSize; ++i) {
-      EXPECT_EQ(std::bit_cast<std::uint64_t>(expected[i]), std::bit_cast<std::uint64_t>(actual[i]))
-          << "lane " << l << ", " << Sprite200Model::state_layout()[i].name;
+  for (LaneBody body : test::available_lane_bodies()) {
+    SCOPED_TRACE(std::string(lane_body_name(body)));
+    PlantLanes stepped = lanes;
+    rk4_step_lanes(model.constants(), stepped, h, body);
+    for (std::size_t l = 0; l < kPlantLanes; ++l) {
+      const auto current_at = [&](double t) {
+        return t == 0 ? currents[l][0] : t == 0.5 * h ? currents[l][1] : currents[l][2];
+      };
+      const PlantState expected = rk4_step(model, states[l], inputs[l], current_at, 0.0, h);
+      const PlantState actual = plant_lane_state(stepped, l);
+      for (int i = 0; i < kStateSize; ++i) {
+        EXPECT_EQ(std::bit_cast<std::uint64_t>(expected[i]),
+                  std::bit_cast<std::uint64_t>(actual[i]))
+            << "lane " << l << ", " << Sprite200Model::state_layout()[i].name;
+      }
     }
   }
 }
@@ -97,15 +102,20 @@ TEST(LockstepTest, RunsGiveSimulateMetricsBitForBit) {
   scenarios.push_back(substeps);
   for (Scenario& s : scenarios) s.timing.duration_s = 60;
 
-  const std::vector<LockstepRun> runs = simulate_lockstep(scenarios);
-  ASSERT_EQ(runs.size(), scenarios.size());
   SimulationOptions metrics_only;
   metrics_only.keep_trace = false;
-  for (std::size_t i = 0; i < scenarios.size(); ++i) {
-    ASSERT_TRUE(runs[i].metrics.has_value()) << i << ": " << runs[i].error->what();
-    EXPECT_FALSE(runs[i].error.has_value());
-    expect_same_bits(simulate(scenarios[i], metrics_only).metrics, *runs[i].metrics,
-                     "scenario " + std::to_string(i));
+  std::vector<RunMetrics> alone;
+  for (const Scenario& s : scenarios) alone.push_back(simulate(s, metrics_only).metrics);
+  std::vector<LockstepRun> runs;
+  for (LaneBody body : test::available_lane_bodies()) {
+    SCOPED_TRACE(std::string(lane_body_name(body)));
+    runs = simulate_lockstep(scenarios, body);
+    ASSERT_EQ(runs.size(), scenarios.size());
+    for (std::size_t i = 0; i < scenarios.size(); ++i) {
+      ASSERT_TRUE(runs[i].metrics.has_value()) << i << ": " << runs[i].error->what();
+      EXPECT_FALSE(runs[i].error.has_value());
+      expect_same_bits(alone[i], *runs[i].metrics, "scenario " + std::to_string(i));
+    }
   }
   // Which ticks took the lanes: every tick of a plain run (6000 in 60 s), all but the one
   // containing the switch-on, none with substeps or another plant than the block's first.

@@ -4,7 +4,9 @@
 #include <array>
 #include <filesystem>
 #include <string>
+#include <vector>
 
+#include "auvsim/core/lane_body.hpp"
 #include "auvsim/io/scenario_file.hpp"
 #include "auvsim/io/vehicle_file.hpp"
 #include "auvsim/sim/scenario.hpp"
@@ -15,6 +17,15 @@ namespace auvsim::test {
 /// -Warray-bounds on `std::string(literal) + "/" + ...` for some source-tree path lengths.
 inline std::string source_path(const std::string& relative) {
   return (std::filesystem::path(AUVSIM_SOURCE_DIR) / relative).string();
+}
+
+/// The vector lane bodies (core/lane_body.hpp) this processor can run, narrowest first.
+inline std::vector<LaneBody> available_lane_bodies() {
+  std::vector<LaneBody> bodies;
+  for (LaneBody body : {LaneBody::sse2, LaneBody::avx2, LaneBody::avx512}) {
+    if (lane_body_available(body)) bodies.push_back(body);
+  }
+  return bodies;
 }
 
 inline Vehicle sprite200() { return load_vehicle(source_path("data/vehicles/sprite200.toml")); }

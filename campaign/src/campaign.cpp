@@ -597,6 +597,9 @@ std::size_t run_campaign(const CampaignSpec& spec, const std::vector<RunKey>& to
                         std::to_string(std::thread::hardware_concurrency()) + " cores)"});
   }
   const unsigned workers = std::max(1u, options.threads);
+  // A lane body the processor cannot run (AUVSIM_LANE_BODY) is refused before any run, not
+  // taken by run_block as a reason to run each sample alone.
+  if (options.lockstep) (void)preferred_lane_body();
 
   const std::size_t block = options.lockstep ? kPlantLanes : 1;
   const auto worker = [&] {

@@ -57,31 +57,6 @@ void batch_avx512(const double* x, double* sin_out, double* cos_out, std::size_t
 
 }  // namespace
 
-bool lane_body_available(LaneBody body) {
-  switch (body) {
-    case LaneBody::scalar:
-    case LaneBody::sse2:
-      return true;
-#if defined(__x86_64__)
-    case LaneBody::avx2:
-      return __builtin_cpu_supports("avx2");
-    case LaneBody::avx512:
-      return __builtin_cpu_supports("avx512f");
-#else
-    case LaneBody::avx2:
-    case LaneBody::avx512:
-      return true;
-#endif
-  }
-  return false;
-}
-
-LaneBody preferred_lane_body() {
-  static const LaneBody body =
-      lane_body_available(LaneBody::avx2) ? LaneBody::avx2 : LaneBody::sse2;
-  return body;
-}
-
 void sin_cos_batch(LaneBody body, const double* x, double* sin_out, double* cos_out,
                    std::size_t count) {
   if (!lane_body_available(body)) {

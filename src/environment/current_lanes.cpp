@@ -3,6 +3,8 @@
 #include "auvsim/environment/current_lanes.hpp"
 
 #include <cstring>
+#include <stdexcept>
+#include <string>
 
 namespace auvsim {
 
@@ -35,12 +37,8 @@ void clear_current_lane(CurrentLanes& lanes, std::size_t lane) {
   set_current_lane(lanes, lane, CurrentPartsOf<double>{});
 }
 
-// One body per instruction set where the compiler supports choosing at load time (GCC's
-// function multi-versioning); the shipped build assumes nothing beyond x86-64.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-__attribute__((target_clones("avx2", "default")))
-#endif
-void evaluate_current_lanes(CurrentLanes& lanes) {
+namespace {
+inline __attribute__((always_inline)) void evaluate(CurrentLanes& lanes) {
   CurrentPartsOf<Lanes> p;
   p.t_s = load(lanes.t_s);
   p.speed_mps = load(lanes.speed_mps);
@@ -54,6 +52,28 @@ void evaluate_current_lanes(CurrentLanes& lanes) {
   store(v.x, lanes.x_mps);
   store(v.y, lanes.y_mps);
   store(v.z, lanes.z_mps);
+}
+
+// One body per instruction set (the shipped build assumes nothing beyond x86-64).
+void evaluate_sse2(CurrentLanes& lanes) { evaluate(lanes); }
+AUVSIM_LANE_TARGET("avx2") void evaluate_avx2(CurrentLanes& lanes) { evaluate(lanes); }
+AUVSIM_LANE_TARGET("avx512f") void evaluate_avx512(CurrentLanes& lanes) { evaluate(lanes); }
+}  // namespace
+
+void evaluate_current_lanes(CurrentLanes& lanes, LaneBody body) {
+  if (!lane_body_available(body)) {
+    throw std::invalid_argument("evaluate_current_lanes: this processor cannot run the lane body " +
+                                std::string(lane_body_name(body)));
+  }
+  switch (body) {
+    case LaneBody::scalar:
+    case LaneBody::sse2:
+      return evaluate_sse2(lanes);
+    case LaneBody::avx2:
+      return evaluate_avx2(lanes);
+    case LaneBody::avx512:
+      return evaluate_avx512(lanes);
+  }
 }
 
 }  // namespace auvsim

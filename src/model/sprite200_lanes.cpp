@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "auvsim/core/trig.hpp"
 
@@ -133,13 +135,37 @@ PlantState plant_lane_state(const PlantLanes& lanes, std::size_t lane) {
   return s;
 }
 
-// One body per instruction set, the best the processor has chosen at load time (GCC's
-// function multi-versioning); the shipped build assumes nothing beyond x86-64.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-__attribute__((target_clones("avx2", "default")))
-#endif
-void rk4_step_lanes(const Sprite200Constants& constants, PlantLanes& lanes, double h_s) {
+// One body per instruction set (the shipped build assumes nothing beyond x86-64); the caller
+// chooses (core/lane_body.hpp).
+namespace {
+void rk4_sse2(const Sprite200Constants& constants, PlantLanes& lanes, double h_s) {
   rk4_lanes(constants, lanes, h_s);
+}
+AUVSIM_LANE_TARGET("avx2")
+void rk4_avx2(const Sprite200Constants& constants, PlantLanes& lanes, double h_s) {
+  rk4_lanes(constants, lanes, h_s);
+}
+AUVSIM_LANE_TARGET("avx512f")
+void rk4_avx512(const Sprite200Constants& constants, PlantLanes& lanes, double h_s) {
+  rk4_lanes(constants, lanes, h_s);
+}
+}  // namespace
+
+void rk4_step_lanes(const Sprite200Constants& constants, PlantLanes& lanes, double h_s,
+                    LaneBody body) {
+  if (!lane_body_available(body)) {
+    throw std::invalid_argument("rk4_step_lanes: this processor cannot run the lane body " +
+                                std::string(lane_body_name(body)));
+  }
+  switch (body) {
+    case LaneBody::scalar:
+    case LaneBody::sse2:
+      return rk4_sse2(constants, lanes, h_s);
+    case LaneBody::avx2:
+      return rk4_avx2(constants, lanes, h_s);
+    case LaneBody::avx512:
+      return rk4_avx512(constants, lanes, h_s);
+  }
 }
 
 }  // namespace auvsim

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <memory>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "auvsim/core/sincos.hpp"
@@ -27,7 +29,8 @@ struct Lane {
 };
 
 /// Runs up to kPlantLanes scenarios to their ends.
-void run_block(std::span<const Scenario> scenarios, std::span<LockstepRun> outcomes) {
+void run_block(std::span<const Scenario> scenarios, std::span<LockstepRun> outcomes,
+               LaneBody lane_body) {
   std::vector<std::unique_ptr<Lane>> lanes;
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     const Scenario& scenario = scenarios[i];
@@ -57,7 +60,6 @@ void run_block(std::span<const Scenario> scenarios, std::span<LockstepRun> outco
   std::vector<Planned> planned;
   std::vector<Lane*> running, still_running;
   for (auto& lane : lanes) running.push_back(lane.get());
-  const trig::LaneBody lane_body = trig::preferred_lane_body();
   alignas(64) double next_sin_theta[kPlantLanes], next_cos_theta[kPlantLanes];
   alignas(64) double next_sin_psi[kPlantLanes], next_cos_psi[kPlantLanes];
   const auto fail = [](Lane& lane, const SimulationError& error) {
@@ -102,8 +104,8 @@ void run_block(std::span<const Scenario> scenarios, std::span<LockstepRun> outco
         clear_current_lane(middle, l);
         clear_current_lane(end, l);
       }
-      evaluate_current_lanes(middle);
-      evaluate_current_lanes(end);
+      evaluate_current_lanes(middle, lane_body);
+      evaluate_current_lanes(end, lane_body);
     }
     for (std::size_t l = 0; l < planned.size(); ++l) {
       const Planned& p = planned[l];
@@ -118,7 +120,7 @@ void run_block(std::span<const Scenario> scenarios, std::span<LockstepRun> outco
       set_plant_lane(block, l, p.lane->simulator.state(), p.plan.input, c0, c1, c2, p.plan.base);
     }
     if (!planned.empty()) {
-      rk4_step_lanes(constants, block, step_s);
+      rk4_step_lanes(constants, block, step_s, lane_body);
       // The next tick's attitude sines and cosines (its stage base), in lanes.
       trig::sin_cos_batch(lane_body, block.state[kTheta], next_sin_theta, next_cos_theta,
                           kPlantLanes);
@@ -144,12 +146,18 @@ void run_block(std::span<const Scenario> scenarios, std::span<LockstepRun> outco
 
 }  // namespace
 
-std::vector<LockstepRun> simulate_lockstep(std::span<const Scenario> scenarios) {
+std::vector<LockstepRun> simulate_lockstep(std::span<const Scenario> scenarios,
+                                           LaneBody lane_body) {
   for (const Scenario& scenario : scenarios) validate_scenario(scenario);
+  if (!lane_body_available(lane_body)) {
+    throw std::invalid_argument("simulate_lockstep: this processor cannot run the lane body " +
+                                std::string(lane_body_name(lane_body)));
+  }
   std::vector<LockstepRun> outcomes(scenarios.size());
   for (std::size_t first = 0; first < scenarios.size(); first += kPlantLanes) {
     const std::size_t count = std::min(kPlantLanes, scenarios.size() - first);
-    run_block(scenarios.subspan(first, count), std::span(outcomes).subspan(first, count));
+    run_block(scenarios.subspan(first, count), std::span(outcomes).subspan(first, count),
+              lane_body);
   }
   return outcomes;
 }

@@ -21,6 +21,20 @@ sed -e 's/^samples = .*/samples = 40/' -e "s|^scenario = .*|scenario = \"$src/da
 "$auvsim" campaign export "$work/whole.sqlite" --out "$work/whole.csv"
 [ "$(wc -l < "$work/whole.csv")" -eq 121 ] || { echo "uninterrupted store lacks runs"; exit 1; }
 
+# The lanes' instruction set is speed only: the narrowest body stores the same runs to the bit;
+# a body the processor cannot run, or no body at all, is refused before any run.
+AUVSIM_LANE_BODY=sse2 "$auvsim" campaign run "$work/c.toml" --store "$work/sse2.sqlite" \
+  --threads 2 --quiet
+"$auvsim" campaign export "$work/sse2.sqlite" --out "$work/sse2.csv"
+cmp -s "$work/whole.csv" "$work/sse2.csv" || { echo "the SSE2 lane body stored other runs"; exit 1; }
+set +e
+out=$(AUVSIM_LANE_BODY=avx1024 "$auvsim" campaign run "$work/c.toml" --store "$work/bad.sqlite" \
+  --quiet 2>&1)
+status=$?
+set -e
+[ "$status" -ne 0 ] && grep -qF "AUVSIM_LANE_BODY=avx1024: not a lane body; valid: sse2, avx2, avx512" <<<"$out" ||
+  { echo "a bad AUVSIM_LANE_BODY: status $status: $out"; exit 1; }
+
 # One sample rerun with its full trace gives the stored metrics to the bit.
 out=$("$auvsim" campaign rerun "$work/whole.sqlite" 7 --arm smc --out "$work/rerun")
 grep -q "metrics equal the stored run's, bit for bit" <<<"$out" || { echo "rerun: $out"; exit 1; }

@@ -31,6 +31,8 @@
 #include <cstdint>
 #include <type_traits>
 
+#include "auvsim/core/lane_body.hpp"
+
 #if defined(__FAST_MATH__)
 #error "auvsim's sine and cosine need IEEE arithmetic: build without -ffast-math"
 #endif
@@ -292,17 +294,8 @@ inline __attribute__((always_inline)) void sin_cos_lanes(const double* x, double
   __builtin_memcpy(cos_out, &out.cos, sizeof(V));
 }
 
-/// The lane bodies this build has: scalar (one double at a time), SSE2 (2 lanes), AVX2 (4),
-/// AVX-512 (8). Each body runs only where the processor has its instructions.
-enum class LaneBody { scalar, sse2, avx2, avx512 };
-
-/// Whether this processor can run `body`.
-bool lane_body_available(LaneBody body);
-
-/// The body the simulation's lanes use, chosen once when first asked: AVX2 where the processor
-/// has it, else SSE2. AVX-512 is not chosen: whole lockstep runs were slower with AVX-512
-/// bodies on the processor measured (docs/performance.md).
-LaneBody preferred_lane_body();
+using auvsim::lane_body_available;
+using auvsim::LaneBody;
 
 /// sin and cos of every x[i] with the chosen body (the remainder past a multiple of its width
 /// by sincos_of); every result equals sincos_of(x[i]) bit for bit. Throws std::invalid_argument

@@ -1,12 +1,13 @@
 // The current of the runs of a lockstep block evaluated together: each lane's parts
 // (CurrentField::parts) in, the velocities out, by current_velocity over lanes
 // (environment/current_kernel.hpp), so every lane is CurrentField::velocity_I of its run bit for
-// bit. The processor's best body is chosen when the program loads (AVX2 where it has it).
+// bit, on every lane body (core/lane_body.hpp).
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 
+#include "auvsim/core/lane_body.hpp"
 #include "auvsim/environment/current_kernel.hpp"
 
 namespace auvsim {
@@ -34,7 +35,8 @@ struct CurrentLanes {
 void set_current_lane(CurrentLanes& lanes, std::size_t lane, const CurrentPartsOf<double>& parts);
 /// Clears lane `lane` (zero speed: a zero velocity).
 void clear_current_lane(CurrentLanes& lanes, std::size_t lane);
-/// Fills x_mps, y_mps, z_mps of every lane.
-void evaluate_current_lanes(CurrentLanes& lanes);
+/// Fills x_mps, y_mps, z_mps of every lane, with the instruction set `body` (the same bits on
+/// each); throws std::invalid_argument for one the processor cannot run.
+void evaluate_current_lanes(CurrentLanes& lanes, LaneBody body = preferred_lane_body());
 
 }  // namespace auvsim

@@ -1,8 +1,7 @@
 // Lanes of Sprite 200 plants stepped in lockstep: a structure of arrays (one row per state
 // variable, one column per plant) advanced by one RK4 step for every plant at once, so that the
-// compiler's vector instructions take several plants per instruction (SSE2 everywhere, AVX2
-// where the processor has it, chosen when the program starts; an AVX-512 body made whole runs
-// slower on the processor measured, docs/performance.md).
+// compiler's vector instructions take several plants per instruction (an SSE2, AVX2 or AVX-512
+// body, core/lane_body.hpp).
 //
 // Bit for bit rk4_step(Sprite200Model, ...) of each lane (sim/plant.hpp): the same
 // arithmetic (model/sprite200_kernel.hpp) in the same order, no fused multiply-add, and the
@@ -12,6 +11,7 @@
 
 #include <cstddef>
 
+#include "auvsim/core/lane_body.hpp"
 #include "auvsim/model/sprite200.hpp"
 
 namespace auvsim {
@@ -45,6 +45,9 @@ PlantState plant_lane_state(const PlantLanes& lanes, std::size_t lane);
 /// One RK4 step of length h_s for every lane, with the fin-stop projection of
 /// Sprite200Model::project: lanes.state becomes the states at the step's end. All lanes share
 /// the plant `constants`; an unused lane may hold anything (it costs the same and is ignored).
-void rk4_step_lanes(const Sprite200Constants& constants, PlantLanes& lanes, double h_s);
+/// `body`: the instruction set (the same bits on each); throws std::invalid_argument for one
+/// the processor cannot run.
+void rk4_step_lanes(const Sprite200Constants& constants, PlantLanes& lanes, double h_s,
+                    LaneBody body = preferred_lane_body());
 
 }  // namespace auvsim

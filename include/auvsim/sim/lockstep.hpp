@@ -17,6 +17,7 @@
 
 #include "auvsim/analysis/metrics.hpp"
 #include "auvsim/core/error.hpp"
+#include "auvsim/core/lane_body.hpp"
 #include "auvsim/sim/scenario.hpp"
 
 namespace auvsim {
@@ -32,7 +33,10 @@ struct LockstepRun {
 /// Runs every scenario to its end, metrics only, kPlantLanes at a time in lockstep; entry i is
 /// scenario i's. Throws InputError for an invalid scenario (before any run); a run that
 /// diverges is reported in its entry and the others go on. Any other exception (a simulator
-/// refusing a scenario that validated) leaves the call with no outcomes.
-std::vector<LockstepRun> simulate_lockstep(std::span<const Scenario> scenarios);
+/// refusing a scenario that validated) leaves the call with no outcomes. `lane_body`: the
+/// lanes' instruction set (core/lane_body.hpp), speed only: every body gives the same bits;
+/// std::invalid_argument for one the processor cannot run.
+std::vector<LockstepRun> simulate_lockstep(std::span<const Scenario> scenarios,
+                                           LaneBody lane_body = preferred_lane_body());
 
 }  // namespace auvsim
