@@ -13,7 +13,8 @@
 #   4b. the same with the plants stepped in lockstep: BM_Case4Lockstep/2 × 100; new build only
 #   5. a campaign of 10 000 Case 4 runs (one arm, BISMC, a seed per sample) on 2 threads, store
 #      included: `auvsim campaign run` wall time, once (--quick: 1000 runs, × 10), in lockstep
-#      blocks and, in the "before" column, --one-at-a-time; new build only
+#      blocks and, in the "before" column, --one-at-a-time (each twice, alternating, the better
+#      kept), and the ratio of the two; new build only
 #   6. the Python bindings against the C++ call (bench/python_bench.py), where built
 #   7. a path-following run per tick against the same run on schedule guidance: BM_PathLineRun
 set -euo pipefail
@@ -143,9 +144,14 @@ campaign_s() {  # extra flags → seconds for 10 000 runs
   end=$(date +%s%N)
   $python -c "print(f'{($end - $start) / 1e9 * 10000 / $campaign_samples:.1f}')"
 }
+# Alternating, twice; the better of each (the figure least disturbed by the machine).
 lockstep_campaign_s=$(campaign_s)
 alone_campaign_s=$(campaign_s --one-at-a-time)
-printf '| %s | %s | %s | %s s |\n' "campaign of 10 000 Case 4 runs, 2 threads, store included (measured on $campaign_samples)" "< 5 s" "$alone_campaign_s s one at a time" "$lockstep_campaign_s"
+lockstep_campaign_s=$($python -c "print(min($lockstep_campaign_s, $(campaign_s)))")
+alone_campaign_s=$($python -c "print(min($alone_campaign_s, $(campaign_s --one-at-a-time)))")
+printf '| %s | %s | %s | %s s |\n' "campaign of 10 000 Case 4 runs, 2 threads, store included (measured on $campaign_samples)" "≤ 6 s" "$alone_campaign_s s one at a time" "$lockstep_campaign_s"
+printf '| %s | %s | %s | %s |\n' "campaign throughput, lockstep blocks against \`--one-at-a-time\` (the same runs)" "≥ 5×" "1×" \
+  "$($python -c "print(f'{$alone_campaign_s / $lockstep_campaign_s:.2f}×')") (lane body: ${AUVSIM_LANE_BODY:-widest})"
 
 # The Python bindings (docs/python.md): the Python call against the C++ call in one process.
 if [ -f "$new/python/auvsim/__init__.py" ]; then

@@ -56,6 +56,7 @@ double BcDepthController::update(const Measurement& m, const ReferenceSample& z_
                                  double /*dt_s*/) {
   const double u = floored_speed(m.u_mps);
   const double z_e = m.z_m - z_ref.value;
+  const SinCos theta = trig::sincos_of(m.theta_rad);  // for ż and f_M
 
   // Bounded depth error: inside the bound the law is the textbook three-step backstepping.
   // While limited, the inner loops settle at θ = ẑ_e (k1/u + k3 u/(1 + k2 k3)) (q = q̇_d = 0,
@@ -63,7 +64,7 @@ double BcDepthController::update(const Measurement& m, const ReferenceSample& z_
   const double z_lim = theta_limit_rad_ / (g_.k1 / u + g_.k3 * u / (1.0 + g_.k2 * g_.k3));
   const bool error_limited = std::abs(z_e) >= z_lim;
   const double zh = std::clamp(z_e, -z_lim, z_lim);
-  const double zh_dot = error_limited ? 0.0 : measured_depth_rate(m) - z_ref.rate;
+  const double zh_dot = error_limited ? 0.0 : measured_depth_rate(m, theta) - z_ref.rate;
   const double zh_ddot = error_limited ? 0.0 : -u * m.q_radps - z_ref.accel;
 
   // Step 1: virtual pitch.
@@ -81,7 +82,7 @@ double BcDepthController::update(const Measurement& m, const ReferenceSample& z_
   // Step 3: moment.
   const double q_e = m.q_radps - q_d;
   return model_.inertia * (q_d_dot - theta_e - g_.k3 * q_e) -
-         model_.moment(m.u_mps, m.w_mps, m.q_radps, m.theta_rad);
+         model_.moment_given_sin(m.u_mps, m.w_mps, m.q_radps, theta.sin);
 }
 
 double BcDepthController::update_pitch(const Measurement& m, const ReferenceSample& theta_ref,

@@ -127,6 +127,7 @@ void BismcDepthController::reset() {
 double BismcDepthController::update(const Measurement& m, const ReferenceSample& z_ref,
                                     double dt_s) {
   const double u = floored_speed(m.u_mps);
+  const SinCos theta = trig::sincos_of(m.theta_rad);  // for ż and f_M
 
   // Outer loop: integral sliding mode on depth, eqs. (23)–(26).
   const double z_e = m.z_m - z_ref.value;
@@ -152,7 +153,7 @@ double BismcDepthController::update(const Measurement& m, const ReferenceSample&
         theta_d_rate_ = 0;
       } else {
         // d/dt of (25) with u̇ ≈ 0 and the reference jerk unknown (0); ż measured.
-        const double z_e_dot = measured_depth_rate(m) - z_ref.rate;
+        const double z_e_dot = measured_depth_rate(m, theta) - z_ref.rate;
         const double s_z_dot = z_e_dot + g_.outer_c1 * z_e;
         const double T1_dot = std::abs(s_z_) <= g_.outer_M ? s_z_dot / g_.outer_M : 0.0;
         theta_d_rate_ =
@@ -165,7 +166,7 @@ double BismcDepthController::update(const Measurement& m, const ReferenceSample&
   // z_e would push it further into the limit.
   depth_integral_.advance(z_e, dt_s, limited);
 
-  return inner_moment(m, dt_s);
+  return inner_moment(m, theta.sin, dt_s);
 }
 
 double BismcDepthController::update_pitch(const Measurement& m, const ReferenceSample& theta_ref,
@@ -173,13 +174,13 @@ double BismcDepthController::update_pitch(const Measurement& m, const ReferenceS
   const bool limited = std::abs(theta_ref.value) > theta_limit_rad_;
   theta_d_ = std::clamp(theta_ref.value, -theta_limit_rad_, theta_limit_rad_);
   theta_d_rate_ = limited ? 0.0 : theta_ref.rate;
-  return inner_moment(m, dt_s);
+  return inner_moment(m, trig::sin(m.theta_rad), dt_s);
 }
 
-double BismcDepthController::inner_moment(const Measurement& m, double dt_s) {
+double BismcDepthController::inner_moment(const Measurement& m, double sin_theta, double dt_s) {
   // Inner loop: BISMC on pitch, eqs. (27)–(29).
   const double theta_e = m.theta_rad - theta_d_;
-  const double f_M = model_.moment(m.u_mps, m.w_mps, m.q_radps, m.theta_rad);
+  const double f_M = model_.moment_given_sin(m.u_mps, m.w_mps, m.q_radps, sin_theta);
   AchievableAcceleration achievable;
   if (g_.inner_anti_windup != AntiWindup::none) {
     const double max_moment = allocation_.max_elevator_moment(measured_speed_mps(m));

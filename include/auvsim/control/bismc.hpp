@@ -123,7 +123,7 @@ class BismcDepthController final : public DepthController, public WithGains<Bism
 
  private:
   /// The inner loop's moment for theta_d_ and theta_d_rate_, eqs. (27)–(29).
-  double inner_moment(const Measurement& m, double dt_s);
+  double inner_moment(const Measurement& m, double sin_theta, double dt_s);
 
   PitchModel model_;
   FinAllocation allocation_;  ///< for the elevator's achievable moment (anti-windup)

@@ -94,10 +94,14 @@ inline double measured_speed_mps(const Measurement& m) {
 }
 
 /// Measured over-ground vertical rate ż = −u sin θ + w cos θ (eq. 6 with the absolute body
-/// velocity a DVL measures; the current needs no separate term then).
-inline double measured_depth_rate(const Measurement& m) {
-  const SinCos theta = trig::sincos_of(m.theta_rad);
+/// velocity a DVL measures; the current needs no separate term then), with sin θ and cos θ of
+/// the measured pitch given (trig::sincos_of(m.theta_rad)).
+inline double measured_depth_rate(const Measurement& m, const SinCos& theta) {
   return -m.u_mps * theta.sin + m.w_mps * theta.cos;
+}
+/// measured_depth_rate computing θ's sine and cosine.
+inline double measured_depth_rate(const Measurement& m) {
+  return measured_depth_rate(m, trig::sincos_of(m.theta_rad));
 }
 
 /// Yaw model of eq. (8): I_r ṙ = f_N(v, u, r) + τ_r with I_r = I_zz − N_ṙ and
@@ -122,10 +126,15 @@ struct PitchModel {
   double restoring_Nm = 0;  ///< g_θ = restoring_Nm · sin θ, i.e. ∓z_B·B
 
   static PitchModel from(const Vehicle& vehicle);
+  /// f_M [N·m] evaluated with the measured (absolute) velocities and sin θ given (a law that
+  /// needs θ's sine for ż too takes it once).
+  double moment_given_sin(double u, double w, double q, double sin_theta) const {
+    return M_uw * u * w + M_qq * q * std::abs(q) + M_ww * w * std::abs(w) + M_uq * u * q +
+           restoring_Nm * sin_theta;
+  }
   /// f_M [N·m] evaluated with the measured (absolute) velocities.
   double moment(double u, double w, double q, double theta) const {
-    return M_uw * u * w + M_qq * q * std::abs(q) + M_ww * w * std::abs(w) + M_uq * u * q +
-           restoring_Nm * trig::sin(theta);
+    return moment_given_sin(u, w, q, trig::sin(theta));
   }
 };
 
