@@ -9,6 +9,7 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "auvsim/core/sincos.hpp"
@@ -163,17 +164,7 @@ INSTANTIATE_TEST_SUITE_P(Bodies, TrigLaneBodyTest,
                          ::testing::Values(LaneBody::scalar, LaneBody::sse2, LaneBody::avx2,
                                            LaneBody::avx512),
                          [](const ::testing::TestParamInfo<LaneBody>& info) {
-                           switch (info.param) {
-                             case LaneBody::scalar:
-                               return "scalar";
-                             case LaneBody::sse2:
-                               return "sse2";
-                             case LaneBody::avx2:
-                               return "avx2";
-                             case LaneBody::avx512:
-                               return "avx512";
-                           }
-                           return "unknown";
+                           return std::string(auvsim::lane_body_name(info.param));
                          });
 
 }  // namespace

@@ -39,6 +39,12 @@ std::string_view lane_body_name(LaneBody body) {
   return "unknown";
 }
 
+void require_lane_body(LaneBody body, std::string_view what) {
+  if (lane_body_available(body)) return;
+  throw std::invalid_argument(std::string(what) + ": this processor cannot run the lane body " +
+                              std::string(lane_body_name(body)));
+}
+
 namespace {
 LaneBody choose_lane_body() {
   const char* asked = std::getenv("AUVSIM_LANE_BODY");

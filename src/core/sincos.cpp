@@ -2,9 +2,6 @@
 // instruction set by a target attribute and run only where the processor has it.
 #include "auvsim/core/sincos.hpp"
 
-#include <stdexcept>
-#include <string>
-
 namespace auvsim::trig {
 
 namespace {
@@ -59,10 +56,7 @@ void batch_avx512(const double* x, double* sin_out, double* cos_out, std::size_t
 
 void sin_cos_batch(LaneBody body, const double* x, double* sin_out, double* cos_out,
                    std::size_t count) {
-  if (!lane_body_available(body)) {
-    throw std::invalid_argument("this processor cannot run the lane body " +
-                                std::to_string(static_cast<int>(body)));
-  }
+  require_lane_body(body, "sin_cos_batch");
   switch (body) {
     case LaneBody::scalar:
       return batch_scalar(x, sin_out, cos_out, count);

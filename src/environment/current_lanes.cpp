@@ -3,8 +3,6 @@
 #include "auvsim/environment/current_lanes.hpp"
 
 #include <cstring>
-#include <stdexcept>
-#include <string>
 
 namespace auvsim {
 
@@ -61,19 +59,9 @@ AUVSIM_LANE_TARGET("avx512f") void evaluate_avx512(CurrentLanes& lanes) { evalua
 }  // namespace
 
 void evaluate_current_lanes(CurrentLanes& lanes, LaneBody body) {
-  if (!lane_body_available(body)) {
-    throw std::invalid_argument("evaluate_current_lanes: this processor cannot run the lane body " +
-                                std::string(lane_body_name(body)));
-  }
-  switch (body) {
-    case LaneBody::scalar:
-    case LaneBody::sse2:
-      return evaluate_sse2(lanes);
-    case LaneBody::avx2:
-      return evaluate_avx2(lanes);
-    case LaneBody::avx512:
-      return evaluate_avx512(lanes);
-  }
+  run_lane_body(
+      body, "evaluate_current_lanes", [&] { evaluate_sse2(lanes); }, [&] { evaluate_avx2(lanes); },
+      [&] { evaluate_avx512(lanes); });
 }
 
 }  // namespace auvsim

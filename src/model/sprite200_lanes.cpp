@@ -6,8 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
-#include <string>
 
 #include "auvsim/core/trig.hpp"
 
@@ -153,19 +151,9 @@ void rk4_avx512(const Sprite200Constants& constants, PlantLanes& lanes, double h
 
 void rk4_step_lanes(const Sprite200Constants& constants, PlantLanes& lanes, double h_s,
                     LaneBody body) {
-  if (!lane_body_available(body)) {
-    throw std::invalid_argument("rk4_step_lanes: this processor cannot run the lane body " +
-                                std::string(lane_body_name(body)));
-  }
-  switch (body) {
-    case LaneBody::scalar:
-    case LaneBody::sse2:
-      return rk4_sse2(constants, lanes, h_s);
-    case LaneBody::avx2:
-      return rk4_avx2(constants, lanes, h_s);
-    case LaneBody::avx512:
-      return rk4_avx512(constants, lanes, h_s);
-  }
+  run_lane_body(
+      body, "rk4_step_lanes", [&] { rk4_sse2(constants, lanes, h_s); },
+      [&] { rk4_avx2(constants, lanes, h_s); }, [&] { rk4_avx512(constants, lanes, h_s); });
 }
 
 }  // namespace auvsim

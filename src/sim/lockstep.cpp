@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <memory>
-#include <stdexcept>
-#include <string>
 #include <utility>
 
 #include "auvsim/core/sincos.hpp"
@@ -149,10 +147,7 @@ void run_block(std::span<const Scenario> scenarios, std::span<LockstepRun> outco
 std::vector<LockstepRun> simulate_lockstep(std::span<const Scenario> scenarios,
                                            LaneBody lane_body) {
   for (const Scenario& scenario : scenarios) validate_scenario(scenario);
-  if (!lane_body_available(lane_body)) {
-    throw std::invalid_argument("simulate_lockstep: this processor cannot run the lane body " +
-                                std::string(lane_body_name(lane_body)));
-  }
+  require_lane_body(lane_body, "simulate_lockstep");
   std::vector<LockstepRun> outcomes(scenarios.size());
   for (std::size_t first = 0; first < scenarios.size(); first += kPlantLanes) {
     const std::size_t count = std::min(kPlantLanes, scenarios.size() - first);

@@ -18,6 +18,27 @@ bool lane_body_available(LaneBody body);
 /// "scalar", "sse2", "avx2" or "avx512".
 std::string_view lane_body_name(LaneBody body);
 
+/// Throws std::invalid_argument, naming `what` (the caller) and the body, where the processor
+/// cannot run `body`.
+void require_lane_body(LaneBody body, std::string_view what);
+
+/// Calls `sse2()`, `avx2()` or `avx512()` as `body` says (scalar takes the SSE2 body), after
+/// require_lane_body(body, what).
+template <class Sse2, class Avx2, class Avx512>
+void run_lane_body(LaneBody body, std::string_view what, const Sse2& sse2, const Avx2& avx2,
+                   const Avx512& avx512) {
+  require_lane_body(body, what);
+  switch (body) {
+    case LaneBody::scalar:
+    case LaneBody::sse2:
+      return sse2();
+    case LaneBody::avx2:
+      return avx2();
+    case LaneBody::avx512:
+      return avx512();
+  }
+}
+
 /// The body lockstep runs use by default, chosen once when first asked: the environment
 /// variable AUVSIM_LANE_BODY ("sse2", "avx2" or "avx512") where it is set, else the widest the
 /// processor has. AVX-512 is the default where it exists because whole lockstep runs were
