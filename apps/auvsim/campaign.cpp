@@ -167,13 +167,15 @@ int campaign_run_mpi(const CampaignRunOptions& o) {
     // After `kill -9` of mpirun the ranks are orphaned (their parent changes): the writer then
     // stops handing out runs, stores those in flight and ends, so that no rank goes on writing.
     const pid_t parent = getppid();
-    return run_into_store(o, spec, store, todo,
-                          fmt::format("{} MPI ranks ({} computing)", mpi.size(), mpi.size() - 1),
-                          [&](ProgressSink& progress) {
-                            campaign::run_campaign_mpi(spec, todo, &progress, [parent] {
-                              return graceful_stop_requested() != 0 || getppid() != parent;
-                            });
-                          });
+    return run_into_store(
+        o, spec, store, todo,
+        fmt::format("{} MPI ranks ({} computing)", mpi.size(), mpi.size() - 1),
+        [&](ProgressSink& progress) {
+          campaign::run_campaign_mpi(
+              spec, todo, &progress,
+              [parent] { return graceful_stop_requested() != 0 || getppid() != parent; },
+              !o.one_at_a_time);
+        });
   } catch (const std::exception& error) {
     const ErrorReport report = report_of(error);
     if (mpi.rank() != 0 && !loaded) {

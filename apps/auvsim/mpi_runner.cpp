@@ -6,9 +6,13 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #ifdef AUVSIM_HAVE_MPI
 #include <mpi.h>
+
+#include "auvsim/core/lane_body.hpp"
+#include "auvsim/model/sprite200_lanes.hpp"
 #endif
 
 namespace auvsim::campaign {
@@ -98,12 +102,29 @@ RunRecord unpack(const std::string& in) {
   return r;
 }
 
+/// A block's records in one message: their count, then each packed record with its length.
+std::string pack_block(const std::vector<RunRecord>& records) {
+  std::string out;
+  put(out, static_cast<std::uint64_t>(records.size()));
+  for (const RunRecord& record : records) put_text(out, pack(record));
+  return out;
+}
+
+std::vector<RunRecord> unpack_block(const std::string& in) {
+  Reader reader{in};
+  std::vector<RunRecord> records(reader.get<std::uint64_t>());
+  for (RunRecord& record : records) record = unpack(reader.text());
+  return records;
+}
+
 std::size_t coordinate(const CampaignSpec& spec, const std::vector<RunKey>& todo,
-                       CampaignSink& sink, const std::function<bool()>& stop_requested, int size) {
+                       CampaignSink& sink, const std::function<bool()>& stop_requested, int size,
+                       std::size_t runs_per_request) {
   std::size_t next = 0, completed = 0;
   int stopped = 0;
   bool stop = false;
   std::string buffer;
+  std::vector<std::uint64_t> work;
   while (stopped < size - 1) {
     MPI_Status status;
     MPI_Probe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
@@ -113,15 +134,21 @@ std::size_t coordinate(const CampaignSpec& spec, const std::vector<RunKey>& todo
     MPI_Recv(buffer.data(), count, MPI_BYTE, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD,
              MPI_STATUS_IGNORE);
     if (status.MPI_TAG == kResult) {
-      const RunRecord record = unpack(buffer);
-      sink.on_result(draw_sample(spec, record.sample), record);
-      ++completed;
+      for (const RunRecord& record : unpack_block(buffer)) {
+        sink.on_result(draw_sample(spec, record.sample), record);
+        ++completed;
+      }
     }
     if (!stop && stop_requested && stop_requested()) stop = true;
     if (!stop && next < todo.size()) {
-      const std::uint64_t work[2] = {todo[next].sample, todo[next].arm};
-      ++next;
-      MPI_Send(work, 2, MPI_UINT64_T, status.MPI_SOURCE, kWork, MPI_COMM_WORLD);
+      // A block of (sample, arm) pairs, run in lockstep on the rank (run_block).
+      work.clear();
+      for (; next < todo.size() && work.size() < 2 * runs_per_request; ++next) {
+        work.push_back(todo[next].sample);
+        work.push_back(todo[next].arm);
+      }
+      MPI_Send(work.data(), static_cast<int>(work.size()), MPI_UINT64_T, status.MPI_SOURCE, kWork,
+               MPI_COMM_WORLD);
     } else {
       MPI_Send(nullptr, 0, MPI_BYTE, status.MPI_SOURCE, kStop, MPI_COMM_WORLD);
       ++stopped;
@@ -133,15 +160,30 @@ std::size_t coordinate(const CampaignSpec& spec, const std::vector<RunKey>& todo
 std::size_t compute(const CampaignSpec& spec) {
   std::size_t computed = 0;
   MPI_Send(nullptr, 0, MPI_BYTE, 0, kRequest, MPI_COMM_WORLD);
+  std::vector<std::uint64_t> work;
+  std::vector<SampleDraw> draws;
+  std::vector<std::size_t> arms;
   for (;;) {
-    std::uint64_t work[2] = {0, 0};
     MPI_Status status;
-    MPI_Recv(work, 2, MPI_UINT64_T, 0, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
+    MPI_Probe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
+    int count = 0;
+    MPI_Get_count(&status, MPI_UINT64_T, &count);
+    work.resize(static_cast<std::size_t>(count));
+    MPI_Recv(work.data(), count, MPI_UINT64_T, 0, status.MPI_TAG, MPI_COMM_WORLD,
+             MPI_STATUS_IGNORE);
     if (status.MPI_TAG == kStop) break;
-    const std::string result =
-        pack(run_one(spec, draw_sample(spec, work[0]), static_cast<std::size_t>(work[1])));
+    draws.clear();
+    arms.clear();
+    for (std::size_t i = 0; i + 1 < work.size(); i += 2) {
+      draws.push_back(draw_sample(spec, work[i]));
+      arms.push_back(static_cast<std::size_t>(work[i + 1]));
+    }
+    const std::vector<RunRecord> records =
+        draws.size() == 1 ? std::vector<RunRecord>{run_one(spec, draws[0], arms[0])}
+                          : run_block(spec, draws, arms);
+    const std::string result = pack_block(records);
     MPI_Send(result.data(), static_cast<int>(result.size()), MPI_BYTE, 0, kResult, MPI_COMM_WORLD);
-    ++computed;
+    computed += records.size();
   }
   return computed;
 }
@@ -169,14 +211,16 @@ void MpiSession::abort(int status) {
 }
 
 std::size_t run_campaign_mpi(const CampaignSpec& spec, const std::vector<RunKey>& todo,
-                             CampaignSink* sink, const std::function<bool()>& stop_requested) {
+                             CampaignSink* sink, const std::function<bool()>& stop_requested,
+                             bool lockstep) {
   int rank = 0, size = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   if (size < 2) throw std::logic_error("run_campaign_mpi needs at least two ranks");
   if (rank == 0) {
     if (sink == nullptr) throw std::logic_error("run_campaign_mpi: rank 0 needs a sink");
-    return coordinate(spec, todo, *sink, stop_requested, size);
+    if (lockstep) (void)preferred_lane_body();  // a bad AUVSIM_LANE_BODY, before any run
+    return coordinate(spec, todo, *sink, stop_requested, size, lockstep ? kPlantLanes : 1);
   }
   return compute(spec);
 }
@@ -191,7 +235,7 @@ MpiSession::MpiSession() {
 MpiSession::~MpiSession() = default;
 void MpiSession::abort(int status) { std::_Exit(status); }
 std::size_t run_campaign_mpi(const CampaignSpec&, const std::vector<RunKey>&, CampaignSink*,
-                             const std::function<bool()>&) {
+                             const std::function<bool()>&, bool) {
   throw std::runtime_error("this is the auvsim without MPI: run auvsim-mpi under mpirun");
 }
 

@@ -1,7 +1,8 @@
 // Campaigns over MPI processes (OpenMPI from Debian), for the `auvsim-mpi` build of the command
 // (compiled with AUVSIM_HAVE_MPI; in `auvsim` the functions refuse): rank 0 is the one
-// writer and hands out runs one at a time to the other ranks as they finish (dynamic load
-// balancing: a rank that draws slow runs simply asks less often); every other rank computes.
+// writer and hands out blocks of runs (8, run in lockstep there, or one at a time) to the
+// other ranks as they finish (dynamic load balancing: a rank that draws slow runs simply asks
+// less often); every other rank computes.
 // A run's result does not depend on which rank computed it, so a campaign stores the same bits
 // on 1 thread, 2 threads or K ranks.
 #pragma once
@@ -40,9 +41,12 @@ class MpiSession {
 
 /// Runs `todo` over the ranks of an MpiSession of at least two ranks; call it on every rank.
 /// On rank 0, results go to `sink` (the store) in completion order and `stop_requested` is
-/// polled between results; other ranks ignore both. Returns the number of runs completed
-/// (rank 0) or computed (others).
+/// polled between results; other ranks ignore these. `lockstep` (rank 0): hand out blocks of
+/// kPlantLanes runs, which a rank runs in lockstep (run_block), or single runs (run_one); the
+/// results are the same bits. Returns the number of runs completed (rank 0) or computed
+/// (others).
 std::size_t run_campaign_mpi(const CampaignSpec& spec, const std::vector<RunKey>& todo,
-                             CampaignSink* sink, const std::function<bool()>& stop_requested);
+                             CampaignSink* sink, const std::function<bool()>& stop_requested,
+                             bool lockstep = true);
 
 }  // namespace auvsim::campaign

@@ -33,10 +33,14 @@ status=$?
 set -e
 [ "$status" -eq 0 ] || { echo "mpirun -n 3 failed ($status): $out"; exit 1; }
 grep -q "on 3 MPI ranks (2 computing)" <<<"$out" || { echo "not spread over ranks: $out"; exit 1; }
-for s in one two mpi; do "$auvsim" campaign export "$work/$s.sqlite" --out "$work/$s.csv"; done
+# The ranks take blocks of 8 runs in lockstep; --one-at-a-time hands out single runs.
+mpirun --oversubscribe -n 3 "$auvsim_mpi" campaign run "$work/c.toml" --store "$work/mpi1.sqlite" \
+  --one-at-a-time --quiet
+for s in one two mpi mpi1; do "$auvsim" campaign export "$work/$s.sqlite" --out "$work/$s.csv"; done
 [ "$(wc -l < "$work/one.csv")" -eq 37 ] || { echo "the 1-thread store lacks runs"; exit 1; }
 cmp "$work/one.csv" "$work/two.csv" || { echo "2 threads differ from 1"; exit 1; }
 cmp "$work/one.csv" "$work/mpi.csv" || { echo "3 MPI ranks differ from 1 thread"; exit 1; }
+cmp "$work/one.csv" "$work/mpi1.csv" || { echo "3 MPI ranks, one run at a time, differ"; exit 1; }
 
 # Resuming under MPI: a partial store (a first mpirun killed) completes to the same bits.
 mpirun --oversubscribe -n 3 "$auvsim_mpi" campaign run "$work/c.toml" --store "$work/part.sqlite" --quiet &
