@@ -13,6 +13,7 @@ add_executable(auvsim_tests
   metrics_test.cpp
   reference_turning_test.cpp
   control/common_test.cpp
+  control/lanes_test.cpp
   control/heading_test.cpp
   control/depth_test.cpp
   control/factory_test.cpp
@@ -31,6 +32,9 @@ add_executable(auvsim_tests
 )
 target_link_libraries(auvsim_tests PRIVATE auvsim::auvsim auvsim_warnings GTest::gtest_main Threads::Threads)
 target_compile_definitions(auvsim_tests PRIVATE AUVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# The lanes test passes 8-lane vectors between inline functions of its own file (no ABI crossing).
+set_source_files_properties(control/lanes_test.cpp PROPERTIES
+  COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang>:-Wno-psabi>")
 # GoogleTest and the library's headers parsed once, not in each of the 17 files (CI time).
 target_precompile_headers(auvsim_tests PRIVATE <gtest/gtest.h> <filesystem> <string> <vector>
   "${CMAKE_SOURCE_DIR}/include/auvsim/io/scenario_file.hpp"

@@ -146,7 +146,6 @@ enum class BismcForm {
 /// The names of BismcForm's values as files write them.
 inline constexpr std::array<std::string_view, 2> kBismcFormNames{"paper", "lyapunov"};
 
-/// Gains of one BISMC loop (heading, or the inner pitch loop of the depth double loop).
 /// Anti-windup of a BISMC loop's integral ∫ε against fin saturation (gain "inner_anti_windup"
 /// of the BISMC depth loop; docs/controllers.md, "Inner-loop anti-windup").
 enum class AntiWindup {
@@ -159,22 +158,34 @@ inline constexpr std::array<std::string_view, 2> kAntiWindupNames{"none", "condi
 
 /// The angular accelerations [rad/s²] a loop's actuator can deliver at this tick: the saturated
 /// fin's moment range mapped through τ = I ω̇_cmd − f. Unbounded by default.
-struct AchievableAcceleration {
-  double min = -std::numeric_limits<double>::infinity();
-  double max = std::numeric_limits<double>::infinity();
+template <class V>
+struct AchievableAccelerationOf {
+  V min = V{} - std::numeric_limits<double>::infinity();
+  V max = V{} + std::numeric_limits<double>::infinity();
 };
+using AchievableAcceleration = AchievableAccelerationOf<double>;
 
-struct BismcLoopGains {
-  double k1 = 0;   ///< angle-error gain of the virtual rate a = −k1 e + ẏ_d
-  double tau = 0;  ///< dynamic-surface filter time constant [s]
-  double c = 0;    ///< integral weight of the sliding surface s = ε + c∫ε
-  double E = 0;    ///< reaching-law switching gain
-  double P = 0;    ///< reaching-law proportional gain
-  double M = 0;    ///< boundary-layer width of sat(s/M)
+/// Gains of one BISMC loop (heading, or the inner pitch loop of the depth double loop); for
+/// lanes, each number per lane and the form and anti-windup shared by the block.
+template <class V>
+struct BismcLoopGainsOf {
+  V k1{};   ///< angle-error gain of the virtual rate a = −k1 e + ẏ_d
+  V tau{};  ///< dynamic-surface filter time constant [s]
+  V c{};    ///< integral weight of the sliding surface s = ε + c∫ε
+  V E{};    ///< reaching-law switching gain
+  V P{};    ///< reaching-law proportional gain
+  V M{};    ///< boundary-layer width of sat(s/M)
   BismcForm form = BismcForm::paper;
-  double lambda = 0;  ///< integral gain of the lyapunov form (> c/(4 k1))
+  V lambda{};  ///< integral gain of the lyapunov form (> c/(4 k1))
   AntiWindup anti_windup = AntiWindup::none;
 };
+using BismcLoopGains = BismcLoopGainsOf<double>;
+
+/// sat(x) over the value type: 1 above 1, −1 below −1, x between (core/numeric.hpp's sat).
+template <class V>
+inline V sat_value(const V& x) {
+  return select(mask_of<V>(x > 1.0), V{} + 1.0, select(mask_of<V>(x < -1.0), V{} - 1.0, x));
+}
 
 /// The BISMC construction of eqs. (14)–(20), written for a generic angle y with rate ω:
 ///   e = y − y_d;  a = −k1 e + ẏ_d;  τ ω̇_d + ω_d = a, ω_d(0) = a(0);  ε = ω − ω_d
@@ -184,50 +195,54 @@ struct BismcLoopGains {
 /// ∫ε enters ω̇_cmd with a negative sign (through s, and −λ∫ε). With conditional anti-windup,
 /// ∫ε is not advanced on a tick where ω̇_cmd lies above the achievable range and ε < 0 (which
 /// would raise it further), or below it and ε > 0.
-class BismcLoop {
+/// Written once over the value type: BismcLoop for one run, BismcLoopOf<V> for lanes.
+template <class V>
+class BismcLoopOf {
  public:
-  explicit BismcLoop(const BismcLoopGains& gains) : g_(gains), filter_(gains.tau) {}
+  explicit BismcLoopOf(const BismcLoopGainsOf<V>& gains) : g_(gains), filter_(gains.tau) {}
 
   void reset() {
     filter_.reset();
     integral_.reset();
-    s_ = 0;
-    rate_ref_ = 0;
+    s_ = V{};
+    rate_ref_ = V{};
   }
   /// One tick: `error` = y − y_d (already wrapped for heading), `ref_rate` = ẏ_d, `rate` = ω
   /// measured. Returns the commanded angular acceleration ω̇_cmd [rad/s²].
-  double update(double error, double ref_rate, double rate, double dt_s,
-                const AchievableAcceleration& achievable = {}) {
-    const double a = -g_.k1 * error + ref_rate;
+  V update(const V& error, const V& ref_rate, const V& rate, const V& dt_s,
+           const AchievableAccelerationOf<V>& achievable = {}) {
+    const V a = -g_.k1 * error + ref_rate;
     rate_ref_ = filter_.sample(a);
-    const double rate_ref_dot = filter_.rate();
-    const double eps = rate - rate_ref_;
-    const double integral = integral_.value();
+    const V rate_ref_dot = filter_.rate();
+    const V eps = rate - rate_ref_;
+    const V integral = integral_.value();
     s_ = eps + g_.c * integral;
-    double cmd = -g_.E * sat(s_ / g_.M) - g_.P * s_ - g_.c * eps + rate_ref_dot - error;
+    V cmd = -g_.E * sat_value(s_ / g_.M) - g_.P * s_ - g_.c * eps + rate_ref_dot - error;
     if (g_.form == BismcForm::lyapunov) cmd -= g_.lambda * integral;
     filter_.advance(dt_s);
-    // Integrator::advance skips x > 0 for direction +1 and x < 0 for direction −1.
-    int saturated_direction = 0;
+    // ∫ε enters ω̇_cmd negatively: a command below the range holds ε > 0 (the integral's
+    // "upper" side), one above it holds ε < 0.
+    Mask<V> below{}, above{};
     if (g_.anti_windup == AntiWindup::conditional) {
-      if (cmd > achievable.max) saturated_direction = -1;
-      if (cmd < achievable.min) saturated_direction = 1;
+      below = mask_of<V>(cmd < achievable.min);
+      above = mask_and(mask_of<V>(cmd > achievable.max), mask_not(below));
     }
-    integral_.advance(eps, dt_s, saturated_direction);
+    integral_.advance(eps, dt_s, below, above);
     return cmd;
   }
-  double sliding_surface() const { return s_; }
-  double rate_reference() const { return rate_ref_; }
-  double integral() const { return integral_.value(); }
-  const BismcLoopGains& gains() const { return g_; }
+  V sliding_surface() const { return s_; }
+  V rate_reference() const { return rate_ref_; }
+  V integral() const { return integral_.value(); }
+  const BismcLoopGainsOf<V>& gains() const { return g_; }
 
  private:
-  BismcLoopGains g_;
-  FirstOrderFilter filter_;
-  Integrator integral_;
-  double s_ = 0;
-  double rate_ref_ = 0;
+  BismcLoopGainsOf<V> g_;
+  FirstOrderFilterOf<V> filter_;
+  IntegratorOf<V> integral_;
+  V s_{};
+  V rate_ref_{};
 };
+using BismcLoop = BismcLoopOf<double>;
 
 /// The lyapunov form's λ must exceed c/(4 k1); `prefix` ("" or "inner_") and `c_key` ("c1" or
 /// "c2") name the keys as the gain table spells them. λ must not be given in the paper form.

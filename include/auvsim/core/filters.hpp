@@ -1,14 +1,20 @@
 // Discrete-time building blocks shared by the controllers and the reference prefilter: a
-// first-order filter with exact discretisation and an integrator with anti-windup.
+// first-order filter with exact discretisation and an integrator with anti-windup, each
+// written once over the value type (core/value_type.hpp): FirstOrderFilter and Integrator for
+// one run, FirstOrderFilterOf<V> and IntegratorOf<V> for runs in lanes, the same bits in each
+// lane by construction.
 //
 // Sampling convention: at tick t_k the block is sampled (its output read) and then advanced
 // over [t_k, t_k + dt] with the input sampled at t_k held constant (zero-order hold), so the
 // discretisation is exact for piecewise-constant inputs.
 #pragma once
 
-#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
+#include <type_traits>
+
+#include "auvsim/core/value_type.hpp"
 
 namespace auvsim {
 
@@ -17,72 +23,95 @@ namespace auvsim {
 ///   x_{k+1} = x_k + (1 − e^{−dt/τ}) (input_k − x_k),
 /// initialised to the first input after construction or reset (x(0) = a(0)), with the
 /// derivative ẋ_k = (input_k − x_k)/τ available at every tick.
-class FirstOrderFilter {
+template <class V>
+class FirstOrderFilterOf {
  public:
-  explicit FirstOrderFilter(double tau_s = 1.0) : tau_(tau_s) {}
+  explicit FirstOrderFilterOf(V tau_s = V{} + 1.0) : tau_(tau_s) {}
 
   void reset() {
-    initialised_ = false;
-    x_ = 0;
-    in_ = 0;
+    initialised_ = Mask<V>{};
+    x_ = V{};
+    in_ = V{};
   }
   /// Samples the input at this tick and returns the filter state x_k. The first sample after
   /// construction or reset initialises the state to the input.
-  double sample(double input) {
-    if (!initialised_) {
-      x_ = input;
-      initialised_ = true;
-    }
+  V sample(const V& input) {
+    x_ = select(initialised_, x_, input);
+    initialised_ = mask_all<V>();
     in_ = input;
     return x_;
   }
-  double value() const { return x_; }
+  V value() const { return x_; }
   /// ẋ = (input − x)/τ with the input last sampled.
-  double rate() const { return (in_ - x_) / tau_; }
-  /// Advances the state over dt with the last sampled input held.
-  void advance(double dt_s) {
-    if (!initialised_ || !(dt_s > 0)) return;
-    if (dt_s != cached_dt_) {
-      cached_dt_ = dt_s;
-      cached_alpha_ = -std::expm1(-dt_s / tau_);  // 1 − e^{−dt/τ}, accurate for dt ≪ τ
+  V rate() const { return (in_ - x_) / tau_; }
+  /// Advances the state over dt with the last sampled input held (where initialised and
+  /// dt > 0).
+  void advance(const V& dt_s) {
+    const Mask<V> active = mask_and(initialised_, mask_of<V>(dt_s > 0.0));
+    if (!any_of(active)) return;
+    // 1 − e^{−dt/τ}, accurate for dt ≪ τ: the C library's expm1, once per lane and tick length.
+    const Mask<V> changed = mask_and(active, mask_of<V>(dt_s != cached_dt_));
+    if (any_of(changed)) {
+      for (std::size_t i = 0; i < lane_count<V>; ++i) {
+        if (!lane_holds(changed, i)) continue;
+        const double dt = lane_value(dt_s, i);
+        set_lane_value(cached_dt_, i, dt);
+        set_lane_value(cached_alpha_, i, -std::expm1(-dt / lane_value(tau_, i)));
+      }
     }
-    x_ += cached_alpha_ * (in_ - x_);
+    x_ = select(active, x_ + cached_alpha_ * (in_ - x_), x_);
   }
-  double tau() const { return tau_; }
-  bool initialised() const { return initialised_; }
+  V tau() const { return tau_; }
+  Mask<V> initialised() const { return initialised_; }
 
  private:
-  double tau_;
-  double x_ = 0;
-  double in_ = 0;
-  bool initialised_ = false;
-  double cached_dt_ = -1;
-  double cached_alpha_ = 0;
+  V tau_;
+  V x_{};
+  V in_{};
+  Mask<V> initialised_{};
+  V cached_dt_ = V{} - 1.0;
+  V cached_alpha_{};
 };
 
 /// Rectangle-rule integrator ∫x dt with two anti-windup devices:
 ///  * conditional integration: advance() is told whether the output the integral feeds is
-///    saturated (+1 at its upper, −1 at its lower limit, 0 free) and skips any increment that
-///    would push the output further into that limit (the integral is assumed to enter the
-///    output with a positive sign; pass the negated direction otherwise);
+///    saturated (at its upper or its lower limit) and skips any increment that would push the
+///    output further into that limit (the integral is assumed to enter the output with a
+///    positive sign; pass the other limit otherwise);
 ///  * clamping: the value is kept in ±limit (infinite by default).
-class Integrator {
+template <class V>
+class IntegratorOf {
  public:
-  explicit Integrator(double limit = std::numeric_limits<double>::infinity()) : limit_(limit) {}
+  explicit IntegratorOf(V limit = V{} + std::numeric_limits<double>::infinity()) : limit_(limit) {}
 
-  void reset() { value_ = 0; }
-  double value() const { return value_; }
-  /// Adds x·dt unless conditional integration forbids it, then clamps to ±limit.
-  void advance(double x, double dt_s, int saturated_direction = 0) {
-    if ((saturated_direction > 0 && x > 0) || (saturated_direction < 0 && x < 0)) return;
-    value_ += x * dt_s;
-    value_ = std::clamp(value_, -limit_, limit_);
+  void reset() { value_ = V{}; }
+  V value() const { return value_; }
+  /// Adds x·dt, except where `at_upper` holds and x > 0 or `at_lower` holds and x < 0, then
+  /// clamps to ±limit.
+  void advance(const V& x, const V& dt_s, const Mask<V>& at_upper, const Mask<V>& at_lower) {
+    const Mask<V> hold =
+        mask_or(mask_and(at_upper, mask_of<V>(x > 0.0)), mask_and(at_lower, mask_of<V>(x < 0.0)));
+    const V added = value_ + x * dt_s;
+    // std::clamp(added, −limit, limit), lane by lane.
+    const V clamped = select(mask_of<V>(added < -limit_), -limit_,
+                             select(mask_of<V>(limit_ < added), limit_, added));
+    value_ = select(hold, value_, clamped);
   }
-  double limit() const { return limit_; }
+  /// advance() of one run with the saturation as a direction: +1 at the upper limit, −1 at the
+  /// lower, 0 free.
+  void advance(double x, double dt_s,
+               int saturated_direction = 0) requires std::is_same_v<V, double> {
+    advance(x, dt_s, saturated_direction > 0, saturated_direction < 0);
+  }
+  V limit() const { return limit_; }
 
  private:
-  double limit_;
-  double value_ = 0;
+  V limit_;
+  V value_{};
 };
+
+/// The filter and integrator of one run.
+using FirstOrderFilter = FirstOrderFilterOf<double>;
+using Integrator = IntegratorOf<double>;
 
 }  // namespace auvsim

@@ -6,7 +6,10 @@
 //                      64-bit lanes for vectors
 //   select(m, a, b)    a where m holds, else b (m ? a : b, lane by lane)
 //   any_of, all_of     whether m holds in some or every lane (to skip work no lane needs)
+//   mask_and, mask_or, mask_not, mask_all<V>   masks combined (&&, ||, ! for a double)
 //   lane_count<V>      1 for a double, N for N lanes
+//   lane_value, set_lane_value, lane_holds   one lane of a value or a mask (for work done
+//                      lane by lane, e.g. a C library call)
 // and trig::sincos_value (core/sincos.hpp), the sine and cosine over it.
 #pragma once
 
@@ -59,6 +62,68 @@ requires(!std::is_same_v<M, bool>) inline bool all_of(const M& m) {
     if (m[i] == 0) return false;
   }
   return true;
+}
+
+/// Masks combined lane by lane: a && b, a || b, !a for a double's bool.
+template <class M>
+inline M mask_and(const M& a, const M& b) {
+  if constexpr (std::is_same_v<M, bool>) {
+    return a && b;
+  } else {
+    return a & b;
+  }
+}
+template <class M>
+inline M mask_or(const M& a, const M& b) {
+  if constexpr (std::is_same_v<M, bool>) {
+    return a || b;
+  } else {
+    return a | b;
+  }
+}
+template <class M>
+inline M mask_not(const M& a) {
+  if constexpr (std::is_same_v<M, bool>) {
+    return !a;
+  } else {
+    return ~a;
+  }
+}
+/// The mask that holds in every lane.
+template <class V>
+inline Mask<V> mask_all() {
+  return mask_not(Mask<V>{});
+}
+
+/// Lane i of v (v itself for a double).
+template <class V>
+inline double lane_value(const V& v, std::size_t i) {
+  if constexpr (std::is_same_v<V, double>) {
+    (void)i;
+    return v;
+  } else {
+    return v[i];
+  }
+}
+/// Sets lane i of v to x (v itself for a double).
+template <class V>
+inline void set_lane_value(V& v, std::size_t i, double x) {
+  if constexpr (std::is_same_v<V, double>) {
+    (void)i;
+    v = x;
+  } else {
+    v[i] = x;
+  }
+}
+/// Whether mask m holds in lane i.
+template <class M>
+inline bool lane_holds(const M& m, std::size_t i) {
+  if constexpr (std::is_same_v<M, bool>) {
+    (void)i;
+    return m;
+  } else {
+    return m[i] != 0;
+  }
 }
 
 }  // namespace auvsim
