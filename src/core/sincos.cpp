@@ -18,39 +18,24 @@ inline __attribute__((always_inline)) void run_lanes(const double* x, double* si
   }
 }
 
+// One body per width: one double at a time, then 2, 4 and 8 lanes, each compiled for its
+// instruction set (core/lane_body.hpp; elsewhere the vector types are lowered to what the
+// processor has).
 void batch_scalar(const double* x, double* sin_out, double* cos_out, std::size_t count) {
-  for (std::size_t i = 0; i < count; ++i) {
-    const SinCos s = sincos_of(x[i]);
-    sin_out[i] = s.sin;
-    cos_out[i] = s.cos;
-  }
+  run_lanes<double, 1>(x, sin_out, cos_out, count);
 }
-
-#if defined(__x86_64__)
-__attribute__((target("sse2"))) void batch_sse2(const double* x, double* sin_out, double* cos_out,
-                                                std::size_t count) {
-  run_lanes<f64x2, 2>(x, sin_out, cos_out, count);
-}
-__attribute__((target("avx2"))) void batch_avx2(const double* x, double* sin_out, double* cos_out,
-                                                std::size_t count) {
-  run_lanes<f64x4, 4>(x, sin_out, cos_out, count);
-}
-__attribute__((target("avx512f"))) void batch_avx512(const double* x, double* sin_out,
-                                                     double* cos_out, std::size_t count) {
-  run_lanes<f64x8, 8>(x, sin_out, cos_out, count);
-}
-#else
-// Elsewhere the vector types are lowered to what the processor has, one body per width.
+AUVSIM_LANE_TARGET("sse2")
 void batch_sse2(const double* x, double* sin_out, double* cos_out, std::size_t count) {
   run_lanes<f64x2, 2>(x, sin_out, cos_out, count);
 }
+AUVSIM_LANE_TARGET("avx2")
 void batch_avx2(const double* x, double* sin_out, double* cos_out, std::size_t count) {
   run_lanes<f64x4, 4>(x, sin_out, cos_out, count);
 }
+AUVSIM_LANE_TARGET("avx512f")
 void batch_avx512(const double* x, double* sin_out, double* cos_out, std::size_t count) {
   run_lanes<f64x8, 8>(x, sin_out, cos_out, count);
 }
-#endif
 
 }  // namespace
 
