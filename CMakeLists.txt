@@ -54,7 +54,6 @@ add_library(auvsim
   src/model/six_dof_model.cpp
   src/environment/current.cpp
   src/environment/current_lanes.cpp
-  src/actuators/fin_allocation.cpp
   src/guidance/reference.cpp
   src/guidance/guidance.cpp
   src/guidance/schedule_guidance.cpp

@@ -94,100 +94,17 @@ std::optional<ParameterError> BismcDepthGains::validate() const {
 
 BismcHeadingController::BismcHeadingController(const Vehicle& vehicle,
                                                const BismcHeadingGains& gains)
-    : WithGains(gains), model_(YawModel::from(vehicle)), loop_(heading_loop(g_)) {
-  if (g_.form == BismcForm::lyapunov) g_.lambda = loop_.gains().lambda;
-}
-
-double BismcHeadingController::update(const Measurement& m, const ReferenceSample& psi_ref,
-                                      double dt_s) {
-  const double psi_e = wrap_angle(m.psi_rad - psi_ref.value);
-  const double r_dot_cmd = loop_.update(psi_e, psi_ref.rate, m.r_radps, dt_s);
-  return model_.inertia * r_dot_cmd - model_.moment(m.u_mps, m.v_mps, m.r_radps);
+    : WithGains(gains), law_(YawModel::from(vehicle), heading_loop(g_)) {
+  if (g_.form == BismcForm::lyapunov) g_.lambda = law_.loop().gains().lambda;
 }
 
 BismcDepthController::BismcDepthController(const Vehicle& vehicle, const BismcDepthGains& gains)
     : WithGains(gains),
-      model_(PitchModel::from(vehicle)),
-      allocation_(vehicle),
-      inner_(pitch_loop(g_)),
-      theta_limit_rad_(deg_to_rad(g_.theta_limit_deg)),
-      theta_d_filter_(g_.theta_d_rate_tau) {
-  if (g_.inner_form == BismcForm::lyapunov) g_.inner_lambda = inner_.gains().lambda;
-}
-
-void BismcDepthController::reset() {
-  inner_.reset();
-  depth_integral_.reset();
-  theta_d_filter_.reset();
-  theta_d_ = 0;
-  theta_d_rate_ = 0;
-  s_z_ = 0;
-}
-
-double BismcDepthController::update(const Measurement& m, const ReferenceSample& z_ref,
-                                    double dt_s) {
-  const double u = floored_speed(m.u_mps);
-  const SinCos theta = trig::sincos_of(m.theta_rad);  // for ż and f_M
-
-  // Outer loop: integral sliding mode on depth, eqs. (23)–(26).
-  const double z_e = m.z_m - z_ref.value;
-  s_z_ = z_e + g_.outer_c1 * depth_integral_.value();
-  const double T1 = sat(s_z_ / g_.outer_M);
-  const double theta_raw =
-      (g_.outer_E * T1 + g_.outer_P * s_z_ + g_.outer_c1 * z_e - z_ref.rate) / u;
-  const int limited = theta_raw > theta_limit_rad_ ? 1 : (theta_raw < -theta_limit_rad_ ? -1 : 0);
-  theta_d_ = std::clamp(theta_raw, -theta_limit_rad_, theta_limit_rad_);
-
-  // θ̇_d for the inner loop.
-  switch (g_.theta_d_rate) {
-    case PitchRateMethod::zero:
-      theta_d_rate_ = 0;
-      break;
-    case PitchRateMethod::filtered:
-      theta_d_filter_.sample(theta_d_);
-      theta_d_rate_ = theta_d_filter_.rate();
-      theta_d_filter_.advance(dt_s);
-      break;
-    case PitchRateMethod::analytic:
-      if (limited != 0) {
-        theta_d_rate_ = 0;
-      } else {
-        // d/dt of (25) with u̇ ≈ 0 and the reference jerk unknown (0); ż measured.
-        const double z_e_dot = measured_depth_rate(m, theta) - z_ref.rate;
-        const double s_z_dot = z_e_dot + g_.outer_c1 * z_e;
-        const double T1_dot = std::abs(s_z_) <= g_.outer_M ? s_z_dot / g_.outer_M : 0.0;
-        theta_d_rate_ =
-            (g_.outer_E * T1_dot + g_.outer_P * s_z_dot + g_.outer_c1 * z_e_dot - z_ref.accel) / u;
-      }
-      break;
-  }
-
-  // Anti-windup: ∫z_e enters θ_d with a positive sign; freeze it while θ_d is clamped and
-  // z_e would push it further into the limit.
-  depth_integral_.advance(z_e, dt_s, limited);
-
-  return inner_moment(m, theta.sin, dt_s);
-}
-
-double BismcDepthController::update_pitch(const Measurement& m, const ReferenceSample& theta_ref,
-                                          double dt_s) {
-  const bool limited = std::abs(theta_ref.value) > theta_limit_rad_;
-  theta_d_ = std::clamp(theta_ref.value, -theta_limit_rad_, theta_limit_rad_);
-  theta_d_rate_ = limited ? 0.0 : theta_ref.rate;
-  return inner_moment(m, trig::sin(m.theta_rad), dt_s);
-}
-
-double BismcDepthController::inner_moment(const Measurement& m, double sin_theta, double dt_s) {
-  // Inner loop: BISMC on pitch, eqs. (27)–(29).
-  const double theta_e = m.theta_rad - theta_d_;
-  const double f_M = model_.moment_given_sin(m.u_mps, m.w_mps, m.q_radps, sin_theta);
-  AchievableAcceleration achievable;
-  if (g_.inner_anti_windup != AntiWindup::none) {
-    const double max_moment = allocation_.max_elevator_moment(measured_speed_mps(m));
-    achievable = {(-max_moment + f_M) / model_.inertia, (max_moment + f_M) / model_.inertia};
-  }
-  const double q_dot_cmd = inner_.update(theta_e, theta_d_rate_, m.q_radps, dt_s, achievable);
-  return model_.inertia * q_dot_cmd - f_M;
+      law_(PitchModel::from(vehicle), FinAllocation(vehicle), pitch_loop(g_),
+           {g_.outer_c1, g_.outer_E, g_.outer_P, g_.outer_M, deg_to_rad(g_.theta_limit_deg),
+            g_.theta_d_rate_tau},
+           g_.theta_d_rate) {
+  if (g_.inner_form == BismcForm::lyapunov) g_.inner_lambda = law_.inner_loop().gains().lambda;
 }
 
 }  // namespace auvsim::control

@@ -9,11 +9,13 @@
 namespace auvsim::control {
 
 // The models' fields in their declared order, each the vehicle's coefficient of that name.
+template <>
 YawModel YawModel::from(const Vehicle& vehicle) {
   const HydroCoefficients& h = vehicle.hydro;
   return {vehicle.yaw_inertia(), h.N_vv, h.N_uv, h.N_ur, h.N_rr};
 }
 
+template <>
 PitchModel PitchModel::from(const Vehicle& vehicle) {
   const HydroCoefficients& h = vehicle.hydro;
   const double restoring_Nm = pitch_restoring_coefficient(vehicle);

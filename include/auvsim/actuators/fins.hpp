@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "auvsim/core/numeric.hpp"
+#include "auvsim/core/value_type.hpp"
 #include "auvsim/model/vehicle.hpp"
 
 namespace auvsim {
@@ -16,19 +17,31 @@ inline double fin_moment(const FinParams& fin, double rho, double speed_mps, dou
   return fin.moment_coefficient(rho) * speed_mps * speed_mps * angle_rad;
 }
 
-/// Inverse of fin_moment: the fin angle [rad] that gives the demanded moment at speed V,
-/// with |V| floored at kSpeedFloor_mps (core/numeric.hpp). Not saturated.
+/// Inverse of fin_moment over the value type (core/value_type.hpp), from the fin's moment
+/// coefficient ½ ρ A C_L x: the fin angle [rad] that gives the demanded moment at speed V, with
+/// |V| floored at kSpeedFloor_mps (core/numeric.hpp). Not saturated.
+template <class V>
+inline V fin_angle_for_moment_value(const V& moment_coefficient, const V& speed_mps,
+                                    const V& moment_Nm) {
+  const V speed = max_value(abs_value(speed_mps), V{} + kSpeedFloor_mps);
+  return moment_Nm / (moment_coefficient * speed * speed);
+}
+/// fin_angle_for_moment_value of a fin in water of density rho [kg/m³].
 inline double fin_angle_for_moment(const FinParams& fin, double rho, double speed_mps,
                                    double moment_Nm) {
-  const double speed = std::max(std::abs(speed_mps), kSpeedFloor_mps);
-  return moment_Nm / (fin.moment_coefficient(rho) * speed * speed);
+  return fin_angle_for_moment_value(fin.moment_coefficient(rho), speed_mps, moment_Nm);
 }
 
+/// A commanded fin angle clamped to ±command_limit_rad (the fin's angle limit over the servo
+/// gain K), over the value type.
+template <class V>
+inline V saturate_fin_value(const V& command_limit_rad, const V& command_rad) {
+  return clamp_value(command_rad, -command_limit_rad, command_limit_rad);
+}
 /// Saturates a commanded fin angle so that the servo's steady state K·δ_d stays in ±limit_rad,
 /// the fin's angle limit (ServoParams::rudder_limit_rad, elevator_limit_rad).
 inline double saturate_fin_command(const ServoParams& servo, double limit_rad, double command_rad) {
-  const double limit = limit_rad / servo.gain;
-  return std::clamp(command_rad, -limit, limit);
+  return saturate_fin_value(limit_rad / servo.gain, command_rad);
 }
 
 /// Servo rate δ̇ = clamp((K δ_d − δ)/T, ±rate limit) [rad/s] (eq. 3, with the servo's rate

@@ -21,6 +21,7 @@
 #include "auvsim/core/numeric.hpp"
 #include "auvsim/core/parameters.hpp"
 #include "auvsim/core/sincos.hpp"
+#include "auvsim/core/value_type.hpp"
 #include "auvsim/model/vehicle.hpp"
 
 namespace auvsim::control {
@@ -42,8 +43,32 @@ class WithGains {
 inline constexpr double kMinCosPitch = 1e-3;
 
 /// The forward speed the depth laws divide by: max(u, kSpeedFloor_mps).
-inline double floored_speed(double u_mps) {
-  return u_mps > kSpeedFloor_mps ? u_mps : kSpeedFloor_mps;
+template <class V>
+inline V floored_speed(const V& u_mps) {
+  return select(mask_of<V>(u_mps > kSpeedFloor_mps), u_mps, V{} + kSpeedFloor_mps);
+}
+
+/// wrap_angle (core/numeric.hpp) over the value type, lane by lane.
+template <class V>
+inline V wrap_angle_value(const V& rad) {
+  if constexpr (std::is_same_v<V, double>) {
+    return wrap_angle(rad);
+  } else {
+    V out;
+    for (std::size_t i = 0; i < lane_count<V>; ++i) out[i] = wrap_angle(rad[i]);
+    return out;
+  }
+}
+
+/// sin x over the value type: trig::sin for a double, the sine of trig::sincos_value for lanes
+/// (the same bits).
+template <class V>
+inline V sin_value(const V& x) {
+  if constexpr (std::is_same_v<V, double>) {
+    return trig::sin(x);
+  } else {
+    return trig::sincos_value(x).sin;
+  }
 }
 
 /// ψ̇ = r / cos θ (paper eq. 6), with |cos θ| floored at kMinCosPitch.
@@ -89,15 +114,20 @@ inline double heading_rate(HeadingRateRule rule, double r_radps, double theta_ra
 }
 
 /// Measured over-ground speed |ν_m| [m/s], the speed the fin allocation divides by.
-inline double measured_speed_mps(const Measurement& m) {
-  return std::sqrt(m.u_mps * m.u_mps + m.v_mps * m.v_mps + m.w_mps * m.w_mps);
+template <class V>
+inline V measured_speed_mps(const MeasurementOf<V>& m) {
+  return sqrt_value(m.u_mps * m.u_mps + m.v_mps * m.v_mps + m.w_mps * m.w_mps);
 }
 
 /// Measured over-ground vertical rate ż = −u sin θ + w cos θ (eq. 6 with the absolute body
 /// velocity a DVL measures; the current needs no separate term then), with sin θ and cos θ of
 /// the measured pitch given (trig::sincos_of(m.theta_rad)).
-inline double measured_depth_rate(const Measurement& m, const SinCos& theta) {
+template <class V>
+inline V measured_depth_rate(const MeasurementOf<V>& m, const trig::SinCosOf<V>& theta) {
   return -m.u_mps * theta.sin + m.w_mps * theta.cos;
+}
+inline double measured_depth_rate(const Measurement& m, const SinCos& theta) {
+  return measured_depth_rate(m, trig::SinCosOf<double>{theta.sin, theta.cos});
 }
 /// measured_depth_rate computing θ's sine and cosine.
 inline double measured_depth_rate(const Measurement& m) {
@@ -106,37 +136,67 @@ inline double measured_depth_rate(const Measurement& m) {
 
 /// Yaw model of eq. (8): I_r ṙ = f_N(v, u, r) + τ_r with I_r = I_zz − N_ṙ and
 ///   f_N = N_vv v|v| + N_uv u v + N_ur u r + N_rr r|r|.
-struct YawModel {
-  double inertia = 0;  ///< I_r [kg·m²]
-  double N_vv = 0, N_uv = 0, N_ur = 0, N_rr = 0;
+/// Over the value type: YawModel for one run, YawModelOf<V> with a vehicle per lane.
+template <class V>
+struct YawModelOf {
+  V inertia{};  ///< I_r [kg·m²]
+  V N_vv{}, N_uv{}, N_ur{}, N_rr{};
 
-  static YawModel from(const Vehicle& vehicle);
+  /// The model of a vehicle (one run's: YawModel::from).
+  static YawModelOf from(const Vehicle& vehicle);
   /// f_N [N·m] evaluated with the measured (absolute) velocities.
-  double moment(double u, double v, double r) const {
-    return N_vv * v * std::abs(v) + N_uv * u * v + N_ur * u * r + N_rr * r * std::abs(r);
+  V moment(const V& u, const V& v, const V& r) const {
+    return N_vv * v * abs_value(v) + N_uv * u * v + N_ur * u * r + N_rr * r * abs_value(r);
+  }
+  /// Lane i takes one run's model.
+  void set_lane(std::size_t i, const YawModelOf<double>& one) {
+    set_lane_value(inertia, i, one.inertia);
+    set_lane_value(N_vv, i, one.N_vv);
+    set_lane_value(N_uv, i, one.N_uv);
+    set_lane_value(N_ur, i, one.N_ur);
+    set_lane_value(N_rr, i, one.N_rr);
   }
 };
+using YawModel = YawModelOf<double>;
+template <>
+YawModel YawModel::from(const Vehicle& vehicle);
 
 /// Pitch model of eq. (21): I_q q̇ = f_M(u, w, q, θ) + τ_q with I_q = I_yy − M_q̇ and
 ///   f_M = M_uw u w + M_qq q|q| + M_ww w|w| + M_uq u q + g_θ,
 ///   g_θ = −z_B·B·sin θ (physical, default) or +z_B·B·sin θ (paper_literal).
-struct PitchModel {
-  double inertia = 0;  ///< I_q [kg·m²]
-  double M_uw = 0, M_qq = 0, M_ww = 0, M_uq = 0;
-  double restoring_Nm = 0;  ///< g_θ = restoring_Nm · sin θ, i.e. ∓z_B·B
+/// Over the value type: PitchModel for one run, PitchModelOf<V> with a vehicle per lane.
+template <class V>
+struct PitchModelOf {
+  V inertia{};  ///< I_q [kg·m²]
+  V M_uw{}, M_qq{}, M_ww{}, M_uq{};
+  V restoring_Nm{};  ///< g_θ = restoring_Nm · sin θ, i.e. ∓z_B·B
 
-  static PitchModel from(const Vehicle& vehicle);
+  /// The model of a vehicle (one run's: PitchModel::from).
+  static PitchModelOf from(const Vehicle& vehicle);
   /// f_M [N·m] evaluated with the measured (absolute) velocities and sin θ given (a law that
   /// needs θ's sine for ż too takes it once).
-  double moment_given_sin(double u, double w, double q, double sin_theta) const {
-    return M_uw * u * w + M_qq * q * std::abs(q) + M_ww * w * std::abs(w) + M_uq * u * q +
+  V moment_given_sin(const V& u, const V& w, const V& q, const V& sin_theta) const {
+    return M_uw * u * w + M_qq * q * abs_value(q) + M_ww * w * abs_value(w) + M_uq * u * q +
            restoring_Nm * sin_theta;
   }
   /// f_M [N·m] evaluated with the measured (absolute) velocities.
-  double moment(double u, double w, double q, double theta) const {
+  double moment(double u, double w, double q,
+                double theta) const requires std::is_same_v<V, double> {
     return moment_given_sin(u, w, q, trig::sin(theta));
   }
+  /// Lane i takes one run's model.
+  void set_lane(std::size_t i, const PitchModelOf<double>& one) {
+    set_lane_value(inertia, i, one.inertia);
+    set_lane_value(M_uw, i, one.M_uw);
+    set_lane_value(M_qq, i, one.M_qq);
+    set_lane_value(M_ww, i, one.M_ww);
+    set_lane_value(M_uq, i, one.M_uq);
+    set_lane_value(restoring_Nm, i, one.restoring_Nm);
+  }
 };
+using PitchModel = PitchModelOf<double>;
+template <>
+PitchModel PitchModel::from(const Vehicle& vehicle);
 
 /// Form of the BISMC law (gain "form" / "inner_form"), see docs/controllers.md.
 enum class BismcForm {
@@ -178,6 +238,16 @@ struct BismcLoopGainsOf {
   BismcForm form = BismcForm::paper;
   V lambda{};  ///< integral gain of the lyapunov form (> c/(4 k1))
   AntiWindup anti_windup = AntiWindup::none;
+  /// Lane i takes one loop's numbers (its form and anti-windup must be the block's).
+  void set_lane(std::size_t i, const BismcLoopGainsOf<double>& one) {
+    set_lane_value(k1, i, one.k1);
+    set_lane_value(tau, i, one.tau);
+    set_lane_value(c, i, one.c);
+    set_lane_value(E, i, one.E);
+    set_lane_value(P, i, one.P);
+    set_lane_value(M, i, one.M);
+    set_lane_value(lambda, i, one.lambda);
+  }
 };
 using BismcLoopGains = BismcLoopGainsOf<double>;
 
@@ -234,8 +304,21 @@ class BismcLoopOf {
   V rate_reference() const { return rate_ref_; }
   V integral() const { return integral_.value(); }
   const BismcLoopGainsOf<V>& gains() const { return g_; }
+  /// Lane i takes one run's loop, its state included (its form and anti-windup must be the
+  /// block's: they are shared).
+  void set_lane(std::size_t i, const BismcLoopOf<double>& one) {
+    g_.set_lane(i, one.g_);
+    g_.form = one.g_.form;
+    g_.anti_windup = one.g_.anti_windup;
+    filter_.set_lane(i, one.filter_);
+    integral_.set_lane(i, one.integral_);
+    set_lane_value(s_, i, one.s_);
+    set_lane_value(rate_ref_, i, one.rate_ref_);
+  }
 
  private:
+  template <class>
+  friend class BismcLoopOf;
   BismcLoopGainsOf<V> g_;
   FirstOrderFilterOf<V> filter_;
   IntegratorOf<V> integral_;

@@ -63,8 +63,19 @@ class FirstOrderFilterOf {
   }
   V tau() const { return tau_; }
   Mask<V> initialised() const { return initialised_; }
+  /// Lane i takes one run's filter, its state included.
+  void set_lane(std::size_t i, const FirstOrderFilterOf<double>& one) {
+    set_lane_value(tau_, i, one.tau_);
+    set_lane_value(x_, i, one.x_);
+    set_lane_value(in_, i, one.in_);
+    set_lane_mask(initialised_, i, one.initialised_);
+    set_lane_value(cached_dt_, i, one.cached_dt_);
+    set_lane_value(cached_alpha_, i, one.cached_alpha_);
+  }
 
  private:
+  template <class>
+  friend class FirstOrderFilterOf;
   V tau_;
   V x_{};
   V in_{};
@@ -104,8 +115,15 @@ class IntegratorOf {
     advance(x, dt_s, saturated_direction > 0, saturated_direction < 0);
   }
   V limit() const { return limit_; }
+  /// Lane i takes one run's integrator, its value included.
+  void set_lane(std::size_t i, const IntegratorOf<double>& one) {
+    set_lane_value(limit_, i, one.limit_);
+    set_lane_value(value_, i, one.value_);
+  }
 
  private:
+  template <class>
+  friend class IntegratorOf;
   V limit_;
   V value_{};
 };

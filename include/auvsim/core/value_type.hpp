@@ -10,12 +10,17 @@
 //   lane_count<V>      1 for a double, N for N lanes
 //   lane_value, set_lane_value, lane_holds   one lane of a value or a mask (for work done
 //                      lane by lane, e.g. a C library call)
+//   abs_value, clamp_value, max_value, sqrt_value, finite_mask   std::abs, std::clamp,
+//                      std::max, std::sqrt and std::isfinite, lane by lane with their bits
 // and trig::sincos_value (core/sincos.hpp), the sine and cosine over it.
 #pragma once
 
+#include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <type_traits>
 
 #include "auvsim/core/sincos.hpp"
@@ -115,6 +120,16 @@ inline void set_lane_value(V& v, std::size_t i, double x) {
     v[i] = x;
   }
 }
+/// Sets lane i of mask m to `holds`.
+template <class M>
+inline void set_lane_mask(M& m, std::size_t i, bool holds) {
+  if constexpr (std::is_same_v<M, bool>) {
+    (void)i;
+    m = holds;
+  } else {
+    m[i] = holds ? ~std::uint64_t{0} : std::uint64_t{0};
+  }
+}
 /// Whether mask m holds in lane i.
 template <class M>
 inline bool lane_holds(const M& m, std::size_t i) {
@@ -123,6 +138,61 @@ inline bool lane_holds(const M& m, std::size_t i) {
     return m;
   } else {
     return m[i] != 0;
+  }
+}
+
+/// |x|: the sign bit cleared, as std::abs (|−0| = +0, NaN keeps its payload).
+template <class V>
+inline V abs_value(const V& x) {
+  if constexpr (std::is_same_v<V, double>) {
+    return std::abs(x);
+  } else {
+    using trig::detail::bits_of;
+    using trig::detail::kSignBit;
+    using trig::detail::value_of;
+    return value_of<V>(bits_of(x) & ~kSignBit);
+  }
+}
+
+/// std::clamp(x, lo, hi): lo where x < lo, else hi where hi < x, else x (NaN stays NaN).
+template <class V>
+inline V clamp_value(const V& x, const V& lo, const V& hi) {
+  if constexpr (std::is_same_v<V, double>) {
+    return std::clamp(x, lo, hi);
+  } else {
+    return select(mask_of<V>(x < lo), lo, select(mask_of<V>(hi < x), hi, x));
+  }
+}
+
+/// std::max(a, b): b where a < b, else a.
+template <class V>
+inline V max_value(const V& a, const V& b) {
+  if constexpr (std::is_same_v<V, double>) {
+    return std::max(a, b);
+  } else {
+    return select(mask_of<V>(a < b), b, a);
+  }
+}
+
+/// √x, correctly rounded (IEEE 754), so any instruction that computes it gives the same bits.
+template <class V>
+inline V sqrt_value(const V& x) {
+  if constexpr (std::is_same_v<V, double>) {
+    return std::sqrt(x);
+  } else {
+    V out;
+    for (std::size_t i = 0; i < lane_count<V>; ++i) out[i] = std::sqrt(x[i]);
+    return out;
+  }
+}
+
+/// Whether x is finite (neither infinite nor NaN), lane by lane.
+template <class V>
+inline Mask<V> finite_mask(const V& x) {
+  if constexpr (std::is_same_v<V, double>) {
+    return std::isfinite(x);
+  } else {
+    return mask_of<V>(abs_value(x) < std::numeric_limits<double>::infinity());
   }
 }
 

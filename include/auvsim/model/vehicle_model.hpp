@@ -28,16 +28,20 @@ struct Vehicle;  // model/vehicle.hpp: the parameters the Autopilot and controll
 /// Sensor picture handed to the autopilot at each control tick: what a real vehicle measures
 /// (attitude, depth, and the absolute, over-ground body velocity a DVL with bottom lock
 /// gives), never the current. Position in {I} (NED), velocities in {B}.
-struct Measurement {
-  double time_s = 0;
-  double x_m = 0, y_m = 0, z_m = 0;        ///< {I}, z positive down
-  double phi_rad = 0;                      ///< roll (0 in 5-DOF models)
-  double theta_rad = 0;                    ///< pitch, nose-up positive
-  double psi_rad = 0;                      ///< yaw, wrapped to (−π, π]
-  double u_mps = 0, v_mps = 0, w_mps = 0;  ///< absolute (over-ground) body velocity
-  double p_radps = 0;                      ///< roll rate (0 in 5-DOF models)
-  double q_radps = 0, r_radps = 0;         ///< pitch and yaw rates
+/// Written over the value type (core/value_type.hpp): Measurement for one run, MeasurementOf<V>
+/// for the runs of a lockstep block, a lane each (the control laws read either).
+template <class V>
+struct MeasurementOf {
+  V time_s{};
+  V x_m{}, y_m{}, z_m{};        ///< {I}, z positive down
+  V phi_rad{};                  ///< roll (0 in 5-DOF models)
+  V theta_rad{};                ///< pitch, nose-up positive
+  V psi_rad{};                  ///< yaw, wrapped to (−π, π]
+  V u_mps{}, v_mps{}, w_mps{};  ///< absolute (over-ground) body velocity
+  V p_radps{};                  ///< roll rate (0 in 5-DOF models)
+  V q_radps{}, r_radps{};       ///< pitch and yaw rates
 };
+using Measurement = MeasurementOf<double>;
 
 /// What the autopilot sends to the actuators, held over one control period.
 struct ActuatorCommand {
