@@ -71,6 +71,7 @@ add_library(auvsim
   src/control/family_registry.cpp
   src/control/factory.cpp
   src/control/autopilot.cpp
+  src/control/autopilot_lanes.cpp
   src/sim/scenario.cpp
   src/sim/plant.cpp
   src/sim/sensor_noise.cpp
@@ -121,11 +122,15 @@ target_link_libraries(auvsim
 # give the scalar plant's bits even where a user builds for a processor that has FMA. The
 # x86-64 baseline has none, so this changes no result of the shipped build.
 target_compile_options(auvsim PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
-# The lane bodies of the sine and cosine and of the current pass vectors between functions that
+# The lane bodies of the sine and cosine, the current and the autopilot pass vectors between functions that
 # are all inlined into one body per instruction set: the compilers' note that such a vector's ABI differs without
 # AVX does not apply to them.
 set_source_files_properties(src/core/sincos.cpp src/environment/current_lanes.cpp PROPERTIES
   COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang>:-Wno-psabi>")
+# The autopilot's lanes (src/control/autopilot_lanes.cpp) as those, and without errno for
+# std::sqrt, so that the lanes' square roots vectorise (the argument is a sum of squares).
+set_source_files_properties(src/control/autopilot_lanes.cpp PROPERTIES
+  COMPILE_OPTIONS "-fno-math-errno;$<$<CXX_COMPILER_ID:GNU,Clang>:-Wno-psabi>")
 # The lockstep lanes vectorise only without errno for std::sqrt (src/model/sprite200_lanes.cpp).
 # Clang reports an `omp simd` loop it leaves scalar (at -O1, in the sanitizer builds) as a
 # warning: the loops are still correct, only slower, so that report is not an error here.

@@ -10,7 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "auvsim/control/bismc.hpp"
 #include "auvsim/core/counter_random.hpp"
+#include "auvsim/io/scenario_file.hpp"
 #include "auvsim/model/sprite200_lanes.hpp"
 #include "auvsim/sim/simulate.hpp"
 #include "auvsim/sim/simulator.hpp"
@@ -123,6 +125,83 @@ TEST(LockstepTest, RunsGiveSimulateMetricsBitForBit) {
   EXPECT_EQ(runs[4].ticks_in_lanes, 0u);  // another plant than its block's first
   EXPECT_EQ(runs[8].ticks_in_lanes, 5999u);
   EXPECT_EQ(runs[9].ticks_in_lanes, 0u);
+}
+
+TEST(LockstepTest, AutopilotsInLanesGiveSimulateMetricsBitForBit) {
+  // Blocks whose runs all use BISMC on both axes decide in lanes (control/autopilot_lanes.hpp),
+  // each lane with its own gains, autopilot vehicle, sensors and guidance law; the metrics
+  // equal simulate()'s on every lane body, and a mixed block keeps its autopilots alone.
+  using control::BismcDepthGains;
+  using control::BismcHeadingGains;
+  CounterRandom random(2026, 12, 25);
+  const auto scale = [&] { return 0.7 + 0.6 * random.uniform(); };
+  const auto own_gains = [&](Scenario& s) {
+    BismcHeadingGains& h = s.heading.gains.of<BismcHeadingGains>();
+    h.k1 *= scale();
+    h.E *= scale();
+    h.P *= scale();
+    BismcDepthGains& d = s.depth.gains.of<BismcDepthGains>();
+    d.outer_P *= scale();
+    d.outer_M *= scale();
+    d.inner_k1 *= scale();
+    d.inner_E *= scale();
+  };
+  // Block 1: Case 4 with each lane's own gains; a lane with sensor errors, one whose autopilot
+  // assumes another vehicle than its plant (a model error: its plant steps alone), one with
+  // a current from another seed.
+  std::vector<Scenario> case4;
+  for (int i = 0; i < 8; ++i) {
+    Scenario s = paper_case(4, "bismc");
+    s.seed = static_cast<std::uint64_t>(10 + i);
+    own_gains(s);
+    case4.push_back(s);
+  }
+  case4[2].sensors.heading_white_rad = 0.01;
+  case4[2].sensors.depth_bias_m = 0.2;
+  case4[2].sensors.rate_white_radps = 0.002;
+  case4[5].autopilot_vehicle = case4[5].vehicle;
+  case4[5].vehicle.hydro.N_rr *= 1.2;
+  // Block 2 (5 runs): the lyapunov forms, conditional anti-windup, the filtered θ̇_d.
+  std::vector<Scenario> forms;
+  for (int i = 0; i < 5; ++i) {
+    Scenario s = paper_case(2, "bismc");
+    own_gains(s);
+    s.heading.gains.of<BismcHeadingGains>().form = control::BismcForm::lyapunov;
+    BismcDepthGains& d = s.depth.gains.of<BismcDepthGains>();
+    d.inner_form = control::BismcForm::lyapunov;
+    d.inner_anti_windup = control::AntiWindup::conditional;
+    d.theta_d_rate = control::PitchRateMethod::filtered;
+    forms.push_back(s);
+  }
+  // Block 3 (3 runs): path following (adaptive LOS) on the lawnmower, the zero θ̇_d.
+  std::vector<Scenario> paths;
+  for (int i = 0; i < 3; ++i) {
+    Scenario s =
+        load_scenario(test::source_path("data/scenarios/paths/sprite200-lawnmower-current.toml"));
+    own_gains(s);
+    s.depth.gains.of<BismcDepthGains>().theta_d_rate = control::PitchRateMethod::zero;
+    paths.push_back(s);
+  }
+  // Block 4: BISMC and SMC mixed: the autopilots run alone.
+  std::vector<Scenario> mixed{paper_case(4, "bismc"), paper_case(4, "smc")};
+
+  SimulationOptions metrics_only;
+  metrics_only.keep_trace = false;
+  for (auto* block : {&case4, &forms, &paths, &mixed}) {
+    for (Scenario& s : *block) s.timing.duration_s = 60;
+    std::vector<RunMetrics> alone;
+    for (const Scenario& s : *block) alone.push_back(simulate(s, metrics_only).metrics);
+    for (LaneBody body : test::available_lane_bodies()) {
+      SCOPED_TRACE(std::string(lane_body_name(body)));
+      const std::vector<LockstepRun> runs = simulate_lockstep(*block, body);
+      ASSERT_EQ(runs.size(), block->size());
+      for (std::size_t i = 0; i < block->size(); ++i) {
+        ASSERT_TRUE(runs[i].metrics.has_value()) << i << ": " << runs[i].error->what();
+        EXPECT_EQ(runs[i].autopilot_in_lanes, block != &mixed) << i;
+        expect_same_bits(alone[i], *runs[i].metrics, (*block)[i].name + " " + std::to_string(i));
+      }
+    }
+  }
 }
 
 TEST(LockstepTest, ARateLimitedServoWithAFinLimitOfItsOwnRunsInLanesBitForBit) {

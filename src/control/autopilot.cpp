@@ -48,49 +48,57 @@ void Autopilot::set_guidance(std::unique_ptr<Guidance> guidance) {
   guidance_->reset();
 }
 
-AutopilotOutput Autopilot::update(const Measurement& m) {
-  const double t = m.time_s;
-  const double dt = config_.control_period_s;
-  // The autopilot only knows its over-ground speed; it uses it in the inverse fin relation.
-  const double measured_speed = control::measured_speed_mps(m);
+AutopilotOutput Autopilot::update(const Measurement& m) { return decide(m, guide(m)); }
 
-  AutopilotOutput out;
-  const GuidanceOutput guidance = guidance_->update(m, dt);
-  out.heading_reference = guidance.heading_reported;
-  out.depth_reference = guidance.depth_reported;
+GuidanceOutput Autopilot::guide(const Measurement& m) {
+  GuidanceOutput guidance = guidance_->update(m, config_.control_period_s);
   if (guidance.log.count != guidance_log_count_) {
     throw std::logic_error("guidance '" + std::string(guidance_->name()) + "' returned " +
                            std::to_string(guidance.log.count) + " log values for its " +
                            std::to_string(guidance_log_count_) + " log fields");
   }
-  out.guidance_log = guidance.log;
+  return guidance;
+}
+
+AutopilotOutput Autopilot::decide(const Measurement& m, const GuidanceOutput& guidance) {
+  const double dt = config_.control_period_s;
   const ReferenceSample& psi_ref = guidance.heading_tracked;
   const ReferenceSample& z_ref = guidance.depth_tracked;
 
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-  double rudder = config_.heading.fixed_fin_rad;
-  out.yaw_moment_Nm = nan;
-  if (heading_) {
-    out.yaw_moment_Nm = heading_->update(m, psi_ref, dt);
-    rudder = allocation_.rudder_for_moment(out.yaw_moment_Nm, measured_speed);
-  }
-  double elevator = config_.depth.fixed_fin_rad;
-  out.pitch_moment_Nm = nan;
-  out.theta_reference_rad = nan;
+  double yaw_moment = nan;
+  if (heading_) yaw_moment = heading_->update(m, psi_ref, dt);
+  double pitch_moment = nan;
+  double theta_reference = nan;
   if (depth_ && guidance.pitch_tracked) {
     // 3-D guidance steers the pitch: the depth law's pitch loop tracks it.
-    out.pitch_moment_Nm = depth_->update_pitch(m, *guidance.pitch_tracked, dt);
-    elevator = allocation_.elevator_for_moment(out.pitch_moment_Nm, measured_speed);
-    out.theta_reference_rad = depth_->pitch_reference_rad();
+    pitch_moment = depth_->update_pitch(m, *guidance.pitch_tracked, dt);
+    theta_reference = depth_->pitch_reference_rad();
   } else if (depth_) {
-    out.pitch_moment_Nm = depth_->update(m, z_ref, dt);
-    elevator = allocation_.elevator_for_moment(out.pitch_moment_Nm, measured_speed);
-    out.theta_reference_rad = depth_->pitch_reference_rad();
+    pitch_moment = depth_->update(m, z_ref, dt);
+    theta_reference = depth_->pitch_reference_rad();
   }
-  if (!std::isfinite(rudder)) throw SimulationError(t, "rudder command", "non-finite");
-  if (!std::isfinite(elevator)) throw SimulationError(t, "elevator command", "non-finite");
-  out.command.rudder_rad = allocation_.saturate_rudder(rudder);
-  out.command.elevator_rad = allocation_.saturate_elevator(elevator);
+  // The autopilot only knows its over-ground speed; it uses it in the inverse fin relation.
+  const FinStageOf<double> fins = fin_stage(
+      allocation_, control::measured_speed_mps(m), heading_ != nullptr, yaw_moment,
+      config_.heading.fixed_fin_rad, depth_ != nullptr, pitch_moment, config_.depth.fixed_fin_rad);
+  return output(m.time_s, guidance, yaw_moment, pitch_moment, theta_reference, fins);
+}
+
+AutopilotOutput Autopilot::output(double t_s, const GuidanceOutput& guidance, double yaw_moment_Nm,
+                                  double pitch_moment_Nm, double theta_reference_rad,
+                                  const FinStageOf<double>& fins) const {
+  if (!fins.rudder_finite) throw SimulationError(t_s, "rudder command", "non-finite");
+  if (!fins.elevator_finite) throw SimulationError(t_s, "elevator command", "non-finite");
+  AutopilotOutput out;
+  out.heading_reference = guidance.heading_reported;
+  out.depth_reference = guidance.depth_reported;
+  out.guidance_log = guidance.log;
+  out.yaw_moment_Nm = yaw_moment_Nm;
+  out.pitch_moment_Nm = pitch_moment_Nm;
+  out.theta_reference_rad = theta_reference_rad;
+  out.command.rudder_rad = fins.rudder_rad;
+  out.command.elevator_rad = fins.elevator_rad;
   out.command.propeller_rpm = config_.propeller_rpm;
   return out;
 }

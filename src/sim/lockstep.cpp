@@ -4,6 +4,7 @@
 #include <memory>
 #include <utility>
 
+#include "auvsim/control/autopilot_lanes.hpp"
 #include "auvsim/core/sincos.hpp"
 #include "auvsim/environment/current_lanes.hpp"
 #include "auvsim/model/sprite200_lanes.hpp"
@@ -23,6 +24,7 @@ struct Lane {
   std::optional<PathMetricsAccumulator> path;  ///< where the law follows a path
   const Scenario* scenario;
   LockstepRun* outcome;
+  std::size_t index;                ///< in the block
   bool shares_block_plant = false;  ///< same plant constants and RK4 step as the block's first
 };
 
@@ -34,9 +36,9 @@ void run_block(std::span<const Scenario> scenarios, std::span<LockstepRun> outco
     const Scenario& scenario = scenarios[i];
     Simulator simulator = make_simulator(scenario);
     MetricsAccumulator metrics = metrics_accumulator(scenario, simulator.autopilot().guidance());
-    lanes.push_back(
-        std::make_unique<Lane>(Lane{std::move(simulator), std::move(metrics),
-                                    path_metrics_accumulator(scenario), &scenario, &outcomes[i]}));
+    lanes.push_back(std::make_unique<Lane>(Lane{std::move(simulator), std::move(metrics),
+                                                path_metrics_accumulator(scenario), &scenario,
+                                                &outcomes[i], i}));
     lanes.back()->simulator.add_sink(lanes.back()->metrics);
     if (lanes.back()->path) lanes.back()->simulator.add_sink(*lanes.back()->path);
   }
@@ -46,6 +48,17 @@ void run_block(std::span<const Scenario> scenarios, std::span<LockstepRun> outco
     lane->shares_block_plant = lane->simulator.plant().plant_step_s() == step_s &&
                                lane->simulator.model().constants().same_bits(constants);
   }
+
+  // The block's autopilots in lanes, where they can run so (control/autopilot_lanes.hpp).
+  std::vector<const Autopilot*> autopilots;
+  for (auto& lane : lanes) autopilots.push_back(&lane->simulator.autopilot());
+  std::optional<AutopilotLanes> autopilot_lanes = AutopilotLanes::of(autopilots, lane_body);
+  for (auto& lane : lanes) lane->outcome->autopilot_in_lanes = autopilot_lanes.has_value();
+  struct Sensed {
+    Simulator::TickSensed tick;
+    GuidanceOutput guidance;
+  };
+  std::vector<Sensed> sensed(lanes.size());
 
   PlantLanes block{};
   // The current at each step's middle and end, for every lane of the block at once.
@@ -66,10 +79,34 @@ void run_block(std::span<const Scenario> scenarios, std::span<LockstepRun> outco
   while (!running.empty()) {
     planned.clear();
     still_running.clear();
+    if (autopilot_lanes) {
+      // Measure and guide each run, then decide every run's controllers at once.
+      std::erase_if(running, [&](Lane* lane) {
+        Simulator& sim = lane->simulator;
+        try {
+          Sensed& s = sensed[lane->index];
+          s.tick = sim.measure_step();
+          s.guidance = sim.autopilot().guide(s.tick.sensed);
+          autopilot_lanes->set_input(lane->index, s.tick.sensed, s.guidance);
+          return false;
+        } catch (const SimulationError& error) {
+          fail(*lane, error);
+          return true;
+        }
+      });
+      autopilot_lanes->decide();
+    }
     for (Lane* lane : running) {
       Simulator& sim = lane->simulator;
       try {
-        const std::optional<Simulator::TickPlan> plan = sim.begin_step();
+        std::optional<Simulator::TickPlan> plan;
+        if (autopilot_lanes) {
+          const Sensed& s = sensed[lane->index];
+          plan = sim.plan_step(s.tick,
+                               autopilot_lanes->output(lane->index, sim.autopilot(), s.guidance));
+        } else {
+          plan = sim.begin_step();
+        }
         if (!plan) {
           lane->outcome->metrics = lane->metrics.result();
           if (lane->path) lane->outcome->metrics->path = summary_of(lane->path->result());

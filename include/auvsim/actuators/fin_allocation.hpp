@@ -38,26 +38,28 @@ class FinAllocationOf {
 
   /// The rudder command [rad] that delivers yaw moment τ_r [N·m] at measured speed [m/s],
   /// before saturation. Non-finite for a non-finite moment.
-  V rudder_for_moment(const V& yaw_moment_Nm, const V& measured_speed_mps) const {
+  AUVSIM_VALUE_INLINE V rudder_for_moment(const V& yaw_moment_Nm,
+                                          const V& measured_speed_mps) const {
     return fin_angle_for_moment_value(rudder_coefficient_, measured_speed_mps, yaw_moment_Nm) /
            servo_gain_;
   }
-  V elevator_for_moment(const V& pitch_moment_Nm, const V& measured_speed_mps) const {
+  AUVSIM_VALUE_INLINE V elevator_for_moment(const V& pitch_moment_Nm,
+                                            const V& measured_speed_mps) const {
     return fin_angle_for_moment_value(elevator_coefficient_, measured_speed_mps, pitch_moment_Nm) /
            servo_gain_;
   }
   /// The largest pitch moment [N·m] the saturated elevator command delivers at the measured
   /// speed, by the same fin relation: ½ρ A C_L x V_m² δ_max (the elevator's limit; the servo
   /// settles at K·δ_d).
-  V max_elevator_moment(const V& measured_speed_mps) const {
+  AUVSIM_VALUE_INLINE V max_elevator_moment(const V& measured_speed_mps) const {
     const V speed = max_value(abs_value(measured_speed_mps), V{} + kSpeedFloor_mps);
     return elevator_coefficient_ * speed * speed * elevator_limit_rad_;
   }
   /// Saturates a fin command so that K·δ_d stays within the fin's ±δ_max.
-  V saturate_rudder(const V& command_rad) const {
+  AUVSIM_VALUE_INLINE V saturate_rudder(const V& command_rad) const {
     return saturate_fin_value(rudder_command_limit_rad_, command_rad);
   }
-  V saturate_elevator(const V& command_rad) const {
+  AUVSIM_VALUE_INLINE V saturate_elevator(const V& command_rad) const {
     return saturate_fin_value(elevator_command_limit_rad_, command_rad);
   }
 

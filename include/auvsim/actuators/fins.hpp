@@ -21,8 +21,8 @@ inline double fin_moment(const FinParams& fin, double rho, double speed_mps, dou
 /// coefficient ½ ρ A C_L x: the fin angle [rad] that gives the demanded moment at speed V, with
 /// |V| floored at kSpeedFloor_mps (core/numeric.hpp). Not saturated.
 template <class V>
-inline V fin_angle_for_moment_value(const V& moment_coefficient, const V& speed_mps,
-                                    const V& moment_Nm) {
+inline AUVSIM_VALUE_INLINE V fin_angle_for_moment_value(const V& moment_coefficient,
+                                                        const V& speed_mps, const V& moment_Nm) {
   const V speed = max_value(abs_value(speed_mps), V{} + kSpeedFloor_mps);
   return moment_Nm / (moment_coefficient * speed * speed);
 }
@@ -35,7 +35,7 @@ inline double fin_angle_for_moment(const FinParams& fin, double rho, double spee
 /// A commanded fin angle clamped to ±command_limit_rad (the fin's angle limit over the servo
 /// gain K), over the value type.
 template <class V>
-inline V saturate_fin_value(const V& command_limit_rad, const V& command_rad) {
+inline AUVSIM_VALUE_INLINE V saturate_fin_value(const V& command_limit_rad, const V& command_rad) {
   return clamp_value(command_rad, -command_limit_rad, command_limit_rad);
 }
 /// Saturates a commanded fin angle so that the servo's steady state K·δ_d stays in ±limit_rad,

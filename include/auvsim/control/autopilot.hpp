@@ -19,6 +19,7 @@
 #include "auvsim/actuators/fin_allocation.hpp"
 #include "auvsim/control/controller.hpp"
 #include "auvsim/control/factory.hpp"
+#include "auvsim/core/value_type.hpp"
 #include "auvsim/guidance/guidance.hpp"
 #include "auvsim/guidance/reference.hpp"
 #include "auvsim/model/vehicle.hpp"
@@ -46,6 +47,33 @@ struct AutopilotOutput {
   GuidanceLogValues guidance_log;     ///< the guidance law's own log fields
 };
 
+/// The autopilot's last stage over the value type (core/value_type.hpp), for one run and for
+/// the lanes of a lockstep block (control/autopilot_lanes.hpp): the fin commands for the
+/// demanded moments by the fin allocation, saturated, or the fixed fin of an axis without a
+/// law; and whether each command was finite before saturation (the autopilot refuses one that
+/// is not).
+template <class V>
+struct FinStageOf {
+  V rudder_rad{};    ///< saturated
+  V elevator_rad{};  ///< saturated
+  Mask<V> rudder_finite{};
+  Mask<V> elevator_finite{};
+};
+template <class V>
+inline AUVSIM_VALUE_INLINE FinStageOf<V> fin_stage(const FinAllocationOf<V>& allocation,
+                                                   const V& measured_speed_mps, bool heading_law,
+                                                   const V& yaw_moment_Nm,
+                                                   const V& fixed_rudder_rad, bool depth_law,
+                                                   const V& pitch_moment_Nm,
+                                                   const V& fixed_elevator_rad) {
+  const V rudder = heading_law ? allocation.rudder_for_moment(yaw_moment_Nm, measured_speed_mps)
+                               : fixed_rudder_rad;
+  const V elevator = depth_law ? allocation.elevator_for_moment(pitch_moment_Nm, measured_speed_mps)
+                               : fixed_elevator_rad;
+  return {allocation.saturate_rudder(rudder), allocation.saturate_elevator(elevator),
+          finite_mask(rudder), finite_mask(elevator)};
+}
+
 class Autopilot {
  public:
   /// Builds the controllers the config names. Throws InvalidParameterError for invalid gains.
@@ -56,6 +84,18 @@ class Autopilot {
   /// One control tick at m.time_s. Does not allocate. Throws SimulationError when a control
   /// law produces a non-finite fin command (naming the time and the fin).
   AutopilotOutput update(const Measurement& m);
+  /// update() in its two parts, for a driver that runs the controllers of several autopilots in
+  /// lanes (control/autopilot_lanes.hpp): update(m) is decide(m, guide(m)).
+  /// The guidance law's references at m (it advances the law's state).
+  GuidanceOutput guide(const Measurement& m);
+  /// The controllers and the fin allocation for guidance's references.
+  AutopilotOutput decide(const Measurement& m, const GuidanceOutput& guidance);
+  /// The output of a tick at time t_s whose moments [N·m] (NaN for an axis without a law), θ_d
+  /// and fin stage were computed elsewhere from guidance's references; throws SimulationError
+  /// as update() does for a non-finite fin command.
+  AutopilotOutput output(double t_s, const GuidanceOutput& guidance, double yaw_moment_Nm,
+                         double pitch_moment_Nm, double theta_reference_rad,
+                         const FinStageOf<double>& fins) const;
 
   /// Runs `controller` on the heading axis in place of the one the config names: a user's own
   /// law (in C++, or written in Python through the bindings). It is reset now; the fin
@@ -73,6 +113,7 @@ class Autopilot {
   const HeadingController* heading_controller() const { return heading_.get(); }
   const DepthController* depth_controller() const { return depth_.get(); }
   const Guidance& guidance() const { return *guidance_; }
+  const FinAllocation& allocation() const { return allocation_; }
 
  private:
   AutopilotConfig config_;

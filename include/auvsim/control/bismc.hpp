@@ -44,8 +44,8 @@ class BismcHeadingLawOf {
       : model_(model), loop_(gains) {}
   void reset() { loop_.reset(); }
   /// τ_r [N·m] of eq. (19) for ψ_d = psi_ref_rad with rate psi_ref_rate_radps.
-  V update(const MeasurementOf<V>& m, const V& psi_ref_rad, const V& psi_ref_rate_radps,
-           const V& dt_s) {
+  AUVSIM_VALUE_INLINE V update(const MeasurementOf<V>& m, const V& psi_ref_rad,
+                               const V& psi_ref_rate_radps, const V& dt_s) {
     const V psi_e = wrap_angle_value(m.psi_rad - psi_ref_rad);
     const V r_dot_cmd = loop_.update(psi_e, psi_ref_rate_radps, m.r_radps, dt_s);
     return model_.inertia * r_dot_cmd - model_.moment(m.u_mps, m.v_mps, m.r_radps);
@@ -161,8 +161,8 @@ class BismcDepthLawOf {
     s_z_ = V{};
   }
   /// τ_q [N·m] of eqs. (23)–(29) for z_d = z_ref_m with its rate and acceleration.
-  V update(const MeasurementOf<V>& m, const V& z_ref_m, const V& z_ref_rate_mps,
-           const V& z_ref_accel_mps2, const V& dt_s) {
+  AUVSIM_VALUE_INLINE V update(const MeasurementOf<V>& m, const V& z_ref_m, const V& z_ref_rate_mps,
+                               const V& z_ref_accel_mps2, const V& dt_s) {
     const V u = floored_speed(m.u_mps);
     const trig::SinCosOf<V> theta = trig::sincos_value(m.theta_rad);  // for ż and f_M
 
@@ -206,8 +206,8 @@ class BismcDepthLawOf {
   }
   /// The inner loop alone on θ_d = theta_ref_rad clamped to ±θ_lim, its rate θ̇_d the
   /// reference's (0 while clamped).
-  V update_pitch(const MeasurementOf<V>& m, const V& theta_ref_rad, const V& theta_ref_rate_radps,
-                 const V& dt_s) {
+  AUVSIM_VALUE_INLINE V update_pitch(const MeasurementOf<V>& m, const V& theta_ref_rad,
+                                     const V& theta_ref_rate_radps, const V& dt_s) {
     const Mask<V> limited = mask_of<V>(abs_value(theta_ref_rad) > outer_.theta_limit_rad);
     theta_d_ = clamp_value(theta_ref_rad, -outer_.theta_limit_rad, outer_.theta_limit_rad);
     theta_d_rate_ = select(limited, V{}, theta_ref_rate_radps);
@@ -244,7 +244,7 @@ class BismcDepthLawOf {
   template <class>
   friend class BismcDepthLawOf;
   /// The inner loop's moment for theta_d_ and theta_d_rate_, eqs. (27)–(29).
-  V inner_moment(const MeasurementOf<V>& m, const V& sin_theta, const V& dt_s) {
+  AUVSIM_VALUE_INLINE V inner_moment(const MeasurementOf<V>& m, const V& sin_theta, const V& dt_s) {
     const V theta_e = m.theta_rad - theta_d_;
     const V f_M = model_.moment_given_sin(m.u_mps, m.w_mps, m.q_radps, sin_theta);
     AchievableAccelerationOf<V> achievable;

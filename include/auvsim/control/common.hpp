@@ -44,16 +44,18 @@ inline constexpr double kMinCosPitch = 1e-3;
 
 /// The forward speed the depth laws divide by: max(u, kSpeedFloor_mps).
 template <class V>
-inline V floored_speed(const V& u_mps) {
+inline AUVSIM_VALUE_INLINE V floored_speed(const V& u_mps) {
   return select(mask_of<V>(u_mps > kSpeedFloor_mps), u_mps, V{} + kSpeedFloor_mps);
 }
 
 /// wrap_angle (core/numeric.hpp) over the value type, lane by lane.
 template <class V>
-inline V wrap_angle_value(const V& rad) {
+inline AUVSIM_VALUE_INLINE V wrap_angle_value(const V& rad) {
   if constexpr (std::is_same_v<V, double>) {
     return wrap_angle(rad);
   } else {
+    // Most ticks every lane is already in (−π, π], which wrap_angle returns unchanged.
+    if (all_of(mask_and(mask_of<V>(rad > -kPi), mask_of<V>(rad <= kPi)))) return rad;
     V out;
     for (std::size_t i = 0; i < lane_count<V>; ++i) out[i] = wrap_angle(rad[i]);
     return out;
@@ -63,7 +65,7 @@ inline V wrap_angle_value(const V& rad) {
 /// sin x over the value type: trig::sin for a double, the sine of trig::sincos_value for lanes
 /// (the same bits).
 template <class V>
-inline V sin_value(const V& x) {
+inline AUVSIM_VALUE_INLINE V sin_value(const V& x) {
   if constexpr (std::is_same_v<V, double>) {
     return trig::sin(x);
   } else {
@@ -115,7 +117,7 @@ inline double heading_rate(HeadingRateRule rule, double r_radps, double theta_ra
 
 /// Measured over-ground speed |ν_m| [m/s], the speed the fin allocation divides by.
 template <class V>
-inline V measured_speed_mps(const MeasurementOf<V>& m) {
+inline AUVSIM_VALUE_INLINE V measured_speed_mps(const MeasurementOf<V>& m) {
   return sqrt_value(m.u_mps * m.u_mps + m.v_mps * m.v_mps + m.w_mps * m.w_mps);
 }
 
@@ -123,7 +125,8 @@ inline V measured_speed_mps(const MeasurementOf<V>& m) {
 /// velocity a DVL measures; the current needs no separate term then), with sin θ and cos θ of
 /// the measured pitch given (trig::sincos_of(m.theta_rad)).
 template <class V>
-inline V measured_depth_rate(const MeasurementOf<V>& m, const trig::SinCosOf<V>& theta) {
+inline AUVSIM_VALUE_INLINE V measured_depth_rate(const MeasurementOf<V>& m,
+                                                 const trig::SinCosOf<V>& theta) {
   return -m.u_mps * theta.sin + m.w_mps * theta.cos;
 }
 inline double measured_depth_rate(const Measurement& m, const SinCos& theta) {
@@ -145,7 +148,7 @@ struct YawModelOf {
   /// The model of a vehicle (one run's: YawModel::from).
   static YawModelOf from(const Vehicle& vehicle);
   /// f_N [N·m] evaluated with the measured (absolute) velocities.
-  V moment(const V& u, const V& v, const V& r) const {
+  AUVSIM_VALUE_INLINE V moment(const V& u, const V& v, const V& r) const {
     return N_vv * v * abs_value(v) + N_uv * u * v + N_ur * u * r + N_rr * r * abs_value(r);
   }
   /// Lane i takes one run's model.
@@ -175,7 +178,8 @@ struct PitchModelOf {
   static PitchModelOf from(const Vehicle& vehicle);
   /// f_M [N·m] evaluated with the measured (absolute) velocities and sin θ given (a law that
   /// needs θ's sine for ż too takes it once).
-  V moment_given_sin(const V& u, const V& w, const V& q, const V& sin_theta) const {
+  AUVSIM_VALUE_INLINE V moment_given_sin(const V& u, const V& w, const V& q,
+                                         const V& sin_theta) const {
     return M_uw * u * w + M_qq * q * abs_value(q) + M_ww * w * abs_value(w) + M_uq * u * q +
            restoring_Nm * sin_theta;
   }
@@ -253,7 +257,7 @@ using BismcLoopGains = BismcLoopGainsOf<double>;
 
 /// sat(x) over the value type: 1 above 1, −1 below −1, x between (core/numeric.hpp's sat).
 template <class V>
-inline V sat_value(const V& x) {
+inline AUVSIM_VALUE_INLINE V sat_value(const V& x) {
   return select(mask_of<V>(x > 1.0), V{} + 1.0, select(mask_of<V>(x < -1.0), V{} - 1.0, x));
 }
 
@@ -279,8 +283,8 @@ class BismcLoopOf {
   }
   /// One tick: `error` = y − y_d (already wrapped for heading), `ref_rate` = ẏ_d, `rate` = ω
   /// measured. Returns the commanded angular acceleration ω̇_cmd [rad/s²].
-  V update(const V& error, const V& ref_rate, const V& rate, const V& dt_s,
-           const AchievableAccelerationOf<V>& achievable = {}) {
+  AUVSIM_VALUE_INLINE V update(const V& error, const V& ref_rate, const V& rate, const V& dt_s,
+                               const AchievableAccelerationOf<V>& achievable = {}) {
     const V a = -g_.k1 * error + ref_rate;
     rate_ref_ = filter_.sample(a);
     const V rate_ref_dot = filter_.rate();

@@ -35,7 +35,7 @@ class FirstOrderFilterOf {
   }
   /// Samples the input at this tick and returns the filter state x_k. The first sample after
   /// construction or reset initialises the state to the input.
-  V sample(const V& input) {
+  AUVSIM_VALUE_INLINE V sample(const V& input) {
     x_ = select(initialised_, x_, input);
     initialised_ = mask_all<V>();
     in_ = input;
@@ -43,10 +43,10 @@ class FirstOrderFilterOf {
   }
   V value() const { return x_; }
   /// ẋ = (input − x)/τ with the input last sampled.
-  V rate() const { return (in_ - x_) / tau_; }
+  AUVSIM_VALUE_INLINE V rate() const { return (in_ - x_) / tau_; }
   /// Advances the state over dt with the last sampled input held (where initialised and
   /// dt > 0).
-  void advance(const V& dt_s) {
+  AUVSIM_VALUE_INLINE void advance(const V& dt_s) {
     const Mask<V> active = mask_and(initialised_, mask_of<V>(dt_s > 0.0));
     if (!any_of(active)) return;
     // 1 − e^{−dt/τ}, accurate for dt ≪ τ: the C library's expm1, once per lane and tick length.
@@ -99,7 +99,8 @@ class IntegratorOf {
   V value() const { return value_; }
   /// Adds x·dt, except where `at_upper` holds and x > 0 or `at_lower` holds and x < 0, then
   /// clamps to ±limit.
-  void advance(const V& x, const V& dt_s, const Mask<V>& at_upper, const Mask<V>& at_lower) {
+  AUVSIM_VALUE_INLINE void advance(const V& x, const V& dt_s, const Mask<V>& at_upper,
+                                   const Mask<V>& at_lower) {
     const Mask<V> hold =
         mask_or(mask_and(at_upper, mask_of<V>(x > 0.0)), mask_and(at_lower, mask_of<V>(x < 0.0)));
     const V added = value_ + x * dt_s;

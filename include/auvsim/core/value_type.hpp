@@ -25,6 +25,14 @@
 
 #include "auvsim/core/sincos.hpp"
 
+// Forces the value-type code inline into each lane body (core/lane_body.hpp), so that it is
+// compiled for that body's instruction set rather than called at the baseline's.
+#if defined(__GNUC__) || defined(__clang__)
+#define AUVSIM_VALUE_INLINE __attribute__((always_inline))
+#else
+#define AUVSIM_VALUE_INLINE
+#endif
+
 namespace auvsim {
 
 template <class V>
@@ -34,9 +42,10 @@ template <class V>
 using Mask = std::conditional_t<std::is_same_v<V, double>, bool, trig::detail::Bits<V>>;
 
 /// `a` where `m` holds, else `b`.
-inline double select(bool m, double a, double b) { return m ? a : b; }
+inline AUVSIM_VALUE_INLINE double select(bool m, double a, double b) { return m ? a : b; }
 template <class V>
-requires(!std::is_same_v<V, double>) inline V select(const Mask<V>& m, const V& a, const V& b) {
+requires(!std::is_same_v<V, double>) inline AUVSIM_VALUE_INLINE V
+    select(const Mask<V>& m, const V& a, const V& b) {
   using trig::detail::bits_of;
   using trig::detail::value_of;
   return value_of<V>((bits_of(a) & m) | (bits_of(b) & ~m));
@@ -44,7 +53,7 @@ requires(!std::is_same_v<V, double>) inline V select(const Mask<V>& m, const V& 
 
 /// A vector comparison's result as a Mask (the compilers give signed lanes of −1 and 0).
 template <class V, class Compared>
-inline Mask<V> mask_of(const Compared& compared) {
+inline AUVSIM_VALUE_INLINE Mask<V> mask_of(const Compared& compared) {
   if constexpr (std::is_same_v<V, double>) {
     return static_cast<bool>(compared);
   } else {
@@ -52,17 +61,17 @@ inline Mask<V> mask_of(const Compared& compared) {
   }
 }
 
-inline bool any_of(bool m) { return m; }
-inline bool all_of(bool m) { return m; }
+inline AUVSIM_VALUE_INLINE bool any_of(bool m) { return m; }
+inline AUVSIM_VALUE_INLINE bool all_of(bool m) { return m; }
 template <class M>
-requires(!std::is_same_v<M, bool>) inline bool any_of(const M& m) {
+requires(!std::is_same_v<M, bool>) inline AUVSIM_VALUE_INLINE bool any_of(const M& m) {
   for (std::size_t i = 0; i < sizeof(M) / sizeof(std::uint64_t); ++i) {
     if (m[i] != 0) return true;
   }
   return false;
 }
 template <class M>
-requires(!std::is_same_v<M, bool>) inline bool all_of(const M& m) {
+requires(!std::is_same_v<M, bool>) inline AUVSIM_VALUE_INLINE bool all_of(const M& m) {
   for (std::size_t i = 0; i < sizeof(M) / sizeof(std::uint64_t); ++i) {
     if (m[i] == 0) return false;
   }
@@ -71,7 +80,7 @@ requires(!std::is_same_v<M, bool>) inline bool all_of(const M& m) {
 
 /// Masks combined lane by lane: a && b, a || b, !a for a double's bool.
 template <class M>
-inline M mask_and(const M& a, const M& b) {
+inline AUVSIM_VALUE_INLINE M mask_and(const M& a, const M& b) {
   if constexpr (std::is_same_v<M, bool>) {
     return a && b;
   } else {
@@ -79,7 +88,7 @@ inline M mask_and(const M& a, const M& b) {
   }
 }
 template <class M>
-inline M mask_or(const M& a, const M& b) {
+inline AUVSIM_VALUE_INLINE M mask_or(const M& a, const M& b) {
   if constexpr (std::is_same_v<M, bool>) {
     return a || b;
   } else {
@@ -87,7 +96,7 @@ inline M mask_or(const M& a, const M& b) {
   }
 }
 template <class M>
-inline M mask_not(const M& a) {
+inline AUVSIM_VALUE_INLINE M mask_not(const M& a) {
   if constexpr (std::is_same_v<M, bool>) {
     return !a;
   } else {
@@ -96,13 +105,13 @@ inline M mask_not(const M& a) {
 }
 /// The mask that holds in every lane.
 template <class V>
-inline Mask<V> mask_all() {
+inline AUVSIM_VALUE_INLINE Mask<V> mask_all() {
   return mask_not(Mask<V>{});
 }
 
 /// Lane i of v (v itself for a double).
 template <class V>
-inline double lane_value(const V& v, std::size_t i) {
+inline AUVSIM_VALUE_INLINE double lane_value(const V& v, std::size_t i) {
   if constexpr (std::is_same_v<V, double>) {
     (void)i;
     return v;
@@ -112,7 +121,7 @@ inline double lane_value(const V& v, std::size_t i) {
 }
 /// Sets lane i of v to x (v itself for a double).
 template <class V>
-inline void set_lane_value(V& v, std::size_t i, double x) {
+inline AUVSIM_VALUE_INLINE void set_lane_value(V& v, std::size_t i, double x) {
   if constexpr (std::is_same_v<V, double>) {
     (void)i;
     v = x;
@@ -122,7 +131,7 @@ inline void set_lane_value(V& v, std::size_t i, double x) {
 }
 /// Sets lane i of mask m to `holds`.
 template <class M>
-inline void set_lane_mask(M& m, std::size_t i, bool holds) {
+inline AUVSIM_VALUE_INLINE void set_lane_mask(M& m, std::size_t i, bool holds) {
   if constexpr (std::is_same_v<M, bool>) {
     (void)i;
     m = holds;
@@ -132,7 +141,7 @@ inline void set_lane_mask(M& m, std::size_t i, bool holds) {
 }
 /// Whether mask m holds in lane i.
 template <class M>
-inline bool lane_holds(const M& m, std::size_t i) {
+inline AUVSIM_VALUE_INLINE bool lane_holds(const M& m, std::size_t i) {
   if constexpr (std::is_same_v<M, bool>) {
     (void)i;
     return m;
@@ -143,7 +152,7 @@ inline bool lane_holds(const M& m, std::size_t i) {
 
 /// |x|: the sign bit cleared, as std::abs (|−0| = +0, NaN keeps its payload).
 template <class V>
-inline V abs_value(const V& x) {
+inline AUVSIM_VALUE_INLINE V abs_value(const V& x) {
   if constexpr (std::is_same_v<V, double>) {
     return std::abs(x);
   } else {
@@ -156,7 +165,7 @@ inline V abs_value(const V& x) {
 
 /// std::clamp(x, lo, hi): lo where x < lo, else hi where hi < x, else x (NaN stays NaN).
 template <class V>
-inline V clamp_value(const V& x, const V& lo, const V& hi) {
+inline AUVSIM_VALUE_INLINE V clamp_value(const V& x, const V& lo, const V& hi) {
   if constexpr (std::is_same_v<V, double>) {
     return std::clamp(x, lo, hi);
   } else {
@@ -166,7 +175,7 @@ inline V clamp_value(const V& x, const V& lo, const V& hi) {
 
 /// std::max(a, b): b where a < b, else a.
 template <class V>
-inline V max_value(const V& a, const V& b) {
+inline AUVSIM_VALUE_INLINE V max_value(const V& a, const V& b) {
   if constexpr (std::is_same_v<V, double>) {
     return std::max(a, b);
   } else {
@@ -176,7 +185,7 @@ inline V max_value(const V& a, const V& b) {
 
 /// √x, correctly rounded (IEEE 754), so any instruction that computes it gives the same bits.
 template <class V>
-inline V sqrt_value(const V& x) {
+inline AUVSIM_VALUE_INLINE V sqrt_value(const V& x) {
   if constexpr (std::is_same_v<V, double>) {
     return std::sqrt(x);
   } else {
@@ -188,7 +197,7 @@ inline V sqrt_value(const V& x) {
 
 /// Whether x is finite (neither infinite nor NaN), lane by lane.
 template <class V>
-inline Mask<V> finite_mask(const V& x) {
+inline AUVSIM_VALUE_INLINE Mask<V> finite_mask(const V& x) {
   if constexpr (std::is_same_v<V, double>) {
     return std::isfinite(x);
   } else {

@@ -2,8 +2,10 @@
 // campaign (campaign/), a gain search or a batch script. Each scenario runs on its own
 // Simulator (its own current, autopilot, sensors and metrics, as simulate() builds them); at
 // every control tick the plants of up to kPlantLanes runs take their RK4 step together in
-// vector lanes (model/sprite200_lanes.hpp). The metrics are bit for bit those of
-// simulate(scenario, metrics only): the lanes do the scalar plant's arithmetic.
+// vector lanes (model/sprite200_lanes.hpp), and where every run of the block can, their
+// autopilots' controllers decide together in lanes too (control/autopilot_lanes.hpp). The
+// metrics are bit for bit those of simulate(scenario, metrics only): the lanes do the scalar
+// plant's and controllers' arithmetic.
 //
 // A run whose tick is not one plain RK4 step (substeps, or the current switching on inside the
 // step), or whose plant or step differs from the block's first run, takes that tick on its own
@@ -28,6 +30,9 @@ struct LockstepRun {
   std::optional<RunMetrics> metrics;
   std::optional<SimulationError> error;
   std::size_t ticks_in_lanes = 0;  ///< ticks whose RK4 step was taken in the vector lanes
+  /// Whether its autopilot's controllers ran in the block's lanes (control/autopilot_lanes.hpp:
+  /// every run of the block on BISMC with one form, anti-windup and pitch-rate method).
+  bool autopilot_in_lanes = false;
 };
 
 /// Runs every scenario to its end, metrics only, kPlantLanes at a time in lockstep; entry i is

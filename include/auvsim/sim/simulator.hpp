@@ -74,6 +74,19 @@ class BasicSimulator {
   /// true, the sinks' on_finish is called) and returns nothing. Throws std::logic_error when
   /// done.
   std::optional<TickPlan> begin_step();
+  /// begin_step in its two parts, for a driver that runs several simulators' autopilots in
+  /// lanes (control/autopilot_lanes.hpp): begin_step() is
+  /// plan_step(sensed, autopilot().update(sensed.sensed)) with sensed = measure_step().
+  struct TickSensed {
+    Measurement truth;   ///< what perfect sensors give (logged, and the metrics')
+    Measurement sensed;  ///< what the autopilot sees (with the sensors' errors)
+    StageBase base;      ///< the stage base of the tick's state (StageBaseOf)
+  };
+  /// The tick's measurement. Throws std::logic_error when done or while a tick is planned.
+  TickSensed measure_step();
+  /// Logs the tick with the autopilot's decision for measure_step's measurement and plans it,
+  /// or at the last tick finishes the run and returns nothing.
+  std::optional<TickPlan> plan_step(const TickSensed& sensed, const AutopilotOutput& decision);
   /// Integrates the planned tick to the next one, as step() does.
   void integrate_step(const TickPlan& plan);
   /// Checks the integrated state (throws SimulationError) and moves to the next tick.
@@ -126,6 +139,7 @@ class BasicSimulator {
   LogRecord record_;  ///< reused every tick
   bool done_ = false;
   bool started_ = false;     ///< the sinks' on_start was called
+  bool measured_ = false;    ///< measure_step measured this tick; plan_step not yet called
   bool planned_ = false;     ///< begin_step planned this tick; end_step not yet called
   bool integrated_ = false;  ///< the planned tick was integrated
   std::vector<TickSink*> sinks_;
@@ -146,6 +160,12 @@ void BasicSimulator<Model>::step() {
 
 template <VehicleModel Model>
 std::optional<typename BasicSimulator<Model>::TickPlan> BasicSimulator<Model>::begin_step() {
+  const TickSensed sensed = measure_step();
+  return plan_step(sensed, autopilot_.update(sensed.sensed));
+}
+
+template <VehicleModel Model>
+typename BasicSimulator<Model>::TickSensed BasicSimulator<Model>::measure_step() {
   if (done_) throw std::logic_error("Simulator::step: the run is already finished");
   if (planned_) throw std::logic_error("Simulator::begin_step: the planned tick has not ended");
   if (!started_) {
@@ -155,30 +175,40 @@ std::optional<typename BasicSimulator<Model>::TickPlan> BasicSimulator<Model>::b
     const RunStart start{autopilot_.guidance().log_fields(), roll};
     for (TickSink* sink : sinks_) sink->on_start(start);
   }
-  const double t = time_s();
   // A staged model computes the state's shared work (the Sprite 200's attitude sin/cos) once
   // per tick, for the measurement and the first RK4 step.
-  StageBase base{};
-  Measurement m;
+  TickSensed out{};
   if constexpr (StagedVehicleModel<Model>) {
     static_assert(std::is_trivially_copyable_v<State>);
     const bool given =
         given_base_ && std::memcmp(&given_base_state_, &plant_.state(), sizeof(State)) == 0;
-    base = given ? *given_base_ : plant_.model().stage_base(plant_.state());
+    out.base = given ? *given_base_ : plant_.model().stage_base(plant_.state());
     given_base_.reset();
-    m = plant_.measure(base);
+    out.truth = plant_.measure(out.base);
   } else {
-    m = plant_.measure();
+    out.truth = plant_.measure();
   }
-  const Vector3 current_I = plant_.current_at(t);
   // The autopilot sees the sensors' errors; the log and the metrics keep the truth.
-  const AutopilotOutput decision = autopilot_.update(plant_.sensed(m));
+  out.sensed = plant_.sensed(out.truth);
+  measured_ = true;
+  return out;
+}
+
+template <VehicleModel Model>
+std::optional<typename BasicSimulator<Model>::TickPlan> BasicSimulator<Model>::plan_step(
+    const TickSensed& sensed, const AutopilotOutput& decision) {
+  if (!measured_ || planned_) {
+    throw std::logic_error("Simulator::plan_step: no tick measured by measure_step");
+  }
+  measured_ = false;
+  const double t = time_s();
+  const Vector3 current_I = plant_.current_at(t);
   const typename Model::Input input = plant_.model().input(decision.command);
 
   LogRecord& record = record_;
   record.tick = plant_.tick();
   record.time_s = t;
-  record.vehicle = plant_.model().log(plant_.state(), m);
+  record.vehicle = plant_.model().log(plant_.state(), sensed.truth);
   record.psi_reference_rad = decision.heading_reference.value;
   record.z_reference_m = decision.depth_reference.value;
   record.theta_reference_rad = decision.theta_reference_rad;
@@ -197,7 +227,7 @@ std::optional<typename BasicSimulator<Model>::TickPlan> BasicSimulator<Model>::b
   }
   planned_ = true;
   integrated_ = false;
-  return TickPlan{input, base, t};
+  return TickPlan{input, sensed.base, t};
 }
 
 template <VehicleModel Model>
