@@ -122,10 +122,11 @@ target_link_libraries(auvsim
 # give the scalar plant's bits even where a user builds for a processor that has FMA. The
 # x86-64 baseline has none, so this changes no result of the shipped build.
 target_compile_options(auvsim PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
-# The lane bodies of the sine and cosine, the current and the autopilot pass vectors between functions that
+# The lane bodies of the sine and cosine and the current, and the metrics' lanes, pass vectors between functions that
 # are all inlined into one body per instruction set: the compilers' note that such a vector's ABI differs without
 # AVX does not apply to them.
-set_source_files_properties(src/core/sincos.cpp src/environment/current_lanes.cpp PROPERTIES
+set_source_files_properties(src/core/sincos.cpp src/environment/current_lanes.cpp
+  src/analysis/metrics.cpp PROPERTIES
   COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang>:-Wno-psabi>")
 # The autopilot's lanes (src/control/autopilot_lanes.cpp) as those, and without errno for
 # std::sqrt, so that the lanes' square roots vectorise (the argument is a sum of squares).

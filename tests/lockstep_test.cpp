@@ -103,6 +103,7 @@ TEST(LockstepTest, RunsGiveSimulateMetricsBitForBit) {
   substeps.timing.plant_step_s = 0.005;
   scenarios.push_back(substeps);
   for (Scenario& s : scenarios) s.timing.duration_s = 60;
+  scenarios[9].metrics.heading_end_s = 45;
 
   SimulationOptions metrics_only;
   metrics_only.keep_trace = false;
@@ -125,6 +126,10 @@ TEST(LockstepTest, RunsGiveSimulateMetricsBitForBit) {
   EXPECT_EQ(runs[4].ticks_in_lanes, 0u);  // another plant than its block's first
   EXPECT_EQ(runs[8].ticks_in_lanes, 5999u);
   EXPECT_EQ(runs[9].ticks_in_lanes, 0u);
+  // The cases share their metrics' windows, segments and tick times: the first block takes its
+  // metrics in lanes, whatever the families; the second has a run with its own heading window,
+  // so each of its runs keeps its own accumulator.
+  for (std::size_t i = 0; i < runs.size(); ++i) EXPECT_EQ(runs[i].metrics_in_lanes, i < 8) << i;
 }
 
 TEST(LockstepTest, AutopilotsInLanesGiveSimulateMetricsBitForBit) {
@@ -161,6 +166,12 @@ TEST(LockstepTest, AutopilotsInLanesGiveSimulateMetricsBitForBit) {
   case4[2].sensors.rate_white_radps = 0.002;
   case4[5].autopilot_vehicle = case4[5].vehicle;
   case4[5].vehicle.hydro.N_rr *= 1.2;
+  // A lane whose references keep their value at one of the block's common step times (at 30 s
+  // for heading, 50 s for depth) while the others' step: its metrics take no left limit there.
+  case4[6].guidance.heading = ReferenceSchedule(ReferenceSchedule::Kind::steps, {0, 30, 60, 90},
+                                                {0, 0, deg_to_rad(25), deg_to_rad(5)});
+  case4[6].guidance.depth =
+      ReferenceSchedule(ReferenceSchedule::Kind::steps, {0, 50, 100, 150}, {0, 0, -20, -15});
   // Block 2 (5 runs): the lyapunov forms, conditional anti-windup, the filtered θ̇_d.
   std::vector<Scenario> forms;
   for (int i = 0; i < 5; ++i) {
@@ -182,7 +193,7 @@ TEST(LockstepTest, AutopilotsInLanesGiveSimulateMetricsBitForBit) {
     s.depth.gains.of<BismcDepthGains>().theta_d_rate = control::PitchRateMethod::zero;
     paths.push_back(s);
   }
-  // Block 4: BISMC and SMC mixed: the autopilots run alone.
+  // Block 4: BISMC and SMC mixed: the autopilots run alone (the metrics still in lanes).
   std::vector<Scenario> mixed{paper_case(4, "bismc"), paper_case(4, "smc")};
 
   SimulationOptions metrics_only;
@@ -198,6 +209,7 @@ TEST(LockstepTest, AutopilotsInLanesGiveSimulateMetricsBitForBit) {
       for (std::size_t i = 0; i < block->size(); ++i) {
         ASSERT_TRUE(runs[i].metrics.has_value()) << i << ": " << runs[i].error->what();
         EXPECT_EQ(runs[i].autopilot_in_lanes, block != &mixed) << i;
+        EXPECT_TRUE(runs[i].metrics_in_lanes) << i;
         expect_same_bits(alone[i], *runs[i].metrics, (*block)[i].name + " " + std::to_string(i));
       }
     }

@@ -4,21 +4,24 @@
 #include <cmath>
 
 #include "auvsim/core/numeric.hpp"
+#include "auvsim/core/value_type.hpp"
 
 namespace auvsim {
 
-void TrackingAccumulator::Window::add(double t0, double f0, double t1, double f1) {
+template <class V>
+void TrackingAccumulatorOf<V>::Window::add(double t0, const V& f0, double t1, const V& f1) {
   // ∫ f over [lo, hi] ∩ [t0, t1] of the linear interpolant of (t0, f0), (t1, f1).
   const double a = std::max(lo, t0), b = std::min(hi, t1);
   if (b <= a) return;
   const double span = t1 - t0;
   const auto at = [&](double x) { return f0 + (f1 - f0) * (x - t0) / span; };
-  sum += 0.5 * (at(a) + at(b)) * (b - a);
+  sum = sum + 0.5 * (at(a) + at(b)) * (b - a);
 }
 
-TrackingAccumulator::TrackingAccumulator(double start_s, double end_s,
-                                         const std::vector<double>& segment_starts,
-                                         double asse_tail_fraction)
+template <class V>
+TrackingAccumulatorOf<V>::TrackingAccumulatorOf(double start_s, double end_s,
+                                                const std::vector<double>& segment_starts,
+                                                double asse_tail_fraction)
     : empty_(!(end_s > start_s)), start_s_(start_s), end_s_(end_s) {
   iae_.lo = itae_.lo = start_s;
   iae_.hi = itae_.hi = end_s;
@@ -41,9 +44,10 @@ TrackingAccumulator::TrackingAccumulator(double start_s, double end_s,
   }
 }
 
-void TrackingAccumulator::add(double t_s, double error) {
-  const double magnitude = std::abs(error);
-  const double weighted = t_s * magnitude;
+template <class V>
+void TrackingAccumulatorOf<V>::add(double t_s, const V& error) {
+  const V magnitude = abs_value(error);
+  const V weighted = t_s * magnitude;
   if (has_previous_ && !empty_) {
     iae_.add(previous_t_, previous_magnitude_, t_s, magnitude);
     itae_.add(previous_t_, previous_weighted_, t_s, weighted);
@@ -62,22 +66,24 @@ void TrackingAccumulator::add(double t_s, double error) {
   previous_weighted_ = weighted;
 }
 
-TrackingMetrics TrackingAccumulator::result() const {
+template <class V>
+TrackingMetrics TrackingAccumulatorOf<V>::result(std::size_t lane) const {
   TrackingMetrics out;
   if (empty_) return out;  // empty window (a run shorter than the window start)
-  out.IAE = iae_.sum;
+  out.IAE = lane_value(iae_.sum, lane);
   out.AVE = out.IAE / (end_s_ - start_s_);
-  out.ITAE = itae_.sum;
+  out.ITAE = lane_value(itae_.sum, lane);
   double tail_integral = 0, tail_time = 0;
   for (const Window& tail : tails_) {
-    tail_integral += tail.sum;
+    tail_integral += lane_value(tail.sum, lane);
     tail_time += tail.hi - tail.lo;
   }
   out.ASSE = tail_time > 0 ? tail_integral / tail_time : 0.0;
   return out;
 }
 
-void FinAccumulator::add(double t_s, double angle_rad) {
+template <class V>
+void FinAccumulatorOf<V>::add(double t_s, const V& angle_rad) {
   if (count_++ == 0) {
     first_t_ = previous_t_ = t_s;
     previous_angle_ = lowpass_ = angle_rad;
@@ -85,34 +91,40 @@ void FinAccumulator::add(double t_s, double angle_rad) {
   }
   const double lowpass_tau = 1.0 / (2.0 * kPi * FinMetrics::kHighFrequencyCutoff_Hz);
   const double dt = t_s - previous_t_;
-  total_ += std::abs(angle_rad - previous_angle_);
+  total_ = total_ + abs_value(angle_rad - previous_angle_);
   // The tick's length repeats, up to the rounding of k·T − (k−1)·T: one exp per length, lengths
   // within 1e-9 relative of the last counted as it.
   if (!(std::abs(dt - lowpass_dt_) <= 1e-9 * lowpass_dt_)) {
     lowpass_dt_ = dt;
     lowpass_alpha_ = 1.0 - std::exp(-dt / lowpass_tau);
   }
-  lowpass_ += lowpass_alpha_ * (angle_rad - lowpass_);
-  const double high_part = angle_rad - lowpass_;
-  high_ += std::abs(high_part - previous_high_);
+  lowpass_ = lowpass_ + lowpass_alpha_ * (angle_rad - lowpass_);
+  const V high_part = angle_rad - lowpass_;
+  high_ = high_ + abs_value(high_part - previous_high_);
   previous_high_ = high_part;
-  if (std::abs(angle_rad) >= FinMetrics::kSaturationShare * max_angle_rad_) saturated_time_ += dt;
+  const Mask<V> saturated =
+      mask_of<V>(abs_value(angle_rad) >= FinMetrics::kSaturationShare * max_angle_rad_);
+  saturated_time_ = select(saturated, saturated_time_ + dt, saturated_time_);
   previous_t_ = t_s;
   previous_angle_ = angle_rad;
 }
 
-FinMetrics FinAccumulator::result() const {
+template <class V>
+FinMetrics FinAccumulatorOf<V>::result(std::size_t lane) const {
   FinMetrics out;
   if (count_ < 2) return out;
   const double duration = previous_t_ - first_t_;
-  out.total_variation_degps = rad_to_deg(total_) / duration;
-  out.high_frequency_share = total_ > 0 ? std::min(1.0, high_ / total_) : 0.0;
-  out.saturated_fraction = saturated_time_ / duration;
+  const double total = lane_value(total_, lane);
+  out.total_variation_degps = rad_to_deg(total) / duration;
+  out.high_frequency_share = total > 0 ? std::min(1.0, lane_value(high_, lane) / total) : 0.0;
+  out.saturated_fraction = lane_value(saturated_time_, lane) / duration;
   return out;
 }
 
-MetricsAccumulator::MetricsAccumulator(const MetricsSpec& spec, double run_end_s)
+template <class V>
+MetricsAccumulatorOf<V>::MetricsAccumulatorOf(const MetricsSpec& spec, double run_end_s)
     : spec_(spec),
+      run_end_s_(run_end_s),
       heading_(spec.heading_start_s, std::min(spec.heading_end_s, run_end_s),
                spec.heading_reference_times_s, spec.asse_tail_fraction),
       depth_(spec.depth_start_s, std::min(spec.depth_end_s, run_end_s),
@@ -120,31 +132,41 @@ MetricsAccumulator::MetricsAccumulator(const MetricsSpec& spec, double run_end_s
       rudder_(spec.rudder_max_angle_rad),
       elevator_(spec.elevator_max_angle_rad) {}
 
-void MetricsAccumulator::on_tick(const LogRecord& r) {
-  const double t = r.time_s;
-  const auto heading_error = [&](double reference) {
-    return rad_to_deg(wrap_angle(r.vehicle.psi_rad - reference));
+template <class V>
+void MetricsAccumulatorOf<V>::add(double t, const MetricsSampleOf<V>& r) {
+  const auto heading_error = [&](const V& reference) {
+    return rad_to_deg_value(wrap_angle_value(r.psi_rad - reference));
   };
-  const auto depth_error = [&](double reference) { return r.vehicle.z_m - reference; };
+  const auto depth_error = [&](const V& reference) { return r.z_m - reference; };
   if (has_previous_ && spec_.heading_reference_steps &&
-      r.psi_reference_rad != previous_psi_reference_) {
+      any_of(mask_of<V>(r.psi_reference_rad != previous_psi_reference_))) {
     heading_.add(t, heading_error(previous_psi_reference_));
   }
   heading_.add(t, heading_error(r.psi_reference_rad));
-  if (has_previous_ && spec_.depth_reference_steps && r.z_reference_m != previous_z_reference_) {
+  if (has_previous_ && spec_.depth_reference_steps &&
+      any_of(mask_of<V>(r.z_reference_m != previous_z_reference_))) {
     depth_.add(t, depth_error(previous_z_reference_));
   }
   depth_.add(t, depth_error(r.z_reference_m));
-  rudder_.add(t, r.vehicle.rudder_rad);
-  elevator_.add(t, r.vehicle.elevator_rad);
+  rudder_.add(t, r.rudder_rad);
+  elevator_.add(t, r.elevator_rad);
   has_previous_ = true;
   previous_psi_reference_ = r.psi_reference_rad;
   previous_z_reference_ = r.z_reference_m;
 }
 
-RunMetrics MetricsAccumulator::result() const {
-  return {heading_.result(), depth_.result(), rudder_.result(), elevator_.result(), PathSummary{}};
+template <class V>
+RunMetrics MetricsAccumulatorOf<V>::result(std::size_t lane) const {
+  return {heading_.result(lane), depth_.result(lane), rudder_.result(lane), elevator_.result(lane),
+          PathSummary{}};
 }
+
+template class TrackingAccumulatorOf<double>;
+template class FinAccumulatorOf<double>;
+template class MetricsAccumulatorOf<double>;
+template class TrackingAccumulatorOf<trig::f64x8>;
+template class FinAccumulatorOf<trig::f64x8>;
+template class MetricsAccumulatorOf<trig::f64x8>;
 
 TrackingMetrics tracking_metrics(const std::vector<double>& t, const std::vector<double>& error,
                                  double start_s, double end_s,

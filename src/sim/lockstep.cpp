@@ -39,9 +39,26 @@ void run_block(std::span<const Scenario> scenarios, std::span<LockstepRun> outco
     lanes.push_back(std::make_unique<Lane>(Lane{std::move(simulator), std::move(metrics),
                                                 path_metrics_accumulator(scenario), &scenario,
                                                 &outcomes[i], i}));
-    lanes.back()->simulator.add_sink(lanes.back()->metrics);
-    if (lanes.back()->path) lanes.back()->simulator.add_sink(*lanes.back()->path);
   }
+  // The block's metrics in lanes (MetricsAccumulatorOf), where its runs share their metrics'
+  // spec, run end and tick times; otherwise each run's accumulator is one of its sinks.
+  static_assert(lane_count<trig::f64x8> == kPlantLanes);
+  std::optional<MetricsAccumulatorOf<trig::f64x8>> metrics_lanes;
+  const Lane& first = *lanes.front();
+  const bool shared_metrics = std::all_of(lanes.begin(), lanes.end(), [&](const auto& lane) {
+    return lane->metrics.spec() == first.metrics.spec() &&
+           lane->metrics.run_end_s() == first.metrics.run_end_s() &&
+           lane->simulator.timing().control_period_s == first.simulator.timing().control_period_s &&
+           lane->simulator.ticks() == first.simulator.ticks();
+  });
+  if (shared_metrics) metrics_lanes.emplace(first.metrics.spec(), first.metrics.run_end_s());
+  for (auto& lane : lanes) {
+    lane->outcome->metrics_in_lanes = shared_metrics;
+    if (!metrics_lanes) lane->simulator.add_sink(lane->metrics);
+    if (lane->path) lane->simulator.add_sink(*lane->path);
+  }
+  MetricsSampleOf<trig::f64x8> sample{};
+  std::vector<Lane*> finished;
   const Sprite200Constants& constants = lanes.front()->simulator.model().constants();
   const double step_s = lanes.front()->simulator.plant().plant_step_s();
   for (auto& lane : lanes) {
@@ -79,6 +96,8 @@ void run_block(std::span<const Scenario> scenarios, std::span<LockstepRun> outco
   while (!running.empty()) {
     planned.clear();
     still_running.clear();
+    finished.clear();
+    std::optional<double> logged_s;  ///< the tick's time, where a run logged it
     if (autopilot_lanes) {
       // Measure and guide each run, then decide every run's controllers at once.
       std::erase_if(running, [&](Lane* lane) {
@@ -107,9 +126,13 @@ void run_block(std::span<const Scenario> scenarios, std::span<LockstepRun> outco
         } else {
           plan = sim.begin_step();
         }
+        if (metrics_lanes) {
+          const LogRecord& record = sim.last_record();
+          set_lane(sample, lane->index, MetricsAccumulator::sample_of(record));
+          logged_s = record.time_s;
+        }
         if (!plan) {
-          lane->outcome->metrics = lane->metrics.result();
-          if (lane->path) lane->outcome->metrics->path = summary_of(lane->path->result());
+          finished.push_back(lane);
           continue;
         }
         const std::optional<bool> on = sim.plant().plain_step_current_on();
@@ -133,6 +156,14 @@ void run_block(std::span<const Scenario> scenarios, std::span<LockstepRun> outco
       } catch (const SimulationError& error) {
         fail(*lane, error);
       }
+    }
+    // The tick's metrics (every lane that logged it, at the same time), then the results of the
+    // runs that ended with it.
+    if (metrics_lanes && logged_s) metrics_lanes->add(*logged_s, sample);
+    for (Lane* lane : finished) {
+      lane->outcome->metrics =
+          metrics_lanes ? metrics_lanes->result(lane->index) : lane->metrics.result();
+      if (lane->path) lane->outcome->metrics->path = summary_of(lane->path->result());
     }
     if (!planned.empty()) {
       for (std::size_t l = planned.size(); l < kCurrentLanes; ++l) {

@@ -3,11 +3,13 @@
 // Definitions in docs/metrics.md. Heading errors are in degrees, depth errors in metres.
 #pragma once
 
+#include <cstddef>
 #include <limits>
 #include <span>
 #include <string_view>
 #include <vector>
 
+#include "auvsim/core/value_type.hpp"
 #include "auvsim/sim/record.hpp"
 
 namespace auvsim {
@@ -74,21 +76,27 @@ std::vector<double> run_metric_values(const RunMetrics& metrics);
 /// IAE, AVE, ITAE and ASSE of an error signal e(t_k) fed in time order: trapezoidal rule over
 /// [start, end] on the piecewise-linear interpolant of the samples. `segment_starts` are the
 /// times the reference changes (ASSE averages the last `asse_tail_fraction` of each segment).
-class TrackingAccumulator {
+///
+/// Written over the value type of its errors (core/value_type.hpp): TrackingAccumulator for one
+/// run, TrackingAccumulatorOf<V> for the runs of a lockstep block that share their window,
+/// segments and tick times (a lane each; the times are the block's).
+template <class V>
+class TrackingAccumulatorOf {
  public:
-  TrackingAccumulator(double start_s, double end_s, const std::vector<double>& segment_starts,
-                      double asse_tail_fraction);
+  TrackingAccumulatorOf(double start_s, double end_s, const std::vector<double>& segment_starts,
+                        double asse_tail_fraction);
   /// The next sample. A step reference is a discontinuity: feed the left limit (same time,
   /// error against the previous reference) before the sample itself.
-  void add(double t_s, double error);
-  TrackingMetrics result() const;
+  void add(double t_s, const V& error);
+  /// The metrics of lane `lane` (of the run, for a double).
+  TrackingMetrics result(std::size_t lane = 0) const;
 
  private:
   /// ∫ f over a window, one trapezoid at a time.
   struct Window {
     double lo = 0, hi = 0;
-    double sum = 0;
-    void add(double t0, double f0, double t1, double f1);
+    V sum{};
+    void add(double t0, const V& f0, double t1, const V& f1);
   };
   bool empty_;  ///< end ≤ start: all metrics are 0
   double start_s_, end_s_;
@@ -96,24 +104,30 @@ class TrackingAccumulator {
   std::vector<Window> tails_;
   std::size_t first_open_tail_ = 0;
   bool has_previous_ = false;
-  double previous_t_ = 0, previous_magnitude_ = 0, previous_weighted_ = 0;
+  double previous_t_ = 0;
+  V previous_magnitude_{}, previous_weighted_{};
 };
+using TrackingAccumulator = TrackingAccumulatorOf<double>;
 
-/// Fin activity of a fin angle series [rad] with limit max_angle_rad, fed in time order.
-class FinAccumulator {
+/// Fin activity of a fin angle series [rad] with limit max_angle_rad, fed in time order; over
+/// the value type as TrackingAccumulatorOf (the tick times shared by the lanes).
+template <class V>
+class FinAccumulatorOf {
  public:
-  explicit FinAccumulator(double max_angle_rad) : max_angle_rad_(max_angle_rad) {}
-  void add(double t_s, double angle_rad);
-  FinMetrics result() const;
+  explicit FinAccumulatorOf(double max_angle_rad) : max_angle_rad_(V{} + max_angle_rad) {}
+  void add(double t_s, const V& angle_rad);
+  FinMetrics result(std::size_t lane = 0) const;
 
  private:
-  double max_angle_rad_;
+  V max_angle_rad_;
   std::size_t count_ = 0;
-  double first_t_ = 0, previous_t_ = 0, previous_angle_ = 0;
-  double total_ = 0, high_ = 0, saturated_time_ = 0;
-  double lowpass_ = 0, previous_high_ = 0;
+  double first_t_ = 0, previous_t_ = 0;
+  V previous_angle_{};
+  V total_{}, high_{}, saturated_time_{};
+  V lowpass_{}, previous_high_{};
   double lowpass_dt_ = -1, lowpass_alpha_ = 0;  ///< the low-pass factor of the last tick length
 };
+using FinAccumulator = FinAccumulatorOf<double>;
 
 /// What the metrics of a run need to know before it starts.
 struct MetricsSpec {
@@ -128,27 +142,77 @@ struct MetricsSpec {
   /// Each fin's angle limit [rad], for its saturated share.
   double rudder_max_angle_rad = 0;
   double elevator_max_angle_rad = 0;
+  bool operator==(const MetricsSpec&) const = default;
 };
 
-/// All metrics of a run as a sink. The heading error is wrap(ψ − ψ_d) in degrees, wrapped to
+/// What the metrics take from a tick's log record, over the value type.
+template <class V>
+struct MetricsSampleOf {
+  V psi_rad{}, psi_reference_rad{};  ///< ψ (continuous) and the reported ψ_d
+  V z_m{}, z_reference_m{};          ///< z and the reported z_d
+  V rudder_rad{}, elevator_rad{};    ///< fin angles reached
+};
+
+/// Lane i of a sample takes one run's.
+template <class V>
+void set_lane(MetricsSampleOf<V>& lanes, std::size_t i, const MetricsSampleOf<double>& one) {
+  set_lane_value(lanes.psi_rad, i, one.psi_rad);
+  set_lane_value(lanes.psi_reference_rad, i, one.psi_reference_rad);
+  set_lane_value(lanes.z_m, i, one.z_m);
+  set_lane_value(lanes.z_reference_m, i, one.z_reference_m);
+  set_lane_value(lanes.rudder_rad, i, one.rudder_rad);
+  set_lane_value(lanes.elevator_rad, i, one.elevator_rad);
+}
+
+/// All metrics of a run from its ticks, over the value type: MetricsAccumulator's arithmetic
+/// for one run, or for the runs of a lockstep block with one MetricsSpec, run end and tick
+/// times, a lane each. The heading error is wrap(ψ − ψ_d) in degrees, wrapped to
 /// (−180°, 180°]; errors are measured against the scheduled reference (not a prefiltered one).
 /// Where a step reference changes between two ticks, the later tick is preceded by its left
 /// limit (same time, error against the previous reference): without it the trapezoid rule
 /// would turn each step into a one-tick ramp and add Σ|Δref|·dt/2 of error that the vehicle
-/// never had.
-class MetricsAccumulator final : public TickSink {
+/// never had. (In lanes the left limit is fed to every lane where one lane's reference
+/// changes: in the others it is the sample itself, a zero-length interval, which adds nothing.)
+template <class V>
+class MetricsAccumulatorOf {
  public:
-  MetricsAccumulator(const MetricsSpec& spec, double run_end_s);
-  void on_tick(const LogRecord& record) override;
-  RunMetrics result() const;
+  MetricsAccumulatorOf(const MetricsSpec& spec, double run_end_s);
+  void add(double t_s, const MetricsSampleOf<V>& sample);
+  /// The metrics of lane `lane` (of the run, for a double); the path summary is left empty.
+  RunMetrics result(std::size_t lane = 0) const;
+  const MetricsSpec& spec() const { return spec_; }
+  double run_end_s() const { return run_end_s_; }
 
  private:
   MetricsSpec spec_;
-  TrackingAccumulator heading_, depth_;
-  FinAccumulator rudder_, elevator_;
+  double run_end_s_;
+  TrackingAccumulatorOf<V> heading_, depth_;
+  FinAccumulatorOf<V> rudder_, elevator_;
   bool has_previous_ = false;
-  double previous_psi_reference_ = 0, previous_z_reference_ = 0;
+  V previous_psi_reference_{}, previous_z_reference_{};
 };
+
+/// All metrics of a run as a sink (MetricsAccumulatorOf<double> fed from each LogRecord).
+class MetricsAccumulator final : public TickSink {
+ public:
+  MetricsAccumulator(const MetricsSpec& spec, double run_end_s) : metrics_(spec, run_end_s) {}
+  void on_tick(const LogRecord& record) override { metrics_.add(record.time_s, sample_of(record)); }
+  RunMetrics result() const { return metrics_.result(); }
+  const MetricsSpec& spec() const { return metrics_.spec(); }
+  double run_end_s() const { return metrics_.run_end_s(); }
+  /// What the metrics take from a log record.
+  static MetricsSampleOf<double> sample_of(const LogRecord& r) {
+    return {r.vehicle.psi_rad, r.psi_reference_rad,  r.vehicle.z_m,
+            r.z_reference_m,   r.vehicle.rudder_rad, r.vehicle.elevator_rad};
+  }
+
+ private:
+  MetricsAccumulatorOf<double> metrics_;
+};
+
+extern template class TrackingAccumulatorOf<double>;
+extern template class FinAccumulatorOf<double>;
+extern template class MetricsAccumulatorOf<double>;
 
 /// Tracking metrics of a whole error series (feeds a TrackingAccumulator).
 TrackingMetrics tracking_metrics(const std::vector<double>& times_s,

@@ -48,20 +48,6 @@ inline AUVSIM_VALUE_INLINE V floored_speed(const V& u_mps) {
   return select(mask_of<V>(u_mps > kSpeedFloor_mps), u_mps, V{} + kSpeedFloor_mps);
 }
 
-/// wrap_angle (core/numeric.hpp) over the value type, lane by lane.
-template <class V>
-inline AUVSIM_VALUE_INLINE V wrap_angle_value(const V& rad) {
-  if constexpr (std::is_same_v<V, double>) {
-    return wrap_angle(rad);
-  } else {
-    // Most ticks every lane is already in (−π, π], which wrap_angle returns unchanged.
-    if (all_of(mask_and(mask_of<V>(rad > -kPi), mask_of<V>(rad <= kPi)))) return rad;
-    V out;
-    for (std::size_t i = 0; i < lane_count<V>; ++i) out[i] = wrap_angle(rad[i]);
-    return out;
-  }
-}
-
 /// sin x over the value type: trig::sin for a double, the sine of trig::sincos_value for lanes
 /// (the same bits).
 template <class V>

@@ -12,6 +12,7 @@
 //                      lane by lane, e.g. a C library call)
 //   abs_value, clamp_value, max_value, sqrt_value, finite_mask   std::abs, std::clamp,
 //                      std::max, std::sqrt and std::isfinite, lane by lane with their bits
+//   wrap_angle_value, rad_to_deg_value   core/numeric.hpp's wrap_angle and rad_to_deg
 // and trig::sincos_value (core/sincos.hpp), the sine and cosine over it.
 #pragma once
 
@@ -23,6 +24,7 @@
 #include <limits>
 #include <type_traits>
 
+#include "auvsim/core/numeric.hpp"
 #include "auvsim/core/sincos.hpp"
 
 // Forces the value-type code inline into each lane body (core/lane_body.hpp), so that it is
@@ -203,6 +205,26 @@ inline AUVSIM_VALUE_INLINE Mask<V> finite_mask(const V& x) {
   } else {
     return mask_of<V>(abs_value(x) < std::numeric_limits<double>::infinity());
   }
+}
+
+/// wrap_angle (core/numeric.hpp) over the value type, lane by lane.
+template <class V>
+inline AUVSIM_VALUE_INLINE V wrap_angle_value(const V& rad) {
+  if constexpr (std::is_same_v<V, double>) {
+    return wrap_angle(rad);
+  } else {
+    // Most ticks every lane is already in (−π, π], which wrap_angle returns unchanged.
+    if (all_of(mask_and(mask_of<V>(rad > -kPi), mask_of<V>(rad <= kPi)))) return rad;
+    V out;
+    for (std::size_t i = 0; i < lane_count<V>; ++i) out[i] = wrap_angle(rad[i]);
+    return out;
+  }
+}
+
+/// rad_to_deg (core/numeric.hpp) over the value type.
+template <class V>
+inline AUVSIM_VALUE_INLINE V rad_to_deg_value(const V& rad) {
+  return rad * 180.0 / kPi;
 }
 
 }  // namespace auvsim

@@ -33,6 +33,9 @@ struct LockstepRun {
   /// Whether its autopilot's controllers ran in the block's lanes (control/autopilot_lanes.hpp:
   /// every run of the block on BISMC with one form, anti-windup and pitch-rate method).
   bool autopilot_in_lanes = false;
+  /// Whether its streaming metrics were taken in the block's lanes (MetricsAccumulatorOf:
+  /// every run of the block with one metrics spec, run end and tick times).
+  bool metrics_in_lanes = false;
 };
 
 /// Runs every scenario to its end, metrics only, kPlantLanes at a time in lockstep; entry i is

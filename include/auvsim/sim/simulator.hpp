@@ -127,6 +127,8 @@ class BasicSimulator {
   const BasicPlant<Model>& plant() const { return plant_; }
   BasicPlant<Model>& plant() { return plant_; }
   const Autopilot& autopilot() const { return autopilot_; }
+  /// The last tick's log record, as the sinks received it.
+  const LogRecord& last_record() const { return record_; }
   /// The autopilot, to give it a controller of the user's own (Autopilot::set_heading_controller)
   /// before the first step.
   Autopilot& autopilot() { return autopilot_; }
