@@ -3,13 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "auvsim/core/lane_body.hpp"
 #include "auvsim/core/numeric.hpp"
 #include "auvsim/core/value_type.hpp"
 
 namespace auvsim {
 
 template <class V>
-void TrackingAccumulatorOf<V>::Window::add(double t0, const V& f0, double t1, const V& f1) {
+inline AUVSIM_VALUE_INLINE void TrackingAccumulatorOf<V>::Window::add(double t0, const V& f0,
+                                                                      double t1, const V& f1) {
   // ∫ f over [lo, hi] ∩ [t0, t1] of the linear interpolant of (t0, f0), (t1, f1).
   const double a = std::max(lo, t0), b = std::min(hi, t1);
   if (b <= a) return;
@@ -45,7 +47,7 @@ TrackingAccumulatorOf<V>::TrackingAccumulatorOf(double start_s, double end_s,
 }
 
 template <class V>
-void TrackingAccumulatorOf<V>::add(double t_s, const V& error) {
+inline AUVSIM_VALUE_INLINE void TrackingAccumulatorOf<V>::add(double t_s, const V& error) {
   const V magnitude = abs_value(error);
   const V weighted = t_s * magnitude;
   if (has_previous_ && !empty_) {
@@ -83,7 +85,7 @@ TrackingMetrics TrackingAccumulatorOf<V>::result(std::size_t lane) const {
 }
 
 template <class V>
-void FinAccumulatorOf<V>::add(double t_s, const V& angle_rad) {
+inline AUVSIM_VALUE_INLINE void FinAccumulatorOf<V>::add(double t_s, const V& angle_rad) {
   if (count_++ == 0) {
     first_t_ = previous_t_ = t_s;
     previous_angle_ = lowpass_ = angle_rad;
@@ -133,7 +135,8 @@ MetricsAccumulatorOf<V>::MetricsAccumulatorOf(const MetricsSpec& spec, double ru
       elevator_(spec.elevator_max_angle_rad) {}
 
 template <class V>
-void MetricsAccumulatorOf<V>::add(double t, const MetricsSampleOf<V>& r) {
+inline AUVSIM_VALUE_INLINE void MetricsAccumulatorOf<V>::add(double t,
+                                                             const MetricsSampleOf<V>& r) {
   const auto heading_error = [&](const V& reference) {
     return rad_to_deg_value(wrap_angle_value(r.psi_rad - reference));
   };
@@ -167,6 +170,28 @@ template class MetricsAccumulatorOf<double>;
 template class TrackingAccumulatorOf<trig::f64x8>;
 template class FinAccumulatorOf<trig::f64x8>;
 template class MetricsAccumulatorOf<trig::f64x8>;
+
+namespace {
+using Lanes = trig::f64x8;
+void add_sse2(MetricsAccumulatorOf<Lanes>& m, double t, const MetricsSampleOf<Lanes>& s) {
+  m.add(t, s);
+}
+AUVSIM_LANE_TARGET("avx2")
+void add_avx2(MetricsAccumulatorOf<Lanes>& m, double t, const MetricsSampleOf<Lanes>& s) {
+  m.add(t, s);
+}
+AUVSIM_LANE_TARGET("avx512f")
+void add_avx512(MetricsAccumulatorOf<Lanes>& m, double t, const MetricsSampleOf<Lanes>& s) {
+  m.add(t, s);
+}
+}  // namespace
+
+void add_in_lanes(MetricsAccumulatorOf<trig::f64x8>& metrics, double t_s,
+                  const MetricsSampleOf<trig::f64x8>& sample, LaneBody body) {
+  run_lane_body(
+      body, "add_in_lanes", [&] { add_sse2(metrics, t_s, sample); },
+      [&] { add_avx2(metrics, t_s, sample); }, [&] { add_avx512(metrics, t_s, sample); });
+}
 
 TrackingMetrics tracking_metrics(const std::vector<double>& t, const std::vector<double>& error,
                                  double start_s, double end_s,

@@ -159,7 +159,7 @@ void run_block(std::span<const Scenario> scenarios, std::span<LockstepRun> outco
     }
     // The tick's metrics (every lane that logged it, at the same time), then the results of the
     // runs that ended with it.
-    if (metrics_lanes && logged_s) metrics_lanes->add(*logged_s, sample);
+    if (metrics_lanes && logged_s) add_in_lanes(*metrics_lanes, *logged_s, sample, lane_body);
     for (Lane* lane : finished) {
       lane->outcome->metrics =
           metrics_lanes ? metrics_lanes->result(lane->index) : lane->metrics.result();

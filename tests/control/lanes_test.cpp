@@ -8,7 +8,10 @@
 #include <bit>
 #include <cstdint>
 #include <string>
+#include <vector>
 
+#include "auvsim/analysis/metrics.hpp"
+#include "auvsim/control/autopilot_lanes.hpp"
 #include "auvsim/control/common.hpp"
 #include "auvsim/core/counter_random.hpp"
 #include "auvsim/core/sincos.hpp"
@@ -101,6 +104,32 @@ TEST(IntegratorLanesTest, ClampsAndHoldsLaneByLaneAsTheScalarIntegrator) {
     for (std::size_t l = 0; l < kLanes; ++l) {
       ASSERT_EQ(bits(lanes.value()[l]), bits(scalar[l].value())) << "lane " << l;
     }
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// A lane body compiled for AVX2 or AVX-512 moves vector members with aligned instructions of
+// their full width, so every object with such members must be aligned to the vector's size
+// (core/value_type.hpp), wherever it lives: on the stack, in a std::optional or a std::vector.
+TEST(LaneTypesTest, ObjectsWithVectorMembersAreAlignedToTheVectorsSize) {
+  using auvsim::trig::f64x4;
+  using auvsim::trig::f64x8;
+  static_assert(alignof(auvsim::AutopilotLaneGroup<f64x8>) == 64);
+  static_assert(alignof(auvsim::AutopilotLaneGroup<f64x4>) == 32);
+  static_assert(alignof(auvsim::MetricsAccumulatorOf<f64x8>) == 64);
+  static_assert(alignof(auvsim::MetricsSampleOf<f64x8>) == 64);
+  static_assert(alignof(auvsim::control::BismcDepthLawOf<f64x8>) == 64);
+  static_assert(alignof(auvsim::MeasurementOf<f64x8>) == 64);
+  // The scalar instantiations keep a double's alignment.
+  static_assert(alignof(auvsim::MeasurementOf<double>) == alignof(double));
+  static_assert(alignof(auvsim::control::BismcDepthLaw) == alignof(double));
+  std::vector<auvsim::MetricsAccumulatorOf<f64x8>> on_the_heap;
+  for (int i = 0; i < 5; ++i) on_the_heap.emplace_back(auvsim::MetricsSpec{}, 10.0);
+  for (const auto& m : on_the_heap) {
+    EXPECT_EQ(reinterpret_cast<std::uintptr_t>(&m) % 64, 0u);
   }
 }
 

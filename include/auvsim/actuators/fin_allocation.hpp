@@ -23,7 +23,7 @@ struct FinCommands {
 };
 
 template <class V>
-class FinAllocationOf {
+class alignas(sizeof(V)) FinAllocationOf {
  public:
   /// Every lane zero, for set_lane to fill.
   FinAllocationOf() = default;

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "auvsim/core/lane_body.hpp"
 #include "auvsim/core/value_type.hpp"
 #include "auvsim/sim/record.hpp"
 
@@ -81,7 +82,7 @@ std::vector<double> run_metric_values(const RunMetrics& metrics);
 /// run, TrackingAccumulatorOf<V> for the runs of a lockstep block that share their window,
 /// segments and tick times (a lane each; the times are the block's).
 template <class V>
-class TrackingAccumulatorOf {
+class alignas(sizeof(V)) TrackingAccumulatorOf {
  public:
   TrackingAccumulatorOf(double start_s, double end_s, const std::vector<double>& segment_starts,
                         double asse_tail_fraction);
@@ -93,7 +94,7 @@ class TrackingAccumulatorOf {
 
  private:
   /// ∫ f over a window, one trapezoid at a time.
-  struct Window {
+  struct alignas(sizeof(V)) Window {
     double lo = 0, hi = 0;
     V sum{};
     void add(double t0, const V& f0, double t1, const V& f1);
@@ -112,7 +113,7 @@ using TrackingAccumulator = TrackingAccumulatorOf<double>;
 /// Fin activity of a fin angle series [rad] with limit max_angle_rad, fed in time order; over
 /// the value type as TrackingAccumulatorOf (the tick times shared by the lanes).
 template <class V>
-class FinAccumulatorOf {
+class alignas(sizeof(V)) FinAccumulatorOf {
  public:
   explicit FinAccumulatorOf(double max_angle_rad) : max_angle_rad_(V{} + max_angle_rad) {}
   void add(double t_s, const V& angle_rad);
@@ -147,7 +148,7 @@ struct MetricsSpec {
 
 /// What the metrics take from a tick's log record, over the value type.
 template <class V>
-struct MetricsSampleOf {
+struct alignas(sizeof(V)) MetricsSampleOf {
   V psi_rad{}, psi_reference_rad{};  ///< ψ (continuous) and the reported ψ_d
   V z_m{}, z_reference_m{};          ///< z and the reported z_d
   V rudder_rad{}, elevator_rad{};    ///< fin angles reached
@@ -174,7 +175,7 @@ void set_lane(MetricsSampleOf<V>& lanes, std::size_t i, const MetricsSampleOf<do
 /// never had. (In lanes the left limit is fed to every lane where one lane's reference
 /// changes: in the others it is the sample itself, a zero-length interval, which adds nothing.)
 template <class V>
-class MetricsAccumulatorOf {
+class alignas(sizeof(V)) MetricsAccumulatorOf {
  public:
   MetricsAccumulatorOf(const MetricsSpec& spec, double run_end_s);
   void add(double t_s, const MetricsSampleOf<V>& sample);
@@ -209,6 +210,11 @@ class MetricsAccumulator final : public TickSink {
  private:
   MetricsAccumulatorOf<double> metrics_;
 };
+
+/// metrics.add(t_s, sample) compiled for the lane body `body` (core/lane_body.hpp): speed only,
+/// every body gives the same bits.
+void add_in_lanes(MetricsAccumulatorOf<trig::f64x8>& metrics, double t_s,
+                  const MetricsSampleOf<trig::f64x8>& sample, LaneBody body);
 
 extern template class TrackingAccumulatorOf<double>;
 extern template class FinAccumulatorOf<double>;

@@ -53,7 +53,7 @@ struct AutopilotOutput {
 /// law; and whether each command was finite before saturation (the autopilot refuses one that
 /// is not).
 template <class V>
-struct FinStageOf {
+struct alignas(sizeof(V)) FinStageOf {
   V rudder_rad{};    ///< saturated
   V elevator_rad{};  ///< saturated
   Mask<V> rudder_finite{};

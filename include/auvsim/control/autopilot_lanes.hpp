@@ -34,7 +34,7 @@ inline constexpr std::size_t kAutopilotLanes = 8;
 
 /// The laws, inputs and outputs of lane_count<V> autopilots.
 template <class V>
-struct AutopilotLaneGroup {
+struct alignas(sizeof(V)) AutopilotLaneGroup {
   control::BismcHeadingLawOf<V> heading;
   control::BismcDepthLawOf<V> depth;
   FinAllocationOf<V> allocation;

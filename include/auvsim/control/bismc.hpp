@@ -36,7 +36,7 @@ struct BismcHeadingGains {
 /// The heading law of BismcHeadingController over the value type (core/value_type.hpp): one
 /// run's (BismcHeadingLaw) or a lane per run of a lockstep block, the same bits in each lane.
 template <class V>
-class BismcHeadingLawOf {
+class alignas(sizeof(V)) BismcHeadingLawOf {
  public:
   /// Every lane zero, for set_lane to fill.
   BismcHeadingLawOf() : loop_(BismcLoopGainsOf<V>{}) {}
@@ -128,7 +128,7 @@ struct BismcDepthGains {
 
 /// The outer loop's gains of BismcDepthLawOf, each per lane.
 template <class V>
-struct BismcOuterGainsOf {
+struct alignas(sizeof(V)) BismcOuterGainsOf {
   V c1{}, E{}, P{}, M{};   ///< of BismcDepthGains (outer_c1, outer_E, outer_P, outer_M)
   V theta_limit_rad{};     ///< |θ_d| limit [rad]
   V theta_d_rate_tau_s{};  ///< filter time constant of PitchRateMethod::filtered [s]
@@ -138,7 +138,7 @@ struct BismcOuterGainsOf {
 /// one run's (BismcDepthLaw) or a lane per run of a lockstep block, the same bits in each lane
 /// (the pitch-rate method and the inner loop's form and anti-windup shared by the block).
 template <class V>
-class BismcDepthLawOf {
+class alignas(sizeof(V)) BismcDepthLawOf {
  public:
   /// Every lane zero, for set_lane to fill.
   BismcDepthLawOf() : inner_(BismcLoopGainsOf<V>{}) {}

@@ -127,7 +127,7 @@ inline double measured_depth_rate(const Measurement& m) {
 ///   f_N = N_vv v|v| + N_uv u v + N_ur u r + N_rr r|r|.
 /// Over the value type: YawModel for one run, YawModelOf<V> with a vehicle per lane.
 template <class V>
-struct YawModelOf {
+struct alignas(sizeof(V)) YawModelOf {
   V inertia{};  ///< I_r [kg·m²]
   V N_vv{}, N_uv{}, N_ur{}, N_rr{};
 
@@ -155,7 +155,7 @@ YawModel YawModel::from(const Vehicle& vehicle);
 ///   g_θ = −z_B·B·sin θ (physical, default) or +z_B·B·sin θ (paper_literal).
 /// Over the value type: PitchModel for one run, PitchModelOf<V> with a vehicle per lane.
 template <class V>
-struct PitchModelOf {
+struct alignas(sizeof(V)) PitchModelOf {
   V inertia{};  ///< I_q [kg·m²]
   V M_uw{}, M_qq{}, M_ww{}, M_uq{};
   V restoring_Nm{};  ///< g_θ = restoring_Nm · sin θ, i.e. ∓z_B·B
@@ -209,7 +209,7 @@ inline constexpr std::array<std::string_view, 2> kAntiWindupNames{"none", "condi
 /// The angular accelerations [rad/s²] a loop's actuator can deliver at this tick: the saturated
 /// fin's moment range mapped through τ = I ω̇_cmd − f. Unbounded by default.
 template <class V>
-struct AchievableAccelerationOf {
+struct alignas(sizeof(V)) AchievableAccelerationOf {
   V min = V{} - std::numeric_limits<double>::infinity();
   V max = V{} + std::numeric_limits<double>::infinity();
 };
@@ -218,7 +218,7 @@ using AchievableAcceleration = AchievableAccelerationOf<double>;
 /// Gains of one BISMC loop (heading, or the inner pitch loop of the depth double loop); for
 /// lanes, each number per lane and the form and anti-windup shared by the block.
 template <class V>
-struct BismcLoopGainsOf {
+struct alignas(sizeof(V)) BismcLoopGainsOf {
   V k1{};   ///< angle-error gain of the virtual rate a = −k1 e + ẏ_d
   V tau{};  ///< dynamic-surface filter time constant [s]
   V c{};    ///< integral weight of the sliding surface s = ε + c∫ε
@@ -257,7 +257,7 @@ inline AUVSIM_VALUE_INLINE V sat_value(const V& x) {
 /// would raise it further), or below it and ε > 0.
 /// Written once over the value type: BismcLoop for one run, BismcLoopOf<V> for lanes.
 template <class V>
-class BismcLoopOf {
+class alignas(sizeof(V)) BismcLoopOf {
  public:
   explicit BismcLoopOf(const BismcLoopGainsOf<V>& gains) : g_(gains), filter_(gains.tau) {}
 

@@ -24,7 +24,7 @@ namespace auvsim {
 /// initialised to the first input after construction or reset (x(0) = a(0)), with the
 /// derivative ẋ_k = (input_k − x_k)/τ available at every tick.
 template <class V>
-class FirstOrderFilterOf {
+class alignas(sizeof(V)) FirstOrderFilterOf {
  public:
   explicit FirstOrderFilterOf(V tau_s = V{} + 1.0) : tau_(tau_s) {}
 
@@ -91,7 +91,7 @@ class FirstOrderFilterOf {
 ///    positive sign; pass the other limit otherwise);
 ///  * clamping: the value is kept in ±limit (infinite by default).
 template <class V>
-class IntegratorOf {
+class alignas(sizeof(V)) IntegratorOf {
  public:
   explicit IntegratorOf(V limit = V{} + std::numeric_limits<double>::infinity()) : limit_(limit) {}
 

@@ -69,7 +69,7 @@ inline constexpr double kSinCosReductionLimit_rad = 0x1p20;
 
 /// A sine and a cosine of one value type.
 template <class V>
-struct SinCosOf {
+struct alignas(sizeof(V)) SinCosOf {
   V sin;
   V cos;
 };

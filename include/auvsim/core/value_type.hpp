@@ -14,6 +14,13 @@
 //                      std::max, std::sqrt and std::isfinite, lane by lane with their bits
 //   wrap_angle_value, rad_to_deg_value   core/numeric.hpp's wrap_angle and rad_to_deg
 // and trig::sincos_value (core/sincos.hpp), the sine and cosine over it.
+//
+// Every class template with members of type V is declared alignas(sizeof(V)). Compiled for the
+// x86-64 baseline, GCC lays a 32- or 64-byte vector member out at an offset that is a multiple
+// of its size but gives the object only 16-byte alignment, while a lane body compiled for AVX2
+// or AVX-512 (core/lane_body.hpp) moves such members with aligned instructions of their full
+// width: the object itself must then be aligned to the vector's size (for a double the
+// declaration changes nothing).
 #pragma once
 
 #include <algorithm>

@@ -14,7 +14,7 @@ namespace auvsim {
 
 /// What the velocity at one time is made from (angles in rad, speed in m/s, ω in rad/s).
 template <class V>
-struct CurrentPartsOf {
+struct alignas(sizeof(V)) CurrentPartsOf {
   V t_s{};
   V speed_mps{};
   V heading_rad{};
@@ -27,7 +27,7 @@ struct CurrentPartsOf {
 
 /// A velocity in {I} [m/s].
 template <class V>
-struct VelocityOf {
+struct alignas(sizeof(V)) VelocityOf {
   V x{};
   V y{};
   V z{};

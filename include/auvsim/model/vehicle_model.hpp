@@ -31,7 +31,7 @@ struct Vehicle;  // model/vehicle.hpp: the parameters the Autopilot and controll
 /// Written over the value type (core/value_type.hpp): Measurement for one run, MeasurementOf<V>
 /// for the runs of a lockstep block, a lane each (the control laws read either).
 template <class V>
-struct MeasurementOf {
+struct alignas(sizeof(V)) MeasurementOf {
   V time_s{};
   V x_m{}, y_m{}, z_m{};        ///< {I}, z positive down
   V phi_rad{};                  ///< roll (0 in 5-DOF models)
