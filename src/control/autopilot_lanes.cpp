@@ -99,9 +99,9 @@ std::optional<AutopilotLanes> AutopilotLanes::of(std::span<const Autopilot* cons
           const Autopilot& autopilot = *autopilots[i < autopilots.size() ? i : 0];
           auto& g = groups[i / width];
           const std::size_t l = i % width;
-          g.heading.set_lane(l, heading_of(autopilot)->law());
-          g.depth.set_lane(l, depth_of(autopilot)->law());
-          g.allocation.set_lane(l, autopilot.allocation());
+          set_lane(g.heading, l, heading_of(autopilot)->law());
+          set_lane(g.depth, l, depth_of(autopilot)->law());
+          set_lane(g.allocation, l, autopilot.allocation());
           set_lane_value(g.dt_s, l, autopilot.config().control_period_s);
         }
       },

@@ -39,7 +39,7 @@ TEST_P(BismcLoopLanesTest, EveryLaneIsTheScalarLoopBitForBit) {
     BismcLoopGains& g = gains[l];
     g = {u(0.2, 2),    u(0.05, 0.5), u(0.1, 1), u(0.05, 0.5), u(0.5, 5),
          u(0.01, 0.2), form,         u(1, 3),   anti_windup};
-    lane_gains.set_lane(l, g);
+    set_lane(lane_gains, l, g);
   }
   std::array<BismcLoop, kLanes> loops{BismcLoop(gains[0]), BismcLoop(gains[1]), BismcLoop(gains[2]),
                                       BismcLoop(gains[3]), BismcLoop(gains[4]), BismcLoop(gains[5]),

@@ -63,19 +63,14 @@ class alignas(sizeof(V)) FinAllocationOf {
     return saturate_fin_value(elevator_command_limit_rad_, command_rad);
   }
 
-  /// Lane i takes one run's allocation.
-  void set_lane(std::size_t i, const FinAllocationOf<double>& one) {
-    set_lane_value(rudder_coefficient_, i, one.rudder_coefficient_);
-    set_lane_value(elevator_coefficient_, i, one.elevator_coefficient_);
-    set_lane_value(servo_gain_, i, one.servo_gain_);
-    set_lane_value(elevator_limit_rad_, i, one.elevator_limit_rad_);
-    set_lane_value(rudder_command_limit_rad_, i, one.rudder_command_limit_rad_);
-    set_lane_value(elevator_command_limit_rad_, i, one.elevator_command_limit_rad_);
+  /// Its fields, for set_lane (core/value_type.hpp).
+  static auto lane_fields(auto& a) {
+    return std::tie(a.rudder_coefficient_, a.elevator_coefficient_, a.servo_gain_,
+                    a.elevator_limit_rad_, a.rudder_command_limit_rad_,
+                    a.elevator_command_limit_rad_);
   }
 
  private:
-  template <class>
-  friend class FinAllocationOf;
   V rudder_coefficient_{};          ///< ½ ρ A C_L x of the vertical fins [N·m/(rad·(m/s)²)]
   V elevator_coefficient_{};        ///< the same of the horizontal fins
   V servo_gain_{};                  ///< K

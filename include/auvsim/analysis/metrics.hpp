@@ -152,18 +152,12 @@ struct alignas(sizeof(V)) MetricsSampleOf {
   V psi_rad{}, psi_reference_rad{};  ///< ψ (continuous) and the reported ψ_d
   V z_m{}, z_reference_m{};          ///< z and the reported z_d
   V rudder_rad{}, elevator_rad{};    ///< fin angles reached
+  /// Its fields, for set_lane (core/value_type.hpp).
+  static auto lane_fields(auto& s) {
+    return std::tie(s.psi_rad, s.psi_reference_rad, s.z_m, s.z_reference_m, s.rudder_rad,
+                    s.elevator_rad);
+  }
 };
-
-/// Lane i of a sample takes one run's.
-template <class V>
-void set_lane(MetricsSampleOf<V>& lanes, std::size_t i, const MetricsSampleOf<double>& one) {
-  set_lane_value(lanes.psi_rad, i, one.psi_rad);
-  set_lane_value(lanes.psi_reference_rad, i, one.psi_reference_rad);
-  set_lane_value(lanes.z_m, i, one.z_m);
-  set_lane_value(lanes.z_reference_m, i, one.z_reference_m);
-  set_lane_value(lanes.rudder_rad, i, one.rudder_rad);
-  set_lane_value(lanes.elevator_rad, i, one.elevator_rad);
-}
 
 /// All metrics of a run from its ticks, over the value type: MetricsAccumulator's arithmetic
 /// for one run, or for the runs of a lockstep block with one MetricsSpec, run end and tick

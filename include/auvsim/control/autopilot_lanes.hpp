@@ -79,22 +79,4 @@ class AutopilotLanes {
   std::variant<Sse2, Avx2, Avx512> groups_;
 };
 
-/// Lane i of a measurement takes one run's.
-template <class V>
-void set_lane(MeasurementOf<V>& lanes, std::size_t i, const Measurement& one) {
-  set_lane_value(lanes.time_s, i, one.time_s);
-  set_lane_value(lanes.x_m, i, one.x_m);
-  set_lane_value(lanes.y_m, i, one.y_m);
-  set_lane_value(lanes.z_m, i, one.z_m);
-  set_lane_value(lanes.phi_rad, i, one.phi_rad);
-  set_lane_value(lanes.theta_rad, i, one.theta_rad);
-  set_lane_value(lanes.psi_rad, i, one.psi_rad);
-  set_lane_value(lanes.u_mps, i, one.u_mps);
-  set_lane_value(lanes.v_mps, i, one.v_mps);
-  set_lane_value(lanes.w_mps, i, one.w_mps);
-  set_lane_value(lanes.p_radps, i, one.p_radps);
-  set_lane_value(lanes.q_radps, i, one.q_radps);
-  set_lane_value(lanes.r_radps, i, one.r_radps);
-}
-
 }  // namespace auvsim

@@ -38,7 +38,7 @@ struct BismcHeadingGains {
 template <class V>
 class alignas(sizeof(V)) BismcHeadingLawOf {
  public:
-  /// Every lane zero, for set_lane to fill.
+  /// Every lane zero, for set_lane (core/value_type.hpp) to fill.
   BismcHeadingLawOf() : loop_(BismcLoopGainsOf<V>{}) {}
   BismcHeadingLawOf(const YawModelOf<V>& model, const BismcLoopGainsOf<V>& gains)
       : model_(model), loop_(gains) {}
@@ -51,15 +51,10 @@ class alignas(sizeof(V)) BismcHeadingLawOf {
     return model_.inertia * r_dot_cmd - model_.moment(m.u_mps, m.v_mps, m.r_radps);
   }
   const BismcLoopOf<V>& loop() const { return loop_; }
-  /// Lane i takes one run's law, its state included.
-  void set_lane(std::size_t i, const BismcHeadingLawOf<double>& one) {
-    model_.set_lane(i, one.model_);
-    loop_.set_lane(i, one.loop_);
-  }
+  /// Its fields, its state included, for set_lane (core/value_type.hpp).
+  static auto lane_fields(auto& law) { return std::tie(law.model_, law.loop_); }
 
  private:
-  template <class>
-  friend class BismcHeadingLawOf;
   YawModelOf<V> model_;
   BismcLoopOf<V> loop_;
 };
@@ -132,6 +127,10 @@ struct alignas(sizeof(V)) BismcOuterGainsOf {
   V c1{}, E{}, P{}, M{};   ///< of BismcDepthGains (outer_c1, outer_E, outer_P, outer_M)
   V theta_limit_rad{};     ///< |θ_d| limit [rad]
   V theta_d_rate_tau_s{};  ///< filter time constant of PitchRateMethod::filtered [s]
+  /// Its fields, for set_lane (core/value_type.hpp).
+  static auto lane_fields(auto& g) {
+    return std::tie(g.c1, g.E, g.P, g.M, g.theta_limit_rad, g.theta_d_rate_tau_s);
+  }
 };
 
 /// The depth double loop of BismcDepthController over the value type (core/value_type.hpp):
@@ -140,7 +139,7 @@ struct alignas(sizeof(V)) BismcOuterGainsOf {
 template <class V>
 class alignas(sizeof(V)) BismcDepthLawOf {
  public:
-  /// Every lane zero, for set_lane to fill.
+  /// Every lane zero, for set_lane (core/value_type.hpp) to fill.
   BismcDepthLawOf() : inner_(BismcLoopGainsOf<V>{}) {}
   BismcDepthLawOf(const PitchModelOf<V>& model, const FinAllocationOf<V>& allocation,
                   const BismcLoopGainsOf<V>& inner, const BismcOuterGainsOf<V>& outer,
@@ -220,29 +219,15 @@ class alignas(sizeof(V)) BismcDepthLawOf {
   V outer_sliding_surface() const { return s_z_; }
   const BismcLoopOf<V>& inner_loop() const { return inner_; }
   PitchRateMethod pitch_rate_method() const { return theta_d_rate_method_; }
-  /// Lane i takes one run's law, its state included (its pitch-rate method must be the
-  /// block's: it is shared).
-  void set_lane(std::size_t i, const BismcDepthLawOf<double>& one) {
-    model_.set_lane(i, one.model_);
-    allocation_.set_lane(i, one.allocation_);
-    inner_.set_lane(i, one.inner_);
-    set_lane_value(outer_.c1, i, one.outer_.c1);
-    set_lane_value(outer_.E, i, one.outer_.E);
-    set_lane_value(outer_.P, i, one.outer_.P);
-    set_lane_value(outer_.M, i, one.outer_.M);
-    set_lane_value(outer_.theta_limit_rad, i, one.outer_.theta_limit_rad);
-    set_lane_value(outer_.theta_d_rate_tau_s, i, one.outer_.theta_d_rate_tau_s);
-    theta_d_rate_method_ = one.theta_d_rate_method_;
-    depth_integral_.set_lane(i, one.depth_integral_);
-    theta_d_filter_.set_lane(i, one.theta_d_filter_);
-    set_lane_value(theta_d_, i, one.theta_d_);
-    set_lane_value(theta_d_rate_, i, one.theta_d_rate_);
-    set_lane_value(s_z_, i, one.s_z_);
+  /// Its fields, its state included, for set_lane (core/value_type.hpp; the pitch-rate method
+  /// is the block's).
+  static auto lane_fields(auto& law) {
+    return std::tie(law.model_, law.allocation_, law.inner_, law.outer_, law.theta_d_rate_method_,
+                    law.depth_integral_, law.theta_d_filter_, law.theta_d_, law.theta_d_rate_,
+                    law.s_z_);
   }
 
  private:
-  template <class>
-  friend class BismcDepthLawOf;
   /// The inner loop's moment for theta_d_ and theta_d_rate_, eqs. (27)–(29).
   AUVSIM_VALUE_INLINE V inner_moment(const MeasurementOf<V>& m, const V& sin_theta, const V& dt_s) {
     const V theta_e = m.theta_rad - theta_d_;

@@ -137,14 +137,8 @@ struct alignas(sizeof(V)) YawModelOf {
   AUVSIM_VALUE_INLINE V moment(const V& u, const V& v, const V& r) const {
     return N_vv * v * abs_value(v) + N_uv * u * v + N_ur * u * r + N_rr * r * abs_value(r);
   }
-  /// Lane i takes one run's model.
-  void set_lane(std::size_t i, const YawModelOf<double>& one) {
-    set_lane_value(inertia, i, one.inertia);
-    set_lane_value(N_vv, i, one.N_vv);
-    set_lane_value(N_uv, i, one.N_uv);
-    set_lane_value(N_ur, i, one.N_ur);
-    set_lane_value(N_rr, i, one.N_rr);
-  }
+  /// Its fields, for set_lane (core/value_type.hpp).
+  static auto lane_fields(auto& m) { return std::tie(m.inertia, m.N_vv, m.N_uv, m.N_ur, m.N_rr); }
 };
 using YawModel = YawModelOf<double>;
 template <>
@@ -174,14 +168,9 @@ struct alignas(sizeof(V)) PitchModelOf {
                 double theta) const requires std::is_same_v<V, double> {
     return moment_given_sin(u, w, q, trig::sin(theta));
   }
-  /// Lane i takes one run's model.
-  void set_lane(std::size_t i, const PitchModelOf<double>& one) {
-    set_lane_value(inertia, i, one.inertia);
-    set_lane_value(M_uw, i, one.M_uw);
-    set_lane_value(M_qq, i, one.M_qq);
-    set_lane_value(M_ww, i, one.M_ww);
-    set_lane_value(M_uq, i, one.M_uq);
-    set_lane_value(restoring_Nm, i, one.restoring_Nm);
+  /// Its fields, for set_lane (core/value_type.hpp).
+  static auto lane_fields(auto& m) {
+    return std::tie(m.inertia, m.M_uw, m.M_qq, m.M_ww, m.M_uq, m.restoring_Nm);
   }
 };
 using PitchModel = PitchModelOf<double>;
@@ -228,15 +217,9 @@ struct alignas(sizeof(V)) BismcLoopGainsOf {
   BismcForm form = BismcForm::paper;
   V lambda{};  ///< integral gain of the lyapunov form (> c/(4 k1))
   AntiWindup anti_windup = AntiWindup::none;
-  /// Lane i takes one loop's numbers (its form and anti-windup must be the block's).
-  void set_lane(std::size_t i, const BismcLoopGainsOf<double>& one) {
-    set_lane_value(k1, i, one.k1);
-    set_lane_value(tau, i, one.tau);
-    set_lane_value(c, i, one.c);
-    set_lane_value(E, i, one.E);
-    set_lane_value(P, i, one.P);
-    set_lane_value(M, i, one.M);
-    set_lane_value(lambda, i, one.lambda);
+  /// Its fields, for set_lane (core/value_type.hpp; the form and anti-windup are the block's).
+  static auto lane_fields(auto& g) {
+    return std::tie(g.k1, g.tau, g.c, g.E, g.P, g.M, g.form, g.lambda, g.anti_windup);
   }
 };
 using BismcLoopGains = BismcLoopGainsOf<double>;
@@ -294,21 +277,12 @@ class alignas(sizeof(V)) BismcLoopOf {
   V rate_reference() const { return rate_ref_; }
   V integral() const { return integral_.value(); }
   const BismcLoopGainsOf<V>& gains() const { return g_; }
-  /// Lane i takes one run's loop, its state included (its form and anti-windup must be the
-  /// block's: they are shared).
-  void set_lane(std::size_t i, const BismcLoopOf<double>& one) {
-    g_.set_lane(i, one.g_);
-    g_.form = one.g_.form;
-    g_.anti_windup = one.g_.anti_windup;
-    filter_.set_lane(i, one.filter_);
-    integral_.set_lane(i, one.integral_);
-    set_lane_value(s_, i, one.s_);
-    set_lane_value(rate_ref_, i, one.rate_ref_);
+  /// Its fields, its state included, for set_lane (core/value_type.hpp).
+  static auto lane_fields(auto& l) {
+    return std::tie(l.g_, l.filter_, l.integral_, l.s_, l.rate_ref_);
   }
 
  private:
-  template <class>
-  friend class BismcLoopOf;
   BismcLoopGainsOf<V> g_;
   FirstOrderFilterOf<V> filter_;
   IntegratorOf<V> integral_;

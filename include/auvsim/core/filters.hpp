@@ -63,19 +63,12 @@ class alignas(sizeof(V)) FirstOrderFilterOf {
   }
   V tau() const { return tau_; }
   Mask<V> initialised() const { return initialised_; }
-  /// Lane i takes one run's filter, its state included.
-  void set_lane(std::size_t i, const FirstOrderFilterOf<double>& one) {
-    set_lane_value(tau_, i, one.tau_);
-    set_lane_value(x_, i, one.x_);
-    set_lane_value(in_, i, one.in_);
-    set_lane_mask(initialised_, i, one.initialised_);
-    set_lane_value(cached_dt_, i, one.cached_dt_);
-    set_lane_value(cached_alpha_, i, one.cached_alpha_);
+  /// Its fields, its state included, for set_lane (core/value_type.hpp).
+  static auto lane_fields(auto& f) {
+    return std::tie(f.tau_, f.x_, f.in_, f.initialised_, f.cached_dt_, f.cached_alpha_);
   }
 
  private:
-  template <class>
-  friend class FirstOrderFilterOf;
   V tau_;
   V x_{};
   V in_{};
@@ -116,15 +109,10 @@ class alignas(sizeof(V)) IntegratorOf {
     advance(x, dt_s, saturated_direction > 0, saturated_direction < 0);
   }
   V limit() const { return limit_; }
-  /// Lane i takes one run's integrator, its value included.
-  void set_lane(std::size_t i, const IntegratorOf<double>& one) {
-    set_lane_value(limit_, i, one.limit_);
-    set_lane_value(value_, i, one.value_);
-  }
+  /// Its fields, its value included, for set_lane (core/value_type.hpp).
+  static auto lane_fields(auto& g) { return std::tie(g.limit_, g.value_); }
 
  private:
-  template <class>
-  friend class IntegratorOf;
   V limit_;
   V value_{};
 };

@@ -13,6 +13,8 @@
 //   abs_value, clamp_value, max_value, sqrt_value, finite_mask   std::abs, std::clamp,
 //                      std::max, std::sqrt and std::isfinite, lane by lane with their bits
 //   wrap_angle_value, rad_to_deg_value   core/numeric.hpp's wrap_angle and rad_to_deg
+//   set_lane(lanes, i, one)   lane i of a structure over V takes one run's structure over
+//                      double, field by field as its lane_fields lists them
 // and trig::sincos_value (core/sincos.hpp), the sine and cosine over it.
 //
 // Every class template with members of type V is declared alignas(sizeof(V)). Compiled for the
@@ -29,7 +31,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <tuple>
 #include <type_traits>
+#include <utility>
 
 #include "auvsim/core/numeric.hpp"
 #include "auvsim/core/sincos.hpp"
@@ -128,24 +132,17 @@ inline AUVSIM_VALUE_INLINE double lane_value(const V& v, std::size_t i) {
     return v[i];
   }
 }
-/// Sets lane i of v to x (v itself for a double).
-template <class V>
-inline AUVSIM_VALUE_INLINE void set_lane_value(V& v, std::size_t i, double x) {
-  if constexpr (std::is_same_v<V, double>) {
+/// Sets lane i of v to x (v itself for a double); of a mask, to all ones where x holds.
+template <class V, class X>
+inline AUVSIM_VALUE_INLINE void set_lane_value(V& v, std::size_t i, X x) {
+  static_assert(std::is_same_v<X, double> || std::is_same_v<X, bool>);
+  if constexpr (std::is_same_v<V, double> || std::is_same_v<V, bool>) {
     (void)i;
     v = x;
+  } else if constexpr (std::is_same_v<X, bool>) {
+    v[i] = x ? ~std::uint64_t{0} : std::uint64_t{0};
   } else {
     v[i] = x;
-  }
-}
-/// Sets lane i of mask m to `holds`.
-template <class M>
-inline AUVSIM_VALUE_INLINE void set_lane_mask(M& m, std::size_t i, bool holds) {
-  if constexpr (std::is_same_v<M, bool>) {
-    (void)i;
-    m = holds;
-  } else {
-    m[i] = holds ? ~std::uint64_t{0} : std::uint64_t{0};
   }
 }
 /// Whether mask m holds in lane i.
@@ -232,6 +229,25 @@ inline AUVSIM_VALUE_INLINE V wrap_angle_value(const V& rad) {
 template <class V>
 inline AUVSIM_VALUE_INLINE V rad_to_deg_value(const V& rad) {
   return rad * 180.0 / kPi;
+}
+
+/// Lane i of `lanes` takes `one`: a double or a bool (set_lane_value), an enum
+/// (assigned: a mode the block's lanes share, which the caller checks they agree on), or a
+/// structure whose static lane_fields(s) ties its fields in one order for every value type.
+template <class Lanes, class One>
+inline void set_lane(Lanes& lanes, std::size_t i, const One& one) {
+  if constexpr (std::is_same_v<One, double> || std::is_same_v<One, bool>) {
+    set_lane_value(lanes, i, one);
+  } else if constexpr (std::is_enum_v<One>) {
+    lanes = one;
+  } else {
+    auto to = Lanes::lane_fields(lanes);
+    const auto from = One::lane_fields(one);
+    [&]<std::size_t... k>(std::index_sequence<k...>) {
+      (set_lane(std::get<k>(to), i, std::get<k>(from)), ...);
+    }
+    (std::make_index_sequence<std::tuple_size_v<decltype(to)>>{});
+  }
 }
 
 }  // namespace auvsim

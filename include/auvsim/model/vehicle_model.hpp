@@ -18,6 +18,7 @@
 #include <cstddef>
 #include <span>
 #include <string_view>
+#include <tuple>
 
 #include "auvsim/core/frames.hpp"
 
@@ -40,6 +41,11 @@ struct alignas(sizeof(V)) MeasurementOf {
   V u_mps{}, v_mps{}, w_mps{};  ///< absolute (over-ground) body velocity
   V p_radps{};                  ///< roll rate (0 in 5-DOF models)
   V q_radps{}, r_radps{};       ///< pitch and yaw rates
+  /// Its fields, for set_lane (core/value_type.hpp).
+  static auto lane_fields(auto& m) {
+    return std::tie(m.time_s, m.x_m, m.y_m, m.z_m, m.phi_rad, m.theta_rad, m.psi_rad, m.u_mps,
+                    m.v_mps, m.w_mps, m.p_radps, m.q_radps, m.r_radps);
+  }
 };
 using Measurement = MeasurementOf<double>;
 
