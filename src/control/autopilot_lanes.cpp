@@ -40,17 +40,11 @@ void decide_one(AutopilotLaneGroup<trig::f64x2>& g) { decide_sse2(g); }
 void decide_one(AutopilotLaneGroup<trig::f64x4>& g) { decide_avx2(g); }
 void decide_one(AutopilotLaneGroup<trig::f64x8>& g) { decide_avx512(g); }
 
-/// The group of `lane` and its lane in it.
-template <class Groups>
-auto& group_of(Groups& groups, std::size_t lane) {
-  using Group = typename Groups::value_type;
-  constexpr std::size_t width = sizeof(Group::dt_s) / sizeof(double);
-  return groups.at(lane / width);
-}
+/// The lanes of one group of `Groups` (an array of AutopilotLaneGroup): block lane i is lane
+/// i % width of group i / width.
 template <class Groups>
 constexpr std::size_t width_of() {
-  using Group = typename Groups::value_type;
-  return sizeof(Group::dt_s) / sizeof(double);
+  return lane_count<decltype(Groups::value_type::dt_s)>;
 }
 
 }  // namespace
@@ -119,7 +113,7 @@ void AutopilotLanes::set_input(std::size_t lane, const Measurement& sensed,
   std::visit(
       [&](auto& groups) {
         constexpr std::size_t width = width_of<std::remove_cvref_t<decltype(groups)>>();
-        auto& g = group_of(groups, lane);
+        auto& g = groups.at(lane / width);
         const std::size_t l = lane % width;
         set_lane(g.sensed, l, sensed);
         set_lane_value(g.psi_ref_rad, l, guidance.heading_tracked.value);
@@ -144,7 +138,7 @@ AutopilotOutput AutopilotLanes::output(std::size_t lane, const Autopilot& autopi
   return std::visit(
       [&](const auto& groups) {
         constexpr std::size_t width = width_of<std::remove_cvref_t<decltype(groups)>>();
-        const auto& g = group_of(groups, lane);
+        const auto& g = groups.at(lane / width);
         const std::size_t l = lane % width;
         const FinStageOf<double> fins{
             lane_value(g.fins.rudder_rad, l), lane_value(g.fins.elevator_rad, l),
