@@ -62,7 +62,9 @@ Sprite200Constants::Sprite200Constants(const Vehicle& vehicle)
       heave_mass_kg(vehicle.heave_mass()),
       pitch_inertia_kg_m2(vehicle.pitch_inertia()),
       yaw_inertia_kg_m2(vehicle.yaw_inertia()),
-      servo(vehicle.servo) {}
+      servo(vehicle.servo),
+      rudder_limit_rad(vehicle.servo.rudder_limit_rad()),
+      elevator_limit_rad(vehicle.servo.elevator_limit_rad()) {}
 
 PlantState plant_derivative(const Vehicle& vehicle, const PlantState& s, const PlantInput& input,
                             const Vector3& current_I, const AttitudeTrig& trig) {

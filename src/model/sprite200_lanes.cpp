@@ -94,8 +94,8 @@ AUVSIM_LANES_INLINE void rk4_lanes(const Sprite200Constants& c, PlantLanes& lane
           s[i][l] + h / 6.0 * (k1[i][l] + 2.0 * k2[i][l] + 2.0 * k3[i][l] + k4[i][l]);
     }
   }
-  const double rudder = c.servo.rudder_limit_rad();
-  const double elevator = c.servo.elevator_limit_rad();
+  const double rudder = c.rudder_limit_rad;
+  const double elevator = c.elevator_limit_rad;
 #pragma omp simd
   for (std::size_t l = 0; l < W; ++l) {
     lanes.state[kRudder][l] = std::clamp(lanes.state[kRudder][l], -rudder, rudder);

@@ -25,6 +25,10 @@ struct Sprite200Constants {
   double surge_mass_kg = 0, sway_mass_kg = 0, heave_mass_kg = 0;
   double pitch_inertia_kg_m2 = 0, yaw_inertia_kg_m2 = 0;
   ServoParams servo;
+  /// The fins' limits [rad] (servo.rudder_limit_rad(), elevator_limit_rad()), taken once: where
+  /// the derivative chose between a fin's own limit and the common one at every call, GCC left
+  /// the lanes' first RK4 stage unvectorised (model/sprite200_lanes.cpp).
+  double rudder_limit_rad = 0, elevator_limit_rad = 0;
 
   explicit Sprite200Constants(const Vehicle& vehicle);
   /// Whether two plants are the same to the bit (so that lanes may share their constants).
@@ -86,9 +90,8 @@ inline void sprite200_derivative(const Sprite200Constants& c, const double* x,
   set(R, yaw / c.yaw_inertia_kg_m2);
 
   // Fin servos (eq. 3).
-  set(Rudder, servo_rate(c.servo, c.servo.rudder_limit_rad(), rudder_command_rad, at(Rudder)));
-  set(Elevator,
-      servo_rate(c.servo, c.servo.elevator_limit_rad(), elevator_command_rad, at(Elevator)));
+  set(Rudder, servo_rate(c.servo, c.rudder_limit_rad, rudder_command_rad, at(Rudder)));
+  set(Elevator, servo_rate(c.servo, c.elevator_limit_rad, elevator_command_rad, at(Elevator)));
 }
 
 }  // namespace auvsim
