@@ -5,7 +5,9 @@
 #include "auvsim/model/sprite200_lanes.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "auvsim/core/trig.hpp"
 
@@ -28,20 +30,34 @@ using Rows = double[kStateSize][W];
 /// rad.
 AUVSIM_LANES_INLINE void stage_trig(const PlantLanes& in, const Rows& x, double* sin_theta,
                                     double* cos_theta, double* sin_psi, double* cos_psi) {
-  const auto near = [](double angle, double base_angle, double base_sin, double base_cos,
-                       double& out_sin, double& out_cos) {
+  // `pick` where the mask is all ones, else `other`, by the bits: a select that GCC cannot turn
+  // back into a branch (it sank the series into one where the select was a ?:, and then
+  // vectorised this loop only for AVX-512, whose masks can guard the series' operations).
+  const auto blend = [](std::uint64_t mask, double pick, double other) {
+    return std::bit_cast<double>((std::bit_cast<std::uint64_t>(pick) & mask) |
+                                 (std::bit_cast<std::uint64_t>(other) & ~mask));
+  };
+  const auto near = [&](double angle, double base_angle, double base_sin, double base_cos,
+                        double& out_sin, double& out_cos) {
     // sin_cos_near without its branches: the series everywhere, the base where d is 0.
     const double d = angle - base_angle;
     const SinCos sum = sin_cos_of_sum({base_sin, base_cos}, sin_cos_of_small(d));
-    out_sin = d == 0 ? base_sin : sum.sin;
-    out_cos = d == 0 ? base_cos : sum.cos;
+    const std::uint64_t unmoved = d == 0 ? ~std::uint64_t{0} : 0;
+    out_sin = blend(unmoved, base_sin, sum.sin);
+    out_cos = blend(unmoved, base_cos, sum.cos);
   };
-#pragma omp simd
+  std::uint64_t far = 0;  // nonzero where a lane turned more than the series' range
+#pragma omp simd reduction(| : far)
   for (std::size_t l = 0; l < W; ++l) {
     near(x[kTheta][l], in.theta_rad[l], in.sin_theta[l], in.cos_theta[l], sin_theta[l],
          cos_theta[l]);
     near(x[kPsi][l], in.psi_rad[l], in.sin_psi[l], in.cos_psi[l], sin_psi[l], cos_psi[l]);
+    const bool theta_far =
+        !(std::abs(x[kTheta][l] - in.theta_rad[l]) <= kSinCosNearMaxIncrement_rad);
+    const bool psi_far = !(std::abs(x[kPsi][l] - in.psi_rad[l]) <= kSinCosNearMaxIncrement_rad);
+    far |= (theta_far ? ~std::uint64_t{0} : 0) | (psi_far ? ~std::uint64_t{0} : 0);
   }
+  if (far == 0) return;
   for (std::size_t l = 0; l < W; ++l) {
     if (!(std::abs(x[kTheta][l] - in.theta_rad[l]) <= kSinCosNearMaxIncrement_rad)) {
       const SinCos theta = sin_cos(x[kTheta][l]);
