@@ -17,7 +17,7 @@ Vector3 absolute_body_velocity(const PlantState& s, const Vector3& current_I) {
 }
 
 double speed_through_water(const PlantState& s) {
-  return std::sqrt(s[kUr] * s[kUr] + s[kVr] * s[kVr] + s[kWr] * s[kWr]);
+  return Sprite200Bounds::speed_through_water(s[kUr], s[kVr], s[kWr]);
 }
 
 double pitch_restoring_coefficient(const Vehicle& vehicle) {
@@ -108,22 +108,23 @@ void Sprite200Model::project(PlantState& s) const {
 }
 
 void Sprite200Model::check(const PlantState& s, double t) const {
+  if (!Sprite200Bounds::broken(s)) return;
   for (int i = 0; i < kStateSize; ++i) {
     if (!std::isfinite(s[i])) {
       throw SimulationError(t, std::string(state_layout()[i].name), "became non-finite");
     }
   }
-  if (std::abs(s[kTheta]) >= deg_to_rad(kMaxPitch_deg)) {
+  if (Sprite200Bounds::pitch_beyond(s[kTheta])) {
     throw SimulationError(t, "theta",
                           "pitch reached " + number_text(rad_to_deg(s[kTheta])) +
                               "°; the 5-DOF kinematics are singular at ±90°");
   }
-  if (speed_through_water(s) > kMaxSpeedThroughWater_mps) {
+  if (Sprite200Bounds::speed_beyond(speed_through_water(s))) {
     throw SimulationError(
         t, "u_r,v_r,w_r",
         "speed through the water exceeded " + number_text(kMaxSpeedThroughWater_mps) + " m/s");
   }
-  if (std::abs(s[kZ]) > kMaxDepthMagnitude_m) {
+  if (Sprite200Bounds::depth_beyond(s[kZ])) {
     throw SimulationError(t, "z", "left ±" + number_text(kMaxDepthMagnitude_m) + " m");
   }
 }
@@ -135,21 +136,8 @@ Measurement Sprite200Model::measure(const PlantState& s, const Vector3& current_
 
 Measurement Sprite200Model::measure(const PlantState& s, const Vector3& current_I, double t_s,
                                     const AttitudeTrig& trig) const {
-  const Vector3 c_B = inertial_to_body(trig.theta, trig.psi, current_I);
-  const Vector3 velocity_B{s[kUr] + c_B.x, s[kVr] + c_B.y, s[kWr] + c_B.z};
-  Measurement m;
-  m.time_s = t_s;
-  m.x_m = s[kX];
-  m.y_m = s[kY];
-  m.z_m = s[kZ];
-  m.theta_rad = s[kTheta];
-  m.psi_rad = wrap_angle(s[kPsi]);
-  m.u_mps = velocity_B.x;
-  m.v_mps = velocity_B.y;
-  m.w_mps = velocity_B.z;
-  m.q_radps = s[kQ];
-  m.r_radps = s[kR];
-  return m;
+  return sprite200_measure<double>(s, t_s, current_I.x, current_I.y, current_I.z, trig.theta.sin,
+                                   trig.theta.cos, trig.psi.sin, trig.psi.cos);
 }
 
 VehicleLog Sprite200Model::log(const PlantState& s, const Measurement& truth) const {

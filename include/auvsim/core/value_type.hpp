@@ -14,7 +14,8 @@
 //                      std::max, std::sqrt and std::isfinite, lane by lane with their bits
 //   wrap_angle_value, rad_to_deg_value   core/numeric.hpp's wrap_angle and rad_to_deg
 //   set_lane(lanes, i, one)   lane i of a structure over V takes one run's structure over
-//                      double, field by field as its lane_fields lists them
+//                      double, field by field as its lane_fields lists them; get_lane the
+//                      other way
 // and trig::sincos_value (core/sincos.hpp), the sine and cosine over it.
 //
 // Every class template with members of type V is declared alignas(sizeof(V)). Compiled for the
@@ -245,6 +246,25 @@ inline void set_lane(Lanes& lanes, std::size_t i, const One& one) {
     const auto from = One::lane_fields(one);
     [&]<std::size_t... k>(std::index_sequence<k...>) {
       (set_lane(std::get<k>(to), i, std::get<k>(from)), ...);
+    }
+    (std::make_index_sequence<std::tuple_size_v<decltype(to)>>{});
+  }
+}
+
+/// `one` takes lane i of `lanes`: set_lane the other way.
+template <class Lanes, class One>
+inline void get_lane(const Lanes& lanes, std::size_t i, One& one) {
+  if constexpr (std::is_same_v<One, double>) {
+    one = lane_value(lanes, i);
+  } else if constexpr (std::is_same_v<One, bool>) {
+    one = lane_holds(lanes, i);
+  } else if constexpr (std::is_enum_v<One>) {
+    one = lanes;
+  } else {
+    const auto from = Lanes::lane_fields(lanes);
+    auto to = One::lane_fields(one);
+    [&]<std::size_t... k>(std::index_sequence<k...>) {
+      (get_lane(std::get<k>(from), i, std::get<k>(to)), ...);
     }
     (std::make_index_sequence<std::tuple_size_v<decltype(to)>>{});
   }

@@ -12,6 +12,7 @@
 
 #include "auvsim/core/frames.hpp"
 #include "auvsim/core/trig.hpp"
+#include "auvsim/core/value_type.hpp"
 #include "auvsim/model/sprite200_kernel.hpp"
 #include "auvsim/model/vehicle.hpp"
 #include "auvsim/model/vehicle_model.hpp"
@@ -42,6 +43,68 @@ struct PlantInput {
   double rudder_command_rad = 0;    ///< δ_d for the vertical fins (already saturated)
   double elevator_command_rad = 0;  ///< δ_d for the horizontal fins
   double thrust_N = 0;              ///< τ_x
+};
+
+/// The measurement of a state over the value type (core/value_type.hpp: a double for one run,
+/// lanes of runs in lockstep): pose, over-ground body velocity ν = ν_r + Rᵀ v_c and rates at
+/// time t, with the current v_c in {I} at t and the state's attitude sines and cosines given,
+/// ψ wrapped to (−π, π]. Sprite200Model::measure is its double instance.
+template <class V>
+inline AUVSIM_VALUE_INLINE MeasurementOf<V> sprite200_measure(
+    const std::array<V, kStateSize>& s, const V& time_s, const V& current_x_I, const V& current_y_I,
+    const V& current_z_I, const V& sin_theta, const V& cos_theta, const V& sin_psi,
+    const V& cos_psi) {
+  V c_x, c_y, c_z;  // the current in {B}
+  inertial_to_body_value(sin_theta, cos_theta, sin_psi, cos_psi, current_x_I, current_y_I,
+                         current_z_I, c_x, c_y, c_z);
+  MeasurementOf<V> m;
+  m.time_s = time_s;
+  m.x_m = s[kX];
+  m.y_m = s[kY];
+  m.z_m = s[kZ];
+  m.theta_rad = s[kTheta];
+  m.psi_rad = wrap_angle_value(s[kPsi]);
+  m.u_mps = s[kUr] + c_x;
+  m.v_mps = s[kVr] + c_y;
+  m.w_mps = s[kWr] + c_z;
+  m.q_radps = s[kQ];
+  m.r_radps = s[kR];
+  return m;
+}
+
+/// The bounds of a Sprite 200 state (Sprite200Model::check), over the value type: where
+/// a variable is not finite, |θ| ≥ 85°, the speed through the water exceeds 20 m/s or |z|
+/// exceeds 10 km. Each is its own test, so that check() names the one that failed.
+struct Sprite200Bounds {
+  static constexpr double kMaxPitch_deg = 85;  ///< the 5-DOF kinematics are singular at ±90°
+  static constexpr double kMaxSpeedThroughWater_mps = 20;
+  static constexpr double kMaxDepthMagnitude_m = 1e4;
+
+  template <class V>
+  static AUVSIM_VALUE_INLINE V speed_through_water(const V& u_r, const V& v_r, const V& w_r) {
+    return sqrt_value(u_r * u_r + v_r * v_r + w_r * w_r);
+  }
+  template <class V>
+  static AUVSIM_VALUE_INLINE Mask<V> pitch_beyond(const V& theta_rad) {
+    return mask_of<V>(abs_value(theta_rad) >= deg_to_rad(kMaxPitch_deg));
+  }
+  template <class V>
+  static AUVSIM_VALUE_INLINE Mask<V> speed_beyond(const V& speed_mps) {
+    return mask_of<V>(speed_mps > kMaxSpeedThroughWater_mps);
+  }
+  template <class V>
+  static AUVSIM_VALUE_INLINE Mask<V> depth_beyond(const V& z_m) {
+    return mask_of<V>(abs_value(z_m) > kMaxDepthMagnitude_m);
+  }
+  /// Where any bound is broken.
+  template <class V>
+  static AUVSIM_VALUE_INLINE Mask<V> broken(const std::array<V, kStateSize>& s) {
+    Mask<V> out{};
+    for (int i = 0; i < kStateSize; ++i) out = mask_or(out, mask_not(finite_mask(s[i])));
+    out = mask_or(out, pitch_beyond(s[kTheta]));
+    out = mask_or(out, speed_beyond(speed_through_water(s[kUr], s[kVr], s[kWr])));
+    return mask_or(out, depth_beyond(s[kZ]));
+  }
 };
 
 /// Absolute (over-ground) body velocity ν = ν_r + Rᵀ v_c (eq. 5 solved for ν).
@@ -100,10 +163,10 @@ class Sprite200Model {
   using Input = PlantInput;
 
   /// Physical bounds of a run: beyond them the state is reported as diverged.
-  static constexpr bool kHasRoll = false;      ///< 5-DOF: φ = p = 0 (RunStart::roll)
-  static constexpr double kMaxPitch_deg = 85;  ///< the 5-DOF kinematics are singular at ±90°
-  static constexpr double kMaxSpeedThroughWater_mps = 20;
-  static constexpr double kMaxDepthMagnitude_m = 1e4;
+  static constexpr bool kHasRoll = false;  ///< 5-DOF: φ = p = 0 (RunStart::roll)
+  static constexpr double kMaxPitch_deg = Sprite200Bounds::kMaxPitch_deg;
+  static constexpr double kMaxSpeedThroughWater_mps = Sprite200Bounds::kMaxSpeedThroughWater_mps;
+  static constexpr double kMaxDepthMagnitude_m = Sprite200Bounds::kMaxDepthMagnitude_m;
 
   explicit Sprite200Model(Vehicle vehicle) : vehicle_(std::move(vehicle)), constants_(vehicle_) {}
 
