@@ -79,6 +79,7 @@ add_library(auvsim
   src/sim/trace_recorder.cpp
   src/sim/simulate.cpp
   src/sim/lockstep.cpp
+  src/sim/lockstep_lanes.cpp
   src/sim/turning_test.cpp
   src/sim/scenario_parameters.cpp
   src/sim/manoeuvre.cpp
@@ -128,9 +129,10 @@ target_compile_options(auvsim PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contra
 set_source_files_properties(src/core/sincos.cpp src/environment/current_lanes.cpp
   src/analysis/metrics.cpp PROPERTIES
   COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang>:-Wno-psabi>")
-# The autopilot's lanes (src/control/autopilot_lanes.cpp) as those, and without errno for
-# std::sqrt, so that the lanes' square roots vectorise (the argument is a sum of squares).
-set_source_files_properties(src/control/autopilot_lanes.cpp PROPERTIES
+# The autopilot's lanes (src/control/autopilot_lanes.cpp) and the whole tick's
+# (src/sim/lockstep_lanes.cpp) as those, and without errno for std::sqrt, so that the lanes'
+# square roots vectorise (the argument is a sum of squares).
+set_source_files_properties(src/control/autopilot_lanes.cpp src/sim/lockstep_lanes.cpp PROPERTIES
   COMPILE_OPTIONS "-fno-math-errno;$<$<CXX_COMPILER_ID:GNU,Clang>:-Wno-psabi>")
 # The lockstep lanes vectorise only without errno for std::sqrt (src/model/sprite200_lanes.cpp).
 # Clang reports an `omp simd` loop it leaves scalar (at -O1, in the sanitizer builds) as a

@@ -130,6 +130,8 @@ TEST(LockstepTest, RunsGiveSimulateMetricsBitForBit) {
   // metrics in lanes, whatever the families; the second has a run with its own heading window,
   // so each of its runs keeps its own accumulator.
   for (std::size_t i = 0; i < runs.size(); ++i) EXPECT_EQ(runs[i].metrics_in_lanes, i < 8) << i;
+  // Mixed families: no block takes its whole tick in lanes.
+  for (const LockstepRun& run : runs) EXPECT_FALSE(run.tick_in_lanes);
 }
 
 TEST(LockstepTest, AutopilotsInLanesGiveSimulateMetricsBitForBit) {
@@ -210,8 +212,95 @@ TEST(LockstepTest, AutopilotsInLanesGiveSimulateMetricsBitForBit) {
         ASSERT_TRUE(runs[i].metrics.has_value()) << i << ": " << runs[i].error->what();
         EXPECT_EQ(runs[i].autopilot_in_lanes, block != &mixed) << i;
         EXPECT_TRUE(runs[i].metrics_in_lanes) << i;
+        // Only the forms' block takes its whole tick in lanes: the first has sensor errors and
+        // another plant, the third path metrics, the fourth mixed families.
+        EXPECT_EQ(runs[i].tick_in_lanes, block == &forms) << i;
         expect_same_bits(alone[i], *runs[i].metrics, (*block)[i].name + " " + std::to_string(i));
       }
+    }
+  }
+}
+
+TEST(LockstepTest, WholeTicksInLanesGiveSimulateMetricsBitForBit) {
+  // Blocks whose every part runs in lanes (sim/lockstep_lanes.hpp): the plants' states stay in
+  // the lanes from the first tick to the last. Each lane its own gains and propeller speed;
+  // the current switching on at a tick (Case 4 at 30 s) or another tick, or never; a lane
+  // whose references hold at a common step time; a partly filled block of other cases.
+  using control::BismcDepthGains;
+  using control::BismcHeadingGains;
+  CounterRandom random(2026, 12, 26);
+  const auto scale = [&] { return 0.8 + 0.4 * random.uniform(); };
+  std::vector<Scenario> full;
+  for (int i = 0; i < 8; ++i) {
+    Scenario s = paper_case(4, "bismc");
+    s.seed = static_cast<std::uint64_t>(100 + i);
+    s.heading.gains.of<BismcHeadingGains>().k1 *= scale();
+    s.depth.gains.of<BismcDepthGains>().inner_k1 *= scale();
+    s.propeller_rpm *= scale();
+    full.push_back(s);
+  }
+  full[3].current.start_s = 12.5;
+  full[6].guidance.heading = ReferenceSchedule(ReferenceSchedule::Kind::steps, {0, 30, 60, 90},
+                                               {0, 0, deg_to_rad(25), deg_to_rad(5)});
+  std::vector<Scenario> partial{paper_case(1, "bismc"), paper_case(2, "bismc"),
+                                paper_case(3, "bismc")};
+  // A current switching on inside a step: that block takes its ticks as before.
+  std::vector<Scenario> inside_a_step{paper_case(4, "bismc"), paper_case(4, "bismc")};
+  inside_a_step[1].current.start_s = 30.004;
+
+  SimulationOptions metrics_only;
+  metrics_only.keep_trace = false;
+  for (auto* block : {&full, &partial, &inside_a_step}) {
+    for (Scenario& s : *block) s.timing.duration_s = 60;
+    std::vector<RunMetrics> alone;
+    for (const Scenario& s : *block) alone.push_back(simulate(s, metrics_only).metrics);
+    for (LaneBody body : test::available_lane_bodies()) {
+      SCOPED_TRACE(std::string(lane_body_name(body)));
+      const std::vector<LockstepRun> runs = simulate_lockstep(*block, body);
+      ASSERT_EQ(runs.size(), block->size());
+      for (std::size_t i = 0; i < block->size(); ++i) {
+        ASSERT_TRUE(runs[i].metrics.has_value()) << i << ": " << runs[i].error->what();
+        EXPECT_EQ(runs[i].tick_in_lanes, block != &inside_a_step) << i;
+        EXPECT_EQ(runs[i].ticks_in_lanes, block != &inside_a_step || i == 0 ? 6000u : 5999u) << i;
+        expect_same_bits(alone[i], *runs[i].metrics, (*block)[i].name + " " + std::to_string(i));
+      }
+    }
+  }
+}
+
+TEST(LockstepTest, ARunDivergingInAWholeTickBlockFailsAsAloneAndTheOthersGoOn) {
+  // BISMC with a thousand times the thrust (an input: the plant's constants stay the block's),
+  // so the state leaves its bounds inside the lanes, past 20 m/s.
+  Scenario runaway = paper_case(1, "bismc");
+  runaway.vehicle.thruster.thrust_coefficient_N_per_rpm2 *= 1e3;
+  runaway.vehicle.thruster.max_rpm = 1e5;
+  runaway.propeller_rpm = 1e4;
+  runaway.file = "runaway.toml";
+  std::vector<Scenario> scenarios{paper_case(1, "bismc"), runaway, paper_case(2, "bismc")};
+  for (Scenario& s : scenarios) s.timing.duration_s = 40;
+  SimulationOptions metrics_only;
+  metrics_only.keep_trace = false;
+  for (LaneBody body : test::available_lane_bodies()) {
+    SCOPED_TRACE(std::string(lane_body_name(body)));
+    const std::vector<LockstepRun> runs = simulate_lockstep(scenarios, body);
+    ASSERT_TRUE(runs[1].tick_in_lanes);
+    ASSERT_TRUE(runs[1].error.has_value());
+    EXPECT_FALSE(runs[1].metrics.has_value());
+    EXPECT_EQ(runs[1].error->file(), "runaway.toml");
+    try {
+      simulate(scenarios[1]);
+      FAIL() << "expected a SimulationError";
+    } catch (const SimulationError& error) {
+      EXPECT_STREQ(error.what(), runs[1].error->what());
+      EXPECT_EQ(error.time_s(), runs[1].error->time_s());
+      // The lanes stepped every tick the run took alone before its state left the bounds.
+      EXPECT_NEAR(static_cast<double>(runs[1].ticks_in_lanes + 1) * 0.01, error.time_s(), 1e-9);
+    }
+    for (std::size_t i : {0u, 2u}) {
+      ASSERT_TRUE(runs[i].metrics.has_value());
+      EXPECT_EQ(runs[i].ticks_in_lanes, 4000u);
+      expect_same_bits(simulate(scenarios[i], metrics_only).metrics, *runs[i].metrics,
+                       "scenario " + std::to_string(i));
     }
   }
 }

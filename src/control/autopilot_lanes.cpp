@@ -1,6 +1,9 @@
 #include "auvsim/control/autopilot_lanes.hpp"
 
+#include <cstring>
 #include <stdexcept>
+#include <tuple>
+#include <utility>
 
 #include "auvsim/control/common.hpp"
 #include "auvsim/guidance/guidance_registry.hpp"
@@ -105,6 +108,37 @@ std::optional<AutopilotLanes> AutopilotLanes::of(std::span<const Autopilot* cons
 
 void AutopilotLanes::set_input(std::size_t lane, const Measurement& sensed,
                                const GuidanceOutput& guidance) {
+  set_guidance(lane, guidance);
+  std::visit(
+      [&](auto& groups) {
+        constexpr std::size_t width = width_of<std::remove_cvref_t<decltype(groups)>>();
+        set_lane(groups.at(lane / width).sensed, lane % width, sensed);
+      },
+      groups_);
+}
+
+void AutopilotLanes::set_sensed(const MeasurementOf<trig::f64x8>& sensed) {
+  std::visit(
+      [&](auto& groups) {
+        using V = decltype(groups[0].dt_s);
+        constexpr std::size_t width = lane_count<V>;
+        const auto from = MeasurementOf<trig::f64x8>::lane_fields(sensed);
+        for (std::size_t group = 0; group < groups.size(); ++group) {
+          auto to = MeasurementOf<V>::lane_fields(groups[group].sensed);
+          [&]<std::size_t... k>(std::index_sequence<k...>) {
+            (std::memcpy(
+                 &std::get<k>(to),
+                 reinterpret_cast<const char*>(&std::get<k>(from)) + group * width * sizeof(double),
+                 sizeof(V)),
+             ...);
+          }
+          (std::make_index_sequence<std::tuple_size_v<decltype(to)>>{});
+        }
+      },
+      groups_);
+}
+
+void AutopilotLanes::set_guidance(std::size_t lane, const GuidanceOutput& guidance) {
   if (guidance.pitch_tracked) {
     throw std::logic_error(
         "AutopilotLanes: a guidance law whose registration says it gives no "
@@ -115,7 +149,6 @@ void AutopilotLanes::set_input(std::size_t lane, const Measurement& sensed,
         constexpr std::size_t width = width_of<std::remove_cvref_t<decltype(groups)>>();
         auto& g = groups.at(lane / width);
         const std::size_t l = lane % width;
-        set_lane(g.sensed, l, sensed);
         set_lane_value(g.psi_ref_rad, l, guidance.heading_tracked.value);
         set_lane_value(g.psi_ref_rate_radps, l, guidance.heading_tracked.rate);
         set_lane_value(g.z_ref_m, l, guidance.depth_tracked.value);
@@ -148,6 +181,27 @@ AutopilotOutput AutopilotLanes::output(std::size_t lane, const Autopilot& autopi
                                 lane_value(g.theta_reference_rad, l), fins);
       },
       groups_);
+}
+
+FinStageOf<trig::f64x8> AutopilotLanes::fins() const {
+  FinStageOf<trig::f64x8> out;
+  std::visit(
+      [&](const auto& groups) {
+        using V = decltype(groups[0].dt_s);
+        constexpr std::size_t width = lane_count<V>;
+        for (std::size_t group = 0; group < groups.size(); ++group) {
+          const FinStageOf<V>& f = groups[group].fins;
+          const std::size_t at = group * width * sizeof(double);
+          std::memcpy(reinterpret_cast<char*>(&out.rudder_rad) + at, &f.rudder_rad, sizeof(V));
+          std::memcpy(reinterpret_cast<char*>(&out.elevator_rad) + at, &f.elevator_rad, sizeof(V));
+          std::memcpy(reinterpret_cast<char*>(&out.rudder_finite) + at, &f.rudder_finite,
+                      sizeof(V));
+          std::memcpy(reinterpret_cast<char*>(&out.elevator_finite) + at, &f.elevator_finite,
+                      sizeof(V));
+        }
+      },
+      groups_);
+  return out;
 }
 
 }  // namespace auvsim

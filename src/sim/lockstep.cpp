@@ -10,6 +10,7 @@
 #include "auvsim/model/sprite200_lanes.hpp"
 #include "auvsim/sim/simulate.hpp"
 #include "auvsim/sim/simulator.hpp"
+#include "lockstep_lanes.hpp"
 
 namespace auvsim {
 
@@ -71,6 +72,19 @@ void run_block(std::span<const Scenario> scenarios, std::span<LockstepRun> outco
   for (auto& lane : lanes) autopilots.push_back(&lane->simulator.autopilot());
   std::optional<AutopilotLanes> autopilot_lanes = AutopilotLanes::of(autopilots, lane_body);
   for (auto& lane : lanes) lane->outcome->autopilot_in_lanes = autopilot_lanes.has_value();
+  // The whole tick in lanes, where every part of it can run so (sim/lockstep_lanes.hpp).
+  if (autopilot_lanes && metrics_lanes) {
+    std::vector<WholeTickRun> whole;
+    bool plain = true;
+    for (auto& lane : lanes) {
+      whole.push_back({&lane->simulator, lane->outcome, lane->scenario});
+      plain = plain && lane->shares_block_plant && !lane->path;
+    }
+    if (plain && can_take_whole_ticks_in_lanes(whole)) {
+      run_whole_ticks_in_lanes(whole, *autopilot_lanes, *metrics_lanes, lane_body);
+      return;
+    }
+  }
   struct Sensed {
     Simulator::TickSensed tick;
     GuidanceOutput guidance;

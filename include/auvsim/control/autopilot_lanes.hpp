@@ -10,7 +10,8 @@
 // 8 for AVX-512, so that every comparison and select is one vector instruction; a block of 8
 // runs is 4, 2 or 1 groups of them.
 //
-// Per tick: set_input(lane, sensed, guidance) for each running lane → decide() → output(lane).
+// Per tick: set_input(lane, sensed, guidance) for each running lane → decide() → output(lane);
+// or, with every lane measured at once, set_sensed → set_guidance(lane) → decide() → fins().
 // The lanes take the controllers' state when they are made; from then on the lanes hold it
 // (the autopilots' own controllers are not advanced).
 #pragma once
@@ -61,6 +62,10 @@ class AutopilotLanes {
   /// Lane i's input for the next decide: what its autopilot sees and its guidance's output for
   /// it. Throws std::logic_error for a guidance output with a pitch reference.
   void set_input(std::size_t lane, const Measurement& sensed, const GuidanceOutput& guidance);
+  /// set_input in two parts, for a driver that measures every lane at once
+  /// (sim/lockstep_lanes.hpp): what every lane's autopilot sees, then each lane's guidance.
+  void set_sensed(const MeasurementOf<trig::f64x8>& sensed);
+  void set_guidance(std::size_t lane, const GuidanceOutput& guidance);
   /// One tick of every lane (speed only depends on the body: every body gives the same bits).
   /// A lane whose input was not set since the last decide repeats its last input; its outputs
   /// are to be ignored.
@@ -70,6 +75,9 @@ class AutopilotLanes {
   /// command).
   AutopilotOutput output(std::size_t lane, const Autopilot& autopilot,
                          const GuidanceOutput& guidance) const;
+  /// The fin stage of the last decide, every lane (output's commands before its check that
+  /// they are finite).
+  FinStageOf<trig::f64x8> fins() const;
 
  private:
   using Sse2 = std::array<AutopilotLaneGroup<trig::f64x2>, kAutopilotLanes / 2>;

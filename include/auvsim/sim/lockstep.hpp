@@ -36,6 +36,10 @@ struct LockstepRun {
   /// Whether its streaming metrics were taken in the block's lanes (MetricsAccumulatorOf:
   /// every run of the block with one metrics spec, run end and tick times).
   bool metrics_in_lanes = false;
+  /// Whether its whole tick ran in the block's lanes, from the first to the last
+  /// (sim/lockstep_lanes.hpp: the autopilots and the metrics in lanes, one plant, sensors
+  /// without errors, a plain step every tick, no path metrics).
+  bool tick_in_lanes = false;
 };
 
 /// Runs every scenario to its end, metrics only, kPlantLanes at a time in lockstep; entry i is

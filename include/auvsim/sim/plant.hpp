@@ -16,6 +16,7 @@
 // Snapshot is both, and restore() gives back the same future bit for bit.
 #pragma once
 
+#include <cmath>
 #include <concepts>
 #include <cstddef>
 #include <cstdint>
@@ -138,7 +139,9 @@ class CurrentSampler {
   explicit CurrentSampler(CurrentField field)
       : field_(std::move(field)), switch_on_s_(field_.switch_on_s()) {}
   /// v_c at t as the measurement sees it (on from the switch-on).
-  Vector3 operator()(double t_s) { return sample(t_s, !(t_s < switch_on_s_)); }
+  Vector3 operator()(double t_s) { return sample(t_s, measured_on(t_s)); }
+  /// Whether the measurement at t sees the current: from the switch-on.
+  bool measured_on(double t_s) const { return !(t_s < switch_on_s_); }
   /// v_c at t within an integration step that lies after the switch-on (`on`) or before it.
   Vector3 in_step(double t_s, bool on) { return sample(t_s, on); }
   /// Remembers `value` as in_step(t_s, on), evaluated elsewhere by the same kernel (a lockstep
@@ -258,12 +261,38 @@ class BasicPlant {
   /// off throughout (no substeps, no split at the switch-on): whether the current is on. Such
   /// a step is rk4_step(model(), state(), base, input, current at t, t + h/2 and
   /// next_tick_s() from current_in_step, t, h, next_tick_s()), which ends with model().project.
-  std::optional<bool> plain_step_current_on() const {
+  std::optional<bool> plain_step_current_on() const { return plain_step_current_on(tick_); }
+  /// plain_step_current_on() of the step from tick `tick` (a driver that keeps the state and
+  /// the tick elsewhere: sim/lockstep_lanes.hpp).
+  std::optional<bool> plain_step_current_on(std::size_t tick) const {
     if (substeps_ != 1) return std::nullopt;
-    const SubstepPlan substep = plan_substep(time_s(), step_s_, next_tick_s());
+    const double t = static_cast<double>(tick) * timing_.control_period_s;
+    const double next = static_cast<double>(tick + 1) * timing_.control_period_s;
+    const SubstepPlan substep = plan_substep(t, step_s_, next);
     if (substep.split) return std::nullopt;
     return substep.current_on;
   }
+  /// Whether every tick's step is a plain one (plain_step_current_on): one RK4 step per tick,
+  /// and no step with the current's switch-on inside it.
+  bool steps_plainly() const {
+    if (substeps_ != 1) return false;
+    const double on = current_at_.field().switch_on_s();
+    if (!std::isfinite(on)) return true;
+    // Only a step that contains the switch-on can be split: the ticks next to on / period.
+    const double near = std::floor(on / timing_.control_period_s);
+    if (!(near > -2.0) || !(near < static_cast<double>(ticks_) + 2.0)) return true;
+    for (double k = near - 1; k <= near + 1; ++k) {
+      if (k >= 0 && k < static_cast<double>(ticks_) &&
+          !plain_step_current_on(static_cast<std::size_t>(k))) {
+        return false;
+      }
+    }
+    return true;
+  }
+  /// Whether the measurement at t sees the current (from its switch-on; CurrentSampler).
+  bool measured_current_on(double t_s) const { return current_at_.measured_on(t_s); }
+  /// Whether sensed() adds errors (the scenario's sensors have any).
+  bool sensors_add_errors() const { return noisy_sensors_; }
   /// v_c at t within an integration step with the current on or off (CurrentSampler::in_step).
   Vector3 current_in_step(double t_s, bool on) { return current_at_.in_step(t_s, on); }
   /// Takes v_c at t, evaluated by a lockstep driver with the current's own kernel, as
