@@ -1,7 +1,9 @@
 // Reference schedules and the turning test.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "auvsim/core/numeric.hpp"
 #include "auvsim/core/text.hpp"
@@ -27,6 +29,30 @@ TEST(ReferenceTest, BreakpointsInterpolateWithTheirSlope) {
   EXPECT_DOUBLE_EQ(r.sample(4).rate, 0.5);
   EXPECT_DOUBLE_EQ(r.sample(15).rate, 0.0);
   EXPECT_DOUBLE_EQ(r.sample(30).value, 5.0);
+}
+
+TEST(ReferenceTest, ASegmentHintNeverChangesASample) {
+  // A run's ticks forward, then times at random (backwards, on breakpoints, before the first,
+  // NaN), each with the hint the last call left and with a wrong one: always sample(t)'s bits.
+  for (const auto kind : {ReferenceSchedule::Kind::steps, ReferenceSchedule::Kind::breakpoints}) {
+    const ReferenceSchedule r(kind, {0.5, 30, 60, 90.25}, {0, 2, -1, 3});
+    const auto same = [&](double t, std::size_t& hint) {
+      const ReferenceSample a = r.sample(t), b = r.sample(t, hint);
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(a.value), std::bit_cast<std::uint64_t>(b.value)) << t;
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(a.rate), std::bit_cast<std::uint64_t>(b.rate)) << t;
+    };
+    std::size_t hint = ReferenceSchedule::kNoSegment;
+    for (int k = 0; k <= 12000; ++k) same(k * 0.01, hint);
+    std::uint64_t state = 12345;
+    for (int k = 0; k < 2000; ++k) {
+      state = state * 6364136223846793005u + 1442695040888963407u;
+      const double t = static_cast<double>(state >> 11) / 9007199254740992.0 * 120.0 - 10.0;
+      same(t, hint);
+      std::size_t wrong = (state >> 3) % 7;
+      same(t, wrong);
+    }
+    for (double t : {0.5, 30.0, 60.0, 90.25, -1.0, std::nan("")}) same(t, hint);
+  }
 }
 
 TEST(ReferenceTest, RejectsBadSchedules) {

@@ -38,11 +38,16 @@ ReferenceSchedule::ReferenceSchedule(Kind kind, std::vector<double> times_s,
   throw_if_invalid(check(times_, values_));
 }
 
-ReferenceSample ReferenceSchedule::sample(double t_s) const {
-  // Index of the last breakpoint at or before t.
-  const auto upper = std::upper_bound(times_.begin(), times_.end(), t_s);
-  if (upper == times_.begin()) return {values_.front(), 0.0, 0.0};
-  const auto i = static_cast<std::size_t>(upper - times_.begin()) - 1;
+ReferenceSample ReferenceSchedule::sample(double t_s, std::size_t& segment) const {
+  // Index of the last breakpoint at or before t: the hinted one where t lies in its segment
+  // (what the search would find), else by the search.
+  std::size_t i = segment;
+  if (!(i < times_.size() && times_[i] <= t_s && (i + 1 == times_.size() || t_s < times_[i + 1]))) {
+    const auto upper = std::upper_bound(times_.begin(), times_.end(), t_s);
+    if (upper == times_.begin()) return {values_.front(), 0.0, 0.0};
+    i = static_cast<std::size_t>(upper - times_.begin()) - 1;
+    segment = i;
+  }
   if (kind_ == Kind::steps || i + 1 == times_.size()) return {values_[i], 0.0, 0.0};
   const double slope = (values_[i + 1] - values_[i]) / (times_[i + 1] - times_[i]);
   return {values_[i] + slope * (t_s - times_[i]), slope, 0.0};

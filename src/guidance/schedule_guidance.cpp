@@ -10,12 +10,13 @@ ScheduleGuidance::ScheduleGuidance(const ReferenceGuidance& config)
 void ScheduleGuidance::reset() {
   heading_prefilter_.reset();
   depth_prefilter_.reset();
+  heading_segment_ = depth_segment_ = ReferenceSchedule::kNoSegment;
 }
 
 GuidanceOutput ScheduleGuidance::update(const Measurement& m, double dt_s) {
   GuidanceOutput out;
-  out.heading_reported = config_.heading.sample(m.time_s);
-  out.depth_reported = config_.depth.sample(m.time_s);
+  out.heading_reported = config_.heading.sample(m.time_s, heading_segment_);
+  out.depth_reported = config_.depth.sample(m.time_s, depth_segment_);
   out.heading_tracked = heading_prefilter_.apply(out.heading_reported, dt_s);
   out.depth_tracked = depth_prefilter_.apply(out.depth_reported, dt_s);
   return out;

@@ -38,7 +38,15 @@ class ReferenceSchedule {
                                              const std::vector<double>& values);
 
   /// Value and derivatives at time t. Before the first time the first value holds.
-  ReferenceSample sample(double t_s) const;
+  ReferenceSample sample(double t_s) const {
+    std::size_t segment = kNoSegment;
+    return sample(t_s, segment);
+  }
+  /// sample(t_s) for a caller whose times mostly stay in one segment (a run's ticks): `segment`
+  /// is the breakpoint the last call found, checked first and updated (any value is valid: a
+  /// wrong one costs a search, never a different result).
+  ReferenceSample sample(double t_s, std::size_t& segment) const;
+  static constexpr std::size_t kNoSegment = static_cast<std::size_t>(-1);
   Kind kind() const { return kind_; }
   const std::vector<double>& times_s() const { return times_; }
   const std::vector<double>& values() const { return values_; }

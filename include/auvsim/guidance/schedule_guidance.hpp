@@ -23,6 +23,9 @@ class ScheduleGuidance final : public Guidance {
   ReferenceGuidance config_;
   ReferenceFilter heading_prefilter_;
   ReferenceFilter depth_prefilter_;
+  /// The schedules' segments of the last tick (ReferenceSchedule::sample's hints).
+  std::size_t heading_segment_ = ReferenceSchedule::kNoSegment;
+  std::size_t depth_segment_ = ReferenceSchedule::kNoSegment;
 };
 
 }  // namespace auvsim
