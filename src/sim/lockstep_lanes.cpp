@@ -19,17 +19,54 @@ using Lanes = trig::f64x8;
 constexpr std::size_t W = kPlantLanes;
 static_assert(lane_count<Lanes> == W && kCurrentLanes == W && kAutopilotLanes == W);
 
-Lanes load(const double* values) {
+inline AUVSIM_VALUE_INLINE Lanes load(const double* values) {
   Lanes v;
   std::memcpy(&v, values, sizeof v);
   return v;
 }
-void store(const Lanes& v, double* values) { std::memcpy(values, &v, sizeof v); }
+inline AUVSIM_VALUE_INLINE void store(const Lanes& v, double* values) {
+  std::memcpy(values, &v, sizeof v);
+}
 
-std::array<Lanes, kStateSize> state_of(const PlantLanes& block) {
+inline AUVSIM_VALUE_INLINE std::array<Lanes, kStateSize> state_of(const PlantLanes& block) {
   std::array<Lanes, kStateSize> s;
   for (std::size_t i = 0; i < kStateSize; ++i) s[i] = load(block.state[i]);
   return s;
+}
+
+/// The tick's measurement of every lane, with the current in {I} that each lane's measurement
+/// sees (seen[axis][lane]); inlined into one body per instruction set (core/lane_body.hpp).
+inline AUVSIM_VALUE_INLINE void measure(const PlantLanes& block, const double (&seen)[3][W],
+                                        double t_s, MeasurementOf<Lanes>& out) {
+  out = sprite200_measure(state_of(block), Lanes{} + t_s, load(seen[0]), load(seen[1]),
+                          load(seen[2]), load(block.sin_theta), load(block.cos_theta),
+                          load(block.sin_psi), load(block.cos_psi));
+}
+void measure_sse2(const PlantLanes& block, const double (&seen)[3][W], double t_s,
+                  MeasurementOf<Lanes>& out) {
+  measure(block, seen, t_s, out);
+}
+AUVSIM_LANE_TARGET("avx2")
+void measure_avx2(const PlantLanes& block, const double (&seen)[3][W], double t_s,
+                  MeasurementOf<Lanes>& out) {
+  measure(block, seen, t_s, out);
+}
+AUVSIM_LANE_TARGET("avx512f")
+void measure_avx512(const PlantLanes& block, const double (&seen)[3][W], double t_s,
+                    MeasurementOf<Lanes>& out) {
+  measure(block, seen, t_s, out);
+}
+
+/// Where each lane's state breaks the Sprite 200's bounds, one body per instruction set.
+inline AUVSIM_VALUE_INLINE void broken(const PlantLanes& block, Mask<Lanes>& out) {
+  out = Sprite200Bounds::broken(state_of(block));
+}
+void broken_sse2(const PlantLanes& block, Mask<Lanes>& out) { broken(block, out); }
+AUVSIM_LANE_TARGET("avx2") void broken_avx2(const PlantLanes& block, Mask<Lanes>& out) {
+  broken(block, out);
+}
+AUVSIM_LANE_TARGET("avx512f") void broken_avx512(const PlantLanes& block, Mask<Lanes>& out) {
+  broken(block, out);
 }
 
 /// The step's start angles and their sines and cosines (Sprite200Model::stage_base, in lanes).
@@ -92,22 +129,23 @@ void run_whole_ticks_in_lanes(std::span<const WholeTickRun> runs, AutopilotLanes
   std::array<GuidanceOutput, W> guidance{};
   MetricsSampleOf<Lanes> sample{};
   CurrentLanes middle{}, end{};
+  MeasurementOf<Lanes> measured;
+  Mask<Lanes> out_of_bounds{};
   for (std::size_t k = 0;; ++k) {
     if (std::none_of(alive.begin(), alive.end(), [](bool a) { return a; })) return;
     const double t = static_cast<double>(k) * period_s;
     // The measurement (BasicSimulator::measure_step: the truth; the sensors add no errors).
-    alignas(64) double seen_x[W]{}, seen_y[W]{}, seen_z[W]{};
-    for (std::size_t l = 0; l < n; ++l) {
-      if (runs[l].simulator->plant().measured_current_on(t)) {
-        seen_x[l] = current_x[l];
-        seen_y[l] = current_y[l];
-        seen_z[l] = current_z[l];
-      }
+    alignas(64) double seen[3][W];
+    for (std::size_t l = 0; l < W; ++l) {
+      const bool on = l < n && runs[l].simulator->plant().measured_current_on(t);
+      seen[0][l] = on ? current_x[l] : 0.0;
+      seen[1][l] = on ? current_y[l] : 0.0;
+      seen[2][l] = on ? current_z[l] : 0.0;
     }
-    const std::array<Lanes, kStateSize> s = state_of(block);
-    const MeasurementOf<Lanes> measured = sprite200_measure(
-        s, Lanes{} + t, load(seen_x), load(seen_y), load(seen_z), load(block.sin_theta),
-        load(block.cos_theta), load(block.sin_psi), load(block.cos_psi));
+    run_lane_body(
+        body, "run_whole_ticks_in_lanes", [&] { measure_sse2(block, seen, t, measured); },
+        [&] { measure_avx2(block, seen, t, measured); },
+        [&] { measure_avx512(block, seen, t, measured); });
     // Guidance run by run, the controllers and the fins in lanes.
     autopilot.set_sensed(measured);
     for (std::size_t l = 0; l < n; ++l) {
@@ -137,10 +175,10 @@ void run_whole_ticks_in_lanes(std::span<const WholeTickRun> runs, AutopilotLanes
       }
     }
     // The tick's log, as the metrics take it (MetricsAccumulator::sample_of).
-    sample.psi_rad = s[kPsi];
-    sample.z_m = s[kZ];
-    sample.rudder_rad = s[kRudder];
-    sample.elevator_rad = s[kElevator];
+    sample.psi_rad = load(block.state[kPsi]);
+    sample.z_m = load(block.state[kZ]);
+    sample.rudder_rad = load(block.state[kRudder]);
+    sample.elevator_rad = load(block.state[kElevator]);
     for (std::size_t l = 0; l < n; ++l) {
       if (!alive[l]) continue;
       set_lane_value(sample.psi_reference_rad, l, guidance[l].heading_reported.value);
@@ -188,10 +226,12 @@ void run_whole_ticks_in_lanes(std::span<const WholeTickRun> runs, AutopilotLanes
     rk4_step_lanes(constants, block, step_s, body);
 
     // The state's bounds (Sprite200Model::check at the next tick's time, as the plant checks).
-    const Mask<Lanes> broken = Sprite200Bounds::broken(state_of(block));
+    run_lane_body(
+        body, "run_whole_ticks_in_lanes", [&] { broken_sse2(block, out_of_bounds); },
+        [&] { broken_avx2(block, out_of_bounds); }, [&] { broken_avx512(block, out_of_bounds); });
     for (std::size_t l = 0; l < n; ++l) {
       if (!alive[l]) continue;
-      if (lane_holds(broken, l)) {
+      if (lane_holds(out_of_bounds, l)) {
         try {
           runs[l].simulator->model().check(plant_lane_state(block, l), t + period_s);
           throw std::logic_error("run_whole_ticks_in_lanes: a state out of bounds passed");
