@@ -123,6 +123,13 @@ target_link_libraries(auvsim
 # give the scalar plant's bits even where a user builds for a processor that has FMA. The
 # x86-64 baseline has none, so this changes no result of the shipped build.
 target_compile_options(auvsim PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
+# GCC zeroes and copies a structure of a few hundred bytes (a guidance output, a measurement of
+# lanes) with `rep stos` / `rep movs`, whose start-up costs dozens of cycles on the AMD EPYC the
+# benchmarks run on (measured: two thirds of the schedule guidance's tick). Up to 512 bytes it
+# now writes them as an unrolled loop of moves; speed only, no value changes.
+target_compile_options(auvsim PRIVATE
+  $<$<CXX_COMPILER_ID:GNU>:-mmemset-strategy=unrolled_loop:512:noalign,libcall:-1:noalign>
+  $<$<CXX_COMPILER_ID:GNU>:-mmemcpy-strategy=unrolled_loop:512:noalign,libcall:-1:noalign>)
 # The lane bodies of the sine and cosine and the current, and the metrics' lanes, pass vectors between functions that
 # are all inlined into one body per instruction set: the compilers' note that such a vector's ABI differs without
 # AVX does not apply to them.
