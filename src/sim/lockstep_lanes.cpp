@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cstring>
+#include <new>
 #include <stdexcept>
 
 #include "auvsim/core/sincos.hpp"
@@ -153,7 +154,9 @@ void run_whole_ticks_in_lanes(std::span<const WholeTickRun> runs, AutopilotLanes
       try {
         Measurement m;
         get_lane(measured, l, m);
-        guidance[l] = runs[l].simulator->autopilot().guide(m);
+        // Made in place (a prvalue initialising it: no copy of the structure).
+        ::new (static_cast<void*>(&guidance[l]))
+            GuidanceOutput(runs[l].simulator->autopilot().guide(m));
         autopilot.set_guidance(l, guidance[l]);
       } catch (const SimulationError& error) {
         fail(l, error);
