@@ -95,6 +95,43 @@ TEST(GuidanceTest, ScheduleGuidanceReportsTheScheduleAndTracksItThroughThePrefil
   EXPECT_FALSE(segments.depth_steps);
 }
 
+TEST(GuidanceTest, TwoScheduleLawsGiveTheSameOutputsExactlyWhenTheirSchedulesAndStatesAgree) {
+  ReferenceGuidance config;
+  config.heading = ReferenceSchedule(ReferenceSchedule::Kind::steps, {0, 10}, {0, 1});
+  config.depth = ReferenceSchedule(ReferenceSchedule::Kind::breakpoints, {0, 10}, {0, 5});
+  config.heading_prefilter.time_constant_s = 2;
+  ScheduleGuidance a(config), b(config);
+  EXPECT_TRUE(a.gives_the_same_as(b));
+  // The same outputs tick for tick, whatever else the measurements say: time alone counts.
+  Measurement m, other;
+  other.x_m = 5;
+  other.psi_rad = 1;
+  for (int k = 0; k < 2000; ++k) {
+    m.time_s = other.time_s = k * 0.01;
+    const GuidanceOutput x = a.update(m, 0.01), y = b.update(other, 0.01);
+    ASSERT_EQ(x.heading_tracked.value, y.heading_tracked.value) << k;
+    ASSERT_EQ(x.depth_tracked.rate, y.depth_tracked.rate) << k;
+  }
+  EXPECT_TRUE(a.gives_the_same_as(b));
+  (void)a.update(m, 0.01);  // one update more: its prefilter is elsewhere
+  EXPECT_FALSE(a.gives_the_same_as(b));
+  a.reset();
+  b.reset();
+  EXPECT_TRUE(a.gives_the_same_as(b));
+  // Another value, another time, another kind, another prefilter: not the same.
+  for (int change = 0; change < 4; ++change) {
+    ReferenceGuidance changed = config;
+    if (change == 0)
+      changed.heading = ReferenceSchedule(ReferenceSchedule::Kind::steps, {0, 10}, {0, 2});
+    if (change == 1)
+      changed.depth = ReferenceSchedule(ReferenceSchedule::Kind::breakpoints, {0, 11}, {0, 5});
+    if (change == 2)
+      changed.depth = ReferenceSchedule(ReferenceSchedule::Kind::steps, {0, 10}, {0, 5});
+    if (change == 3) changed.depth_prefilter.time_constant_s = 1;
+    EXPECT_FALSE(ScheduleGuidance(changed).gives_the_same_as(b)) << change;
+  }
+}
+
 TEST(GuidanceTest, AnInstalledLawSteersTheVehicleAndItsLogFieldsReachEverySink) {
   Scenario s = paper_case(1, "bc");
   s.timing.duration_s = 120;

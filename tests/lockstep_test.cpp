@@ -244,13 +244,22 @@ TEST(LockstepTest, WholeTicksInLanesGiveSimulateMetricsBitForBit) {
                                                {0, 0, deg_to_rad(25), deg_to_rad(5)});
   std::vector<Scenario> partial{paper_case(1, "bismc"), paper_case(2, "bismc"),
                                 paper_case(3, "bismc")};
+  // Every run on the same schedules (a campaign over seeds): the block's guidance runs once.
+  std::vector<Scenario> same_schedules;
+  for (int i = 0; i < 8; ++i) {
+    Scenario s = paper_case(4, "bismc");
+    s.seed = static_cast<std::uint64_t>(200 + i);
+    s.guidance.heading_prefilter.time_constant_s = 1.5;
+    s.heading.gains.of<BismcHeadingGains>().E *= scale();
+    same_schedules.push_back(s);
+  }
   // A current switching on inside a step: that block takes its ticks as before.
   std::vector<Scenario> inside_a_step{paper_case(4, "bismc"), paper_case(4, "bismc")};
   inside_a_step[1].current.start_s = 30.004;
 
   SimulationOptions metrics_only;
   metrics_only.keep_trace = false;
-  for (auto* block : {&full, &partial, &inside_a_step}) {
+  for (auto* block : {&full, &partial, &same_schedules, &inside_a_step}) {
     for (Scenario& s : *block) s.timing.duration_s = 60;
     std::vector<RunMetrics> alone;
     for (const Scenario& s : *block) alone.push_back(simulate(s, metrics_only).metrics);

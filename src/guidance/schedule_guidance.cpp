@@ -1,5 +1,9 @@
 #include "auvsim/guidance/schedule_guidance.hpp"
 
+#include <algorithm>
+#include <bit>
+#include <cstdint>
+
 namespace auvsim {
 
 ScheduleGuidance::ScheduleGuidance(const ReferenceGuidance& config)
@@ -11,9 +15,36 @@ void ScheduleGuidance::reset() {
   heading_prefilter_.reset();
   depth_prefilter_.reset();
   heading_segment_ = depth_segment_ = ReferenceSchedule::kNoSegment;
+  updates_ = 0;
+}
+
+namespace {
+bool same_schedule(const ReferenceSchedule& a, const ReferenceSchedule& b) {
+  const auto same_bits = [](const std::vector<double>& x, const std::vector<double>& y) {
+    return x.size() == y.size() &&
+           std::equal(x.begin(), x.end(), y.begin(), [](double u, double v) {
+             return std::bit_cast<std::uint64_t>(u) == std::bit_cast<std::uint64_t>(v);
+           });
+  };
+  return a.kind() == b.kind() && same_bits(a.times_s(), b.times_s()) &&
+         same_bits(a.values(), b.values());
+}
+}  // namespace
+
+bool ScheduleGuidance::gives_the_same_as(const ScheduleGuidance& other) const {
+  const auto same = [](double a, double b) {
+    return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+  };
+  return updates_ == other.updates_ && same_schedule(config_.heading, other.config_.heading) &&
+         same_schedule(config_.depth, other.config_.depth) &&
+         same(config_.heading_prefilter.time_constant_s,
+              other.config_.heading_prefilter.time_constant_s) &&
+         same(config_.depth_prefilter.time_constant_s,
+              other.config_.depth_prefilter.time_constant_s);
 }
 
 GuidanceOutput ScheduleGuidance::update(const Measurement& m, double dt_s) {
+  ++updates_;
   GuidanceOutput out;
   out.heading_reported = config_.heading.sample(m.time_s, heading_segment_);
   out.depth_reported = config_.depth.sample(m.time_s, depth_segment_);

@@ -10,6 +10,7 @@
 
 #include "auvsim/core/sincos.hpp"
 #include "auvsim/environment/current_lanes.hpp"
+#include "auvsim/guidance/schedule_guidance.hpp"
 #include "auvsim/model/sprite200_lanes.hpp"
 
 namespace auvsim {
@@ -128,6 +129,19 @@ void run_whole_ticks_in_lanes(std::span<const WholeTickRun> runs, AutopilotLanes
     alive[l] = false;
   };
   std::array<GuidanceOutput, W> guidance{};
+  // Runs whose guidance is one schedule law share its output, a function of the tick's time
+  // alone (ScheduleGuidance::gives_the_same_as): the first run's law guides them all.
+  const auto* first_schedule =
+      dynamic_cast<const ScheduleGuidance*>(&runs.front().simulator->autopilot().guidance());
+  const bool shared_guidance = first_schedule != nullptr &&
+                               std::all_of(runs.begin(), runs.end(), [&](const WholeTickRun& run) {
+                                 const auto* law = dynamic_cast<const ScheduleGuidance*>(
+                                     &run.simulator->autopilot().guidance());
+                                 return law != nullptr && law->gives_the_same_as(*first_schedule);
+                               });
+  const auto guidance_of = [&](std::size_t l) -> const GuidanceOutput& {
+    return guidance[shared_guidance ? 0 : l];
+  };
   MetricsSampleOf<Lanes> sample{};
   CurrentLanes middle{}, end{};
   MeasurementOf<Lanes> measured;
@@ -149,18 +163,23 @@ void run_whole_ticks_in_lanes(std::span<const WholeTickRun> runs, AutopilotLanes
         [&] { measure_avx512(block, seen, t, measured); });
     // Guidance run by run, the controllers and the fins in lanes.
     autopilot.set_sensed(measured);
-    for (std::size_t l = 0; l < n; ++l) {
-      if (!alive[l]) continue;
+    for (std::size_t l = 0; l < (shared_guidance ? 1 : n); ++l) {
+      if (!alive[l] && !shared_guidance) continue;
       try {
         Measurement m;
         get_lane(measured, l, m);
         // Made in place (a prvalue initialising it: no copy of the structure).
         ::new (static_cast<void*>(&guidance[l]))
             GuidanceOutput(runs[l].simulator->autopilot().guide(m));
-        autopilot.set_guidance(l, guidance[l]);
       } catch (const SimulationError& error) {
-        fail(l, error);
+        for (std::size_t failed = shared_guidance ? 0 : l; failed < (shared_guidance ? n : l + 1);
+             ++failed) {
+          if (alive[failed]) fail(failed, error);
+        }
       }
+    }
+    for (std::size_t l = 0; l < n; ++l) {
+      if (alive[l]) autopilot.set_guidance(l, guidance_of(l));
     }
     autopilot.decide();
     const FinStageOf<Lanes> fins = autopilot.fins();
@@ -170,7 +189,7 @@ void run_whole_ticks_in_lanes(std::span<const WholeTickRun> runs, AutopilotLanes
         if (!alive[l] || lane_holds(finite, l)) continue;
         try {
           // The autopilot's own refusal, naming the fin.
-          (void)autopilot.output(l, runs[l].simulator->autopilot(), guidance[l]);
+          (void)autopilot.output(l, runs[l].simulator->autopilot(), guidance_of(l));
           throw std::logic_error("run_whole_ticks_in_lanes: a non-finite fin command passed");
         } catch (const SimulationError& error) {
           fail(l, error);
@@ -184,8 +203,8 @@ void run_whole_ticks_in_lanes(std::span<const WholeTickRun> runs, AutopilotLanes
     sample.elevator_rad = load(block.state[kElevator]);
     for (std::size_t l = 0; l < n; ++l) {
       if (!alive[l]) continue;
-      set_lane_value(sample.psi_reference_rad, l, guidance[l].heading_reported.value);
-      set_lane_value(sample.z_reference_m, l, guidance[l].depth_reported.value);
+      set_lane_value(sample.psi_reference_rad, l, guidance_of(l).heading_reported.value);
+      set_lane_value(sample.z_reference_m, l, guidance_of(l).depth_reported.value);
     }
     add_in_lanes(metrics, t, sample, body);
     if (k == ticks) break;  // the last tick is measured, decided and logged, not integrated

@@ -2,8 +2,9 @@
 // can run so, the plants' states stay in the lanes from the first tick to the last, and each
 // tick goes from them to the next without a per-run Simulator step:
 //   measurement (sprite200_measure over the lanes, the current at the tick from the last
-//   step's end) → guidance, run by run (Autopilot::guide) → the controllers and the fin
-//   allocation (AutopilotLanes) → the metrics' sample (MetricsAccumulatorOf) → the currents at
+//   step's end) → guidance, run by run (Autopilot::guide; once for the block where every run
+//   follows the same schedules, whose output depends on the time alone) → the controllers and the
+//   fin allocation (AutopilotLanes) → the metrics' sample (MetricsAccumulatorOf) → the currents at
 //   the step's middle and end (CurrentLanes) → RK4 (rk4_step_lanes) → the state's bounds
 //   (Sprite200Bounds) → the next tick's attitude sines and cosines.
 // Each of these is the code the single run executes, so every lane gives its run's bits. A

@@ -18,6 +18,11 @@ class ScheduleGuidance final : public Guidance {
   GuidanceOutput update(const Measurement& m, double dt_s) override;
   ReferenceSegments reference_segments() const override;
   std::string_view name() const override { return "schedule"; }
+  /// Whether `other` gives this law's outputs tick for tick: the same schedules and prefilters
+  /// and both reset and updated as often since, with the same dt. Its output depends on the
+  /// measurement's time alone, so runs whose ticks share their times share its outputs (a
+  /// lockstep block, sim/lockstep_lanes.hpp).
+  bool gives_the_same_as(const ScheduleGuidance& other) const;
 
  private:
   ReferenceGuidance config_;
@@ -26,6 +31,7 @@ class ScheduleGuidance final : public Guidance {
   /// The schedules' segments of the last tick (ReferenceSchedule::sample's hints).
   std::size_t heading_segment_ = ReferenceSchedule::kNoSegment;
   std::size_t depth_segment_ = ReferenceSchedule::kNoSegment;
+  std::size_t updates_ = 0;  ///< since the last reset
 };
 
 }  // namespace auvsim
