@@ -158,6 +158,26 @@ void AutopilotLanes::set_guidance(std::size_t lane, const GuidanceOutput& guidan
       groups_);
 }
 
+void AutopilotLanes::set_guidance(const GuidanceOutput& guidance) {
+  if (guidance.pitch_tracked) {
+    throw std::logic_error(
+        "AutopilotLanes: a guidance law whose registration says it gives no "
+        "pitch reference gave one");
+  }
+  std::visit(
+      [&](auto& groups) {
+        using V = decltype(groups[0].dt_s);
+        for (auto& g : groups) {
+          g.psi_ref_rad = broadcast<V>(guidance.heading_tracked.value);
+          g.psi_ref_rate_radps = broadcast<V>(guidance.heading_tracked.rate);
+          g.z_ref_m = broadcast<V>(guidance.depth_tracked.value);
+          g.z_ref_rate_mps = broadcast<V>(guidance.depth_tracked.rate);
+          g.z_ref_accel_mps2 = broadcast<V>(guidance.depth_tracked.accel);
+        }
+      },
+      groups_);
+}
+
 void AutopilotLanes::decide() {
   std::visit(
       [](auto& groups) {

@@ -40,7 +40,7 @@ inline AUVSIM_VALUE_INLINE std::array<Lanes, kStateSize> state_of(const PlantLan
 /// sees (seen[axis][lane]); inlined into one body per instruction set (core/lane_body.hpp).
 inline AUVSIM_VALUE_INLINE void measure(const PlantLanes& block, const double (&seen)[3][W],
                                         double t_s, MeasurementOf<Lanes>& out) {
-  out = sprite200_measure(state_of(block), Lanes{} + t_s, load(seen[0]), load(seen[1]),
+  out = sprite200_measure(state_of(block), broadcast<Lanes>(t_s), load(seen[0]), load(seen[1]),
                           load(seen[2]), load(block.sin_theta), load(block.cos_theta),
                           load(block.sin_psi), load(block.cos_psi));
 }
@@ -178,8 +178,12 @@ void run_whole_ticks_in_lanes(std::span<const WholeTickRun> runs, AutopilotLanes
         }
       }
     }
-    for (std::size_t l = 0; l < n; ++l) {
-      if (alive[l]) autopilot.set_guidance(l, guidance_of(l));
+    if (shared_guidance) {
+      autopilot.set_guidance(guidance[0]);
+    } else {
+      for (std::size_t l = 0; l < n; ++l) {
+        if (alive[l]) autopilot.set_guidance(l, guidance[l]);
+      }
     }
     autopilot.decide();
     const FinStageOf<Lanes> fins = autopilot.fins();

@@ -7,6 +7,7 @@
 #include <array>
 #include <bit>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -114,6 +115,17 @@ namespace {
 // A lane body compiled for AVX2 or AVX-512 moves vector members with aligned instructions of
 // their full width, so every object with such members must be aligned to the vector's size
 // (core/value_type.hpp), wherever it lives: on the stack, in a std::optional or a std::vector.
+TEST(LaneTypesTest, ABroadcastKeepsEveryBitOfItsValueNegativeZeroToo) {
+  for (const double x : {-0.0, 0.0, -1.5, std::numeric_limits<double>::denorm_min(),
+                         std::numeric_limits<double>::infinity()}) {
+    const trig::f64x8 v = broadcast<trig::f64x8>(x);
+    for (std::size_t i = 0; i < 8; ++i) {
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(v[i]), std::bit_cast<std::uint64_t>(x)) << x;
+    }
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(broadcast<double>(x)), std::bit_cast<std::uint64_t>(x));
+  }
+}
+
 TEST(LaneTypesTest, ObjectsWithVectorMembersAreAlignedToTheVectorsSize) {
   using auvsim::trig::f64x4;
   using auvsim::trig::f64x8;

@@ -66,6 +66,8 @@ class AutopilotLanes {
   /// (sim/lockstep_lanes.hpp): what every lane's autopilot sees, then each lane's guidance.
   void set_sensed(const MeasurementOf<trig::f64x8>& sensed);
   void set_guidance(std::size_t lane, const GuidanceOutput& guidance);
+  /// Every lane's guidance output at once (a block whose runs share one: sim/lockstep_lanes.hpp).
+  void set_guidance(const GuidanceOutput& guidance);
   /// One tick of every lane (speed only depends on the body: every body gives the same bits).
   /// A lane whose input was not set since the last decide repeats its last input; its outputs
   /// are to be ignored.

@@ -8,6 +8,7 @@
 //   any_of, all_of     whether m holds in some or every lane (to skip work no lane needs)
 //   mask_and, mask_or, mask_not, mask_all<V>   masks combined (&&, ||, ! for a double)
 //   lane_count<V>      1 for a double, N for N lanes
+//   broadcast<V>(x)    x in every lane
 //   lane_value, set_lane_value, lane_holds   one lane of a value or a mask (for work done
 //                      lane by lane, e.g. a C library call)
 //   abs_value, clamp_value, max_value, sqrt_value, finite_mask   std::abs, std::clamp,
@@ -121,6 +122,18 @@ inline AUVSIM_VALUE_INLINE M mask_not(const M& a) {
 template <class V>
 inline AUVSIM_VALUE_INLINE Mask<V> mask_all() {
   return mask_not(Mask<V>{});
+}
+
+/// x in every lane, bit for bit (V{} + x would turn −0 into +0).
+template <class V>
+inline AUVSIM_VALUE_INLINE V broadcast(double x) {
+  if constexpr (std::is_same_v<V, double>) {
+    return x;
+  } else {
+    V v;
+    for (std::size_t i = 0; i < lane_count<V>; ++i) v[i] = x;
+    return v;
+  }
 }
 
 /// Lane i of v (v itself for a double).
