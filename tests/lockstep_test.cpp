@@ -253,13 +253,28 @@ TEST(LockstepTest, WholeTicksInLanesGiveSimulateMetricsBitForBit) {
     s.heading.gains.of<BismcHeadingGains>().E *= scale();
     same_schedules.push_back(s);
   }
+  // A current whose speed and heading change during the run (the `changing` model): its parts
+  // are taken whole every tick.
+  std::vector<Scenario> changing;
+  for (int i = 0; i < 3; ++i) {
+    Scenario s = paper_case(2, "bismc");
+    s.current.model = CurrentModel::changing;
+    s.current.speed_mps = 0.2;
+    s.current.final_speed_mps = 0.5 + 0.1 * i;
+    s.current.speed_change_s = 15;
+    s.current.speed_time_constant_s = 5 * i;
+    s.current.final_heading_rad = deg_to_rad(120.0);
+    s.current.heading_change_s = 25;
+    s.current.heading_time_constant_s = 8;
+    changing.push_back(s);
+  }
   // A current switching on inside a step: that block takes its ticks as before.
   std::vector<Scenario> inside_a_step{paper_case(4, "bismc"), paper_case(4, "bismc")};
   inside_a_step[1].current.start_s = 30.004;
 
   SimulationOptions metrics_only;
   metrics_only.keep_trace = false;
-  for (auto* block : {&full, &partial, &same_schedules, &inside_a_step}) {
+  for (auto* block : {&full, &partial, &same_schedules, &changing, &inside_a_step}) {
     for (Scenario& s : *block) s.timing.duration_s = 60;
     std::vector<RunMetrics> alone;
     for (const Scenario& s : *block) alone.push_back(simulate(s, metrics_only).metrics);

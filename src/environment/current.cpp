@@ -96,7 +96,19 @@ CurrentPartsOf<double> CurrentField::parts(double t_s) const {
   p.heading_rad = config_.heading_rad;
   p.elevation_rad = config_.elevation_rad;
   if (p.speed_mps == 0.0) return p;  // no velocity: the direction is not needed
-  if (config_.model == CurrentModel::changing) p.heading_rad = heading_rad(t_s);
+  const CurrentPartsOf<double> steady = steady_parts();
+  p.heading_rad = config_.model == CurrentModel::changing ? heading_rad(t_s) : steady.heading_rad;
+  p.varying = steady.varying;
+  p.heading_amplitude_rad = steady.heading_amplitude_rad;
+  p.elevation_amplitude_rad = steady.elevation_amplitude_rad;
+  p.angular_frequency_radps = steady.angular_frequency_radps;
+  return p;
+}
+
+CurrentPartsOf<double> CurrentField::steady_parts() const {
+  CurrentPartsOf<double> p;
+  p.heading_rad = config_.heading_rad;
+  p.elevation_rad = config_.elevation_rad;
   p.varying = config_.model == CurrentModel::varying_direction ||
               config_.model == CurrentModel::random_speed;
   p.heading_amplitude_rad = config_.heading_amplitude_rad;

@@ -144,6 +144,17 @@ void run_whole_ticks_in_lanes(std::span<const WholeTickRun> runs, AutopilotLanes
   };
   MetricsSampleOf<Lanes> sample{};
   CurrentLanes middle{}, end{};
+  // Where no run's current changes its direction but by its oscillation, each lane's steady
+  // parts are set once (CurrentField::steady_parts); a lane without a run has zero speed.
+  const bool steady_currents = std::all_of(runs.begin(), runs.end(), [](const WholeTickRun& run) {
+    return run.simulator->current().steady_direction();
+  });
+  if (steady_currents) {
+    for (std::size_t l = 0; l < n; ++l) {
+      set_current_lane(middle, l, runs[l].simulator->current().steady_parts());
+      set_current_lane(end, l, runs[l].simulator->current().steady_parts());
+    }
+  }
   MeasurementOf<Lanes> measured;
   Mask<Lanes> out_of_bounds{};
   for (std::size_t k = 0;; ++k) {
@@ -226,13 +237,22 @@ void run_whole_ticks_in_lanes(std::span<const WholeTickRun> runs, AutopilotLanes
         continue;
       }
       const Plant& plant = runs[l].simulator->plant();
+      const CurrentField& field = plant.current();
       on[l] = plant.plain_step_current_on(k).value();
+      if (steady_currents) {
+        // The steady parts are in place since the start; the time and the speed change.
+        middle.t_s[l] = middle_s;
+        middle.speed_mps[l] = on[l] ? field.speed_mps(middle_s) : 0.0;
+        end.t_s[l] = next_s;
+        end.speed_mps[l] = field.speed_mps(next_s);
+        continue;
+      }
       if (on[l]) {
-        set_current_lane(middle, l, plant.current().parts(middle_s));
+        set_current_lane(middle, l, field.parts(middle_s));
       } else {
         clear_current_lane(middle, l);
       }
-      set_current_lane(end, l, plant.current().parts(next_s));
+      set_current_lane(end, l, field.parts(next_s));
     }
     evaluate_current_lanes(middle, body);
     evaluate_current_lanes(end, body);

@@ -83,6 +83,13 @@ class CurrentField {
   /// The parts of the velocity at time t: speed, direction before its oscillation, and the
   /// oscillation's terms.
   CurrentPartsOf<double> parts(double t_s) const;
+  /// For a model whose direction changes only by its oscillation (every model but `changing`:
+  /// steady_direction()), what parts(t) holds at every t where the speed is not zero, but t_s
+  /// and speed_mps (left zero here): a driver that evaluates the current every tick sets these
+  /// once and takes speed_mps(t) each tick (sim/lockstep_lanes.hpp). Where the speed is zero,
+  /// current_velocity gives zero whatever the other parts.
+  CurrentPartsOf<double> steady_parts() const;
+  bool steady_direction() const { return config_.model != CurrentModel::changing; }
   /// The current as seen by an integration step that starts at step_start_s ≤ t_s: zero for a
   /// step that starts before the switch-on (the caller ends such a step at switch_on_s(), so
   /// its last stage sees the left limit), velocity_I(t_s) otherwise.
