@@ -7,6 +7,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -77,6 +78,58 @@ TEST(LockstepTest, EveryLaneIsTheScalarRk4StepBitForBit) {
             << "lane " << l << ", " << Sprite200Model::state_layout()[i].name;
       }
     }
+  }
+}
+
+/// Each block run alone (simulate(), metrics only) and in lockstep on every lane body, its
+/// durations set to 60 s: every run's metrics the same bits; `check(block, i, run)` for the rest.
+template <class Check>
+void expect_blocks_give_simulate_bits(std::initializer_list<std::vector<Scenario>*> blocks,
+                                      const Check& check) {
+  SimulationOptions metrics_only;
+  metrics_only.keep_trace = false;
+  for (std::vector<Scenario>* block : blocks) {
+    for (Scenario& s : *block) s.timing.duration_s = 60;
+    std::vector<RunMetrics> alone;
+    for (const Scenario& s : *block) alone.push_back(simulate(s, metrics_only).metrics);
+    for (LaneBody body : test::available_lane_bodies()) {
+      SCOPED_TRACE(std::string(lane_body_name(body)));
+      const std::vector<LockstepRun> runs = simulate_lockstep(*block, body);
+      ASSERT_EQ(runs.size(), block->size());
+      for (std::size_t i = 0; i < block->size(); ++i) {
+        ASSERT_TRUE(runs[i].metrics.has_value()) << i << ": " << runs[i].error->what();
+        check(block, i, runs[i]);
+        expect_same_bits(alone[i], *runs[i].metrics, (*block)[i].name + " " + std::to_string(i));
+      }
+    }
+  }
+}
+
+/// Run 1 of `runs` (of `scenarios`, 40 s each, the second file "runaway.toml") failed with the
+/// error it gives alone, after as many ticks in lanes as it took alone; runs 0 and 2 went on
+/// to their ends with simulate()'s bits.
+void expect_the_runaway_fails_as_alone(const std::vector<Scenario>& scenarios,
+                                       const std::vector<LockstepRun>& runs) {
+  ASSERT_TRUE(runs[1].error.has_value());
+  EXPECT_FALSE(runs[1].metrics.has_value());
+  EXPECT_GT(runs[1].ticks_in_lanes, 0u);
+  EXPECT_EQ(runs[1].error->file(), "runaway.toml");
+  try {
+    simulate(scenarios[1]);
+    FAIL() << "expected a SimulationError";
+  } catch (const SimulationError& error) {
+    EXPECT_STREQ(error.what(), runs[1].error->what());
+    EXPECT_EQ(error.time_s(), runs[1].error->time_s());
+    // The lanes stepped every tick the run took alone, the one that left the bounds included.
+    EXPECT_NEAR(static_cast<double>(runs[1].ticks_in_lanes) * 0.01, error.time_s(), 1e-9);
+  }
+  SimulationOptions metrics_only;
+  metrics_only.keep_trace = false;
+  for (std::size_t i : {0u, 2u}) {
+    ASSERT_TRUE(runs[i].metrics.has_value());
+    EXPECT_EQ(runs[i].ticks_in_lanes, 4000u);
+    expect_same_bits(simulate(scenarios[i], metrics_only).metrics, *runs[i].metrics,
+                     "scenario " + std::to_string(i));
   }
 }
 
@@ -198,27 +251,15 @@ TEST(LockstepTest, AutopilotsInLanesGiveSimulateMetricsBitForBit) {
   // Block 4: BISMC and SMC mixed: the autopilots run alone (the metrics still in lanes).
   std::vector<Scenario> mixed{paper_case(4, "bismc"), paper_case(4, "smc")};
 
-  SimulationOptions metrics_only;
-  metrics_only.keep_trace = false;
-  for (auto* block : {&case4, &forms, &paths, &mixed}) {
-    for (Scenario& s : *block) s.timing.duration_s = 60;
-    std::vector<RunMetrics> alone;
-    for (const Scenario& s : *block) alone.push_back(simulate(s, metrics_only).metrics);
-    for (LaneBody body : test::available_lane_bodies()) {
-      SCOPED_TRACE(std::string(lane_body_name(body)));
-      const std::vector<LockstepRun> runs = simulate_lockstep(*block, body);
-      ASSERT_EQ(runs.size(), block->size());
-      for (std::size_t i = 0; i < block->size(); ++i) {
-        ASSERT_TRUE(runs[i].metrics.has_value()) << i << ": " << runs[i].error->what();
-        EXPECT_EQ(runs[i].autopilot_in_lanes, block != &mixed) << i;
-        EXPECT_TRUE(runs[i].metrics_in_lanes) << i;
+  expect_blocks_give_simulate_bits(
+      {&case4, &forms, &paths, &mixed},
+      [&](const std::vector<Scenario>* block, std::size_t i, const LockstepRun& run) {
+        EXPECT_EQ(run.autopilot_in_lanes, block != &mixed) << i;
+        EXPECT_TRUE(run.metrics_in_lanes) << i;
         // Only the forms' block takes its whole tick in lanes: the first has sensor errors and
         // another plant, the third path metrics, the fourth mixed families.
-        EXPECT_EQ(runs[i].tick_in_lanes, block == &forms) << i;
-        expect_same_bits(alone[i], *runs[i].metrics, (*block)[i].name + " " + std::to_string(i));
-      }
-    }
-  }
+        EXPECT_EQ(run.tick_in_lanes, block == &forms) << i;
+      });
 }
 
 TEST(LockstepTest, WholeTicksInLanesGiveSimulateMetricsBitForBit) {
@@ -272,24 +313,12 @@ TEST(LockstepTest, WholeTicksInLanesGiveSimulateMetricsBitForBit) {
   std::vector<Scenario> inside_a_step{paper_case(4, "bismc"), paper_case(4, "bismc")};
   inside_a_step[1].current.start_s = 30.004;
 
-  SimulationOptions metrics_only;
-  metrics_only.keep_trace = false;
-  for (auto* block : {&full, &partial, &same_schedules, &changing, &inside_a_step}) {
-    for (Scenario& s : *block) s.timing.duration_s = 60;
-    std::vector<RunMetrics> alone;
-    for (const Scenario& s : *block) alone.push_back(simulate(s, metrics_only).metrics);
-    for (LaneBody body : test::available_lane_bodies()) {
-      SCOPED_TRACE(std::string(lane_body_name(body)));
-      const std::vector<LockstepRun> runs = simulate_lockstep(*block, body);
-      ASSERT_EQ(runs.size(), block->size());
-      for (std::size_t i = 0; i < block->size(); ++i) {
-        ASSERT_TRUE(runs[i].metrics.has_value()) << i << ": " << runs[i].error->what();
-        EXPECT_EQ(runs[i].tick_in_lanes, block != &inside_a_step) << i;
-        EXPECT_EQ(runs[i].ticks_in_lanes, block != &inside_a_step || i == 0 ? 6000u : 5999u) << i;
-        expect_same_bits(alone[i], *runs[i].metrics, (*block)[i].name + " " + std::to_string(i));
-      }
-    }
-  }
+  expect_blocks_give_simulate_bits(
+      {&full, &partial, &same_schedules, &changing, &inside_a_step},
+      [&](const std::vector<Scenario>* block, std::size_t i, const LockstepRun& run) {
+        EXPECT_EQ(run.tick_in_lanes, block != &inside_a_step) << i;
+        EXPECT_EQ(run.ticks_in_lanes, block != &inside_a_step || i == 0 ? 6000u : 5999u) << i;
+      });
 }
 
 TEST(LockstepTest, ARunDivergingInAWholeTickBlockFailsAsAloneAndTheOthersGoOn) {
@@ -302,30 +331,11 @@ TEST(LockstepTest, ARunDivergingInAWholeTickBlockFailsAsAloneAndTheOthersGoOn) {
   runaway.file = "runaway.toml";
   std::vector<Scenario> scenarios{paper_case(1, "bismc"), runaway, paper_case(2, "bismc")};
   for (Scenario& s : scenarios) s.timing.duration_s = 40;
-  SimulationOptions metrics_only;
-  metrics_only.keep_trace = false;
   for (LaneBody body : test::available_lane_bodies()) {
     SCOPED_TRACE(std::string(lane_body_name(body)));
     const std::vector<LockstepRun> runs = simulate_lockstep(scenarios, body);
-    ASSERT_TRUE(runs[1].tick_in_lanes);
-    ASSERT_TRUE(runs[1].error.has_value());
-    EXPECT_FALSE(runs[1].metrics.has_value());
-    EXPECT_EQ(runs[1].error->file(), "runaway.toml");
-    try {
-      simulate(scenarios[1]);
-      FAIL() << "expected a SimulationError";
-    } catch (const SimulationError& error) {
-      EXPECT_STREQ(error.what(), runs[1].error->what());
-      EXPECT_EQ(error.time_s(), runs[1].error->time_s());
-      // The lanes stepped every tick the run took alone before its state left the bounds.
-      EXPECT_NEAR(static_cast<double>(runs[1].ticks_in_lanes + 1) * 0.01, error.time_s(), 1e-9);
-    }
-    for (std::size_t i : {0u, 2u}) {
-      ASSERT_TRUE(runs[i].metrics.has_value());
-      EXPECT_EQ(runs[i].ticks_in_lanes, 4000u);
-      expect_same_bits(simulate(scenarios[i], metrics_only).metrics, *runs[i].metrics,
-                       "scenario " + std::to_string(i));
-    }
+    for (const LockstepRun& run : runs) EXPECT_TRUE(run.tick_in_lanes);
+    expect_the_runaway_fails_as_alone(scenarios, runs);
   }
 }
 
@@ -364,26 +374,7 @@ TEST(LockstepTest, ADivergingRunIsReportedAndTheOthersGoOn) {
   runaway.file = "runaway.toml";
   std::vector<Scenario> scenarios{paper_case(1, "bismc"), runaway, paper_case(2, "bc")};
   for (Scenario& s : scenarios) s.timing.duration_s = 40;
-  const std::vector<LockstepRun> runs = simulate_lockstep(scenarios);
-  ASSERT_TRUE(runs[1].error.has_value());
-  EXPECT_FALSE(runs[1].metrics.has_value());
-  EXPECT_GT(runs[1].ticks_in_lanes, 0u);
-  EXPECT_EQ(runs[1].error->file(), "runaway.toml");
-  try {
-    simulate(scenarios[1]);
-    FAIL() << "expected a SimulationError";
-  } catch (const SimulationError& error) {
-    EXPECT_STREQ(error.what(), runs[1].error->what());
-    EXPECT_EQ(error.time_s(), runs[1].error->time_s());
-  }
-  SimulationOptions metrics_only;
-  metrics_only.keep_trace = false;
-  for (std::size_t i : {0u, 2u}) {
-    ASSERT_TRUE(runs[i].metrics.has_value());
-    EXPECT_EQ(runs[i].ticks_in_lanes, 4000u);
-    expect_same_bits(simulate(scenarios[i], metrics_only).metrics, *runs[i].metrics,
-                     "scenario " + std::to_string(i));
-  }
+  expect_the_runaway_fails_as_alone(scenarios, simulate_lockstep(scenarios));
 }
 
 TEST(LockstepTest, TheStepPartsRefuseToRunOutOfOrder) {

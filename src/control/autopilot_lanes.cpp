@@ -50,6 +50,15 @@ constexpr std::size_t width_of() {
   return lane_count<decltype(Groups::value_type::dt_s)>;
 }
 
+/// The lanes take no pitch reference (AutopilotLanes::of refuses laws that give one).
+void refuse_pitch_reference(const GuidanceOutput& guidance) {
+  if (guidance.pitch_tracked) {
+    throw std::logic_error(
+        "AutopilotLanes: a guidance law whose registration says it gives no "
+        "pitch reference gave one");
+  }
+}
+
 }  // namespace
 
 std::optional<AutopilotLanes> AutopilotLanes::of(std::span<const Autopilot* const> autopilots,
@@ -139,11 +148,7 @@ void AutopilotLanes::set_sensed(const MeasurementOf<trig::f64x8>& sensed) {
 }
 
 void AutopilotLanes::set_guidance(std::size_t lane, const GuidanceOutput& guidance) {
-  if (guidance.pitch_tracked) {
-    throw std::logic_error(
-        "AutopilotLanes: a guidance law whose registration says it gives no "
-        "pitch reference gave one");
-  }
+  refuse_pitch_reference(guidance);
   std::visit(
       [&](auto& groups) {
         constexpr std::size_t width = width_of<std::remove_cvref_t<decltype(groups)>>();
@@ -159,11 +164,7 @@ void AutopilotLanes::set_guidance(std::size_t lane, const GuidanceOutput& guidan
 }
 
 void AutopilotLanes::set_guidance(const GuidanceOutput& guidance) {
-  if (guidance.pitch_tracked) {
-    throw std::logic_error(
-        "AutopilotLanes: a guidance law whose registration says it gives no "
-        "pitch reference gave one");
-  }
+  refuse_pitch_reference(guidance);
   std::visit(
       [&](auto& groups) {
         using V = decltype(groups[0].dt_s);

@@ -277,16 +277,15 @@ void run_whole_ticks_in_lanes(std::span<const WholeTickRun> runs, AutopilotLanes
         [&] { broken_avx2(block, out_of_bounds); }, [&] { broken_avx512(block, out_of_bounds); });
     for (std::size_t l = 0; l < n; ++l) {
       if (!alive[l]) continue;
+      ++runs[l].outcome->ticks_in_lanes;  // its step was taken in the lanes, checked or not
       if (lane_holds(out_of_bounds, l)) {
         try {
           runs[l].simulator->model().check(plant_lane_state(block, l), t + period_s);
           throw std::logic_error("run_whole_ticks_in_lanes: a state out of bounds passed");
         } catch (const SimulationError& error) {
           fail(l, error);
-          continue;
         }
       }
-      ++runs[l].outcome->ticks_in_lanes;
     }
     set_stage_base(block, body);
   }
