@@ -19,28 +19,25 @@ void ScheduleGuidance::reset() {
 }
 
 namespace {
+bool same_bits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
 bool same_schedule(const ReferenceSchedule& a, const ReferenceSchedule& b) {
-  const auto same_bits = [](const std::vector<double>& x, const std::vector<double>& y) {
-    return x.size() == y.size() &&
-           std::equal(x.begin(), x.end(), y.begin(), [](double u, double v) {
-             return std::bit_cast<std::uint64_t>(u) == std::bit_cast<std::uint64_t>(v);
-           });
+  const auto same_list = [](const std::vector<double>& x, const std::vector<double>& y) {
+    return x.size() == y.size() && std::equal(x.begin(), x.end(), y.begin(), same_bits);
   };
-  return a.kind() == b.kind() && same_bits(a.times_s(), b.times_s()) &&
-         same_bits(a.values(), b.values());
+  return a.kind() == b.kind() && same_list(a.times_s(), b.times_s()) &&
+         same_list(a.values(), b.values());
 }
 }  // namespace
 
 bool ScheduleGuidance::gives_the_same_as(const ScheduleGuidance& other) const {
-  const auto same = [](double a, double b) {
-    return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
-  };
   return updates_ == other.updates_ && same_schedule(config_.heading, other.config_.heading) &&
          same_schedule(config_.depth, other.config_.depth) &&
-         same(config_.heading_prefilter.time_constant_s,
-              other.config_.heading_prefilter.time_constant_s) &&
-         same(config_.depth_prefilter.time_constant_s,
-              other.config_.depth_prefilter.time_constant_s);
+         same_bits(config_.heading_prefilter.time_constant_s,
+                   other.config_.heading_prefilter.time_constant_s) &&
+         same_bits(config_.depth_prefilter.time_constant_s,
+                   other.config_.depth_prefilter.time_constant_s);
 }
 
 GuidanceOutput ScheduleGuidance::update(const Measurement& m, double dt_s) {
