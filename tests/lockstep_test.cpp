@@ -105,6 +105,17 @@ void expect_blocks_give_simulate_bits(std::initializer_list<std::vector<Scenario
   }
 }
 
+/// `base` with a thousand times the thrust, from the file "runaway.toml": the same plant
+/// constants as the other runs (thrust is an input), so it diverges inside the lanes, past
+/// 20 m/s.
+Scenario runaway(Scenario base) {
+  base.vehicle.thruster.thrust_coefficient_N_per_rpm2 *= 1e3;
+  base.vehicle.thruster.max_rpm = 1e5;
+  base.propeller_rpm = 1e4;
+  base.file = "runaway.toml";
+  return base;
+}
+
 /// Run 1 of `runs` (of `scenarios`, 40 s each, the second file "runaway.toml") failed with the
 /// error it gives alone, after as many ticks in lanes as it took alone; runs 0 and 2 went on
 /// to their ends with simulate()'s bits.
@@ -322,14 +333,9 @@ TEST(LockstepTest, WholeTicksInLanesGiveSimulateMetricsBitForBit) {
 }
 
 TEST(LockstepTest, ARunDivergingInAWholeTickBlockFailsAsAloneAndTheOthersGoOn) {
-  // BISMC with a thousand times the thrust (an input: the plant's constants stay the block's),
-  // so the state leaves its bounds inside the lanes, past 20 m/s.
-  Scenario runaway = paper_case(1, "bismc");
-  runaway.vehicle.thruster.thrust_coefficient_N_per_rpm2 *= 1e3;
-  runaway.vehicle.thruster.max_rpm = 1e5;
-  runaway.propeller_rpm = 1e4;
-  runaway.file = "runaway.toml";
-  std::vector<Scenario> scenarios{paper_case(1, "bismc"), runaway, paper_case(2, "bismc")};
+  // BISMC on a runaway: its state leaves its bounds inside the whole tick's lanes.
+  std::vector<Scenario> scenarios{paper_case(1, "bismc"), runaway(paper_case(1, "bismc")),
+                                  paper_case(2, "bismc")};
   for (Scenario& s : scenarios) s.timing.duration_s = 40;
   for (LaneBody body : test::available_lane_bodies()) {
     SCOPED_TRACE(std::string(lane_body_name(body)));
@@ -365,14 +371,9 @@ TEST(LockstepTest, ARateLimitedServoWithAFinLimitOfItsOwnRunsInLanesBitForBit) {
 }
 
 TEST(LockstepTest, ADivergingRunIsReportedAndTheOthersGoOn) {
-  // The paper's vehicle with a thousand times the thrust: the same plant constants as the
-  // other runs (thrust is an input), so it diverges inside the lanes, past 20 m/s.
-  Scenario runaway = test::open_loop_scenario(40.0);
-  runaway.vehicle.thruster.thrust_coefficient_N_per_rpm2 *= 1e3;
-  runaway.vehicle.thruster.max_rpm = 1e5;
-  runaway.propeller_rpm = 1e4;
-  runaway.file = "runaway.toml";
-  std::vector<Scenario> scenarios{paper_case(1, "bismc"), runaway, paper_case(2, "bc")};
+  // Fixed fins on a runaway: its plant diverges inside the per-run path's lanes.
+  std::vector<Scenario> scenarios{paper_case(1, "bismc"), runaway(test::open_loop_scenario(40.0)),
+                                  paper_case(2, "bc")};
   for (Scenario& s : scenarios) s.timing.duration_s = 40;
   expect_the_runaway_fails_as_alone(scenarios, simulate_lockstep(scenarios));
 }
