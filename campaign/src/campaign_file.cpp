@@ -7,6 +7,7 @@
 #include "auvsim/guidance/guidance_registry.hpp"
 #include "auvsim/io/gain_overrides.hpp"
 #include "auvsim/io/scenario_file.hpp"
+#include "campaign_reader.hpp"
 #include "gain_tables.hpp"
 #include "parameter_reader.hpp"
 #include "toml_reader.hpp"
@@ -25,7 +26,7 @@ ControllerType controller(TableReader& table, const std::string& key,
   return *parse_controller_type(name);
 }
 
-Arm read_arm(TableReader& table, const Scenario& base) {
+Arm read_arm_table(TableReader& table, const Scenario& base) {
   Arm arm;
   table.expect({"name", "controller", "heading_controller", "depth_controller", "heading", "depth",
                 "guidance_law", "guidance"});
@@ -121,6 +122,38 @@ Distribution read_distribution(TableReader& table) {
   return d;
 }
 
+std::vector<Variation> read_variation_list(TableReader& parent, const std::string& key) {
+  std::vector<Variation> out;
+  const toml::node* vary = parent.node().get(key);
+  if (vary == nullptr) return out;
+  const toml::array* list = vary->as_array();
+  if (list == nullptr) parent.fail(key, "expected [[" + parent.dotted(key) + "]] tables");
+  parent.allow(key);
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const toml::table* table = (*list)[i].as_table();
+    if (table == nullptr) parent.fail(key, "expected [[" + parent.dotted(key) + "]] tables");
+    TableReader v(*table, parent.file(), parent.dotted(key) + "[" + std::to_string(i) + "]");
+    v.expect({"parameter", "mode", "distribution", "min", "max", "mean", "std", "values", "weights",
+              "start", "step"});
+    Variation variation;
+    variation.parameter = v.string("parameter");
+    if (find_campaign_parameter(variation.parameter) == nullptr) {
+      std::vector<std::string> names;
+      for (const CampaignParameter& p : campaign_parameters()) names.push_back(p.name);
+      v.fail("parameter", "unknown parameter '" + variation.parameter + "'; " +
+                              suggestion(variation.parameter, names));
+    }
+    const std::string mode = v.choice("mode", variation_mode_names(), "set");
+    variation.mode = static_cast<VariationMode>(
+        std::find(variation_mode_names().begin(), variation_mode_names().end(), mode) -
+        variation_mode_names().begin());
+    variation.distribution = read_distribution(v);
+    v.finish();
+    out.push_back(std::move(variation));
+  }
+  return out;
+}
+
 CampaignSpec read_campaign(const toml::table& root, const std::string& path,
                            std::string_view text) {
   TableReader top(root, path, "");
@@ -176,7 +209,7 @@ CampaignSpec read_campaign(const toml::table& root, const std::string& path,
     const toml::table* table = (*arms)[i].as_table();
     if (table == nullptr) top.fail("arms", "expected [[arms]] tables");
     TableReader arm(*table, path, "arms[" + std::to_string(i) + "]");
-    spec.arms.push_back(read_arm(arm, spec.base));
+    spec.arms.push_back(read_arm_table(arm, spec.base));
   }
   if (!top.has("metrics")) {
     bool follows_path = false;
@@ -188,33 +221,7 @@ CampaignSpec read_campaign(const toml::table& root, const std::string& path,
     spec.metrics = default_metric_names(follows_path);
   }
 
-  if (const toml::node* vary = root.get("vary")) {
-    const toml::array* list = vary->as_array();
-    if (list == nullptr) top.fail("vary", "expected [[vary]] tables");
-    top.allow("vary");
-    for (std::size_t i = 0; i < list->size(); ++i) {
-      const toml::table* table = (*list)[i].as_table();
-      if (table == nullptr) top.fail("vary", "expected [[vary]] tables");
-      TableReader v(*table, path, "vary[" + std::to_string(i) + "]");
-      v.expect({"parameter", "mode", "distribution", "min", "max", "mean", "std", "values",
-                "weights", "start", "step"});
-      Variation variation;
-      variation.parameter = v.string("parameter");
-      if (find_campaign_parameter(variation.parameter) == nullptr) {
-        std::vector<std::string> names;
-        for (const CampaignParameter& p : campaign_parameters()) names.push_back(p.name);
-        v.fail("parameter", "unknown parameter '" + variation.parameter + "'; " +
-                                suggestion(variation.parameter, names));
-      }
-      const std::string mode = v.choice("mode", variation_mode_names(), "set");
-      variation.mode = static_cast<VariationMode>(
-          std::find(variation_mode_names().begin(), variation_mode_names().end(), mode) -
-          variation_mode_names().begin());
-      variation.distribution = read_distribution(v);
-      v.finish();
-      spec.variations.push_back(std::move(variation));
-    }
-  }
+  spec.variations = read_variation_list(top, "vary");
   top.finish();
 
   if (auto error = spec.validate()) {
@@ -234,6 +241,13 @@ CampaignSpec read_campaign(const toml::table& root, const std::string& path,
 }
 
 }  // namespace
+
+namespace readers {
+Arm read_arm(TableReader& table, const Scenario& base) { return read_arm_table(table, base); }
+std::vector<Variation> read_variations(TableReader& parent, const std::string& key) {
+  return read_variation_list(parent, key);
+}
+}  // namespace readers
 
 CampaignSpec load_campaign(const std::string& path) {
   const std::string text = detail::read_text_file(path);

@@ -1,11 +1,36 @@
 #include "sqlite_support.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <ctime>
 #include <filesystem>
 #include <system_error>
 
 namespace auvsim::campaign::detail {
 
 namespace {
+
+/// The byte of the store file whose open-file-description lock (fcntl F_OFD_SETLK) marks its
+/// one writer. SQLite locks bytes from 2^30 to 2^30 + 511 of the database file (and the
+/// -shm file in WAL mode); this byte is far from them, so the two never meet. The lock is
+/// the kernel's: it goes with the process, also when the process is killed.
+constexpr off_t kWriterLockByte = off_t{1} << 40;
+
+/// Why this process cannot write `path` ("" if it can): the store, or for a new store its
+/// folder, must be writable (SQLite also writes its journal beside the store).
+std::string write_access_problem(const std::filesystem::path& path) {
+  const std::filesystem::path folder =
+      path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
+  std::error_code ec;
+  const bool exists = std::filesystem::exists(path, ec);
+  if (exists && ::access(path.c_str(), W_OK) != 0) return "the store file is read-only";
+  if (::access(folder.c_str(), W_OK | X_OK) != 0) {
+    return "its folder " + folder.string() + " is read-only";
+  }
+  return "";
+}
 
 /// `path` as an SQLite URI ("file:" and the path with %, ? and # escaped).
 std::string file_uri(const std::string& path) {
@@ -110,6 +135,72 @@ ReadOnlyDatabase::ReadOnlyDatabase(const std::string& path) : path_(path) {
     }
     throw StoreError(damaged_message(path, problem));
   }
+}
+
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return text;
+}
+
+/// Who writes: "process PID on HOST since UTC".
+std::string writer_text() {
+  char host[256] = "?";
+  gethostname(host, sizeof host - 1);
+  return "process " + std::to_string(::getpid()) + " on " + host + " since " + utc_now();
+}
+
+void prepare_store_file(const std::string& path, const std::string& needs) {
+  if (path.empty()) {
+    throw StoreError(
+        "the store's file name is empty (SQLite would use a temporary database "
+        "that vanishes): name a file, e.g. results/campaign.sqlite");
+  }
+  {
+    // A missing parent folder is made, as for every output.
+    const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+    std::error_code ec;
+    if (!folder.empty()) std::filesystem::create_directories(folder, ec);
+    if (ec) throw StoreError(path + ": could not make its folder: " + ec.message());
+  }
+  if (const std::string problem = write_access_problem(path); !problem.empty()) {
+    throw StoreError(path + ": cannot be written (" + problem + "): " + needs);
+  }
+}
+
+int take_writer_lock(sqlite3* db, const std::string& path, const char* writer_sql,
+                     const std::string& rule) {
+  const int fd = ::open(path.c_str(), O_RDWR | O_CLOEXEC);
+  if (fd < 0) {
+    throw StoreError(path + ": could not be opened for writing: " +
+                     std::error_code(errno, std::generic_category()).message());
+  }
+  struct flock lock {};
+  lock.l_type = F_WRLCK;
+  lock.l_whence = SEEK_SET;
+  lock.l_start = kWriterLockByte;
+  lock.l_len = 1;
+  if (::fcntl(fd, F_OFD_SETLK, &lock) == 0) return fd;
+  const int error = errno;
+  ::close(fd);
+  if (error != EAGAIN && error != EACCES) {
+    throw StoreError(path + ": could not take the writer's lock: " +
+                     std::error_code(error, std::generic_category()).message());
+  }
+  // The writer names itself in the store (mark_writer); read it if it is there.
+  std::string writer = "another process";
+  sqlite3_stmt* read = nullptr;
+  if (sqlite3_prepare_v2(db, writer_sql, -1, &read, nullptr) == SQLITE_OK &&
+      sqlite3_step(read) == SQLITE_ROW) {
+    writer = column_text(read, 0);
+  }
+  sqlite3_finalize(read);
+  throw StoreError(path + ": is being written by " + writer + "; " + rule +
+                   ". Wait for it to end (or stop it), then run again: the store resumes where "
+                   "it stopped");
 }
 
 }  // namespace auvsim::campaign::detail

@@ -57,6 +57,61 @@ inline std::uint64_t fnv1a64(std::string_view text) {
   return hash;
 }
 
+/// A prepared statement, finalised on scope exit.
+class Statement {
+ public:
+  Statement(sqlite3* db, const std::string& sql, const std::string& path) {
+    if (sqlite3_prepare_v2(db, sql.c_str(), -1, &statement_, nullptr) != SQLITE_OK) {
+      throw StoreError(path + ": " + sqlite3_errmsg(db) + " (in: " + sql + ")");
+    }
+  }
+  ~Statement() { sqlite3_finalize(statement_); }
+  Statement(const Statement&) = delete;
+  Statement& operator=(const Statement&) = delete;
+  sqlite3_stmt* get() const { return statement_; }
+  void bind(int index, double value) {
+    if (std::isfinite(value)) {
+      sqlite3_bind_double(statement_, index, value);
+    } else {
+      sqlite3_bind_null(statement_, index);
+    }
+  }
+  void bind(int index, std::int64_t value) { sqlite3_bind_int64(statement_, index, value); }
+  void bind(int index, const std::string& text) {
+    sqlite3_bind_text(statement_, index, text.c_str(), static_cast<int>(text.size()),
+                      SQLITE_TRANSIENT);
+  }
+  /// Runs to completion (no rows expected) and resets for the next use.
+  int run() {
+    const int rc = sqlite3_step(statement_);
+    sqlite3_reset(statement_);
+    sqlite3_clear_bindings(statement_);
+    return rc;
+  }
+
+ private:
+  sqlite3_stmt* statement_ = nullptr;
+};
+
+/// The time now in UTC, "2026-12-25T04:30:00Z".
+std::string utc_now();
+/// Who writes: "process PID on HOST since UTC".
+std::string writer_text();
+
+/// Readies `path` for a store that will be written: refuses an empty name, makes a missing
+/// folder, and refuses a store or folder this process cannot write (`needs` says why it must;
+/// throws StoreError).
+void prepare_store_file(const std::string& path, const std::string& needs);
+
+/// Takes the one-writer lock of the store at `path`, whose connection is `db`: an
+/// open-file-description lock (fcntl F_OFD_SETLK) on a byte of the file far from those SQLite
+/// locks, the kernel's, so it goes with the process, also when the process is killed. Returns
+/// the descriptor that holds it (close it after the connection). Where another process holds
+/// it, throws StoreError naming that writer as `writer_sql` reads it (one row, one text), with
+/// `rule` ("one campaign run writes a store at a time").
+int take_writer_lock(sqlite3* db, const std::string& path, const char* writer_sql,
+                     const std::string& rule);
+
 /// "ok", or what `PRAGMA quick_check` found wrong (its first lines, joined), or why it could not
 /// run. The check reads every page once (docs/campaign-format.md gives its cost) and finds
 /// torn or overwritten pages, which a query could otherwise skip without an error.

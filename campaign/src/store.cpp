@@ -23,6 +23,9 @@ namespace {
 using detail::column_real;
 using detail::column_text;
 using detail::quoted;
+using detail::Statement;
+using detail::utc_now;
+using detail::writer_text;
 
 /// PRAGMA application_id of an auvsim campaign store ("AUVC").
 constexpr int kApplicationId = 0x41555643;
@@ -31,64 +34,6 @@ constexpr int kApplicationId = 0x41555643;
 /// vehicle files under fixed labels (campaign_file.cpp); stores without the row hashed the
 /// paths as typed too.
 constexpr const char* kFingerprintVersion = "2";
-
-/// The byte of the store file whose open-file-description lock (fcntl F_OFD_SETLK) marks its
-/// one writer. SQLite locks bytes from 2^30 to 2^30 + 511 of the database file (and the
-/// -shm file in WAL mode); this byte is far from them, so the two never meet. The lock is
-/// the kernel's: it goes with the process, also when the process is killed.
-constexpr off_t kWriterLockByte = off_t{1} << 40;
-
-std::string utc_now() {
-  const std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return text;
-}
-
-/// Who writes: "process PID on HOST since UTC".
-std::string writer_text() {
-  char host[256] = "?";
-  gethostname(host, sizeof host - 1);
-  return "process " + std::to_string(::getpid()) + " on " + host + " since " + utc_now();
-}
-
-/// A prepared statement, finalised on scope exit.
-class Statement {
- public:
-  Statement(sqlite3* db, const std::string& sql, const std::string& path) {
-    if (sqlite3_prepare_v2(db, sql.c_str(), -1, &statement_, nullptr) != SQLITE_OK) {
-      throw StoreError(path + ": " + sqlite3_errmsg(db) + " (in: " + sql + ")");
-    }
-  }
-  ~Statement() { sqlite3_finalize(statement_); }
-  Statement(const Statement&) = delete;
-  Statement& operator=(const Statement&) = delete;
-  sqlite3_stmt* get() const { return statement_; }
-  void bind(int index, double value) {
-    if (std::isfinite(value)) {
-      sqlite3_bind_double(statement_, index, value);
-    } else {
-      sqlite3_bind_null(statement_, index);
-    }
-  }
-  void bind(int index, std::int64_t value) { sqlite3_bind_int64(statement_, index, value); }
-  void bind(int index, const std::string& text) {
-    sqlite3_bind_text(statement_, index, text.c_str(), static_cast<int>(text.size()),
-                      SQLITE_TRANSIENT);
-  }
-  /// Runs to completion (no rows expected) and resets for the next use.
-  int run() {
-    const int rc = sqlite3_step(statement_);
-    sqlite3_reset(statement_);
-    sqlite3_clear_bindings(statement_);
-    return rc;
-  }
-
- private:
-  sqlite3_stmt* statement_ = nullptr;
-};
 
 std::vector<std::string> sample_columns(const CampaignSpec& spec) {
   std::vector<std::string> out;
@@ -113,44 +58,12 @@ void CampaignStore::execute(const std::string& sql) const {
   }
 }
 
-namespace {
-
-/// Why `campaign run` cannot write `path` ("" if it can): the store, or for a new store its
-/// folder, must be writable (SQLite also writes its journal beside the store).
-std::string write_access_problem(const std::filesystem::path& path) {
-  const std::filesystem::path folder =
-      path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
-  std::error_code ec;
-  const bool exists = std::filesystem::exists(path, ec);
-  if (exists && ::access(path.c_str(), W_OK) != 0) return "the store file is read-only";
-  if (::access(folder.c_str(), W_OK | X_OK) != 0) {
-    return "its folder " + folder.string() + " is read-only";
-  }
-  return "";
-}
-
-}  // namespace
-
 CampaignStore::CampaignStore(const std::string& path, const CampaignSpec& spec, bool start_new,
                              std::string version)
     : path_(path), spec_(&spec) {
-  if (path.empty()) {
-    throw StoreError(
-        "the store's file name is empty (SQLite would use a temporary database "
-        "that vanishes): name a file, e.g. results/campaign.sqlite");
-  }
-  {
-    // A missing parent folder is made, as for every output.
-    const std::filesystem::path folder = std::filesystem::path(path).parent_path();
-    std::error_code ec;
-    if (!folder.empty()) std::filesystem::create_directories(folder, ec);
-    if (ec) throw StoreError(path + ": could not make its folder: " + ec.message());
-  }
-  if (const std::string problem = write_access_problem(path); !problem.empty()) {
-    throw StoreError(path + ": cannot be written (" + problem +
-                     "): running a campaign needs write access to the store and its folder; "
-                     "campaign report and export only read it");
-  }
+  detail::prepare_store_file(path,
+                             "running a campaign needs write access to the store and its folder; "
+                             "campaign report and export only read it");
   if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) !=
       SQLITE_OK) {
     const std::string message = db_ ? sqlite3_errmsg(db_) : "out of memory";
@@ -262,34 +175,8 @@ CampaignStore::CampaignStore(const std::string& path, const CampaignSpec& spec, 
 }
 
 void CampaignStore::take_writer_lock() {
-  lock_fd_ = ::open(path_.c_str(), O_RDWR | O_CLOEXEC);
-  if (lock_fd_ < 0) {
-    throw StoreError(path_ + ": could not be opened for writing: " +
-                     std::error_code(errno, std::generic_category()).message());
-  }
-  struct flock lock {};
-  lock.l_type = F_WRLCK;
-  lock.l_whence = SEEK_SET;
-  lock.l_start = kWriterLockByte;
-  lock.l_len = 1;
-  if (::fcntl(lock_fd_, F_OFD_SETLK, &lock) == 0) return;
-  const int error = errno;
-  if (error != EAGAIN && error != EACCES) {
-    throw StoreError(path_ + ": could not take the writer's lock: " +
-                     std::error_code(error, std::generic_category()).message());
-  }
-  // The writer names itself in the campaign table (mark_writer); read it if it is there.
-  std::string writer = "another process";
-  sqlite3_stmt* read = nullptr;
-  if (sqlite3_prepare_v2(db_, "SELECT value FROM campaign WHERE key = 'writer'", -1, &read,
-                         nullptr) == SQLITE_OK &&
-      sqlite3_step(read) == SQLITE_ROW) {
-    writer = column_text(read, 0);
-  }
-  sqlite3_finalize(read);
-  throw StoreError(path_ + ": is being written by " + writer +
-                   "; one campaign run writes a store at a time. Wait for it to end (or stop "
-                   "it), then run again: the store resumes where it stopped");
+  lock_fd_ = detail::take_writer_lock(db_, path_, "SELECT value FROM campaign WHERE key = 'writer'",
+                                      "one campaign run writes a store at a time");
 }
 
 void CampaignStore::mark_writer() {
