@@ -162,12 +162,19 @@ target_link_libraries(auvsim_paper PUBLIC auvsim::auvsim PRIVATE auvsim_warnings
 
 # Robustness campaigns (campaign/): many paired runs of a base scenario, stored in SQLite.
 find_package(SQLite3 REQUIRED)
+# NLopt (Debian's libnlopt-dev) for tuning: its derivative-free local and global algorithms
+# (campaign/src/tuning.cpp, docs/dependencies.md).
+find_package(NLopt CONFIG REQUIRED)
 add_library(auvsim_campaign STATIC
   campaign/src/campaign.cpp
   campaign/src/campaign_file.cpp
   campaign/src/sqlite_support.cpp
   campaign/src/store.cpp
   campaign/src/report.cpp
+  campaign/src/tuning.cpp
+  campaign/src/tuning_file.cpp
+  campaign/src/tuning_store.cpp
+  campaign/src/tuning_report.cpp
 )
 add_library(auvsim::campaign ALIAS auvsim_campaign)
 set_target_properties(auvsim_campaign PROPERTIES EXPORT_NAME campaign POSITION_INDEPENDENT_CODE ON)
@@ -176,11 +183,13 @@ target_include_directories(auvsim_campaign
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE src/io)
 target_link_libraries(auvsim_campaign PUBLIC auvsim::auvsim
-  PRIVATE $<BUILD_INTERFACE:auvsim_warnings> SQLite::SQLite3 tomlplusplus::tomlplusplus fmt::fmt Eigen3::Eigen)
+  PRIVATE $<BUILD_INTERFACE:auvsim_warnings> SQLite::SQLite3 tomlplusplus::tomlplusplus fmt::fmt Eigen3::Eigen
+          NLopt::nlopt)
 # The command's sources but the MPI runner, compiled once for `auvsim` and `auvsim-mpi`.
 add_library(auvsim_cli_objects OBJECT
   apps/auvsim/main.cpp
   apps/auvsim/campaign.cpp
+  apps/auvsim/tune.cpp
   apps/auvsim/command.cpp
   apps/auvsim/command_line.cpp
   apps/auvsim/run.cpp

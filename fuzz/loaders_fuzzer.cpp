@@ -13,6 +13,7 @@
 #include <string_view>
 
 #include "auvsim/campaign/campaign_file.hpp"
+#include "auvsim/campaign/tuning.hpp"
 #include "auvsim/core/error.hpp"
 #include "auvsim/io/file_kind.hpp"
 #include "auvsim/io/profile_file.hpp"
@@ -72,6 +73,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (accepts([&] { (void)auvsim::campaign::load_campaign_from_text(text, input_path); }) &&
       kind != FileKind::campaign) {
     finding("a file the campaign loader accepts is not detected as a campaign");
+  }
+  if (accepts([&] { (void)auvsim::campaign::load_tuning_from_text(text, input_path); }) &&
+      kind != FileKind::tuning) {
+    finding("a file the tuning loader accepts is not detected as a tuning");
   }
   std::optional<auvsim::Profile> profile;
   if (accepts([&] { profile = auvsim::load_profile_from_text(text, input_path); })) {

@@ -23,4 +23,4 @@ export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 echo "fuzzing the file loaders for $seconds s"
 build/asan/fuzz/auvsim_fuzz_loaders -max_total_time="$seconds" -timeout=10 -print_final_stats=1 \
   -artifact_prefix="$findings/" "$corpus" fuzz/regressions data/vehicles data/scenarios \
-  data/profiles data/campaigns
+  data/profiles data/campaigns data/tuning

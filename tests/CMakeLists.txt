@@ -41,8 +41,8 @@ target_precompile_headers(auvsim_tests PRIVATE <gtest/gtest.h> <filesystem> <str
   "${CMAKE_SOURCE_DIR}/include/auvsim/sim/simulate.hpp")
 gtest_discover_tests(auvsim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
-# Campaigns (campaign/): draws, distributions, campaign files, the SQLite store.
-add_executable(auvsim_campaign_tests campaign/campaign_test.cpp)
+# Campaigns (campaign/): draws, distributions, campaign files, the SQLite store; tuning.
+add_executable(auvsim_campaign_tests campaign/campaign_test.cpp campaign/tuning_test.cpp)
 target_link_libraries(auvsim_campaign_tests PRIVATE auvsim_campaign SQLite::SQLite3 auvsim_warnings
   GTest::gtest_main)
 target_compile_definitions(auvsim_campaign_tests PRIVATE AUVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -60,7 +60,7 @@ set_tests_properties(paper.claims_characterisation PROPERTIES LABELS "paper;char
                      TIMEOUT 300)
 
 # Command-line and tool tests run the built binary.
-foreach(name bad_input campaign determinism help_version interrupt manoeuvre no_partial
+foreach(name bad_input campaign determinism help_version interrupt manoeuvre no_partial tune
              output_destination
              meaningless_input run_outputs run_set store_integrity
              paths turn validate_shipped)

@@ -128,6 +128,21 @@ struct CampaignRerunOptions {
 };
 int campaign_rerun_command(const CampaignRerunOptions& options);  // campaign.cpp
 
+struct TuneOptions {
+  std::string tuning_path;
+  std::string store_path;
+  unsigned threads = 0;  ///< 0: every core
+  bool start_new = false;
+  bool quiet = false;
+};
+int tune_command(const TuneOptions& options);  // tune.cpp
+
+struct TuneReportOptions {
+  std::string store_path;
+  std::string out_dir;  ///< "": the markdown to standard output
+};
+int tune_report_command(const TuneReportOptions& options);  // tune.cpp
+
 struct PlotOptions {
   /// A reproduce folder (its figures by tools/auvsim_plot.py), or run folders (auvsim run
   /// --out; one or several overlaid by tools/auvsim_run_plot.py).

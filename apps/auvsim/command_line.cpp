@@ -26,6 +26,8 @@ struct AllOptions {
   CampaignExportOptions campaign_export;
   CampaignReportOptions campaign_report;
   CampaignRerunOptions campaign_rerun;
+  TuneOptions tune;
+  TuneReportOptions tune_report;
 };
 
 struct CampaignCommands {
@@ -71,6 +73,28 @@ CampaignCommands add_campaign(CLI::App& app, CampaignRunOptions& run, CampaignEx
   rerunner->add_option("--arm", rerun.arm, "Arm name (as in the campaign file)")->required();
   rerunner->add_option("--out", rerun.out_dir, "Output folder")->capture_default_str();
   return {sub, exporter, reporter, rerunner};
+}
+
+/// `auvsim tune FILE --store STORE` and `auvsim tune report STORE`.
+std::pair<CLI::App*, CLI::App*> add_tune(CLI::App& app, TuneOptions& o, TuneReportOptions& r) {
+  CLI::App* tune = app.add_subcommand(
+      "tune",
+      "Tune gains with NLopt over a campaign's training samples, judged on held-out test "
+      "samples (docs/tuning-format.md)");
+  tune->add_option("tuning_file", o.tuning_path, "Tuning TOML file (see data/tuning/)");
+  tune->add_option("--store", o.store_path, "SQLite store to write (resumed if it exists)");
+  tune->add_option("--threads", o.threads, "Worker threads (default: every core)");
+  tune->add_flag("--new", o.start_new, "Empty an existing store of another tuning first");
+  tune->add_flag("--quiet", o.quiet, "No progress output");
+  CLI::App* report = tune->add_subcommand(
+      "report",
+      "A tuning store's report: variables, training and test objective, paired test "
+      "comparison, convergence, best gains");
+  report->add_option("store", r.store_path, "SQLite tuning store")->required();
+  report->add_option("--out", r.out_dir,
+                     "Folder for report.md, evaluations.csv, best-gains.toml, test-comparison.md "
+                     "(default: the markdown to standard output)");
+  return {tune, report};
 }
 
 CLI::App* add_run(CLI::App& app, RunOptions& o) {
@@ -127,9 +151,9 @@ CLI::App* add_manoeuvre(CLI::App& app, ManoeuvreOptions& o) {
 }
 
 CLI::App* add_validate(CLI::App& app, ValidateOptions& o) {
-  CLI::App* sub = app.add_subcommand(
-      "validate",
-      "Check a vehicle, scenario, profile or campaign file (its kind is read from its tables)");
+  CLI::App* sub = app.add_subcommand("validate",
+                                     "Check a vehicle, scenario, profile, campaign or tuning file "
+                                     "(its kind is read from its tables)");
   sub->add_option("file", o.path, "TOML file")->required();
   return sub;
 }
@@ -244,6 +268,15 @@ std::string command_line_problem(const CLI::App& app, const CLI::ParseError& err
   if (!children.empty()) {
     std::vector<std::string> names;
     for (const CLI::App* child : children) names.push_back(child->get_name());
+    // A command with options of its own as well as commands (tune FILE --store S | tune
+    // report): an unknown option is that, not an unknown command.
+    const std::vector<std::string> own = option_names(*command);
+    for (const std::string& word : left_over) {
+      if (own.size() <= 1 || word.size() < 2 || word[0] != '-') continue;
+      const std::string name = word.substr(0, word.find('='));
+      return problem(
+          name, "unknown option of 'auvsim " + command_name + "'; " + suggestion(name, own, true));
+    }
     for (const std::string& word : left_over) {
       if (word.empty() || word[0] == '-') continue;
       return problem("", "unknown command '" + word + "' of 'auvsim " + command_name + "'; " +
@@ -298,6 +331,18 @@ CommandLine parse_command_line(int argc, char** argv) {
                         [options] { return campaign_report_command(options->campaign_report); });
   commands.emplace_back(campaign.rerun,
                         [options] { return campaign_rerun_command(options->campaign_rerun); });
+  // `tune report` before `tune`: both are parsed when the report is asked for.
+  const auto [tune, tune_report] = add_tune(app, o.tune, o.tune_report);
+  commands.emplace_back(tune_report,
+                        [options] { return tune_report_command(options->tune_report); });
+  commands.emplace_back(tune, [options] {
+    if (options->tune.tuning_path.empty()) {
+      throw InputError("command line", 0, "tuning_file",
+                       "missing: give a tuning file (auvsim tune FILE --store STORE) or a "
+                       "command of 'auvsim tune': report");
+    }
+    return tune_command(options->tune);
+  });
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

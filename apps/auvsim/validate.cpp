@@ -1,7 +1,8 @@
-// auvsim validate FILE: check a vehicle, scenario, profile or campaign file, run nothing.
+// auvsim validate FILE: check a vehicle, scenario, profile, campaign or tuning file, run nothing.
 #include <fmt/format.h>
 
 #include "auvsim/campaign/campaign_file.hpp"
+#include "auvsim/campaign/tuning.hpp"
 #include "auvsim/io/file_kind.hpp"
 #include "auvsim/io/profile_file.hpp"
 #include "auvsim/io/scenario_file.hpp"
@@ -46,6 +47,20 @@ int validate_command(const ValidateOptions& options) {
           "{}: valid campaign '{}' ({} samples x {} arms, {} varied parameters, base "
           "scenario '{}')\n",
           path, spec.name, spec.samples, spec.arms.size(), spec.variations.size(), spec.base.name);
+      break;
+    }
+    case FileKind::tuning: {
+      const campaign::TuningSpec spec = campaign::load_tuning(path);
+      fmt::print(
+          "{}: valid tuning '{}' ({} variables, {} with a budget of {} evaluations{}, {} training "
+          "and {} test samples, base scenario '{}')\n",
+          path, spec.name, spec.variables.size(), spec.optimiser.algorithm,
+          spec.optimiser.evaluations,
+          spec.optimiser.polish.empty()
+              ? std::string()
+              : fmt::format(" + {} of {}", spec.optimiser.polish_evaluations,
+                            spec.optimiser.polish),
+          spec.training.samples, spec.test.samples, spec.training.base.name);
       break;
     }
   }

@@ -92,7 +92,8 @@ std::string damaged_message(const std::string& path, const std::string& problem)
          path + " .recover) and run the campaign into a new store";
 }
 
-ReadOnlyDatabase::ReadOnlyDatabase(const std::string& path) : path_(path) {
+ReadOnlyDatabase::ReadOnlyDatabase(const std::string& path, std::string kind)
+    : path_(path), kind_(std::move(kind)) {
   const auto open = [&](const std::string& name, int flags) {
     sqlite3_close(db_);
     db_ = nullptr;
@@ -119,7 +120,8 @@ ReadOnlyDatabase::ReadOnlyDatabase(const std::string& path) : path_(path) {
                        "journal (" +
                        path +
                        "-wal), which only a user who can write the folder "
-                       "folds in (any campaign report there does)");
+                       "folds in (any " +
+                       kind_ + " report there does)");
     }
     // No writer's journal: the file alone is the whole store and no writer is active (one
     // would have its journal beside it), so it is read as an immutable file.
@@ -131,7 +133,7 @@ ReadOnlyDatabase::ReadOnlyDatabase(const std::string& path) : path_(path) {
     sqlite3_close(db_);
     db_ = nullptr;
     if (!database) {
-      throw StoreError(path + ": is not an auvsim campaign store (not an SQLite database)");
+      throw StoreError(path + ": is not an auvsim " + kind_ + " store (not an SQLite database)");
     }
     throw StoreError(damaged_message(path, problem));
   }

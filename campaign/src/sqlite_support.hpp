@@ -126,20 +126,21 @@ std::string damaged_message(const std::string& path, const std::string& problem)
 /// closed the store and left its journal (-wal) behind, which only a writer can fold in.
 class ReadOnlyDatabase {
  public:
-  explicit ReadOnlyDatabase(const std::string& path);
+  /// `kind` names the store in messages: "campaign", "tuning".
+  explicit ReadOnlyDatabase(const std::string& path, std::string kind = "campaign");
   ~ReadOnlyDatabase() { sqlite3_close(db_); }
   ReadOnlyDatabase(const ReadOnlyDatabase&) = delete;
   ReadOnlyDatabase& operator=(const ReadOnlyDatabase&) = delete;
 
   /// Runs `sql` and calls `row(statement)` for every row. A statement that does not prepare
-  /// (a table or column missing) means the file is not a campaign store; a step that fails
+  /// (a table or column missing) means the file is not a store of its kind; a step that fails
   /// part way (a damaged page) is an error, never the end of the rows.
   template <class Row>
   void query(const std::string& sql, Row row) const {
     sqlite3_stmt* statement = nullptr;
     if (sqlite3_prepare_v2(db_, sql.c_str(), -1, &statement, nullptr) != SQLITE_OK) {
       const std::string message = sqlite3_errmsg(db_);
-      throw StoreError(path_ + ": is not an auvsim campaign store (" + message + ")");
+      throw StoreError(path_ + ": is not an auvsim " + kind_ + " store (" + message + ")");
     }
     int rc = SQLITE_ROW;
     try {
@@ -154,6 +155,7 @@ class ReadOnlyDatabase {
 
  private:
   std::string path_;
+  std::string kind_;
   sqlite3* db_ = nullptr;
 };
 

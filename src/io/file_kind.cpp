@@ -12,7 +12,8 @@ namespace auvsim {
 namespace {
 /// In the order of FileKind's values.
 const std::vector<std::string>& file_kind_names() {
-  static const std::vector<std::string> names{"vehicle", "scenario", "profile", "campaign"};
+  static const std::vector<std::string> names{"vehicle", "scenario", "profile", "campaign",
+                                              "tuning"};
   return names;
 }
 }  // namespace
@@ -36,6 +37,7 @@ FileKind kind_of(const toml::table& root, const std::string& path) {
                          suggestion(name.value_or(""), kinds, true));
   }
   if (root.get_as<toml::table>("body") != nullptr) return FileKind::vehicle;
+  if (root.contains("variables") || root.contains("optimiser")) return FileKind::tuning;
   if (root.contains("arms") || (root.contains("scenario") && root.contains("samples"))) {
     return FileKind::campaign;
   }

@@ -1,7 +1,8 @@
 // What kind of auvsim file a TOML file is, decided from its parsed structure (or from a
-// declared top-level `kind = "vehicle" | "scenario" | "profile" | "campaign"`), never from a
-// text search:
+// declared top-level `kind = "vehicle" | "scenario" | "profile" | "campaign" | "tuning"`), never
+// from a text search:
 //   vehicle:  a [body] table;
+//   tuning:   a `variables` or an [optimiser] table (docs/tuning-format.md);
 //   campaign: an `arms` key, or `scenario` and `samples` keys (docs/campaign-format.md);
 //   scenario: a `vehicle` key and a [heading] or [depth] table with a `controller` or
 //             `reference` (a scenario's axes are more than gain tables);
@@ -15,7 +16,7 @@
 
 namespace auvsim {
 
-enum class FileKind { vehicle, scenario, profile, campaign };
+enum class FileKind { vehicle, scenario, profile, campaign, tuning };
 
 const char* to_string(FileKind kind);
 

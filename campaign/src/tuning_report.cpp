@@ -1,0 +1,216 @@
+// The report of a tuning store (tuning.hpp): its outcome, the test comparison as a campaign's
+// contents, the evaluations as CSV and the markdown report.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "auvsim/campaign/tuning.hpp"
+#include "auvsim/core/text.hpp"
+
+namespace auvsim::campaign {
+
+namespace {
+
+bool on_training(EvaluationPhase phase) {
+  return phase != EvaluationPhase::test_start && phase != EvaluationPhase::test_best;
+}
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+}
+
+/// The evaluation whose runs `e` are (itself, or the one it is the same as).
+const TuningEvaluation& with_runs(const TuningStoreContents& store, const TuningEvaluation& e) {
+  return e.same_as ? store.evaluations.at(*e.same_as) : e;
+}
+
+std::string number(double x) {
+  if (std::isnan(x)) return "—";
+  return fmt::format("{:.4g}", x);
+}
+
+}  // namespace
+
+TuningOutcome outcome_of(const TuningStoreContents& store) {
+  TuningOutcome out;
+  std::vector<double> start;
+  for (const TuningVariable& v : store.bounds) start.push_back(v.start);
+  for (const TuningEvaluation& e : store.evaluations) {
+    if (on_training(e.phase)) {
+      if (!out.best_train || e.objective < store.evaluations[*out.best_train].objective) {
+        out.best_train = e.index;
+      }
+      if (!out.start_train && same_bits(e.x, start)) out.start_train = e.index;
+    }
+    if (e.phase == EvaluationPhase::test_start) out.start_test = e.index;
+    if (e.phase == EvaluationPhase::test_best) out.best_test = e.index;
+  }
+  return out;
+}
+
+std::optional<StoreContents> test_comparison(const TuningStoreContents& store) {
+  const TuningOutcome outcome = outcome_of(store);
+  if (!outcome.start_test || !outcome.best_test) return std::nullopt;
+  StoreContents c;
+  c.name = store.name + " (test samples)";
+  c.version = store.version;
+  c.samples = store.test_samples;
+  c.arms = {"tuned", "start"};  // the pairs' a is the tuned: a − b is tuned − start
+  const auto& names = metric_names();
+  // The metrics the runs fill (not a path's where the arm follows none).
+  for (const std::string& m : store.metrics) {
+    const auto i =
+        static_cast<std::size_t>(std::find(names.begin(), names.end(), m) - names.begin());
+    for (const RunRecord& r : with_runs(store, store.evaluations.at(*outcome.start_test)).runs) {
+      if (i < names.size() && r.status == RunStatus::ok &&
+          !std::isnan(metric_values(r.metrics)[i])) {
+        c.metrics.push_back(m);
+        break;
+      }
+    }
+  }
+  c.draws.assign(c.samples, {});
+  for (std::uint64_t index : {*outcome.best_test, *outcome.start_test}) {
+    const TuningEvaluation& e = with_runs(store, store.evaluations.at(index));
+    std::vector<std::vector<double>> values(c.samples,
+                                            std::vector<double>(c.metrics.size(), kNoValue));
+    std::vector<std::string> status(c.samples);
+    for (const RunRecord& r : e.runs) {
+      if (r.sample >= c.samples) continue;
+      status[r.sample] = to_string(r.status);
+      if (r.status != RunStatus::ok) continue;
+      const std::vector<double> all = metric_values(r.metrics);
+      for (std::size_t k = 0; k < c.metrics.size(); ++k) {
+        const auto m = std::find(names.begin(), names.end(), c.metrics[k]);
+        values[r.sample][k] = all[static_cast<std::size_t>(m - names.begin())];
+      }
+    }
+    c.values.push_back(std::move(values));
+    c.status.push_back(std::move(status));
+  }
+  return c;
+}
+
+std::string tuning_evaluations_csv(const TuningStoreContents& store) {
+  std::string out = "evaluation,phase,objective,best_so_far,diverged,wall_s";
+  for (const std::string& v : store.variables) out += "," + v;
+  for (const std::string& s : store.statistics) out += ",\"" + s + "\"";
+  out += "\n";
+  double best = std::nan("");
+  const auto text = [](double x) { return std::isnan(x) ? std::string() : fmt::format("{}", x); };
+  for (const TuningEvaluation& e : store.evaluations) {
+    if (on_training(e.phase) && !(best <= e.objective)) best = e.objective;
+    out += fmt::format("{},{},{},{},{},{}", e.index, to_string(e.phase), text(e.objective),
+                       text(best), e.diverged, text(e.wall_s));
+    for (double x : e.x) out.append(",").append(text(x));
+    for (double s : e.statistics) out.append(",").append(text(s));
+    out += "\n";
+  }
+  return out;
+}
+
+std::string tuning_report_markdown(const TuningStoreContents& store, const std::string& store_path,
+                                   const std::string& command) {
+  const TuningOutcome outcome = outcome_of(store);
+  std::string md = "# Tuning '" + store.name + "'\n\n";
+  md += "Made by `" + command + "` from the store `" + store_path + "` (tuning file " +
+        (store.file.empty() ? std::string("built in code") : "`" + store.file + "`") + ", auvsim " +
+        store.version + ").\n\n";
+  std::uint64_t computed = 0;
+  double wall = 0;
+  for (const TuningEvaluation& e : store.evaluations) {
+    if (!e.same_as) ++computed;
+    wall += std::isnan(e.wall_s) ? 0 : e.wall_s;
+  }
+  md += fmt::format(
+      "Algorithm {}, budget {} evaluations; {} evaluations stored ({} run, the others the same "
+      "point asked again), {} training and {} test samples; {:.1f} s of evaluations. ",
+      store.algorithm, store.budget, store.evaluations.size(), computed, store.training_samples,
+      store.test_samples, wall);
+  md +=
+      store.finished_utc.empty()
+          ? std::string("**Not finished**: the same `auvsim tune` command resumes it.\n\n")
+          : "Finished " + store.finished_utc + " (NLopt: " + store.stop_reason +
+                (store.polish_stop_reason.empty() ? "" : ", polish: " + store.polish_stop_reason) +
+                ").\n\n";
+
+  md += "## Variables\n\n";
+  md += markdown_table_header({"variable", "scale", "min", "max", "start", "best"});
+  for (std::size_t k = 0; k < store.variables.size(); ++k) {
+    const TuningVariable& v = store.bounds.at(k);
+    const std::string best =
+        outcome.best_train ? fmt::format("{:.6g}", store.evaluations[*outcome.best_train].x[k])
+                           : "—";
+    md +=
+        fmt::format("| {} | {} | {:g} | {:g} | {:.6g} | {} |\n", v.key,
+                    v.scale == VariableScale::log ? "log" : "linear", v.min, v.max, v.start, best);
+  }
+
+  md += "\n## Objective: start and best, training and test\n\n";
+  md +=
+      "J and each of its statistics at the start point and at the best training point, on "
+      "the training samples and on the held-out test samples (the generalisation gap: test "
+      "minus training).\n\n";
+  md += markdown_table_header(
+      {"quantity", "start, training", "best, training", "start, test", "best, test"});
+  const auto cell = [&](const std::optional<std::uint64_t>& index, std::size_t statistic) {
+    if (!index) return std::string("—");
+    const TuningEvaluation& e = store.evaluations.at(*index);
+    return number(statistic == 0 ? e.objective : e.statistics.at(statistic - 1));
+  };
+  for (std::size_t s = 0; s <= store.statistics.size(); ++s) {
+    md += "| " + (s == 0 ? std::string("**J**") : store.statistics[s - 1]) + " | " +
+          cell(outcome.start_train, s) + " | " + cell(outcome.best_train, s) + " | " +
+          cell(outcome.start_test, s) + " | " + cell(outcome.best_test, s) + " |\n";
+  }
+  const auto diverged = [&](const std::optional<std::uint64_t>& index) {
+    return index ? std::to_string(store.evaluations.at(*index).diverged) : std::string("—");
+  };
+  md += "| runs diverged or failed | " + diverged(outcome.start_train) + " | " +
+        diverged(outcome.best_train) + " | " + diverged(outcome.start_test) + " | " +
+        diverged(outcome.best_test) + " |\n";
+
+  if (const std::optional<StoreContents> test = test_comparison(store)) {
+    const CampaignReport report = analyse(*test);
+    md += "\n## Paired comparison on the test samples: tuned against start\n\n";
+    md +=
+        "Each test sample run with both gain sets (the campaign report's statistics: a negative "
+        "mean difference means the tuned gains do better; lower is better for every "
+        "metric).\n\n";
+    md += markdown_table_header({"metric", "pairs", "mean tuned − start", "95 % CI", "tuned wins",
+                                 "Wilcoxon p", "rank-biserial"});
+    for (const PairedComparison& c : report.comparisons) {
+      if (c.arm_a != "tuned") continue;
+      md += fmt::format(
+          "| {} | {} | {} | [{}, {}] | {} | {} | {} |\n", c.metric, c.pairs,
+          number(c.mean_difference), number(c.difference_ci.low), number(c.difference_ci.high),
+          std::isnan(c.win_rate_a) ? "—" : fmt::format("{:.0f} %", 100 * c.win_rate_a),
+          number(c.wilcoxon_p), number(c.rank_biserial));
+    }
+  }
+
+  md += "\n## Convergence\n\n";
+  md += markdown_table_header({"evaluations", "best J so far", "at"});
+  double best = std::nan("");
+  std::uint64_t at = 0, shown = 0, count = 0;
+  for (const TuningEvaluation& e : store.evaluations) {
+    if (!on_training(e.phase)) continue;
+    ++count;
+    if (!(best <= e.objective)) {
+      best = e.objective;
+      at = e.index;
+    }
+    // Powers of two and the last: a few rows whatever the budget.
+    if ((count & (count - 1)) == 0 || e.index + 1 == store.evaluations.size() ||
+        e.index + 1 == outcome.start_test.value_or(store.evaluations.size())) {
+      if (count != shown) md += fmt::format("| {} | {} | {} |\n", count, number(best), at);
+      shown = count;
+    }
+  }
+  return md;
+}
+
+}  // namespace auvsim::campaign
