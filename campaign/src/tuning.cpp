@@ -172,7 +172,10 @@ Score score_runs(const Objective& objective, const std::vector<RunRecord>& runs)
     auto [it, added] = sorted.try_emplace(m);
     if (added) {
       for (const RunRecord& r : runs) {
-        if (r.status == RunStatus::ok) it->second.push_back(metric_values(r.metrics)[m]);
+        // A finished run whose metric is undefined (NaN) has no value to count.
+        if (r.status != RunStatus::ok) continue;
+        const double v = metric_values(r.metrics)[m];
+        if (!std::isnan(v)) it->second.push_back(v);
       }
       std::sort(it->second.begin(), it->second.end());
     }

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# `auvsim validate` accepts every shipped scenario, vehicle and profile file, from any working
+# `auvsim validate` accepts every shipped scenario, vehicle, profile, campaign and tuning file, from any working
 # folder, and tells their kind from their tables (not from a text search).
 set -euo pipefail
 bin="$1"; src="$2"
@@ -10,7 +10,7 @@ cd "$tmp"  # paths inside scenarios are relative to the file, not to the working
 count=0
 for file in "$src"/data/scenarios/*.toml "$src"/data/scenarios/remus100/*.toml "$src"/data/scenarios/paths/*.toml \
   "$src"/data/vehicles/*.toml "$src"/data/profiles/*.toml \
-  "$src"/data/profiles/experiments/*.toml "$src"/data/campaigns/*.toml; do
+  "$src"/data/profiles/experiments/*.toml "$src"/data/campaigns/*.toml "$src"/data/tuning/*.toml; do
   out=$("$bin" validate "$file" 2>&1) || fail "validate $file exited $?: $out"
   grep -q "valid" <<<"$out" || fail "validate $file printed: $out"
   count=$((count + 1))
@@ -25,6 +25,9 @@ grep -q "valid profile 'calibrated'" <<<"$out" || fail "calibrated not reported 
 out=$("$bin" validate "$src/data/campaigns/currents.toml")
 grep -q "valid campaign 'currents' (500 samples x 3 arms, 3 varied" <<<"$out" ||
   fail "currents not reported as a campaign: $out"
+out=$("$bin" validate "$src/data/tuning/sprite200-case4-heading-bismc.toml")
+grep -q "valid tuning 'sprite200-case4-heading-bismc' (4 variables, crs2" <<<"$out" ||
+  fail "a shipped tuning not reported as a tuning: $out"
 
 # The kind comes from the parsed structure: spacing inside a table header, dotted keys, and a
 # comment that mentions [body] do not fool it; a declared kind wins.

@@ -11,9 +11,10 @@
 //          + divergence_penalty · (runs that diverged or failed) / samples
 //
 // S a statistic (mean, median, p<q>, worst, best, std) of metric m over the training runs that
-// finished (a diverged run has no metrics to count); with no finished run the statistics are
-// NaN and J = divergence_penalty. Every evaluation runs the same training samples (common
-// random numbers), so J is a deterministic function of x, the same on any number of threads.
+// finished (a diverged run has no metrics to count, nor a finished run whose metric is NaN);
+// with no finished run the statistics are NaN and J = divergence_penalty. Every evaluation
+// runs the same training samples (common random numbers), so J is a deterministic function of
+// x, the same on any number of threads.
 // Constraints S_c(m_c) ≤ max_c are handed to algorithms that take them (COBYLA, ISRES).
 //
 // Data flow: TuningSpec ─▶ the optimiser asks for x ─▶ (replayed from the store, or) one

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# The fair comparison (docs/fair-comparison.md, which this script writes whole; never edit it by
+# hand): every tuning of data/tuning/ run by `auvsim tune` into results/fair/NAME.sqlite, its
+# report and figures in results/fair/NAME/, then per study one campaign of the start and tuned
+# gains on the test samples (results/fair/test-STUDY*). After a Release build
+# (cmake --preset release && cmake --build --preset release). A rerun resumes every store (a
+# finished one replays at once); pass --new to start them again.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+auvsim=./build/release/auvsim
+[ -x "$auvsim" ] || { echo "error: $auvsim not built: cmake --preset release && cmake --build --preset release" >&2; exit 1; }
+new=()
+[ "${1:-}" = "--new" ] && new=(--new)
+out=results/fair
+mkdir -p "$out"
+for f in data/tuning/*.toml; do
+  name=$(basename "$f" .toml)
+  t0=$SECONDS
+  "$auvsim" tune "$f" --store "$out/$name.sqlite" "${new[@]}" --quiet >/dev/null
+  echo "$name: $((SECONDS - t0)) s"
+  "$auvsim" tune report "$out/$name.sqlite" --out "$out/$name" >/dev/null
+  /usr/bin/python3 tools/auvsim_tune_plot.py "$out/$name" >/dev/null
+done
+/usr/bin/python3 scripts/fair_comparison.py campaigns "$out"
+for c in "$out"/test-*.toml; do
+  study=$(basename "$c" .toml)
+  "$auvsim" campaign run "$c" --store "$out/$study.sqlite" --new --quiet
+  "$auvsim" campaign report "$out/$study.sqlite" --out "$out/$study" >/dev/null
+done
+/usr/bin/python3 scripts/fair_comparison.py doc "$out" docs/fair-comparison.md
