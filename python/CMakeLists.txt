@@ -13,7 +13,7 @@ find_package(pybind11 2.10 CONFIG REQUIRED)
 set(AUVSIM_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/auvsim)
 # NO_EXTRAS: no link-time optimisation (the hot code is in the static library, and LTO of the
 # module took a minute of every build).
-pybind11_add_module(auvsim_python MODULE NO_EXTRAS src/module.cpp)
+pybind11_add_module(auvsim_python MODULE NO_EXTRAS src/module.cpp src/tuning_bindings.cpp)
 set_target_properties(auvsim_python PROPERTIES OUTPUT_NAME _auvsim
   LIBRARY_OUTPUT_DIRECTORY ${AUVSIM_PYTHON_PACKAGE_DIR})
 target_link_libraries(auvsim_python PRIVATE auvsim::auvsim auvsim_campaign auvsim_warnings

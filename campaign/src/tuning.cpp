@@ -606,6 +606,14 @@ class Driver {
       }
       const Score score = score_runs(spec_.objective, e.runs);
       e.objective = score.objective;
+      if (options_.objective) {
+        e.objective = options_.objective(e.runs);
+        if (!std::isfinite(e.objective)) {
+          throw std::invalid_argument("tune: the caller's objective returned " +
+                                      number_text(e.objective) + " at evaluation " +
+                                      std::to_string(e.index) + "; it must be finite");
+        }
+      }
       e.statistics = score.statistics;
       e.diverged = score.diverged;
       e.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();

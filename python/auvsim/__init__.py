@@ -54,6 +54,7 @@ from ._auvsim import (  # noqa: F401  (re-exported)
     SmcHeadingGains,
     StoreError,
     ThrusterParams,
+    Tuning,
     Vehicle,
     YawModel,
     autopilot_view,
@@ -75,14 +76,14 @@ __all__ = [
     "NativeHeadingController", "PitchModel", "Plant", "PlantSnapshot", "ReferenceSample",
     "RigidBody", "Scenario", "ServoParams", "SimulationError", "SimulationResult", "Simulator",
     "SixDofVehicle", "SmcDepthGains", "SmcHeadingGains", "StoreError", "ThrusterParams", "Trace",
-    "Vehicle", "YawModel", "autopilot_view", "campaign_from_dict", "campaign_report",
+    "Tuning", "Vehicle", "YawModel", "autopilot_view", "campaign_from_dict", "campaign_report",
     "controller_families", "depth_controller", "guidance_laws", "heading_controller",
-    "lawnmower_path", "line_path", "load_campaign", "load_scenario",
+    "lawnmower_path", "line_path", "load_campaign", "load_scenario", "load_tuning",
     "load_scenario_with_plant", "load_six_dof_vehicle", "load_vehicle", "manoeuvre_report",
     "read_store", "read_store_dataframe", "register_controller_family",
     "register_guidance_law", "run_campaign", "scenario_from_dict",
     "scenario_parameters", "simulate", "simulate_six_dof", "state_layout", "trace_columns",
-    "vehicle_from_dict", "with_six_dof_plant", "wrap_angle",
+    "tune", "tuning_from_dict", "tuning_report", "tuning_store", "vehicle_from_dict", "with_six_dof_plant", "wrap_angle",
 ]
 
 
@@ -522,6 +523,46 @@ def campaign_report(store: str) -> Dict[str, Any]:
     p95, worst), paired comparisons, worst samples, sensitivities; None where a statistic does
     not exist (an arm with no finished run)."""
     return _json.loads(_auvsim.campaign_report_json(_os.fspath(store)))
+
+
+# --- tuning -----------------------------------------------------------------------------------
+
+def load_tuning(path: str) -> Tuning:
+    """Reads and checks a tuning file (docs/tuning-format.md). Raises InputError."""
+    return _auvsim.load_tuning(_os.fspath(path))
+
+
+def tuning_from_dict(data: Mapping[str, Any], base_dir: str = ".") -> Tuning:
+    """A tuning from a dict laid out as a tuning file; its `scenario` path is relative to
+    base_dir."""
+    return _from_dict(_auvsim.tuning_from_toml, data, base_dir)
+
+
+def tune(tuning: Any, store: str, threads: int = 0, new: bool = False,
+         progress: Optional[Callable[[int, int, float, float], None]] = None,
+         objective: Optional[Callable[[Dict[str, Any]], float]] = None) -> dict:
+    """Tunes (or resumes the tuning in `store` of) a Tuning or a tuning file's path, as `auvsim
+    tune` does; threads=0 uses every core. `progress(done, budget, J, best J)` is called after
+    each evaluation. `objective(runs)`, where given, is J in place of the file's formula: `runs`
+    holds one row per sample of the evaluation (numpy arrays: sample, status, every metric, NaN
+    where a run did not finish), and it returns a finite float; the store knows it by its name
+    and source. Ctrl-C stops after the evaluation in flight (stored; the same call resumes).
+    Returns every evaluation (evaluation, phase, objective, x, statistics, diverged, wall_s,
+    same_as), the best, the start and best on test, and the best gains as TOML text."""
+    if not isinstance(tuning, Tuning):
+        tuning = load_tuning(_os.fspath(tuning))
+    return _auvsim.tune(tuning, _os.fspath(store), threads, new, progress, objective)
+
+
+def tuning_store(store: str) -> Dict[str, Any]:
+    """A tuning store read back: its evaluations (each with its runs as numpy columns) and the
+    indices of the start and best points on training and test."""
+    return _auvsim.tuning_store(_os.fspath(store))
+
+
+def tuning_report(store: str) -> str:
+    """The markdown of `auvsim tune report STORE`."""
+    return _auvsim.tuning_report(_os.fspath(store))
 
 
 def manoeuvre_report(vehicle: SixDofVehicle, turning_rudders_deg=(10.0, 20.0),

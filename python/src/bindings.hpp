@@ -168,4 +168,7 @@ py::class_<P> bind_parameter_struct(py::module_& m, const char* name, const std:
   return cls;
 }
 
+/// The tuning functions and class (tuning_bindings.cpp).
+void add_tuning_bindings(py::module_& m);
+
 }  // namespace auvsim::python

@@ -1776,4 +1776,5 @@ PYBIND11_MODULE(_auvsim, m) {
       py::arg("store"));
   m.def("store_columns", &store_columns, py::arg("path"));
   m.def("campaign_metric_names", &campaign::metric_names);
+  add_tuning_bindings(m);
 }

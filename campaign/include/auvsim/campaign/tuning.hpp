@@ -216,6 +216,11 @@ struct TuneOptions {
   std::function<void(const TuningProgress&)> progress;
   /// Polled after each evaluation is committed; true ends the tuning there (resumable).
   std::function<bool()> stop_requested;
+  /// J from the caller over an evaluation's runs (one per sample, in sample order) in place
+  /// of the objective's formula (whose statistics are still computed and stored): an
+  /// objective written elsewhere, Python's. It must be finite. The store cannot tell it from
+  /// the file's: give the spec a fingerprint part that names it.
+  std::function<double(const std::vector<RunRecord>&)> objective;
   /// Runs the samples of an evaluation in place of run_conditions (same arguments, one record
   /// per sample in sample order): a caller's own model, for tests against an analytic optimum.
   /// The store cannot tell such runs from the simulator's: keep their stores apart.
