@@ -37,7 +37,24 @@ bool mpi_launched() {
 
 namespace {
 
-enum Tag : int { kRequest = 1, kResult = 2, kWork = 3, kStop = 4 };
+enum Tag : int {
+  kRequest = 1,
+  kResult = 2,
+  kWork = 3,
+  kStop = 4,
+  kEvaluate = 5,  ///< tuning: the point of the next evaluation (a flag and the variables)
+  kTuningDone = 6,
+};
+
+/// A sink that keeps an evaluation's records by sample.
+class SampleOrderSink final : public CampaignSink {
+ public:
+  explicit SampleOrderSink(std::uint64_t samples) : runs_(samples) {}
+  void on_result(const SampleDraw& draw, const RunRecord& record) override {
+    runs_.at(draw.index) = record;
+  }
+  std::vector<RunRecord> runs_;
+};
 
 void put(std::string& out, const void* data, std::size_t size) {
   out.append(static_cast<const char*>(data), size);
@@ -225,6 +242,57 @@ std::size_t run_campaign_mpi(const CampaignSpec& spec, const std::vector<RunKey>
   return compute(spec);
 }
 
+std::function<std::vector<RunRecord>(const TuningSpec&, const CampaignSpec&,
+                                     const std::vector<double>&, unsigned)>
+tuning_runs_mpi(const std::function<bool()>& stop_requested, bool lockstep) {
+  return [stop_requested, lockstep](const TuningSpec& spec, const CampaignSpec& conditions,
+                                    const std::vector<double>& x, unsigned) {
+    int size = 1;
+    MPI_Comm_size(MPI_COMM_WORLD, &size);
+    // First word: 1 on the training conditions, 0 on the test's; then x, bit for bit.
+    std::vector<double> message{&conditions == &spec.training ? 1.0 : 0.0};
+    message.insert(message.end(), x.begin(), x.end());
+    for (int rank = 1; rank < size; ++rank) {
+      MPI_Send(message.data(), static_cast<int>(message.size()), MPI_DOUBLE, rank, kEvaluate,
+               MPI_COMM_WORLD);
+    }
+    const CampaignSpec at = conditions_at(spec, conditions, x);
+    SampleOrderSink sink(at.samples);
+    // Stopping is the tuning's, between evaluations: an evaluation always runs whole.
+    (void)stop_requested;
+    if (lockstep) (void)preferred_lane_body();
+    coordinate(at, all_runs(at), sink, {}, size, lockstep ? kPlantLanes : 1);
+    return std::move(sink.runs_);
+  };
+}
+
+void serve_tuning_mpi(const TuningSpec& spec) {
+  std::vector<double> message;
+  for (;;) {
+    MPI_Status status;
+    MPI_Probe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
+    int count = 0;
+    MPI_Get_count(&status, MPI_DOUBLE, &count);
+    message.resize(static_cast<std::size_t>(count));
+    MPI_Recv(message.data(), count, MPI_DOUBLE, 0, status.MPI_TAG, MPI_COMM_WORLD,
+             MPI_STATUS_IGNORE);
+    if (status.MPI_TAG == kTuningDone) return;
+    if (status.MPI_TAG != kEvaluate || message.size() != spec.variables.size() + 1) {
+      throw std::runtime_error("tuning MPI: an unexpected message from rank 0");
+    }
+    const std::vector<double> x(message.begin() + 1, message.end());
+    compute(conditions_at(spec, message[0] == 1.0 ? spec.training : spec.test, x));
+  }
+}
+
+void end_tuning_mpi() {
+  int size = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  for (int rank = 1; rank < size; ++rank) {
+    MPI_Send(nullptr, 0, MPI_DOUBLE, rank, kTuningDone, MPI_COMM_WORLD);
+  }
+}
+
 #else
 
 MpiSession::MpiSession() {
@@ -238,6 +306,15 @@ std::size_t run_campaign_mpi(const CampaignSpec&, const std::vector<RunKey>&, Ca
                              const std::function<bool()>&, bool) {
   throw std::runtime_error("this is the auvsim without MPI: run auvsim-mpi under mpirun");
 }
+std::function<std::vector<RunRecord>(const TuningSpec&, const CampaignSpec&,
+                                     const std::vector<double>&, unsigned)>
+tuning_runs_mpi(const std::function<bool()>&, bool) {
+  throw std::runtime_error("this is the auvsim without MPI: run auvsim-mpi under mpirun");
+}
+void serve_tuning_mpi(const TuningSpec&) {
+  throw std::runtime_error("this is the auvsim without MPI: run auvsim-mpi under mpirun");
+}
+void end_tuning_mpi() {}
 
 #endif
 

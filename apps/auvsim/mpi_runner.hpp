@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "auvsim/campaign/campaign.hpp"
+#include "auvsim/campaign/tuning.hpp"
 
 namespace auvsim::campaign {
 
@@ -48,5 +49,15 @@ class MpiSession {
 std::size_t run_campaign_mpi(const CampaignSpec& spec, const std::vector<RunKey>& todo,
                              CampaignSink* sink, const std::function<bool()>& stop_requested,
                              bool lockstep = true);
+
+/// Tuning under mpirun (at least two ranks): rank 0 runs `tune` with these run_samples, which
+/// hand each evaluation's point to the other ranks and its runs out over them as
+/// run_campaign_mpi does; the other ranks call serve_tuning_mpi with the same spec until rank
+/// 0 calls end_tuning_mpi. An evaluation's runs are the same bits as on threads.
+std::function<std::vector<RunRecord>(const TuningSpec&, const CampaignSpec&,
+                                     const std::vector<double>&, unsigned)>
+tuning_runs_mpi(const std::function<bool()>& stop_requested, bool lockstep = true);
+void serve_tuning_mpi(const TuningSpec& spec);
+void end_tuning_mpi();
 
 }  // namespace auvsim::campaign

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <thread>
 
 #include "auvsim/campaign/tuning.hpp"
@@ -13,6 +14,7 @@
 #include "auvsim/core/text.hpp"
 #include "auvsim/io/outputs.hpp"
 #include "command.hpp"
+#include "mpi_runner.hpp"
 
 namespace auvsim::cli {
 
@@ -81,20 +83,14 @@ std::string values_text(const campaign::TuningSpec& spec, const std::vector<doub
 
 }  // namespace
 
-int tune_command(const TuneOptions& o) {
-  if (o.store_path.empty()) {
-    throw InputError("command line", 0, "--store",
-                     "missing: name the tuning's store, e.g. --store results/tuning.sqlite (its "
-                     "folder is made if missing; the same command resumes it)");
-  }
-  if (o.threads > campaign::kMaxCampaignThreads) {
-    throw InputError("command line", 0, "--threads",
-                     "must be at most " + std::to_string(campaign::kMaxCampaignThreads) + ", got " +
-                         std::to_string(o.threads));
-  }
-  const campaign::TuningSpec spec = campaign::load_tuning(o.tuning_path);
-  const unsigned threads =
-      o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+/// What the threaded and the MPI tuning share: the header line, the progress, the tuning with
+/// `run_samples` (empty: the threads'), the summary and the best gains. Returns the status.
+int run_tuning(const TuneOptions& o, const campaign::TuningSpec& spec, unsigned threads,
+               const std::string& workers,
+               std::function<std::vector<campaign::RunRecord>(const campaign::TuningSpec&,
+                                                              const campaign::CampaignSpec&,
+                                                              const std::vector<double>&, unsigned)>
+                   run_samples) {
   if (!o.quiet) {
     note(fmt::format(
         "tuning '{}': {} variables, {} on {} training samples (budget {} evaluations{}), then "
@@ -104,7 +100,7 @@ int tune_command(const TuneOptions& o) {
         spec.optimiser.polish.empty()
             ? std::string()
             : fmt::format(" + {} of {}", spec.optimiser.polish_evaluations, spec.optimiser.polish),
-        spec.test.samples, counted(threads, "thread")));
+        spec.test.samples, workers));
   }
   TuningProgressLine progress(o.quiet);
   campaign::TuneOptions options;
@@ -113,7 +109,7 @@ int tune_command(const TuneOptions& o) {
   options.version = AUVSIM_VERSION;
   options.progress = [&](const campaign::TuningProgress& p) { progress.show(p); };
   options.stop_requested = [] { return graceful_stop_requested() != 0; };
-  enable_graceful_stop();
+  options.run_samples = std::move(run_samples);
   const auto began = std::chrono::steady_clock::now();
   const campaign::TuningResult result = campaign::tune(spec, o.store_path, options);
   progress.end();
@@ -148,6 +144,67 @@ int tune_command(const TuneOptions& o) {
   const std::string fragment = campaign::best_gains_toml(spec, best.x);
   std::fwrite(fragment.data(), 1, fragment.size(), stdout);
   return 0;
+}
+
+/// `auvsim-mpi tune` under mpirun -n K (K ≥ 2): rank 0 tunes and writes the store, every
+/// evaluation's runs spread over the other ranks; an error on any rank ends all (MPI_Abort).
+int tune_mpi(const TuneOptions& o) {
+  campaign::MpiSession mpi;
+  bool loaded = false;
+  try {
+    const campaign::TuningSpec spec = campaign::load_tuning(o.tuning_path);
+    loaded = true;
+    enable_graceful_stop();
+    if (mpi.rank() != 0) {
+      campaign::serve_tuning_mpi(spec);
+      return 0;
+    }
+    const int status = run_tuning(
+        o, spec, 1, fmt::format("{} MPI ranks ({} computing)", mpi.size(), mpi.size() - 1),
+        campaign::tuning_runs_mpi([] { return graceful_stop_requested() != 0; }));
+    campaign::end_tuning_mpi();
+    return status;
+  } catch (const std::exception& error) {
+    const ErrorReport report = report_of(error);
+    if (mpi.rank() != 0 && !loaded) {
+      // Every rank reads the same file and fails alike: rank 0 reports it and ends them all.
+      end_quietly_on_signal();
+      std::this_thread::sleep_for(std::chrono::seconds(10));
+    } else {
+      fmt::print(stderr, "error: {}{}\n",
+                 mpi.rank() == 0 ? std::string() : fmt::format("rank {}: ", mpi.rank()),
+                 report.message);
+      std::fflush(stderr);
+    }
+    campaign::MpiSession::abort(report.status);
+  }
+}
+
+int tune_command(const TuneOptions& o) {
+  if (o.store_path.empty()) {
+    throw InputError("command line", 0, "--store",
+                     "missing: name the tuning's store, e.g. --store results/tuning.sqlite (its "
+                     "folder is made if missing; the same command resumes it)");
+  }
+  if (o.threads > campaign::kMaxCampaignThreads) {
+    throw InputError("command line", 0, "--threads",
+                     "must be at most " + std::to_string(campaign::kMaxCampaignThreads) + ", got " +
+                         std::to_string(o.threads));
+  }
+  if (campaign::mpi_launched()) {
+    if (!campaign::mpi_built()) {
+      throw InputError("command line", 0, "",
+                       "started by an MPI launcher, but this is the auvsim without MPI, so every "
+                       "rank would run the whole tuning: under mpirun run auvsim-mpi, the same "
+                       "command built with MPI (built where libopenmpi-dev is installed)");
+    }
+    return tune_mpi(o);
+  }
+  const campaign::TuningSpec spec = campaign::load_tuning(o.tuning_path);
+  const unsigned threads =
+      o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+  enable_graceful_stop();
+  return run_tuning(o, spec, threads, counted(threads, "thread"), {});
 }
 
 int tune_report_command(const TuneReportOptions& o) {

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A campaign stores the same bits on 1 thread, 2 threads (auvsim) and 3 MPI ranks (auvsim-mpi
+# A campaign (and a tuning) stores the same bits on 1 thread, 2 threads (auvsim) and 3 MPI ranks (auvsim-mpi
 # under mpirun from Debian's OpenMPI; as root it needs its allow-run-as-root variables, and
 # --oversubscribe puts 3 ranks on 2 cores); auvsim without MPI refuses to run under mpirun.
 # Skipped (77) where mpirun is missing. Usage: campaign_mpi.sh AUVSIM SOURCE_DIR AUVSIM_MPI
@@ -102,4 +102,17 @@ for _ in $(seq 50); do
   sleep 0.1
 done
 ! pgrep -f "campaign run $work/long.toml" >/dev/null || { echo "ranks outlived mpirun -9"; exit 1; }
-echo "cli.campaign_mpi: ok (1 thread = 2 threads = 3 ranks, bit for bit)"
+
+# A tuning under mpirun: every evaluation's runs spread over the ranks, the same evaluations bit
+# for bit as on threads (every column of evaluations.csv but the wall time, the sixth).
+sed -e 's/^samples = 24/samples = 6/; s/^samples = 100/samples = 6/' \
+  -e 's/^evaluations = 120/evaluations = 10/; s/^polish_evaluations = 60/polish_evaluations = 4/' \
+  -e "s|^scenario = .*|scenario = \"$src/data/scenarios/case4.toml\"|" \
+  "$src/data/tuning/sprite200-case4-heading-smc.toml" >"$work/t.toml"
+"$auvsim" tune "$work/t.toml" --store "$work/t-threads.sqlite" --quiet >/dev/null
+out=$(mpirun --oversubscribe -n 3 "$auvsim_mpi" tune "$work/t.toml" --store "$work/t-mpi.sqlite" 2>&1)
+grep -q "3 MPI ranks (2 computing)" <<<"$out" || { echo "tuning not spread over ranks: $out"; exit 1; }
+for s in threads mpi; do "$auvsim" tune report "$work/t-$s.sqlite" --out "$work/t-$s" >/dev/null; done
+cmp <(cut -d, -f1-5,7- "$work/t-threads/evaluations.csv") <(cut -d, -f1-5,7- "$work/t-mpi/evaluations.csv") ||
+  { echo "a tuning under 3 MPI ranks differs from threads"; exit 1; }
+echo "cli.campaign_mpi: ok (1 thread = 2 threads = 3 ranks, bit for bit; a tuning too)"
