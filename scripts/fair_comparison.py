@@ -184,6 +184,21 @@ def at_bound(x, v):
     return " (at min)" if share < 0.005 else " (at max)" if share > 0.995 else ""
 
 
+PERFORMANCE = ROOT / "docs" / "performance.md"
+BEGIN = "<!-- tuning speed: written by scripts/fair-comparison.sh -->"
+END = "<!-- end of tuning speed -->"
+
+
+def write_speed_into_performance(lines):
+    """The speed table into docs/performance.md between its markers (the rest untouched)."""
+    text = PERFORMANCE.read_text()
+    if BEGIN not in text or END not in text:
+        sys.exit(f"error: {PERFORMANCE}: the markers of the tuning speed table are missing")
+    head, rest = text.split(BEGIN, 1)
+    _, tail = rest.split(END, 1)
+    PERFORMANCE.write_text(head + BEGIN + "\n" + "\n".join(lines).strip() + "\n" + END + tail)
+
+
 def write_doc(out: Path, doc: Path):
     studies = {}
     for t in load_tunings():
@@ -315,6 +330,24 @@ def write_doc(out: Path, doc: Path):
                    f"{' < '.join(arm_label(t) for t in ranked_j)}.", ""]
         verdicts.append((study, ranked_start, ranked_tuned, comparisons, metric))
 
+    md += ["## Speed", "",
+           "Each tuning's evaluations as its store keeps them (their own wall time, without the "
+           "process start; a resumed store keeps the times of the runs that made it), on 2 "
+           "threads; runs = the samples of the evaluations that ran (not those asking again for "
+           "a point already evaluated).", "",
+           "| tuning | evaluations | runs | s | evaluations/s | runs/s |", "|---|---|---|---|---|---|"]
+    for study in [s for s in STUDY_ORDER if s in studies] + \
+            [s for s in studies if s not in STUDY_ORDER]:
+        for t in studies[study]:
+            rows = read_evaluations(out / t["name"])
+            runs = sum(t["test"]["samples"] if r["phase"].startswith("test") else
+                       t["training"]["samples"] for r in rows if not r["same_as"])
+            wall = sum(float(r["wall_s"]) for r in rows if r["wall_s"])
+            md.append(f"| `{t['name']}` | {len(rows)} | {runs} | {wall:.1f} | "
+                      f"{len(rows) / wall:.1f} | {runs / wall:.0f} |")
+    md += [""]
+    speed = [line for line in md[md.index("## Speed") + 2:]]
+    write_speed_into_performance(speed)
     md += ["## Do the paper's claims hold when every family is tuned fairly?", ""]
     for study, ranked_start, ranked_tuned, comparisons, metric in verdicts:
         best = ranked_tuned[0]

@@ -50,7 +50,7 @@ def main() -> int:
         sys.exit(f"error: {csv_path}: not found (write it with auvsim tune report STORE --out DIR)")
     rows = [r for r in read(csv_path) if r["phase"] in TRAINING]
     header = list(csv.DictReader(csv_path.open(newline="")).fieldnames)
-    fixed = ["evaluation", "phase", "objective", "best_so_far", "diverged", "wall_s"]
+    fixed = ["evaluation", "phase", "objective", "best_so_far", "diverged", "wall_s", "same_as"]
     variables = [h for h in header[len(fixed):] if "(" not in h]
     out = args.out or args.folder / "figures"
     out.mkdir(parents=True, exist_ok=True)

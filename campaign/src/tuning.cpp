@@ -389,11 +389,6 @@ std::optional<ParameterError> TuningSpec::validate() const {
       return ParameterError{"optimiser.polish_evaluations", "must be ≥ 1, got 0"};
     }
   }
-  if (algorithm->algorithm == NLOPT_LN_BOBYQA && variables.size() < 2) {
-    return ParameterError{"optimiser.algorithm",
-                          "bobyqa needs at least two variables (NLopt's BOBYQA); with one, use "
-                          "sbplx, cobyla or a global algorithm"};
-  }
   if (training.seed == test.seed && training.variations.size() == test.variations.size()) {
     bool same = true;
     for (std::size_t k = 0; k < training.variations.size(); ++k) {

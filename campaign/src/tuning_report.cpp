@@ -95,7 +95,7 @@ std::optional<StoreContents> test_comparison(const TuningStoreContents& store) {
 }
 
 std::string tuning_evaluations_csv(const TuningStoreContents& store) {
-  std::string out = "evaluation,phase,objective,best_so_far,diverged,wall_s";
+  std::string out = "evaluation,phase,objective,best_so_far,diverged,wall_s,same_as";
   for (const std::string& v : store.variables) out += "," + v;
   for (const std::string& s : store.statistics) out += ",\"" + s + "\"";
   out += "\n";
@@ -103,8 +103,9 @@ std::string tuning_evaluations_csv(const TuningStoreContents& store) {
   const auto text = [](double x) { return std::isnan(x) ? std::string() : fmt::format("{}", x); };
   for (const TuningEvaluation& e : store.evaluations) {
     if (on_training(e.phase) && !(best <= e.objective)) best = e.objective;
-    out += fmt::format("{},{},{},{},{},{}", e.index, to_string(e.phase), text(e.objective),
-                       text(best), e.diverged, text(e.wall_s));
+    out += fmt::format("{},{},{},{},{},{},{}", e.index, to_string(e.phase), text(e.objective),
+                       text(best), e.diverged, text(e.wall_s),
+                       e.same_as ? std::to_string(*e.same_as) : std::string());
     for (double x : e.x) out.append(",").append(text(x));
     for (double s : e.statistics) out.append(",").append(text(s));
     out += "\n";

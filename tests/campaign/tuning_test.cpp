@@ -164,7 +164,8 @@ xtol = 1e-7
 
 TEST(TuningTest, AFirstOrderLoopsGainIsTunedToItsAnalyticOptimum) {
   for (const std::string algorithm :
-       {"algorithm = \"sbplx\"\nevaluations = 200\n", "algorithm = \"cobyla\"\nevaluations = 200\n",
+       {"algorithm = \"sbplx\"\nevaluations = 200\n", "algorithm = \"bobyqa\"\nevaluations = 200\n",
+        "algorithm = \"cobyla\"\nevaluations = 200\n",
         "algorithm = \"direct-l\"\nevaluations = 300\n",
         "algorithm = \"crs2\"\nevaluations = 300\npolish = \"sbplx\"\npolish_evaluations = "
         "100\n"}) {

@@ -281,7 +281,8 @@ TuningOutcome outcome_of(const TuningStoreContents& store);
 std::optional<StoreContents> test_comparison(const TuningStoreContents& store);
 
 /// Every evaluation: evaluation, phase, objective, best_so_far (of training), diverged,
-/// wall_s, the variables, the statistics (what tools/auvsim_tune_plot.py draws).
+/// wall_s, same_as (the evaluation whose runs it shares, or empty), the variables, the statistics
+/// (what tools/auvsim_tune_plot.py draws).
 std::string tuning_evaluations_csv(const TuningStoreContents& store);
 
 /// The report: the tuning, its variables (bounds, start, best), J and every statistic for the
