@@ -177,23 +177,26 @@ int campaign_run_mpi(const CampaignRunOptions& o) {
               !o.one_at_a_time);
         });
   } catch (const std::exception& error) {
-    const ErrorReport report = report_of(error);
-    if (mpi.rank() != 0 && !loaded) {
-      // Every rank reads the same campaign file and fails alike: rank 0 reports it once and
-      // ends them all; this rank waits for that, quietly.
-      end_quietly_on_signal();
-      std::this_thread::sleep_for(std::chrono::seconds(10));
-    } else {
-      fmt::print(stderr, "error: {}{}\n",
-                 mpi.rank() == 0 ? std::string() : fmt::format("rank {}: ", mpi.rank()),
-                 report.message);
-      std::fflush(stderr);
-    }
-    campaign::MpiSession::abort(report.status);
+    end_mpi_command(error, mpi.rank(), loaded);
   }
 }
 
 }  // namespace
+
+void end_mpi_command(const std::exception& error, int rank, bool loaded) {
+  const ErrorReport report = report_of(error);
+  if (rank != 0 && !loaded) {
+    // Every rank reads the same file and fails alike: rank 0 reports it once and ends them
+    // all; this rank waits for that, quietly.
+    end_quietly_on_signal();
+    std::this_thread::sleep_for(std::chrono::seconds(10));
+  } else {
+    fmt::print(stderr, "error: {}{}\n", rank == 0 ? std::string() : fmt::format("rank {}: ", rank),
+               report.message);
+    std::fflush(stderr);
+  }
+  campaign::MpiSession::abort(report.status);
+}
 
 int campaign_run_command(const CampaignRunOptions& o) {
   check_store_path(o.store_path);

@@ -108,6 +108,12 @@ struct CampaignRunOptions {
 };
 int campaign_run_command(const CampaignRunOptions& options);  // campaign.cpp
 
+/// How an MPI command (campaign run, tune under mpirun) ends after `error` on rank `rank`: the
+/// message printed once (by rank 0, or by the rank that failed after every rank had read its
+/// file; a rank that failed to read it waits quietly for rank 0's report), then every rank
+/// ends with the error's exit status (MPI_Abort). campaign.cpp.
+[[noreturn]] void end_mpi_command(const std::exception& error, int rank, bool loaded);
+
 struct CampaignExportOptions {
   std::string store_path;
   std::string out_path;  ///< CSV file; "" or "-": standard output

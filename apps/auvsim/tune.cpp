@@ -90,7 +90,8 @@ int run_tuning(const TuneOptions& o, const campaign::TuningSpec& spec, unsigned 
                std::function<std::vector<campaign::RunRecord>(const campaign::TuningSpec&,
                                                               const campaign::CampaignSpec&,
                                                               const std::vector<double>&, unsigned)>
-                   run_samples) {
+                   run_samples,
+               std::function<bool()> stop_requested) {
   if (!o.quiet) {
     note(fmt::format(
         "tuning '{}': {} variables, {} on {} training samples (budget {} evaluations{}), then "
@@ -108,7 +109,7 @@ int run_tuning(const TuneOptions& o, const campaign::TuningSpec& spec, unsigned 
   options.start_new = o.start_new;
   options.version = AUVSIM_VERSION;
   options.progress = [&](const campaign::TuningProgress& p) { progress.show(p); };
-  options.stop_requested = [] { return graceful_stop_requested() != 0; };
+  options.stop_requested = std::move(stop_requested);
   options.run_samples = std::move(run_samples);
   const auto began = std::chrono::steady_clock::now();
   const campaign::TuningResult result = campaign::tune(spec, o.store_path, options);
@@ -117,6 +118,13 @@ int run_tuning(const TuneOptions& o, const campaign::TuningSpec& spec, unsigned 
       std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
   if (!result.finished) {
     const int signal = graceful_stop_requested();
+    if (signal == 0) {
+      fmt::print(stderr,
+                 "error: stopped because mpirun ended: {} evaluations stored; the same command "
+                 "resumes the tuning\n",
+                 result.evaluations.size());
+      return 1;
+    }
     fmt::print(stderr,
                "error: interrupted by {}: {} evaluations stored; the same command resumes the "
                "tuning where it stopped\n",
@@ -159,24 +167,17 @@ int tune_mpi(const TuneOptions& o) {
       campaign::serve_tuning_mpi(spec);
       return 0;
     }
+    // After `kill -9` of mpirun the ranks are orphaned (their parent changes): rank 0 then
+    // stops after the evaluation in flight, as on a signal, and releases the others.
+    const pid_t parent = getppid();
+    const auto stop = [parent] { return graceful_stop_requested() != 0 || getppid() != parent; };
     const int status = run_tuning(
         o, spec, 1, fmt::format("{} MPI ranks ({} computing)", mpi.size(), mpi.size() - 1),
-        campaign::tuning_runs_mpi([] { return graceful_stop_requested() != 0; }));
+        campaign::tuning_runs_mpi(stop), stop);
     campaign::end_tuning_mpi();
     return status;
   } catch (const std::exception& error) {
-    const ErrorReport report = report_of(error);
-    if (mpi.rank() != 0 && !loaded) {
-      // Every rank reads the same file and fails alike: rank 0 reports it and ends them all.
-      end_quietly_on_signal();
-      std::this_thread::sleep_for(std::chrono::seconds(10));
-    } else {
-      fmt::print(stderr, "error: {}{}\n",
-                 mpi.rank() == 0 ? std::string() : fmt::format("rank {}: ", mpi.rank()),
-                 report.message);
-      std::fflush(stderr);
-    }
-    campaign::MpiSession::abort(report.status);
+    end_mpi_command(error, mpi.rank(), loaded);
   }
 }
 
@@ -204,7 +205,8 @@ int tune_command(const TuneOptions& o) {
   const unsigned threads =
       o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
   enable_graceful_stop();
-  return run_tuning(o, spec, threads, counted(threads, "thread"), {});
+  return run_tuning(o, spec, threads, counted(threads, "thread"), {},
+                    [] { return graceful_stop_requested() != 0; });
 }
 
 int tune_report_command(const TuneReportOptions& o) {

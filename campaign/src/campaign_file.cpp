@@ -165,14 +165,7 @@ CampaignSpec read_campaign(const toml::table& root, const std::string& path,
   spec.name = top.string("name");
   spec.description = top.string_or("description", "");
 
-  const std::string scenario = top.string("scenario");
-  if (scenario.empty()) {
-    top.fail("scenario",
-             "must name the base scenario file (a path relative to the campaign "
-             "file), got ''");
-  }
-  const std::filesystem::path scenario_path = std::filesystem::path(path).parent_path() / scenario;
-  spec.base = load_scenario_with_plant(scenario_path.string());
+  spec.base = readers::read_base_scenario(top, path, "campaign");
 
   const std::int64_t samples = top.integer_or("samples", 0);
   if (samples < 1) {
@@ -243,6 +236,14 @@ CampaignSpec read_campaign(const toml::table& root, const std::string& path,
 }  // namespace
 
 namespace readers {
+Scenario read_base_scenario(TableReader& top, const std::string& path, const std::string& kind) {
+  const std::string scenario = top.string("scenario");
+  if (scenario.empty()) {
+    top.fail("scenario",
+             "must name the base scenario file (a path relative to the " + kind + " file), got ''");
+  }
+  return load_scenario_with_plant((std::filesystem::path(path).parent_path() / scenario).string());
+}
 Arm read_arm(TableReader& table, const Scenario& base) { return read_arm_table(table, base); }
 std::vector<Variation> read_variations(TableReader& parent, const std::string& key) {
   return read_variation_list(parent, key);

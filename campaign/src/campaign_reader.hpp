@@ -16,6 +16,11 @@ namespace auvsim::campaign::readers {
 /// and the guidance it starts from.
 Arm read_arm(auvsim::detail::TableReader& table, const Scenario& base);
 
+/// The base scenario named by `scenario` in `top`, a path relative to the file `path` (of the
+/// kind `kind`, "campaign" or "tuning", for the message of an empty name), with its plant.
+Scenario read_base_scenario(auvsim::detail::TableReader& top, const std::string& path,
+                            const std::string& kind);
+
 /// The [[vary]] tables under `key` of `parent` (absent: none), `parent` allowing the key.
 std::vector<Variation> read_variations(auvsim::detail::TableReader& parent, const std::string& key);
 

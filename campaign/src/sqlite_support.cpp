@@ -205,4 +205,68 @@ int take_writer_lock(sqlite3* db, const std::string& path, const char* writer_sq
                    "it stopped");
 }
 
+void execute(sqlite3* db, const std::string& sql, const std::string& path) {
+  char* message = nullptr;
+  if (sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &message) != SQLITE_OK) {
+    std::string text = message ? message : sqlite3_errmsg(db);
+    sqlite3_free(message);
+    throw StoreError(path + ": " + text);
+  }
+}
+
+WriterConnection open_store_for_writing(const std::string& path, const StoreKind& kind) {
+  prepare_store_file(path, kind.needs);
+  WriterConnection c;
+  if (sqlite3_open_v2(path.c_str(), &c.db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) !=
+      SQLITE_OK) {
+    const std::string message = c.db ? sqlite3_errmsg(c.db) : "out of memory";
+    sqlite3_close(c.db);
+    throw StoreError(path + ": could not be opened as a store: " + message);
+  }
+  try {
+    sqlite3_busy_timeout(c.db, 5000);
+    c.lock_fd = take_writer_lock(c.db, path, kind.writer_sql, kind.rule);
+    // Is it empty, an auvsim store of this kind, or something else?
+    int tables = 0, application = 0;
+    {
+      Statement count(c.db, "SELECT count(*) FROM sqlite_master", path);
+      if (sqlite3_step(count.get()) != SQLITE_ROW) {
+        throw StoreError(path + ": is not an auvsim " + kind.name +
+                         " store (not an SQLite database: " + sqlite3_errmsg(c.db) + ")");
+      }
+      tables = sqlite3_column_int(count.get(), 0);
+      Statement id(c.db, "PRAGMA application_id", path);
+      if (sqlite3_step(id.get()) == SQLITE_ROW) application = sqlite3_column_int(id.get(), 0);
+    }
+    if (tables > 0 && application != kind.application_id) {
+      throw StoreError(path + ": is not an auvsim " + kind.name +
+                       " store (an SQLite database with other tables); name a new file for the "
+                       "store");
+    }
+    if (tables > 0) {
+      if (const std::string problem = integrity_problem(c.db); problem != "ok") {
+        throw StoreError(damaged_message(path, problem));
+      }
+    }
+    execute(c.db, "PRAGMA journal_mode=WAL", path);
+    execute(c.db, "PRAGMA synchronous=NORMAL", path);
+    c.has_tables = tables > 0;
+  } catch (...) {
+    sqlite3_close(c.db);
+    if (c.lock_fd >= 0) ::close(c.lock_fd);
+    throw;
+  }
+  return c;
+}
+
+void close_store_for_writing(WriterConnection& c, const StoreKind& kind) {
+  if (c.db != nullptr) {
+    if (c.lock_fd >= 0) sqlite3_exec(c.db, kind.forget_writer_sql, nullptr, nullptr, nullptr);
+    sqlite3_close(c.db);
+    c.db = nullptr;
+  }
+  if (c.lock_fd >= 0) ::close(c.lock_fd);
+  c.lock_fd = -1;
+}
+
 }  // namespace auvsim::campaign::detail

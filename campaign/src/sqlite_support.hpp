@@ -112,6 +112,36 @@ void prepare_store_file(const std::string& path, const std::string& needs);
 int take_writer_lock(sqlite3* db, const std::string& path, const char* writer_sql,
                      const std::string& rule);
 
+/// A store's connection for writing and the descriptor holding its writer's lock.
+struct WriterConnection {
+  sqlite3* db = nullptr;
+  int lock_fd = -1;
+  bool has_tables = false;  ///< an existing store (false: a new, empty file)
+};
+
+/// How a kind of store is opened for writing: its name in messages ("campaign"), its PRAGMA
+/// application_id, why writing needs access (prepare_store_file), the query of its writer's
+/// row and the rule (take_writer_lock), and the statement that deletes that row on close.
+struct StoreKind {
+  const char* name;
+  int application_id;
+  const char* needs;
+  const char* writer_sql;
+  const char* rule;
+  const char* forget_writer_sql;
+};
+
+/// Opens `path` for writing as a store of `kind`: prepare_store_file, the connection, the
+/// writer's lock, then refuses an SQLite file of another kind or damaged (its integrity
+/// checked), and sets the WAL journal. Throws StoreError with everything closed.
+WriterConnection open_store_for_writing(const std::string& path, const StoreKind& kind);
+/// Deletes the writer's row (where the lock is held), closes the connection, then the lock:
+/// closing a descriptor of the file first would drop the POSIX locks SQLite holds on it (the
+/// OFD lock itself goes only with its own descriptor).
+void close_store_for_writing(WriterConnection& connection, const StoreKind& kind);
+/// Runs SQL with no rows; throws StoreError naming `path` with SQLite's words.
+void execute(sqlite3* db, const std::string& sql, const std::string& path);
+
 /// "ok", or what `PRAGMA quick_check` found wrong (its first lines, joined), or why it could not
 /// run. The check reads every page once (docs/campaign-format.md gives its cost) and finds
 /// torn or overwritten pages, which a query could otherwise skip without an error.

@@ -27,8 +27,15 @@ using detail::Statement;
 using detail::utc_now;
 using detail::writer_text;
 
-/// PRAGMA application_id of an auvsim campaign store ("AUVC").
-constexpr int kApplicationId = 0x41555643;
+/// A campaign store: PRAGMA application_id "AUVC", its writer named in the campaign table.
+constexpr detail::StoreKind kCampaignStore{
+    "campaign",
+    0x41555643,
+    "running a campaign needs write access to the store and its folder; campaign report and "
+    "export only read it",
+    "SELECT value FROM campaign WHERE key = 'writer'",
+    "one campaign run writes a store at a time",
+    "DELETE FROM campaign WHERE key = 'writer'"};
 
 /// How the fingerprint is made: 2 hashes the content of the campaign, base scenario and
 /// vehicle files under fixed labels (campaign_file.cpp); stores without the row hashed the
@@ -49,55 +56,16 @@ std::string text_hash(std::string_view text) {
   return out;
 }
 
-void CampaignStore::execute(const std::string& sql) const {
-  char* message = nullptr;
-  if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &message) != SQLITE_OK) {
-    std::string text = message ? message : sqlite3_errmsg(db_);
-    sqlite3_free(message);
-    throw StoreError(path_ + ": " + text);
-  }
-}
+void CampaignStore::execute(const std::string& sql) const { detail::execute(db_, sql, path_); }
 
 CampaignStore::CampaignStore(const std::string& path, const CampaignSpec& spec, bool start_new,
                              std::string version)
     : path_(path), spec_(&spec) {
-  detail::prepare_store_file(path,
-                             "running a campaign needs write access to the store and its folder; "
-                             "campaign report and export only read it");
-  if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) !=
-      SQLITE_OK) {
-    const std::string message = db_ ? sqlite3_errmsg(db_) : "out of memory";
-    sqlite3_close(db_);
-    db_ = nullptr;
-    throw StoreError(path + ": could not be opened as a store: " + message);
-  }
+  detail::WriterConnection connection = detail::open_store_for_writing(path, kCampaignStore);
+  db_ = connection.db;
+  lock_fd_ = connection.lock_fd;
+  const int tables = connection.has_tables ? 1 : 0;
   try {
-    sqlite3_busy_timeout(db_, 5000);
-    take_writer_lock();
-    // Is it empty, an auvsim store, or something else?
-    int tables = 0, application = 0;
-    {
-      Statement count(db_, "SELECT count(*) FROM sqlite_master", path);
-      if (sqlite3_step(count.get()) != SQLITE_ROW) {
-        throw StoreError(path + ": is not an auvsim campaign store (not an SQLite database: " +
-                         sqlite3_errmsg(db_) + ")");
-      }
-      tables = sqlite3_column_int(count.get(), 0);
-      Statement id(db_, "PRAGMA application_id", path);
-      if (sqlite3_step(id.get()) == SQLITE_ROW) application = sqlite3_column_int(id.get(), 0);
-    }
-    if (tables > 0 && application != kApplicationId) {
-      throw StoreError(path +
-                       ": is not an auvsim campaign store (an SQLite database with other "
-                       "tables); name a new file for the store");
-    }
-    if (tables > 0) {
-      if (const std::string problem = detail::integrity_problem(db_); problem != "ok") {
-        throw StoreError(detail::damaged_message(path, problem));
-      }
-    }
-    execute("PRAGMA journal_mode=WAL");
-    execute("PRAGMA synchronous=NORMAL");
     const std::string hash = text_hash(spec.fingerprint_text);
     const bool empty_first = tables > 0 && start_new;
     if (tables > 0 && !start_new) {
@@ -125,7 +93,7 @@ CampaignStore::CampaignStore(const std::string& path, const CampaignSpec& spec, 
       mark_writer();
       return;
     }
-    execute("PRAGMA application_id = " + std::to_string(kApplicationId));
+    execute("PRAGMA application_id = " + std::to_string(kCampaignStore.application_id));
     // Emptied and made anew in one transaction: a kill in between leaves the old store.
     execute("BEGIN IMMEDIATE");
     if (empty_first) {
@@ -174,11 +142,6 @@ CampaignStore::CampaignStore(const std::string& path, const CampaignSpec& spec, 
   }
 }
 
-void CampaignStore::take_writer_lock() {
-  lock_fd_ = detail::take_writer_lock(db_, path_, "SELECT value FROM campaign WHERE key = 'writer'",
-                                      "one campaign run writes a store at a time");
-}
-
 void CampaignStore::mark_writer() {
   Statement put(db_, "INSERT OR REPLACE INTO campaign (key, value) VALUES ('writer', ?1)", path_);
   put.bind(1, writer_text());
@@ -186,16 +149,9 @@ void CampaignStore::mark_writer() {
 }
 
 void CampaignStore::close() {
-  if (db_ != nullptr) {
-    if (lock_fd_ >= 0) {
-      sqlite3_exec(db_, "DELETE FROM campaign WHERE key = 'writer'", nullptr, nullptr, nullptr);
-    }
-    sqlite3_close(db_);
-    db_ = nullptr;
-  }
-  // Closed after SQLite's connection: closing a descriptor of the file would drop the POSIX
-  // locks SQLite holds on it (the OFD lock itself goes only with this descriptor).
-  if (lock_fd_ >= 0) ::close(lock_fd_);
+  detail::WriterConnection connection{db_, lock_fd_, false};
+  detail::close_store_for_writing(connection, kCampaignStore);
+  db_ = nullptr;
   lock_fd_ = -1;
 }
 

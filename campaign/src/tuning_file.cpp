@@ -172,14 +172,7 @@ TuningSpec read_tuning(const toml::table& root, const std::string& path, std::st
   spec.file = path;
   spec.name = top.string("name");
   spec.description = top.string_or("description", "");
-  const std::string scenario = top.string("scenario");
-  if (scenario.empty()) {
-    top.fail("scenario",
-             "must name the base scenario file (a path relative to the tuning "
-             "file), got ''");
-  }
-  const Scenario base =
-      load_scenario_with_plant((std::filesystem::path(path).parent_path() / scenario).string());
+  const Scenario base = readers::read_base_scenario(top, path, "tuning");
 
   TableReader arm_table = top.table("arm");
   const Arm arm = readers::read_arm(arm_table, base);

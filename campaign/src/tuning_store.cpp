@@ -1,7 +1,6 @@
 #include "tuning_store.hpp"
 
 #include <sqlite3.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <charconv>
@@ -21,8 +20,14 @@ using detail::column_text;
 using detail::quoted;
 using detail::Statement;
 
-/// PRAGMA application_id of an auvsim tuning store ("AUVT").
-constexpr int kTuningApplicationId = 0x41555654;
+/// A tuning store: PRAGMA application_id "AUVT", its writer named in the tuning table.
+constexpr detail::StoreKind kTuningStore{
+    "tuning",
+    0x41555654,
+    "tuning needs write access to the store and its folder; tune report only reads it",
+    "SELECT value FROM tuning WHERE key = 'writer'",
+    "one tuning writes a store at a time",
+    "DELETE FROM tuning WHERE key = 'writer'"};
 
 std::string x_column(const std::string& key) { return "x:" + key; }
 std::string z_column(const std::string& key) { return "z:" + key; }
@@ -135,44 +140,11 @@ namespace detail {
 TuningStore::TuningStore(const std::string& path, const TuningSpec& spec, bool start_new,
                          const std::string& version)
     : path_(path), spec_(&spec) {
-  prepare_store_file(path,
-                     "tuning needs write access to the store and its folder; tune report only "
-                     "reads it");
-  if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) !=
-      SQLITE_OK) {
-    const std::string message = db_ ? sqlite3_errmsg(db_) : "out of memory";
-    sqlite3_close(db_);
-    db_ = nullptr;
-    throw StoreError(path + ": could not be opened as a store: " + message);
-  }
+  WriterConnection connection = open_store_for_writing(path, kTuningStore);
+  db_ = connection.db;
+  lock_fd_ = connection.lock_fd;
+  const int tables = connection.has_tables ? 1 : 0;
   try {
-    sqlite3_busy_timeout(db_, 5000);
-    lock_fd_ = take_writer_lock(db_, path, "SELECT value FROM tuning WHERE key = 'writer'",
-                                "one tuning writes a store at a time");
-    int tables = 0, application = 0;
-    {
-      Statement count(db_, "SELECT count(*) FROM sqlite_master", path);
-      if (sqlite3_step(count.get()) != SQLITE_ROW) {
-        throw StoreError(path + ": is not an auvsim tuning store (not an SQLite database: " +
-                         sqlite3_errmsg(db_) + ")");
-      }
-      tables = sqlite3_column_int(count.get(), 0);
-      Statement id(db_, "PRAGMA application_id", path);
-      if (sqlite3_step(id.get()) == SQLITE_ROW) application = sqlite3_column_int(id.get(), 0);
-    }
-    if (tables > 0 && application != kTuningApplicationId) {
-      throw StoreError(path + ": is not an auvsim tuning store (" +
-                       (application == 0x41555643 ? std::string("a campaign store")
-                                                  : std::string("an SQLite database")) +
-                       "); name a new file for the store");
-    }
-    if (tables > 0) {
-      if (const std::string problem = integrity_problem(db_); problem != "ok") {
-        throw StoreError(damaged_message(path, problem));
-      }
-    }
-    execute("PRAGMA journal_mode=WAL");
-    execute("PRAGMA synchronous=NORMAL");
     if (tables > 0 && !start_new) {
       std::map<std::string, std::string> stored;
       {
@@ -195,7 +167,7 @@ TuningStore::TuningStore(const std::string& path, const TuningSpec& spec, bool s
       put("writer", writer_text());
       return;
     }
-    execute("PRAGMA application_id = " + std::to_string(kTuningApplicationId));
+    execute("PRAGMA application_id = " + std::to_string(kTuningStore.application_id));
     execute("BEGIN IMMEDIATE");
     execute(
         "DROP TABLE IF EXISTS runs; DROP TABLE IF EXISTS evaluations; "
@@ -252,14 +224,7 @@ TuningStore::TuningStore(const std::string& path, const TuningSpec& spec, bool s
   }
 }
 
-void TuningStore::execute(const std::string& sql) const {
-  char* message = nullptr;
-  if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &message) != SQLITE_OK) {
-    std::string text = message ? message : sqlite3_errmsg(db_);
-    sqlite3_free(message);
-    throw StoreError(path_ + ": " + text);
-  }
-}
+void TuningStore::execute(const std::string& sql) const { detail::execute(db_, sql, path_); }
 
 void TuningStore::put(const std::string& key, const std::string& value) {
   Statement put(db_, "INSERT OR REPLACE INTO tuning (key, value) VALUES (?1, ?2)", path_);
@@ -269,14 +234,9 @@ void TuningStore::put(const std::string& key, const std::string& value) {
 }
 
 void TuningStore::close() {
-  if (db_ != nullptr) {
-    if (lock_fd_ >= 0) {
-      sqlite3_exec(db_, "DELETE FROM tuning WHERE key = 'writer'", nullptr, nullptr, nullptr);
-    }
-    sqlite3_close(db_);
-    db_ = nullptr;
-  }
-  if (lock_fd_ >= 0) ::close(lock_fd_);
+  WriterConnection connection{db_, lock_fd_, false};
+  close_store_for_writing(connection, kTuningStore);
+  db_ = nullptr;
   lock_fd_ = -1;
 }
 

@@ -106,7 +106,7 @@ done
 # A tuning under mpirun: every evaluation's runs spread over the ranks, the same evaluations bit
 # for bit as on threads (every column of evaluations.csv but the wall time, the sixth).
 sed -e 's/^samples = 24/samples = 6/; s/^samples = 100/samples = 6/' \
-  -e 's/^evaluations = 120/evaluations = 10/; s/^polish_evaluations = 60/polish_evaluations = 4/' \
+  -e 's/^evaluations = .*/evaluations = 10/; s/^polish_evaluations = .*/polish_evaluations = 4/' \
   -e "s|^scenario = .*|scenario = \"$src/data/scenarios/case4.toml\"|" \
   "$src/data/tuning/sprite200-case4-heading-smc.toml" >"$work/t.toml"
 "$auvsim" tune "$work/t.toml" --store "$work/t-threads.sqlite" --quiet >/dev/null

@@ -18,21 +18,8 @@ src=$(realpath "$2")
 work=$(mktemp -d)
 trap 'chmod -R u+w "$work" 2>/dev/null; rm -rf "$work"' EXIT
 
-fail() {
-  echo "FAIL: $*"
-  exit 1
-}
-# expect STATUS WORDS COMMAND...: the command exits STATUS and says WORDS.
-expect() {
-  local want=$1 words=$2
-  shift 2
-  set +e
-  out=$("$@" 2>&1)
-  status=$?
-  set -e
-  [ "$status" -eq "$want" ] && grep -qF -- "$words" <<<"$out" ||
-    fail "$*: status $status (expected $want), no '$words' in: $out"
-}
+# shellcheck source=expect.sh
+source "$(dirname "${BASH_SOURCE[0]}")/expect.sh"
 
 # A project folder as a user has it: campaigns/, scenarios/, vehicles/, paths relative.
 mkdir -p "$work/project/campaigns"

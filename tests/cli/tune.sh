@@ -10,26 +10,14 @@ auvsim=$(realpath "$1")
 src=$(realpath "$2")
 work=$(mktemp -d)
 trap '[ -n "${KEEP:-}" ] || rm -rf "$work"' EXIT
-fail() {
-  echo "FAIL: $*"
-  exit 1
-}
-expect() {  # expect STATUS WORDS COMMAND...
-  local want=$1 words=$2
-  shift 2
-  set +e
-  out=$("$@" 2>&1)
-  status=$?
-  set -e
-  [ "$status" -eq "$want" ] && grep -qF -- "$words" <<<"$out" ||
-    fail "$*: status $status (expected $want), no '$words' in: $out"
-}
+# shellcheck source=expect.sh
+source "$(dirname "${BASH_SOURCE[0]}")/expect.sh"
 
 # A project as a user has it: tuning/, scenarios/, vehicles/; a shipped tuning made small.
 mkdir -p "$work/project/tuning"
 cp -r "$src/data/scenarios" "$src/data/vehicles" "$work/project/"
 sed -e 's/^samples = 24/samples = 8/; s/^samples = 100/samples = 8/' \
-  -e 's/^evaluations = 80/evaluations = 16/; s/^polish_evaluations = 40/polish_evaluations = 8/' \
+  -e 's/^evaluations = .*/evaluations = 16/; s/^polish_evaluations = .*/polish_evaluations = 8/' \
   "$src/data/tuning/sprite200-case4-heading-smc.toml" >"$work/project/tuning/t.toml"
 cd "$work/project"
 

@@ -70,8 +70,6 @@ class CampaignStore final : public CampaignSink {
 
  private:
   void execute(const std::string& sql) const;
-  /// Takes the store's writer lock, or throws naming the process that holds it.
-  void take_writer_lock();
   /// Records this process as the writer (campaign row 'writer', removed on close).
   void mark_writer();
   void close();
