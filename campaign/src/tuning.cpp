@@ -516,6 +516,33 @@ std::vector<RunRecord> run_conditions(const TuningSpec& spec, const CampaignSpec
 
 // --- the driver -------------------------------------------------------------------------------
 
+bool on_training(EvaluationPhase phase) {
+  return phase != EvaluationPhase::test_start && phase != EvaluationPhase::test_best;
+}
+
+bool BestEvaluation::feasible(const TuningEvaluation& e) const {
+  const std::size_t first =
+      e.statistics.size() - std::min(e.statistics.size(), constraint_max_.size());
+  for (std::size_t c = 0; c < constraint_max_.size(); ++c) {
+    if (first + c >= e.statistics.size() || !(e.statistics[first + c] <= constraint_max_[c])) {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool BestEvaluation::offer(const TuningEvaluation& e) {
+  if (!on_training(e.phase)) return false;
+  const bool ok = feasible(e);
+  const bool better =
+      !index_ || (ok && !best_feasible_) || (ok == best_feasible_ && e.objective < objective_);
+  if (!better) return false;
+  index_ = e.index;
+  objective_ = e.objective;
+  best_feasible_ = ok;
+  return true;
+}
+
 namespace {
 
 /// The map between a variable's value and the optimiser's coordinate z ∈ [0, 1].
@@ -532,8 +559,10 @@ double from_unit(const TuningVariable& v, double z) {
   return std::clamp(x, v.min, v.max);
 }
 
-bool on_training(EvaluationPhase phase) {
-  return phase != EvaluationPhase::test_start && phase != EvaluationPhase::test_best;
+std::vector<double> constraint_max(const Objective& objective) {
+  std::vector<double> out;
+  for (const ObjectiveConstraint& c : objective.constraints) out.push_back(c.max);
+  return out;
 }
 
 class Driver {
@@ -672,14 +701,9 @@ class Driver {
 
   /// The index of the best evaluation on training so far (the first of equal ones).
   std::uint64_t best() const {
-    std::uint64_t best = 0;
-    bool any = false;
-    for (const TuningEvaluation& e : done_) {
-      if (!on_training(e.phase)) continue;
-      if (!any || e.objective < done_[best].objective) best = e.index;
-      any = true;
-    }
-    return best;
+    BestEvaluation best(constraint_max(spec_.objective));
+    for (const TuningEvaluation& e : done_) best.offer(e);
+    return best.index().value_or(0);
   }
   std::optional<std::uint64_t> find(bool training, const std::vector<double>& x) const {
     for (const TuningEvaluation& e : done_) {

@@ -13,10 +13,6 @@ namespace auvsim::campaign {
 
 namespace {
 
-bool on_training(EvaluationPhase phase) {
-  return phase != EvaluationPhase::test_start && phase != EvaluationPhase::test_best;
-}
-
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() &&
          (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
@@ -38,16 +34,16 @@ TuningOutcome outcome_of(const TuningStoreContents& store) {
   TuningOutcome out;
   std::vector<double> start;
   for (const TuningVariable& v : store.bounds) start.push_back(v.start);
+  BestEvaluation best(store.constraint_max);
   for (const TuningEvaluation& e : store.evaluations) {
-    if (on_training(e.phase)) {
-      if (!out.best_train || e.objective < store.evaluations[*out.best_train].objective) {
-        out.best_train = e.index;
-      }
-      if (!out.start_train && same_bits(e.x, start)) out.start_train = e.index;
+    best.offer(e);
+    if (on_training(e.phase) && !out.start_train && same_bits(e.x, start)) {
+      out.start_train = e.index;
     }
     if (e.phase == EvaluationPhase::test_start) out.start_test = e.index;
     if (e.phase == EvaluationPhase::test_best) out.best_test = e.index;
   }
+  out.best_train = best.index();
   return out;
 }
 
@@ -99,13 +95,13 @@ std::string tuning_evaluations_csv(const TuningStoreContents& store) {
   for (const std::string& v : store.variables) out += "," + v;
   for (const std::string& s : store.statistics) out += ",\"" + s + "\"";
   out += "\n";
-  double best = std::nan("");
+  BestEvaluation best(store.constraint_max);
   const auto text = [](double x) { return std::isnan(x) ? std::string() : fmt::format("{}", x); };
   for (const TuningEvaluation& e : store.evaluations) {
-    if (on_training(e.phase) && !(best <= e.objective)) best = e.objective;
+    best.offer(e);
     out += fmt::format("{},{},{},{},{},{},{}", e.index, to_string(e.phase), text(e.objective),
-                       text(best), e.diverged, text(e.wall_s),
-                       e.same_as ? std::to_string(*e.same_as) : std::string());
+                       best.index() ? text(best.objective()) : std::string(), e.diverged,
+                       text(e.wall_s), e.same_as ? std::to_string(*e.same_as) : std::string());
     for (double x : e.x) out.append(",").append(text(x));
     for (double s : e.statistics) out.append(",").append(text(s));
     out += "\n";
@@ -195,19 +191,18 @@ std::string tuning_report_markdown(const TuningStoreContents& store, const std::
 
   md += "\n## Convergence\n\n";
   md += markdown_table_header({"evaluations", "best J so far", "at"});
-  double best = std::nan("");
-  std::uint64_t at = 0, shown = 0, count = 0;
+  BestEvaluation best(store.constraint_max);
+  std::uint64_t shown = 0, count = 0;
   for (const TuningEvaluation& e : store.evaluations) {
     if (!on_training(e.phase)) continue;
     ++count;
-    if (!(best <= e.objective)) {
-      best = e.objective;
-      at = e.index;
-    }
+    best.offer(e);
     // Powers of two and the last: a few rows whatever the budget.
     if ((count & (count - 1)) == 0 || e.index + 1 == store.evaluations.size() ||
         e.index + 1 == outcome.start_test.value_or(store.evaluations.size())) {
-      if (count != shown) md += fmt::format("| {} | {} | {} |\n", count, number(best), at);
+      if (count != shown) {
+        md += fmt::format("| {} | {} | {} |\n", count, number(best.objective()), *best.index());
+      }
       shown = count;
     }
   }

@@ -84,6 +84,13 @@ std::string number_bits_text(double x) {
   return std::string(text, std::to_chars(text, text + sizeof text, x).ptr);
 }
 
+/// Each constraint's max, one per line, round-trip exact.
+std::string constraint_max_text(const Objective& objective) {
+  std::string out;
+  for (const ObjectiveConstraint& c : objective.constraints) out += number_bits_text(c.max) + "\n";
+  return out;
+}
+
 /// One line per variable: "min max scale start", the numbers round-trip exact.
 std::string bounds_text(const std::vector<TuningVariable>& variables) {
   std::string out;
@@ -210,6 +217,7 @@ TuningStore::TuningStore(const std::string& path, const TuningSpec& spec, bool s
         {"statistics", statistics},
         {"metrics", metrics},
         {"bounds", bounds_text(spec.variables)},
+        {"constraint_max", constraint_max_text(spec.objective)},
         {"budget", std::to_string(spec.optimiser.evaluations + spec.optimiser.polish_evaluations)},
         {"training_samples", std::to_string(spec.training.samples)},
         {"test_samples", std::to_string(spec.test.samples)},
@@ -362,6 +370,13 @@ TuningStoreContents read_tuning_store(const std::string& path) {
     a = b + 1;
   }
   out.bounds = bounds_of(keys["bounds"], out.variables, path);
+  for (std::size_t a = 0; a < keys["constraint_max"].size();) {
+    const std::size_t end = keys["constraint_max"].find('\n', a);
+    double max = 0;
+    std::from_chars(keys["constraint_max"].data() + a, keys["constraint_max"].data() + end, max);
+    out.constraint_max.push_back(max);
+    a = end + 1;
+  }
   out.stop_reason = keys["stop_reason"];
   out.polish_stop_reason = keys["polish_stop_reason"];
   out.budget = std::stoull(keys["budget"]);

@@ -190,6 +190,36 @@ TEST(TuningTest, AFirstOrderLoopsGainIsTunedToItsAnalyticOptimum) {
   }
 }
 
+TEST(TuningTest, AConstrainedLoopGainStopsAtItsConstraint) {
+  // Without a penalty J = r̄/k falls with k; the constraint mean TV = k r̄ ≤ 20 makes the
+  // optimum k* = 20 / r̄, on the constraint.
+  std::string text = toy_tuning("");
+  text.replace(text.find("[[objective.penalties]]"), std::string("[[objective.penalties]]").size(),
+               "[[objective.constraints]]");
+  text.replace(text.find("limit = 0\nweight = 0.01"),
+               std::string("limit = 0\nweight = 0.01").size(), "max = 20");
+  for (const std::string algorithm : {"algorithm = \"cobyla\"\nevaluations = 300\n",
+                                      "algorithm = \"isres\"\nevaluations = 3000\n"}) {
+    SCOPED_TRACE(algorithm);
+    TempDir dir;
+    const TuningSpec spec = load_tuning_from_text(text + algorithm, kTuningPath);
+    double mean_r = 0;
+    for (std::uint64_t i = 0; i < spec.training.samples; ++i) {
+      mean_r += draw_sample(spec.training, i).values[0];
+    }
+    mean_r /= static_cast<double>(spec.training.samples);
+    TuneOptions options;
+    options.run_samples = first_order_loop;
+    const TuningResult result = tune(spec, dir.file("c.sqlite"), options);
+    const TuningEvaluation& best = result.evaluations.at(result.best);
+    // The best feasible point: NLopt's best may sit a hair outside; J ranks every point asked.
+    EXPECT_NEAR(best.x[0] * mean_r / 20, 1.0, algorithm.find("isres") ? 2e-2 : 1e-3)
+        << "k = " << best.x[0] << ", k* = " << 20 / mean_r;
+    // The store's report picks the same best point (it reads the constraints' limits back).
+    EXPECT_EQ(outcome_of(read_tuning_store(dir.file("c.sqlite"))).best_train, result.best);
+  }
+}
+
 TEST(TuningTest, OneAndTwoThreadsGiveTheSameEvaluationsBitForBit) {
   TempDir dir;
   const TuningSpec spec =

@@ -186,6 +186,29 @@ struct TuningEvaluation {
   std::vector<RunRecord> runs;  ///< one per sample, in sample order (empty for same_as)
 };
 
+/// Whether the evaluation on the training samples (search, polish, train-start).
+bool on_training(EvaluationPhase phase);
+
+/// The best training evaluation so far, by the tuning's rule: the lowest J among the
+/// evaluations that satisfy every constraint (their last statistics, one per constraint, each ≤
+/// its max; NaN does not), or, while none does, the lowest J of all; the first of equal ones.
+class BestEvaluation {
+ public:
+  explicit BestEvaluation(std::vector<double> constraint_max = {})
+      : constraint_max_(std::move(constraint_max)) {}
+  /// Offers an evaluation (test phases are ignored); true when it becomes the best.
+  bool offer(const TuningEvaluation& e);
+  std::optional<std::uint64_t> index() const { return index_; }
+  double objective() const { return objective_; }
+
+ private:
+  bool feasible(const TuningEvaluation& e) const;
+  std::vector<double> constraint_max_;
+  std::optional<std::uint64_t> index_;
+  double objective_ = 0;
+  bool best_feasible_ = false;
+};
+
 /// Scores runs (one per sample, in sample order) by the objective: J and the statistics.
 struct Score {
   double objective = 0;
@@ -261,6 +284,7 @@ struct TuningStoreContents {
   std::vector<std::string> variables;   ///< keys
   std::vector<TuningVariable> bounds;   ///< each variable's bounds, scale and start
   std::vector<std::string> statistics;  ///< statistic_labels
+  std::vector<double> constraint_max;   ///< each constraint's max (its statistic among the last)
   std::vector<std::string> metrics;     ///< of the runs
   std::uint64_t training_samples = 0, test_samples = 0;
   std::string finished_utc;                   ///< "" while not finished
