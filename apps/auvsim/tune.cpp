@@ -42,7 +42,8 @@ class TuningProgressLine {
     const double per = run_ > 0 ? run_s_ / static_cast<double>(run_) : 0;
     const std::uint64_t left = p.budget > p.evaluation + 1 ? p.budget - p.evaluation - 1 : 0;
     const std::string line = fmt::format(
-        "evaluation {}/{} ({}{}): J {:.6g}, best {:.6g}, {:.2f} s each, ETA at most {:.0f} s",
+        "evaluation {} of at most {} ({}{}): J {:.6g}, best {:.6g}, {:.2f} s each, ETA at most "
+        "{:.0f} s",
         p.evaluation + 1, p.budget, to_string(p.phase), p.replayed ? ", from the store" : "",
         p.objective, p.best_objective, per, per * static_cast<double>(left));
     if (terminal_) {

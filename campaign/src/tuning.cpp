@@ -572,7 +572,8 @@ class Driver {
     for (const TuningVariable& v : spec.variables) {
       start_z_.push_back(std::clamp(to_unit(v, v.start), 0.0, 1.0));
     }
-    budget_ = spec.optimiser.evaluations + spec.optimiser.polish_evaluations + 2;
+    // The search, the polish, the start on training (where never asked for) and the two tests.
+    budget_ = spec.optimiser.evaluations + spec.optimiser.polish_evaluations + 3;
   }
 
   /// x at the optimiser's z: the start exactly where z is the start's own coordinate.

@@ -24,7 +24,7 @@ cd "$work/project"
 "$auvsim" validate tuning/t.toml | grep -q "valid tuning" || fail "validate does not know a tuning"
 "$auvsim" tune tuning/t.toml --store results/whole.sqlite --threads 2 >"$work/best.toml" 2>"$work/progress.txt"
 grep -q "^\[heading.gains.smc\]" "$work/best.toml" || fail "no best gains on standard output"
-grep -q "evaluation 1/" "$work/progress.txt" || fail "no progress: $(cat "$work/progress.txt")"
+grep -q "evaluation 1 of at most 27" "$work/progress.txt" || fail "no progress: $(cat "$work/progress.txt")"
 (cd tuning && "$auvsim" tune report ../results/whole.sqlite --out ../results/whole-report >/dev/null)
 for f in report.md evaluations.csv best-gains.toml test-comparison.md; do
   [ -s "results/whole-report/$f" ] || fail "tune report wrote no $f"

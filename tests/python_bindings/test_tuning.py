@@ -42,7 +42,7 @@ def test_a_tuning_from_a_dict_is_its_file_and_runs_with_a_python_objective(tmp_p
     result = auvsim.tune(tuning, tmp_path / "t.sqlite", threads=2, objective=worst_iae,
                          progress=lambda done, budget, j, best: seen.append((done, budget)))
     assert result["finished"] and result["replayed"] == 0
-    assert seen[0] == (1, 8) and len(seen) == len(result["evaluations"])
+    assert seen[0] == (1, 9) and len(seen) == len(result["evaluations"])
     # The objective is Python's: the worst IAE, which the stored max-free statistics lack.
     best = result["best"]
     assert best["objective"] == min(e["objective"] for e in result["evaluations"]

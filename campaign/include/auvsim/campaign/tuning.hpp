@@ -224,7 +224,7 @@ std::vector<RunRecord> run_conditions(const TuningSpec& spec, const CampaignSpec
 
 struct TuningProgress {
   std::uint64_t evaluation = 0;  ///< the evaluation just finished (0-based)
-  std::uint64_t budget = 0;      ///< evaluations the search and polish may ask for, + 2 tests
+  std::uint64_t budget = 0;  ///< the most evaluations: search, polish, start on training, 2 tests
   EvaluationPhase phase = EvaluationPhase::search;
   double objective = 0;
   double best_objective = 0;
