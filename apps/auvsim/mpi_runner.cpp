@@ -250,6 +250,11 @@ tuning_runs_mpi(const std::function<bool()>& stop_requested, bool lockstep) {
     int size = 1;
     MPI_Comm_size(MPI_COMM_WORLD, &size);
     // First word: 1 on the training conditions, 0 on the test's; then x, bit for bit.
+    if (&conditions != &spec.training && &conditions != &spec.test) {
+      throw std::logic_error(
+          "tuning MPI: conditions that are neither the spec's training nor "
+          "its test");
+    }
     std::vector<double> message{&conditions == &spec.training ? 1.0 : 0.0};
     message.insert(message.end(), x.begin(), x.end());
     for (int rank = 1; rank < size; ++rank) {

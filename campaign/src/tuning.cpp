@@ -140,7 +140,7 @@ double Statistic::of_sorted(const std::vector<double>& sorted) const {
     case Kind::best:
       return sorted.front();
     case Kind::std: {
-      if (sorted.size() < 2) return 0;
+      if (sorted.size() < 2) return std::nan("");  // undefined for one value
       double squares = 0;
       for (double v : sorted) squares += (v - mean) * (v - mean);
       return std::sqrt(squares / (n - 1));
@@ -200,6 +200,12 @@ Score score_runs(const Objective& objective, const std::vector<RunRecord>& runs)
   if (finished == 0) {
     j = objective.divergence_penalty;
   } else {
+    // A term or penalty with no value to count (a path metric no finished run defines, the
+    // std of one value) is a failure of the gains as much as a divergence: never a zero.
+    const std::size_t scored = objective.terms.size() + objective.penalties.size();
+    for (std::size_t k = 0; k < scored; ++k) {
+      if (std::isnan(score.statistics[k])) j += objective.divergence_penalty;
+    }
     j += objective.divergence_penalty * static_cast<double>(score.diverged) /
          static_cast<double>(runs.size());
   }
@@ -364,16 +370,6 @@ std::optional<ParameterError> TuningSpec::validate() const {
   if (optimiser.evaluations < 1) {
     return ParameterError{"optimiser.evaluations", "must be ≥ 1, got 0"};
   }
-  if (!objective.constraints.empty()) {
-    const std::string& taker = optimiser.polish.empty() ? optimiser.algorithm : optimiser.polish;
-    if (!takes_constraints(optimiser.algorithm) || !takes_constraints(taker)) {
-      return ParameterError{
-          "objective.constraints",
-          "'" + (takes_constraints(optimiser.algorithm) ? taker : optimiser.algorithm) +
-              "' takes no constraints; use cobyla or isres, or write the "
-              "limit as an [[objective.penalties]] table"};
-    }
-  }
   if (!optimiser.polish.empty()) {
     const AlgorithmEntry* polish = find_algorithm(optimiser.polish);
     if (polish == nullptr || polish->global) {
@@ -389,15 +385,34 @@ std::optional<ParameterError> TuningSpec::validate() const {
       return ParameterError{"optimiser.polish_evaluations", "must be ≥ 1, got 0"};
     }
   }
-  if (training.seed == test.seed && training.variations.size() == test.variations.size()) {
-    bool same = true;
-    for (std::size_t k = 0; k < training.variations.size(); ++k) {
-      same = same && training.variations[k].parameter == test.variations[k].parameter;
+  if (!objective.constraints.empty()) {
+    const std::string& taker = optimiser.polish.empty() ? optimiser.algorithm : optimiser.polish;
+    if (!takes_constraints(optimiser.algorithm) || !takes_constraints(taker)) {
+      return ParameterError{
+          "objective.constraints",
+          "'" + (takes_constraints(optimiser.algorithm) ? taker : optimiser.algorithm) +
+              "' takes no constraints; use cobyla or isres, or write the "
+              "limit as an [[objective.penalties]] table"};
     }
-    if (same && !training.variations.empty()) {
-      return ParameterError{"test.seed", "must differ from training.seed (" +
-                                             std::to_string(training.seed) +
-                                             "): the test samples are held out, drawn anew"};
+  }
+  for (const std::string& name : {optimiser.algorithm, optimiser.polish}) {
+    // NLopt's BOBYQA refuses a first step over half the distance between the bounds ([0, 1]).
+    if (name == "bobyqa" && optimiser.initial_step > 0.5) {
+      return ParameterError{"optimiser.initial_step",
+                            "must be at most 0.5 with bobyqa (NLopt's BOBYQA needs the bounds "
+                            "twice its first step apart), got " +
+                                number_text(optimiser.initial_step)};
+    }
+  }
+  {
+    const std::vector<std::string> labels = statistic_labels(objective);
+    std::set<std::string> seen;
+    for (const std::string& label : labels) {
+      if (!seen.insert(label).second) {
+        return ParameterError{"objective", "'" + label +
+                                               "' is in the objective twice (give it "
+                                               "once, with the sum of the weights)"};
+      }
     }
   }
   if (const std::optional<SampleOverlap> overlap = first_overlap(training, test)) {
@@ -651,7 +666,7 @@ class Driver {
     return done_.back();
   }
 
-  /// Runs one algorithm from z (updated to its final point); returns NLopt's result.
+  /// Runs one algorithm from z; returns NLopt's reason to stop.
   std::string optimise(const std::string& name, EvaluationPhase phase, std::uint64_t budget,
                        std::vector<double> z) {
     const AlgorithmEntry* entry = find_algorithm(name);
@@ -694,7 +709,9 @@ class Driver {
     opt_ = nullptr;
     if (error_) std::rethrow_exception(error_);
     if (result < 0 && result != NLOPT_FORCED_STOP) {
-      throw std::runtime_error("NLopt's " + name + " failed: " + nlopt_result_to_string(result));
+      const char* why = nlopt_get_errmsg(opt);
+      throw std::runtime_error("NLopt's " + name + " failed: " + nlopt_result_to_string(result) +
+                               (why != nullptr ? std::string(" (") + why + ")" : std::string()));
     }
     if (result == NLOPT_FORCED_STOP && !stop_) return "MAXEVAL_REACHED";
     return nlopt_result_to_string(result);
@@ -716,6 +733,7 @@ class Driver {
   const std::vector<double>& start_z() const { return start_z_; }
   std::vector<TuningEvaluation>& done() { return done_; }
   std::uint64_t replayed() const { return replayed_; }
+  std::size_t stored() const { return stored_.size(); }
   bool stopped() const { return stop_; }
 
  private:
@@ -859,6 +877,13 @@ TuningResult tune(const TuningSpec& spec, const std::string& store_path,
   if (!driver.stopped()) {
     const std::vector<double> best_z = driver.done()[result.best].z;
     result.best_test = driver.evaluate(EvaluationPhase::test_best, best_z).index;
+    if (driver.done().size() < driver.stored()) {
+      throw StoreError(store_path + ": holds " + std::to_string(driver.stored()) +
+                       " evaluations, but this tuning ended after " +
+                       std::to_string(driver.done().size()) +
+                       ": the store was made by a program whose optimiser or arithmetic "
+                       "differs. Rerun with --new to start it anew, or name another store");
+    }
     store.finish(result.stop_reason, result.polish_stop_reason);
     result.finished = true;
   }

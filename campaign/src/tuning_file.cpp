@@ -86,6 +86,9 @@ Objective read_objective(TableReader& table) {
 
 std::uint64_t count(TableReader& table, const std::string& key, std::int64_t fallback,
                     std::int64_t least) {
+  if (!table.has(key) && fallback < least) {
+    table.fail(key, "missing: give an integer ≥ " + std::to_string(least));
+  }
   const std::int64_t value = table.integer_or(key, fallback);
   if (value < least) {
     table.fail(key,

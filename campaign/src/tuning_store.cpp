@@ -160,6 +160,17 @@ TuningStore::TuningStore(const std::string& path, const TuningSpec& spec, bool s
           stored[column_text(read.get(), 0)] = column_text(read.get(), 1);
         }
       }
+      for (const auto& [key, text] : stored) {
+        // A part the store has and this tuning lacks (a Python objective) is a change too.
+        if (!key.starts_with("text:")) continue;
+        const std::string label = key.substr(5);
+        if (std::none_of(spec.fingerprint_parts.begin(), spec.fingerprint_parts.end(),
+                         [&](const auto& part) { return part.first == label; })) {
+          throw StoreError(path + ": holds another tuning: it was made with a " + label +
+                           ", which this tuning lacks. Rerun with --new to start the store anew, "
+                           "or name another store");
+        }
+      }
       for (const auto& [label, text] : spec.fingerprint_parts) {
         const auto it = stored.find("text:" + label);
         const std::string was = it == stored.end() ? "" : it->second;
@@ -389,6 +400,10 @@ TuningStoreContents read_tuning_store(const std::string& path) {
       [&](sqlite3_stmt* s) {
         TuningEvaluation e;
         e.index = static_cast<std::uint64_t>(sqlite3_column_int64(s, 0));
+        if (e.index != out.evaluations.size()) {
+          throw StoreError(path + ": evaluation " + std::to_string(out.evaluations.size()) +
+                           " is missing from the store (damaged)");
+        }
         e.phase = phase_of(column_text(s, 1), path);
         if (sqlite3_column_type(s, 2) != SQLITE_NULL) {
           e.same_as = static_cast<std::uint64_t>(sqlite3_column_int64(s, 2));

@@ -367,6 +367,15 @@ TEST(TuningTest, TheObjectiveIsItsStatisticsPenaltiesAndTheShareOfDivergedRuns) 
   const Score none = score_runs(objective, runs);
   EXPECT_EQ(none.objective, 100);
   EXPECT_TRUE(std::isnan(none.statistics[0]));
+  // A statistic with no value among finished runs (std of one value) is penalised, never 0.
+  Objective spread;
+  spread.terms = {{"heading_IAE", *Statistic::parse("std"), 1}};
+  spread.divergence_penalty = 100;
+  std::vector<RunRecord> one(1);
+  one[0].metrics.heading_deg.IAE = 3;
+  const Score alone = score_runs(spread, one);
+  EXPECT_TRUE(std::isnan(alone.statistics[0]));
+  EXPECT_EQ(alone.objective, 100);
   // Percentiles interpolate between ranks as the campaign report's do.
   EXPECT_DOUBLE_EQ(Statistic::parse("p25")->of_sorted({0, 10, 20, 30, 40}), 10);
   EXPECT_DOUBLE_EQ(Statistic::parse("p90")->of_sorted({0, 10}), 9);
@@ -436,7 +445,11 @@ TEST(TuningTest, BadInputIsRefusedBeforeAnyRunWithFileLineKeyAndWhatIsValid) {
       {"[objective]\n[[objective.terms]]\nmetric = \"heading_IAE\"\nstatistic = \"mean\"\n"
        "[[objective.terms]]\nmetric = \"heading_IAE\"\nstatistic = \"p90\"\nweight = 0.5\n",
        "[objective]\n", "objective.terms", "at least one term"},
-      {"seed = 2\n", "seed = 1\n", "test.seed", "must differ from training.seed"},
+      {"evaluations = 3", "", "optimiser.evaluations", "missing: give an integer ≥ 1"},
+      {"algorithm = \"bobyqa\"", "algorithm = \"bobyqa\"\ninitial_step = 0.6",
+       "optimiser.initial_step", "at most 0.5 with bobyqa"},
+      {"statistic = \"p90\"\nweight = 0.5", "statistic = \"mean\"\nweight = 0.5", "objective",
+       "'mean(heading_IAE)' is in the objective twice"},
   };
   for (const BadTuning& c : cases) {
     SCOPED_TRACE(c.to);

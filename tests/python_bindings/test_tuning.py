@@ -61,6 +61,9 @@ def test_a_tuning_from_a_dict_is_its_file_and_runs_with_a_python_objective(tmp_p
     # Another objective is another tuning for the store.
     with pytest.raises(auvsim.StoreError, match="Python objective changed"):
         auvsim.tune(tuning, tmp_path / "t.sqlite", objective=lambda runs: 1.0)
+    # And so is the file's own formula, as `auvsim tune` would resume it.
+    with pytest.raises(auvsim.StoreError, match="made with a Python objective"):
+        auvsim.tune(tuning, tmp_path / "t.sqlite")
 
 
 def test_a_python_objective_that_returns_no_number_stops_the_tuning(tmp_path):

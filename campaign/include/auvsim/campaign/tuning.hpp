@@ -12,9 +12,11 @@
 //
 // S a statistic (mean, median, p<q>, worst, best, std) of metric m over the training runs that
 // finished (a diverged run has no metrics to count, nor a finished run whose metric is NaN);
-// with no finished run the statistics are NaN and J = divergence_penalty. Every evaluation
-// runs the same training samples (common random numbers), so J is a deterministic function of
-// x, the same on any number of threads.
+// with no finished run the statistics are NaN and J = divergence_penalty; a term or penalty
+// whose statistic has no value (no finished run defines the metric; std of one value) adds
+// divergence_penalty in place of its term. Every evaluation runs the same training samples
+// (common random numbers), so J is a deterministic function of x, the same on any number of
+// threads.
 // Constraints S_c(m_c) ≤ max_c are handed to algorithms that take them (COBYLA, ISRES).
 //
 // Data flow: TuningSpec ─▶ the optimiser asks for x ─▶ (replayed from the store, or) one
@@ -98,7 +100,7 @@ bool takes_constraints(std::string_view name);
 
 struct Optimiser {
   std::string algorithm = "bobyqa";
-  std::uint64_t evaluations = 100;  ///< the algorithm's budget
+  std::uint64_t evaluations = 100;  ///< the algorithm's budget (a tuning file must give it)
   /// A local algorithm run after a global one from its best point, with its own budget.
   std::string polish;
   std::uint64_t polish_evaluations = 0;
