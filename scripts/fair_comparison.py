@@ -328,7 +328,7 @@ def write_doc(out: Path, doc: Path):
                    f"{' < '.join(arm_label(t) for t in ranked_tuned)} ({consistency}). By the "
                    f"objective each was tuned for, J on test: "
                    f"{' < '.join(arm_label(t) for t in ranked_j)}.", ""]
-        verdicts.append((study, ranked_start, ranked_tuned, comparisons, metric))
+        verdicts.append((study, ranked_start, ranked_tuned, comparisons, metric, dict(means)))
 
     md += ["## Speed", "",
            "Each tuning's evaluations as its store keeps them (their own wall time, without the "
@@ -349,13 +349,29 @@ def write_doc(out: Path, doc: Path):
     speed = [line for line in md[md.index("## Speed") + 2:]]
     write_speed_into_performance(speed)
     md += ["## Do the paper's claims hold when every family is tuned fairly?", ""]
-    for study, ranked_start, ranked_tuned, comparisons, metric in verdicts:
+    for study, ranked_start, ranked_tuned, comparisons, metric, means in verdicts:
         best = ranked_tuned[0]
         title = STUDY_TITLE.get(study, study)
         start_best = ranked_start[0]
         line = (f"- **{title}**: with the start gains {arm_label(start_best)} has the lowest mean "
                 f"{metric}; tuned fairly, {arm_label(best)} has.")
         families = {t["family"] for t in ranked_tuned}
+        laws = {t["law"] for t in ranked_tuned if t["law"]}
+        if len(laws) > 1:
+            # Each law by its best family, each family by its best law (mean metric on test).
+            def best_of(key):
+                best = {}
+                for t in ranked_tuned:  # ascending: the first of a law or family is its best
+                    best.setdefault(t[key], t)
+                return sorted(best.values(), key=lambda t: means[t["name"]][1])
+            line += (" By guidance law, each with its best heading family: " +
+                     " < ".join(f"{LAW_LABEL.get(t['law'], t['law'])} "
+                                f"{fmt(means[t['name']][1])}" for t in best_of("law")) +
+                     f" (mean {metric}); by heading family, each with its best law: " +
+                     " < ".join(f"{FAMILY_LABEL.get(t['family'], t['family'])} "
+                                f"{fmt(means[t['name']][1])}" for t in best_of("family")) +
+                     ". The paper has no path-following claim to test; the paired table above "
+                     "says which differences are clear.")
         if "lawnmower" not in study and "bismc" in families:
             bismc = next(t for t in ranked_tuned if t["family"] == "bismc")
             beaten = []
