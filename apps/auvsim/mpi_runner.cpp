@@ -46,16 +46,6 @@ enum Tag : int {
   kTuningDone = 6,
 };
 
-/// A sink that keeps an evaluation's records by sample.
-class SampleOrderSink final : public CampaignSink {
- public:
-  explicit SampleOrderSink(std::uint64_t samples) : runs_(samples) {}
-  void on_result(const SampleDraw& draw, const RunRecord& record) override {
-    runs_.at(draw.index) = record;
-  }
-  std::vector<RunRecord> runs_;
-};
-
 void put(std::string& out, const void* data, std::size_t size) {
   out.append(static_cast<const char*>(data), size);
 }
@@ -174,6 +164,18 @@ std::size_t coordinate(const CampaignSpec& spec, const std::vector<RunKey>& todo
   return completed;
 }
 
+/// Receives the next message from rank 0 into `into` (resized to it); returns its tag.
+template <class T>
+int receive_from_rank0(std::vector<T>& into, MPI_Datatype type) {
+  MPI_Status status;
+  MPI_Probe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
+  int count = 0;
+  MPI_Get_count(&status, type, &count);
+  into.resize(static_cast<std::size_t>(count));
+  MPI_Recv(into.data(), count, type, 0, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  return status.MPI_TAG;
+}
+
 std::size_t compute(const CampaignSpec& spec) {
   std::size_t computed = 0;
   MPI_Send(nullptr, 0, MPI_BYTE, 0, kRequest, MPI_COMM_WORLD);
@@ -181,14 +183,7 @@ std::size_t compute(const CampaignSpec& spec) {
   std::vector<SampleDraw> draws;
   std::vector<std::size_t> arms;
   for (;;) {
-    MPI_Status status;
-    MPI_Probe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
-    int count = 0;
-    MPI_Get_count(&status, MPI_UINT64_T, &count);
-    work.resize(static_cast<std::size_t>(count));
-    MPI_Recv(work.data(), count, MPI_UINT64_T, 0, status.MPI_TAG, MPI_COMM_WORLD,
-             MPI_STATUS_IGNORE);
-    if (status.MPI_TAG == kStop) break;
+    if (receive_from_rank0(work, MPI_UINT64_T) == kStop) break;
     draws.clear();
     arms.clear();
     for (std::size_t i = 0; i + 1 < work.size(); i += 2) {
@@ -244,9 +239,9 @@ std::size_t run_campaign_mpi(const CampaignSpec& spec, const std::vector<RunKey>
 
 std::function<std::vector<RunRecord>(const TuningSpec&, const CampaignSpec&,
                                      const std::vector<double>&, unsigned)>
-tuning_runs_mpi(const std::function<bool()>& stop_requested, bool lockstep) {
-  return [stop_requested, lockstep](const TuningSpec& spec, const CampaignSpec& conditions,
-                                    const std::vector<double>& x, unsigned) {
+tuning_runs_mpi(bool lockstep) {
+  return [lockstep](const TuningSpec& spec, const CampaignSpec& conditions,
+                    const std::vector<double>& x, unsigned) {
     int size = 1;
     MPI_Comm_size(MPI_COMM_WORLD, &size);
     // First word: 1 on the training conditions, 0 on the test's; then x, bit for bit.
@@ -262,27 +257,20 @@ tuning_runs_mpi(const std::function<bool()>& stop_requested, bool lockstep) {
                MPI_COMM_WORLD);
     }
     const CampaignSpec at = conditions_at(spec, conditions, x);
-    SampleOrderSink sink(at.samples);
+    RunsBySample sink(at.samples);
     // Stopping is the tuning's, between evaluations: an evaluation always runs whole.
-    (void)stop_requested;
     if (lockstep) (void)preferred_lane_body();
     coordinate(at, all_runs(at), sink, {}, size, lockstep ? kPlantLanes : 1);
-    return std::move(sink.runs_);
+    return sink.take();
   };
 }
 
 void serve_tuning_mpi(const TuningSpec& spec) {
   std::vector<double> message;
   for (;;) {
-    MPI_Status status;
-    MPI_Probe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
-    int count = 0;
-    MPI_Get_count(&status, MPI_DOUBLE, &count);
-    message.resize(static_cast<std::size_t>(count));
-    MPI_Recv(message.data(), count, MPI_DOUBLE, 0, status.MPI_TAG, MPI_COMM_WORLD,
-             MPI_STATUS_IGNORE);
-    if (status.MPI_TAG == kTuningDone) return;
-    if (status.MPI_TAG != kEvaluate || message.size() != spec.variables.size() + 1) {
+    const int tag = receive_from_rank0(message, MPI_DOUBLE);
+    if (tag == kTuningDone) return;
+    if (tag != kEvaluate || message.size() != spec.variables.size() + 1) {
       throw std::runtime_error("tuning MPI: an unexpected message from rank 0");
     }
     const std::vector<double> x(message.begin() + 1, message.end());
@@ -313,7 +301,7 @@ std::size_t run_campaign_mpi(const CampaignSpec&, const std::vector<RunKey>&, Ca
 }
 std::function<std::vector<RunRecord>(const TuningSpec&, const CampaignSpec&,
                                      const std::vector<double>&, unsigned)>
-tuning_runs_mpi(const std::function<bool()>&, bool) {
+tuning_runs_mpi(bool) {
   throw std::runtime_error("this is the auvsim without MPI: run auvsim-mpi under mpirun");
 }
 void serve_tuning_mpi(const TuningSpec&) {

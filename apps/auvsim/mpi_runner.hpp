@@ -52,11 +52,12 @@ std::size_t run_campaign_mpi(const CampaignSpec& spec, const std::vector<RunKey>
 
 /// Tuning under mpirun (at least two ranks): rank 0 runs `tune` with these run_samples, which
 /// hand each evaluation's point to the other ranks and its runs out over them as
-/// run_campaign_mpi does; the other ranks call serve_tuning_mpi with the same spec until rank
-/// 0 calls end_tuning_mpi. An evaluation's runs are the same bits as on threads.
+/// run_campaign_mpi does (an evaluation always runs whole: the tuning stops between them); the
+/// other ranks call serve_tuning_mpi with the same spec until rank 0 calls end_tuning_mpi. An
+/// evaluation's runs are the same bits as on threads.
 std::function<std::vector<RunRecord>(const TuningSpec&, const CampaignSpec&,
                                      const std::vector<double>&, unsigned)>
-tuning_runs_mpi(const std::function<bool()>& stop_requested, bool lockstep = true);
+tuning_runs_mpi(bool lockstep = true);
 void serve_tuning_mpi(const TuningSpec& spec);
 void end_tuning_mpi();
 

@@ -174,7 +174,7 @@ int tune_mpi(const TuneOptions& o) {
     const auto stop = [parent] { return graceful_stop_requested() != 0 || getppid() != parent; };
     const int status = run_tuning(
         o, spec, 1, fmt::format("{} MPI ranks ({} computing)", mpi.size(), mpi.size() - 1),
-        campaign::tuning_runs_mpi(stop), stop);
+        campaign::tuning_runs_mpi(), stop);
     campaign::end_tuning_mpi();
     return status;
   } catch (const std::exception& error) {

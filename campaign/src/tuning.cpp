@@ -502,27 +502,10 @@ CampaignSpec conditions_at(const TuningSpec& spec, const CampaignSpec& condition
   return c;
 }
 
-namespace {
-
-/// Collects a campaign's records by sample.
-class CollectingSink final : public CampaignSink {
- public:
-  explicit CollectingSink(std::uint64_t samples) : runs_(samples) {}
-  void on_result(const SampleDraw& draw, const RunRecord& record) override {
-    runs_.at(draw.index) = record;
-  }
-  std::vector<RunRecord> take() { return std::move(runs_); }
-
- private:
-  std::vector<RunRecord> runs_;
-};
-
-}  // namespace
-
 std::vector<RunRecord> run_conditions(const TuningSpec& spec, const CampaignSpec& conditions,
                                       const std::vector<double>& x, unsigned threads) {
   const CampaignSpec at = conditions_at(spec, conditions, x);
-  CollectingSink sink(at.samples);
+  RunsBySample sink(at.samples);
   CampaignRunOptions options;
   options.threads = threads;
   run_campaign(at, all_runs(at), options, sink);

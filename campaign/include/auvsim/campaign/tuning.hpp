@@ -33,6 +33,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "auvsim/campaign/campaign.hpp"
@@ -218,6 +219,20 @@ struct Score {
   std::uint64_t diverged = 0;
 };
 Score score_runs(const Objective& objective, const std::vector<RunRecord>& runs);
+
+/// Keeps a one-arm campaign's records by sample: an evaluation's runs in sample order, whatever
+/// order the threads or ranks finish them in.
+class RunsBySample final : public CampaignSink {
+ public:
+  explicit RunsBySample(std::uint64_t samples) : runs_(samples) {}
+  void on_result(const SampleDraw& draw, const RunRecord& record) override {
+    runs_.at(draw.index) = record;
+  }
+  std::vector<RunRecord> take() { return std::move(runs_); }
+
+ private:
+  std::vector<RunRecord> runs_;
+};
 
 /// The runs of one evaluation: the campaign of conditions_at(spec, conditions, x) over every
 /// sample, on `threads` threads, in sample order.
