@@ -238,7 +238,14 @@ bool takes_constraints(std::string_view name) {
 
 std::optional<ParameterError> TuningSpec::validate() const {
   if (auto e = prefixed(training.validate(), "training")) return e;
-  if (auto e = prefixed(test.validate(), "test")) return e;
+  if (auto e = prefixed(test.validate(), "test")) {
+    if (test_inherits_variations && e->key.starts_with("test.vary[")) {
+      // Drawn by [test] with its own samples and seed, but written under [training].
+      e->key = "training" + e->key.substr(4);
+      e->message += " (as [test] draws it: its own samples and seed, the training's variations)";
+    }
+    return e;
+  }
   if (training.arms.size() != 1 || test.arms.size() != 1) {
     return ParameterError{"arm", "a tuning has one arm, the tuned one"};
   }

@@ -199,6 +199,7 @@ TuningSpec read_tuning(const toml::table& root, const std::string& path, std::st
   spec.training = read_conditions(training, spec, base, arm, nullptr);
   TableReader test = top.table("test");
   spec.test = read_conditions(test, spec, base, arm, &spec.training.variations);
+  spec.test_inherits_variations = !test.has("vary");
   TableReader objective = top.table("objective");
   spec.objective = read_objective(objective);
   TableReader optimiser = top.table("optimiser");

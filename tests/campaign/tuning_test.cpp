@@ -451,6 +451,25 @@ TEST(TuningTest, BadInputIsRefusedBeforeAnyRunWithFileLineKeyAndWhatIsValid) {
       {"statistic = \"p90\"\nweight = 0.5", "statistic = \"mean\"\nweight = 0.5", "objective",
        "'mean(heading_IAE)' is in the objective twice"},
   };
+  // An error in the training's variations as [test] inherits them (a seed sequence that fits
+  // the 6 training samples but not 100 test samples) names the training's key.
+  {
+    std::string text = good;
+    const std::string test_block =
+        "[test]\nsamples = 6\nseed = 2\n[[test.vary]]\nparameter = \"seed\"\n"
+        "distribution = \"sequence\"\nstart = 101\n";
+    ASSERT_NE(text.find(test_block), std::string::npos);
+    text.replace(text.find(test_block), test_block.size(), "[test]\nsamples = 100\nseed = 2\n");
+    text.replace(text.find("start = 1\n"), 10, "start = 1\nstep = 100000000000000\n");
+    try {
+      load_tuning_from_text(text, kTuningPath);
+      ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+      EXPECT_TRUE(e.key().starts_with("training.vary[0]")) << e.what();
+      EXPECT_NE(std::string(e.what()).find("as [test] draws it"), std::string::npos) << e.what();
+      EXPECT_GT(e.line(), 0);
+    }
+  }
   for (const BadTuning& c : cases) {
     SCOPED_TRACE(c.to);
     std::string text = good;

@@ -130,6 +130,9 @@ struct TuningSpec {
   /// seed. Their metrics: every metric of metric_names().
   CampaignSpec training;
   CampaignSpec test;
+  /// The test conditions draw the training's variations (the file's [test] has no
+  /// [[test.vary]]): an error in them is the training's key.
+  bool test_inherits_variations = false;
   std::vector<TuningVariable> variables;
   Objective objective;
   Optimiser optimiser;
