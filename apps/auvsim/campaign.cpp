@@ -330,13 +330,12 @@ int campaign_rerun_command(const CampaignRerunOptions& o) {
   std::vector<std::string> columns;
   for (const campaign::StoredRun& r : campaign::CampaignStore::read_runs(o.store_path, &columns)) {
     if (r.sample != o.sample || r.arm != o.arm || r.status != "ok") continue;
-    const auto& names = campaign::metric_names();
     bool same = true;
     for (std::size_t k = 0; k < columns.size(); ++k) {
-      const auto i = static_cast<std::size_t>(std::find(names.begin(), names.end(), columns[k]) -
-                                              names.begin());
-      const bool both_nan = i < now.size() && std::isnan(now[i]) && std::isnan(r.metrics[k]);
-      if (i < now.size() && now[i] != r.metrics[k] && !both_nan) same = false;
+      const std::optional<std::size_t> i = campaign::metric_index(columns[k]);
+      if (!i) continue;
+      const bool both_nan = std::isnan(now[*i]) && std::isnan(r.metrics[k]);
+      if (now[*i] != r.metrics[k] && !both_nan) same = false;
     }
     print_line(same ? "metrics equal the stored run's, bit for bit"
                     : "warning: metrics differ from the stored run's");

@@ -264,6 +264,13 @@ std::string_view metric_unit(std::string_view name) {
   return "";
 }
 
+std::optional<std::size_t> metric_index(std::string_view name) {
+  const std::vector<std::string>& names = metric_names();
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end()) return std::nullopt;
+  return static_cast<std::size_t>(it - names.begin());
+}
+
 std::vector<double> metric_values(const RunMetrics& m) {
   std::vector<double> out;
   out.reserve(campaign_metric_fields().size());

@@ -56,17 +56,6 @@ std::optional<ParameterError> prefixed(std::optional<ParameterError> error,
   return error;
 }
 
-/// Whether two vectors hold the same doubles bit for bit.
-bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() &&
-         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
-}
-
-std::size_t metric_index(const std::string& metric) {
-  const auto& names = metric_names();
-  return static_cast<std::size_t>(std::find(names.begin(), names.end(), metric) - names.begin());
-}
-
 }  // namespace
 
 // --- statistics -------------------------------------------------------------------------------
@@ -168,7 +157,9 @@ Score score_runs(const Objective& objective, const std::vector<RunRecord>& runs)
   for (const RunRecord& r : runs) score.diverged += r.status != RunStatus::ok ? 1 : 0;
   std::map<std::size_t, std::vector<double>> sorted;  // metric index → finished runs' values
   const auto values = [&](const std::string& metric) -> const std::vector<double>& {
-    const std::size_t m = metric_index(metric);
+    const std::optional<std::size_t> index = metric_index(metric);
+    if (!index) throw std::invalid_argument("score_runs: unknown metric '" + metric + "'");
+    const std::size_t m = *index;
     auto [it, added] = sorted.try_emplace(m);
     if (added) {
       for (const RunRecord& r : runs) {
@@ -523,6 +514,11 @@ std::vector<RunRecord> run_conditions(const TuningSpec& spec, const CampaignSpec
 
 bool on_training(EvaluationPhase phase) {
   return phase != EvaluationPhase::test_start && phase != EvaluationPhase::test_best;
+}
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
 }
 
 bool BestEvaluation::feasible(const TuningEvaluation& e) const {

@@ -2,9 +2,7 @@
 // contents, the evaluations as CSV and the markdown report.
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <cmath>
-#include <cstring>
 
 #include "auvsim/campaign/tuning.hpp"
 #include "auvsim/core/text.hpp"
@@ -13,22 +11,16 @@ namespace auvsim::campaign {
 
 namespace {
 
-bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() &&
-         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
-}
-
-/// The evaluation whose runs `e` are (itself, or the one it is the same as).
-const TuningEvaluation& with_runs(const TuningStoreContents& store, const TuningEvaluation& e) {
-  return e.same_as ? store.evaluations.at(*e.same_as) : e;
-}
-
 std::string number(double x) {
   if (std::isnan(x)) return "—";
   return fmt::format("{:.4g}", x);
 }
 
 }  // namespace
+
+const std::vector<RunRecord>& runs_of(const TuningStoreContents& store, const TuningEvaluation& e) {
+  return e.same_as ? store.evaluations.at(*e.same_as).runs : e.runs;
+}
 
 TuningOutcome outcome_of(const TuningStoreContents& store) {
   TuningOutcome out;
@@ -55,34 +47,30 @@ std::optional<StoreContents> test_comparison(const TuningStoreContents& store) {
   c.version = store.version;
   c.samples = store.test_samples;
   c.arms = {"tuned", "start"};  // the pairs' a is the tuned: a − b is tuned − start
-  const auto& names = metric_names();
   // The metrics the runs fill (not a path's where the arm follows none).
+  std::vector<std::size_t> columns;
   for (const std::string& m : store.metrics) {
-    const auto i =
-        static_cast<std::size_t>(std::find(names.begin(), names.end(), m) - names.begin());
-    for (const RunRecord& r : with_runs(store, store.evaluations.at(*outcome.start_test)).runs) {
-      if (i < names.size() && r.status == RunStatus::ok &&
-          !std::isnan(metric_values(r.metrics)[i])) {
+    const std::optional<std::size_t> i = metric_index(m);
+    for (const RunRecord& r : runs_of(store, store.evaluations.at(*outcome.start_test))) {
+      if (i && r.status == RunStatus::ok && !std::isnan(metric_values(r.metrics)[*i])) {
         c.metrics.push_back(m);
+        columns.push_back(*i);
         break;
       }
     }
   }
   c.draws.assign(c.samples, {});
   for (std::uint64_t index : {*outcome.best_test, *outcome.start_test}) {
-    const TuningEvaluation& e = with_runs(store, store.evaluations.at(index));
+    const std::vector<RunRecord>& runs = runs_of(store, store.evaluations.at(index));
     std::vector<std::vector<double>> values(c.samples,
                                             std::vector<double>(c.metrics.size(), kNoValue));
     std::vector<std::string> status(c.samples);
-    for (const RunRecord& r : e.runs) {
+    for (const RunRecord& r : runs) {
       if (r.sample >= c.samples) continue;
       status[r.sample] = to_string(r.status);
       if (r.status != RunStatus::ok) continue;
       const std::vector<double> all = metric_values(r.metrics);
-      for (std::size_t k = 0; k < c.metrics.size(); ++k) {
-        const auto m = std::find(names.begin(), names.end(), c.metrics[k]);
-        values[r.sample][k] = all[static_cast<std::size_t>(m - names.begin())];
-      }
+      for (std::size_t k = 0; k < columns.size(); ++k) values[r.sample][k] = all[columns[k]];
     }
     c.values.push_back(std::move(values));
     c.status.push_back(std::move(status));

@@ -433,11 +433,8 @@ TuningStoreContents read_tuning_store(const std::string& path) {
     r.message = column_text(s, 5);
     std::vector<double> values(metric_names().size(), std::nan(""));
     for (std::size_t k = 0; k < out.metrics.size(); ++k) {
-      const auto& names = metric_names();
-      const auto m = std::find(names.begin(), names.end(), out.metrics[k]);
-      if (m != names.end()) {
-        values[static_cast<std::size_t>(m - names.begin())] =
-            column_real(s, static_cast<int>(6 + k));
+      if (const std::optional<std::size_t> m = metric_index(out.metrics[k])) {
+        values[*m] = column_real(s, static_cast<int>(6 + k));
       }
     }
     r.metrics = metrics_from_values(values);

@@ -135,7 +135,7 @@ py::dict store_dict(const std::string& path) {
   py::list evaluations;
   for (const campaign::TuningEvaluation& e : store.evaluations) {
     py::dict d = evaluation_dict(e, store.variables, store.statistics);
-    d["runs"] = runs_columns(e.same_as ? store.evaluations.at(*e.same_as).runs : e.runs);
+    d["runs"] = runs_columns(campaign::runs_of(store, e));
     evaluations.append(d);
   }
   out["evaluations"] = evaluations;

@@ -106,6 +106,8 @@ const std::vector<std::string>& metric_names();
 const std::vector<std::string>& default_metric_names(bool follows_path);
 /// The unit of a metric of metric_names() ("" for another name).
 std::string_view metric_unit(std::string_view name);
+/// The position of a metric in metric_names() (and in metric_values()); none for another name.
+std::optional<std::size_t> metric_index(std::string_view name);
 /// The metrics of a run in the order of metric_names().
 std::vector<double> metric_values(const RunMetrics& metrics);
 /// The inverse of metric_values.

@@ -195,6 +195,10 @@ struct TuningEvaluation {
 /// Whether the evaluation on the training samples (search, polish, train-start).
 bool on_training(EvaluationPhase phase);
 
+/// Whether two vectors hold the same doubles bit for bit (how a replayed or repeated point is
+/// recognised: −0 and +0 differ, a NaN equals itself).
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b);
+
 /// The best training evaluation so far, by the tuning's rule: the lowest J among the
 /// evaluations that satisfy every constraint (their last statistics, one per constraint, each ≤
 /// its max; NaN does not), or, while none does, the lowest J of all; the first of equal ones.
@@ -311,6 +315,10 @@ struct TuningStoreContents {
   std::vector<TuningEvaluation> evaluations;  ///< runs' metrics from metrics_from_values
 };
 TuningStoreContents read_tuning_store(const std::string& path);
+
+/// The runs of an evaluation as the store keeps them: its own, or those of the evaluation it
+/// is the same point as (same_as).
+const std::vector<RunRecord>& runs_of(const TuningStoreContents& store, const TuningEvaluation& e);
 
 /// What a finished store says: the indices of the start point on training and test, of the
 /// best training point (the first of equal ones) and of it on test (none while unfinished).
