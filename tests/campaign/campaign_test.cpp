@@ -16,29 +16,14 @@
 #include "auvsim/campaign/store.hpp"
 #include "auvsim/core/error.hpp"
 #include "auvsim/sim/scenario_parameters.hpp"
+#include "campaign_test_support.hpp"
 
 namespace auvsim::campaign {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string source_path(const std::string& relative) {
-  return (std::filesystem::path(AUVSIM_SOURCE_DIR) / relative).string();
-}
-
-/// A fresh temporary folder, removed at the end of the test.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    path = fs::temp_directory_path() /
-           ("auvsim-campaign-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-};
+using testing::source_path;
+using testing::TempDir;
 
 Distribution of(DistributionKind kind) {
   Distribution d;

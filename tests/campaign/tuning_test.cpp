@@ -15,31 +15,17 @@
 #include "auvsim/core/error.hpp"
 #include "auvsim/io/scenario_file.hpp"
 #include "auvsim/sim/scenario_parameters.hpp"
+#include "campaign_test_support.hpp"
 
 namespace auvsim::campaign {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string source_path(const std::string& relative) {
-  return (fs::path(AUVSIM_SOURCE_DIR) / relative).string();
-}
+using testing::source_path;
+using testing::TempDir;
 
 /// Where test tunings claim to live: their scenario paths are relative to data/tuning/.
 const std::string kTuningPath = source_path("data/tuning/test-tuning.toml");
-
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    path = fs::temp_directory_path() /
-           ("auvsim-tuning-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-};
 
 /// A small real tuning: the BISMC heading's k1 and P on Case 4 over current seeds.
 std::string small_tuning(const std::string& optimiser) {
